@@ -1,0 +1,12 @@
+# Example programs. This folder builds inside the project and, on its own,
+# against an installed StochasticTetra (`cmake -S Examples`), which is how the
+# install test proves that find_package(StochasticTetra) works.
+if (CMAKE_SOURCE_DIR STREQUAL CMAKE_CURRENT_SOURCE_DIR)
+  cmake_minimum_required(VERSION 3.16)
+  project(StochasticTetraExamples LANGUAGES C CXX)
+  set(CMAKE_CXX_STANDARD 17)
+  find_package(StochasticTetra REQUIRED)
+  set(_spt_examples_standalone ON)
+endif ()
+
+add_subdirectory(Cxx)

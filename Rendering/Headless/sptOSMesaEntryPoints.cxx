@@ -1,0 +1,135 @@
+#include "sptOSMesaEntryPoints.h"
+
+#include <GL/osmesa.h>
+
+#include <dlfcn.h>
+
+#include <algorithm>
+#include <mutex>
+#include <vector>
+
+// glew.h must not be included here: it would declare glewInit with GLEW's
+// attributes and pull in GL headers; the ABI is just `unsigned int (void)`.
+namespace
+{
+constexpr unsigned int GlewOk = 0;
+constexpr unsigned int GlewErrorNoGLXDisplay = 4; // GLEW_ERROR_NO_GLX_DISPLAY
+
+using ProcAddressFunction = void (*(*)(const unsigned char*))();
+using GlewInitFunction = unsigned int (*)();
+
+// OSMesaGetCurrentContext() alone cannot tell: Mesa's GLX driver and OSMesa
+// share libglapi, so while a GLX context is current it returns a non-null
+// pointer too. Only contexts this process created through OSMesa count.
+std::mutex RegistryMutex;
+std::vector<OSMesaContext>& LiveContexts()
+{
+  static std::vector<OSMesaContext> contexts;
+  return contexts;
+}
+
+bool OSMesaContextIsCurrent()
+{
+  const OSMesaContext current = OSMesaGetCurrentContext();
+  if (!current)
+  {
+    return false;
+  }
+  std::lock_guard<std::mutex> lock(RegistryMutex);
+  const auto& contexts = LiveContexts();
+  return std::find(contexts.begin(), contexts.end(), current) != contexts.end();
+}
+
+template <typename Function>
+Function NextDefinition(const char* name)
+{
+  return reinterpret_cast<Function>(dlsym(RTLD_NEXT, name));
+}
+
+void (*LookUp(const char* interposed, const unsigned char* name))()
+{
+  if (OSMesaContextIsCurrent())
+  {
+    return reinterpret_cast<void (*)()>(
+      OSMesaGetProcAddress(reinterpret_cast<const char*>(name)));
+  }
+  auto next = NextDefinition<ProcAddressFunction>(interposed);
+  return next ? next(name) : nullptr;
+}
+} // namespace
+
+extern "C"
+{
+  __attribute__((visibility("default"))) void (*glXGetProcAddressARB(const unsigned char* name))()
+  {
+    return LookUp("glXGetProcAddressARB", name);
+  }
+
+  __attribute__((visibility("default"))) void (*glXGetProcAddress(const unsigned char* name))()
+  {
+    return LookUp("glXGetProcAddress", name);
+  }
+
+  __attribute__((visibility("default"))) unsigned int glewInit()
+  {
+    static const GlewInitFunction realGlewInit = NextDefinition<GlewInitFunction>("glewInit");
+    if (!realGlewInit)
+    {
+      return GlewErrorNoGLXDisplay;
+    }
+    const unsigned int status = realGlewInit();
+    // GLEW initializes the GL core and extensions first and the GLX part last;
+    // on an OSMesa context only the GLX part can fail, and VTK needs none of it.
+    if (status == GlewErrorNoGLXDisplay && OSMesaContextIsCurrent())
+    {
+      return GlewOk;
+    }
+    return status;
+  }
+}
+
+namespace spt
+{
+void RegisterOSMesaContext(void* context)
+{
+  std::lock_guard<std::mutex> lock(RegistryMutex);
+  LiveContexts().push_back(static_cast<OSMesaContext>(context));
+}
+
+void UnregisterOSMesaContext(void* context)
+{
+  std::lock_guard<std::mutex> lock(RegistryMutex);
+  auto& contexts = LiveContexts();
+  contexts.erase(std::remove(contexts.begin(), contexts.end(), static_cast<OSMesaContext>(context)),
+    contexts.end());
+}
+
+const char* CheckOSMesaEntryPoints()
+{
+  void* osmesa = dlopen("libOSMesa.so.8", RTLD_NOW | RTLD_NOLOAD);
+  if (!osmesa)
+  {
+    osmesa = dlopen("libOSMesa.so", RTLD_NOW | RTLD_NOLOAD);
+  }
+  if (!osmesa)
+  {
+    return "libOSMesa is not loaded in this process.";
+  }
+  const bool coreFromOSMesa = dlsym(RTLD_DEFAULT, "glClear") == dlsym(osmesa, "glClear");
+  const bool glewInterposed =
+    dlsym(RTLD_DEFAULT, "glewInit") == reinterpret_cast<void*>(&glewInit);
+  dlclose(osmesa);
+  if (!coreFromOSMesa)
+  {
+    return "core GL symbols resolve to libOpenGL/libGL, not libOSMesa: link "
+           "SPT::RenderingHeadless (and so libOSMesa) before VTK's rendering "
+           "libraries, or select the GLX window (SPT_RENDER_WINDOW=glx).";
+  }
+  if (!glewInterposed)
+  {
+    return "glewInit resolves to libGLEW before sptRenderingHeadless: link "
+           "SPT::RenderingHeadless directly into the executable.";
+  }
+  return "";
+}
+} // namespace spt

@@ -1,0 +1,188 @@
+#include "vtkOSMesaRenderWindow.h"
+
+#include "sptOSMesaEntryPoints.h"
+
+#include "vtkObjectFactory.h"
+
+#include <GL/osmesa.h>
+
+vtkStandardNewMacro(vtkOSMesaRenderWindow);
+
+namespace
+{
+OSMesaContext AsContext(void* context)
+{
+  return static_cast<OSMesaContext>(context);
+}
+}
+
+//------------------------------------------------------------------------------
+vtkOSMesaRenderWindow::vtkOSMesaRenderWindow()
+{
+  this->SetOwnContext(1);
+  this->ShowWindow = false;
+  this->UseOffScreenBuffers = true;
+  this->SetReadyForRendering(false);
+}
+
+//------------------------------------------------------------------------------
+vtkOSMesaRenderWindow::~vtkOSMesaRenderWindow()
+{
+  this->Finalize();
+}
+
+//------------------------------------------------------------------------------
+bool vtkOSMesaRenderWindow::CreateContext()
+{
+  const char* problem = spt::CheckOSMesaEntryPoints();
+  if (problem[0] != '\0')
+  {
+    vtkErrorMacro("Cannot render through OSMesa: " << problem);
+    return false;
+  }
+  // VTK's OpenGL2 backend needs 3.2 core; llvmpipe gives the newest it has.
+  const int attributes[] = { OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 24,
+    OSMESA_STENCIL_BITS, 8, OSMESA_PROFILE, OSMESA_CORE_PROFILE, OSMESA_CONTEXT_MAJOR_VERSION, 3,
+    OSMESA_CONTEXT_MINOR_VERSION, 2, 0 };
+  this->Context = OSMesaCreateContextAttribs(attributes, nullptr);
+  if (!this->Context)
+  {
+    vtkErrorMacro("OSMesaCreateContextAttribs failed to create an OpenGL 3.2 core context.");
+    return false;
+  }
+  spt::RegisterOSMesaContext(this->Context);
+  return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkOSMesaRenderWindow::Initialize()
+{
+  if (this->Context)
+  {
+    return;
+  }
+  if (!this->CreateContext())
+  {
+    return;
+  }
+  this->Size[0] = this->Size[0] > 0 ? this->Size[0] : 300;
+  this->Size[1] = this->Size[1] > 0 ? this->Size[1] : 300;
+  this->SetReadyForRendering(true);
+  this->MakeCurrent();
+  this->OpenGLInit();
+  this->Mapped = 1;
+}
+
+//------------------------------------------------------------------------------
+void vtkOSMesaRenderWindow::Finalize()
+{
+  if (!this->Context)
+  {
+    return;
+  }
+  this->MakeCurrent();
+  this->ReleaseGraphicsResources(this);
+  this->DestroyContext();
+}
+
+//------------------------------------------------------------------------------
+void vtkOSMesaRenderWindow::DestroyContext()
+{
+  spt::UnregisterOSMesaContext(this->Context);
+  OSMesaDestroyContext(AsContext(this->Context));
+  this->Context = nullptr;
+  this->ColorBuffer.clear();
+  this->BufferSize[0] = this->BufferSize[1] = 0;
+  this->Mapped = 0;
+  this->SetReadyForRendering(false);
+}
+
+//------------------------------------------------------------------------------
+void vtkOSMesaRenderWindow::MakeCurrent()
+{
+  if (!this->Context)
+  {
+    return;
+  }
+  const int width = this->Size[0] > 0 ? this->Size[0] : 300;
+  const int height = this->Size[1] > 0 ? this->Size[1] : 300;
+  if (width != this->BufferSize[0] || height != this->BufferSize[1])
+  {
+    this->ColorBuffer.assign(static_cast<size_t>(width) * height * 4, 0);
+    this->BufferSize[0] = width;
+    this->BufferSize[1] = height;
+  }
+  else if (this->IsCurrent())
+  {
+    return;
+  }
+  if (!OSMesaMakeCurrent(
+        AsContext(this->Context), this->ColorBuffer.data(), GL_UNSIGNED_BYTE, width, height))
+  {
+    vtkErrorMacro("OSMesaMakeCurrent failed for a " << width << "x" << height << " buffer.");
+  }
+}
+
+//------------------------------------------------------------------------------
+bool vtkOSMesaRenderWindow::IsCurrent()
+{
+  return this->Context && OSMesaGetCurrentContext() == AsContext(this->Context);
+}
+
+//------------------------------------------------------------------------------
+void vtkOSMesaRenderWindow::ReleaseCurrent()
+{
+  // OSMesa has no way to unbind a context without binding another one; VTK
+  // only needs the next MakeCurrent() to rebind, which it does.
+}
+
+//------------------------------------------------------------------------------
+void vtkOSMesaRenderWindow::Render()
+{
+  if (!this->Context)
+  {
+    this->Initialize();
+    if (!this->Context)
+    {
+      return; // the error was reported by Initialize()
+    }
+  }
+  this->MakeCurrent();
+  this->Superclass::Render();
+}
+
+//------------------------------------------------------------------------------
+void vtkOSMesaRenderWindow::Frame()
+{
+  // Resolve VTK's framebuffers into the default one (the OSMesa buffer).
+  this->vtkOpenGLRenderWindow::Frame();
+  this->WaitForCompletion();
+}
+
+//------------------------------------------------------------------------------
+int vtkOSMesaRenderWindow::SupportsOpenGL()
+{
+  return this->Context != nullptr || spt::CheckOSMesaEntryPoints()[0] == '\0' ? 1 : 0;
+}
+
+//------------------------------------------------------------------------------
+void vtkOSMesaRenderWindow::SetSize(int width, int height)
+{
+  if (this->Size[0] == width && this->Size[1] == height)
+  {
+    return;
+  }
+  this->Superclass::SetSize(width, height);
+  if (this->Context)
+  {
+    this->MakeCurrent(); // reallocates the buffer at the new size
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkOSMesaRenderWindow::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Context: " << this->Context << "\n";
+  os << indent << "BufferSize: " << this->BufferSize[0] << " x " << this->BufferSize[1] << "\n";
+}

@@ -1,0 +1,101 @@
+/**
+ * @class   vtkStochasticTetrahedraMapper
+ * @brief   Sorting-free volume rendering of unstructured grids with
+ *          stochastic projected tetrahedra (SPT).
+ *
+ * Each repetition projects every tetrahedron once; every fragment becomes an
+ * opaque particle with the probability given by its segment's optical depth,
+ * and the depth test keeps the nearest one. The mean of RepetitionCount
+ * repetitions converges to the emission-absorption integral with no
+ * visibility sort (Sakamoto & Koyamada, PacificVis 2014; the model is written
+ * out in docs/SPT-MODEL.md of the shared brief).
+ *
+ * DepthMode selects where the particle lies inside its segment: Exact (the
+ * default) samples the depth of the nearest particle, which stays correct
+ * where several volumes overlap; Front, Middle and Back are the fixed depths
+ * of the original SPT, kept for comparison.
+ *
+ * This is the abstract API; New() returns the OpenGL implementation
+ * (vtkOpenGLStochasticTetrahedraMapper) once SPT::RenderingStochasticOpenGL2
+ * is loaded, and nullptr otherwise.
+ *
+ * @sa vtkOpenGLStochasticTetrahedraMapper vtkProjectedTetrahedraMapper
+ * vtkUnstructuredGridVolumeMapper
+ */
+#ifndef vtkStochasticTetrahedraMapper_h
+#define vtkStochasticTetrahedraMapper_h
+
+#include "sptRenderingStochasticModule.h" // For export macro
+#include "vtkUnstructuredGridVolumeMapper.h"
+
+class SPTRENDERINGSTOCHASTIC_EXPORT vtkStochasticTetrahedraMapper
+  : public vtkUnstructuredGridVolumeMapper
+{
+public:
+  static vtkStochasticTetrahedraMapper* New();
+  vtkTypeMacro(vtkStochasticTetrahedraMapper, vtkUnstructuredGridVolumeMapper);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /// Where a fragment's particle lies inside its segment.
+  enum DepthModes
+  {
+    Exact = 0, ///< sampled depth of the nearest particle (SPT-MODEL section 4)
+    Front,     ///< segment entry (original SPT)
+    Middle,    ///< segment midpoint (original SPT)
+    Back       ///< segment exit (original SPT)
+  };
+
+  ///@{
+  /// Particle depth rule; Exact by default.
+  vtkSetClampMacro(DepthMode, int, Exact, Back);
+  vtkGetMacro(DepthMode, int);
+  void SetDepthModeToExact() { this->SetDepthMode(Exact); }
+  void SetDepthModeToFront() { this->SetDepthMode(Front); }
+  void SetDepthModeToMiddle() { this->SetDepthMode(Middle); }
+  void SetDepthModeToBack() { this->SetDepthMode(Back); }
+  static const char* GetDepthModeName(int mode);
+  ///@}
+
+  ///@{
+  /// Repetitions (LR) averaged per still frame; 32 by default.
+  vtkSetClampMacro(RepetitionCount, int, 1, 65536);
+  vtkGetMacro(RepetitionCount, int);
+  ///@}
+
+  ///@{
+  /// Upper bound of repetitions accumulated by progressive refinement while
+  /// camera, data and properties stay unchanged; 1024 by default.
+  vtkSetClampMacro(MaximumRepetitionCount, int, 1, 1 << 20);
+  vtkGetMacro(MaximumRepetitionCount, int);
+  ///@}
+
+  ///@{
+  /// Keep accumulating repetitions over successive still renders; on by default.
+  vtkSetMacro(ProgressiveRefinement, bool);
+  vtkGetMacro(ProgressiveRefinement, bool);
+  vtkBooleanMacro(ProgressiveRefinement, bool);
+  ///@}
+
+  ///@{
+  /// Seed of the counter-based random numbers; a fixed seed gives the same
+  /// image run after run.
+  vtkSetMacro(Seed, unsigned int);
+  vtkGetMacro(Seed, unsigned int);
+  ///@}
+
+protected:
+  vtkStochasticTetrahedraMapper();
+  ~vtkStochasticTetrahedraMapper() override;
+
+  int DepthMode = Exact;
+  int RepetitionCount = 32;
+  int MaximumRepetitionCount = 1024;
+  bool ProgressiveRefinement = true;
+  unsigned int Seed = 0;
+
+private:
+  vtkStochasticTetrahedraMapper(const vtkStochasticTetrahedraMapper&) = delete;
+  void operator=(const vtkStochasticTetrahedraMapper&) = delete;
+};
+
+#endif

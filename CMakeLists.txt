@@ -15,6 +15,8 @@ endif ()
 # Wrapping and the ParaView plugin load our modules as shared libraries.
 option(BUILD_SHARED_LIBS "Build shared libraries" ON)
 option(SPT_WRAP_PYTHON "Wrap the modules for Python (needs VTK's Python)" ON)
+# Debian's VTK Python modules import only in the system interpreter.
+set(SPT_PYTHON_EXECUTABLE "/usr/bin/python3" CACHE FILEPATH "Python that can import vtkmodules")
 include(CTest)
 
 # The one place datasets are looked up; tests and benchmarks take their paths
@@ -45,7 +47,7 @@ vtk_module_scan(
   REQUEST_MODULES  SPT::StochasticModel SPT::RenderingStochastic
                    SPT::RenderingStochasticOpenGL2 SPT::RenderingHeadless
   PROVIDES_MODULES _spt_modules
-  ENABLE_TESTS     OFF)   # tests live in the top-level Testing/ folder
+  ENABLE_TESTS     "${BUILD_TESTING}")  # TEST_DEPENDS; the tests live in Testing/
 
 # Module headers of implementable modules expand VTK_MODULE_AUTOINIT; VTK's own
 # build names the header that defines it this way, external modules must too.
@@ -60,6 +62,12 @@ vtk_module_build(
   VERSION             "${PROJECT_VERSION}"
   SOVERSION           "1"
   TEST_DIRECTORY_NAME "NONE")
+
+# Consumers re-find what our modules found (OSMesa) through this file.
+vtk_module_export_find_packages(
+  CMAKE_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/StochasticTetra"
+  FILE_NAME         "StochasticTetra-vtk-module-find-packages.cmake"
+  MODULES           ${_spt_modules})
 
 if (SPT_WRAP_PYTHON)
   include(cmake/SPTPython.cmake)

@@ -2,6 +2,11 @@
 # extension module per wrapped VTK module and an __init__.py that imports them
 # all, so `vtkspt.vtkStochasticTetrahedraMapper()` returns the OpenGL override.
 vtk_module_python_default_destination(SPT_PYTHON_DESTINATION)
+# The extension modules sit in <python destination>/vtkspt and load our
+# libraries from the library folder.
+file(RELATIVE_PATH _spt_python_to_lib "/prefix/${SPT_PYTHON_DESTINATION}/vtkspt"
+  "/prefix/${CMAKE_INSTALL_LIBDIR}")
+list(APPEND CMAKE_INSTALL_RPATH "$ORIGIN/${_spt_python_to_lib}")
 
 vtk_module_wrap_python(
   MODULES             ${_spt_modules}

@@ -1,0 +1,58 @@
+# Render and API tests, in one test driver per VTK convention
+# (vtk_add_test_cxx + vtk_test_cxx_executable). The tests link
+# SPT::RenderingStochasticOpenGL2 and its vtk.module's TEST_DEPENDS.
+set(_vtk_build_test SPT::RenderingStochasticOpenGL2)
+
+# Image tests run twice: through OSMesa with no X server (DISPLAY removed), and
+# through VTK's GLX window under xvfb-run; both compare to the same baseline.
+set(spt_image_tests
+  TestProjectedTetrahedraSPX.cxx)
+set(spt_api_tests
+  TestStochasticMapperAPI.cxx,NO_VALID,NO_OUTPUT)
+
+vtk_add_test_cxx(sptRenderingCxxTests spt_tests ${spt_image_tests} ${spt_api_tests})
+# Registered by hand below (under xvfb-run), but compiled into the same driver.
+list(APPEND spt_tests TestOffscreenBackendsAgree.cxx)
+vtk_test_cxx_executable(sptRenderingCxxTests spt_tests RENDERING_FACTORY)
+
+set(_spt_test_prefix "${_vtk_build_test}Cxx-")
+foreach (test_file IN LISTS spt_image_tests spt_api_tests)
+  string(REGEX REPLACE ",.*" "" test_file "${test_file}")
+  get_filename_component(test_name "${test_file}" NAME_WE)
+  set_property(TEST "${_spt_test_prefix}${test_name}" APPEND PROPERTY
+    ENVIRONMENT "SPT_RENDER_WINDOW=osmesa")
+  set_property(TEST "${_spt_test_prefix}${test_name}" APPEND PROPERTY
+    ENVIRONMENT_MODIFICATION "DISPLAY=unset:")
+endforeach ()
+
+if (SPT_XVFB_RUN)
+  foreach (test_file IN LISTS spt_image_tests)
+    get_filename_component(test_name "${test_file}" NAME_WE)
+    add_test(NAME "${_spt_test_prefix}GLX-${test_name}"
+      COMMAND "${SPT_XVFB_RUN}" -a -s "-screen 0 1280x1024x24"
+              "$<TARGET_FILE:sptRenderingCxxTests>" "${test_name}"
+              -D "${_vtk_build_TEST_OUTPUT_DATA_DIRECTORY}"
+              -T "${_vtk_build_TEST_OUTPUT_DIRECTORY}"
+              -V "${CMAKE_CURRENT_SOURCE_DIR}/../Data/Baseline/${test_name}.png")
+    set_tests_properties("${_spt_test_prefix}GLX-${test_name}" PROPERTIES
+      ENVIRONMENT "SPT_RENDER_WINDOW=glx"
+      FAIL_REGULAR_EXPRESSION "(\n|^)ERROR: ;ERR\\|;Failed Image Test;instance(s)? still around")
+  endforeach ()
+  add_test(NAME "${_spt_test_prefix}TestOffscreenBackendsAgree"
+    COMMAND "${SPT_XVFB_RUN}" -a -s "-screen 0 1280x1024x24"
+            "$<TARGET_FILE:sptRenderingCxxTests>" TestOffscreenBackendsAgree
+            -D "${_vtk_build_TEST_OUTPUT_DATA_DIRECTORY}")
+  set_tests_properties("${_spt_test_prefix}TestOffscreenBackendsAgree" PROPERTIES
+    FAIL_REGULAR_EXPRESSION "(\n|^)ERROR: ;ERR\\|")
+else ()
+  message(WARNING "xvfb-run not found: the GLX variants of the image tests are not added.")
+endif ()
+
+# A missing dataset must fail, naming the path it looked for.
+add_test(NAME "${_spt_test_prefix}MissingDatasetIsAnError"
+  COMMAND "$<TARGET_FILE:sptRenderingCxxTests>" TestProjectedTetrahedraSPX
+          -D "${CMAKE_CURRENT_BINARY_DIR}/no-such-data-dir"
+          -T "${_vtk_build_TEST_OUTPUT_DIRECTORY}")
+set_tests_properties("${_spt_test_prefix}MissingDatasetIsAnError" PROPERTIES
+  ENVIRONMENT "SPT_RENDER_WINDOW=osmesa"
+  PASS_REGULAR_EXPRESSION "no-such-data-dir/spx.vtu")

@@ -1,0 +1,102 @@
+// Unit tests of sptOpticalModel.h against closed forms (SPT-MODEL sections 2-5).
+#include "sptOpticalModel.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+TEST(OpticalModel, ExtinctionMatchesVTKUnitDistance)
+{
+  // a is the opacity accumulated over u: 1 - exp(-sigma u) == a.
+  for (double a : { 0.0, 1e-9, 0.1, 0.5, 0.9, 0.999 })
+  {
+    for (double u : { 1e-3, 1.0, 250.0 })
+    {
+      const double sigma = spt::extinctionFromOpacity(a, u);
+      EXPECT_NEAR(1.0 - std::exp(-sigma * u), a, 1e-12) << "a=" << a << " u=" << u;
+    }
+  }
+}
+
+TEST(OpticalModel, ExtinctionIsClampedAndFinite)
+{
+  EXPECT_EQ(spt::extinctionFromOpacity(-0.5, 1.0), 0.0);
+  const double opaque = spt::extinctionFromOpacity(1.0, 1.0);
+  EXPECT_TRUE(std::isfinite(opaque));
+  EXPECT_NEAR(opaque, -std::log(1e-6), 1e-9); // 13.8155...
+  EXPECT_EQ(spt::extinctionFromOpacity(7.0, 1.0), opaque);
+  EXPECT_TRUE(std::isfinite(spt::extinctionFromOpacity(1.0f, 1.0f)));
+}
+
+TEST(OpticalModel, OpacityOfTinyOpticalDepthKeepsItsDigits)
+{
+  // 1 - exp(-tau) computed naively is 0 in float for tau = 1e-9.
+  EXPECT_NEAR(spt::opacityFromOpticalDepth(1e-9f), 1e-9f, 1e-15f);
+  EXPECT_NEAR(spt::opacityFromOpticalDepth(1e-12), 1e-12, 1e-24);
+  EXPECT_DOUBLE_EQ(spt::opacityFromOpticalDepth(0.0), 0.0);
+  EXPECT_NEAR(spt::opacityFromOpticalDepth(2.0) + spt::transmittance(2.0), 1.0, 1e-15);
+}
+
+TEST(OpticalModel, SegmentOpticalDepthOfConstantExtinction)
+{
+  // sigma = c everywhere: S(s) = c (s - s0), so tau = L c for any scalar change.
+  const double c = 3.0, length = 0.25;
+  auto cumulative = [c](double s) { return c * (s - 0.2); };
+  for (double sFront : { 0.2, 0.5 })
+  {
+    for (double sBack : { 0.2, 0.5, 0.9, 0.5 + 1e-13 })
+    {
+      const double tau = spt::segmentOpticalDepth(
+        length, sFront, sBack, cumulative(sFront), cumulative(sBack), c, 1e-6);
+      EXPECT_NEAR(tau, length * c, 1e-12) << sFront << " -> " << sBack;
+    }
+  }
+}
+
+TEST(OpticalModel, SegmentOpticalDepthOfLinearExtinction)
+{
+  // sigma(s) = s: S(s) = s^2 / 2, tau = L (sb^2 - sf^2) / (2 (sb - sf)) = L (sf + sb) / 2.
+  const double length = 2.0;
+  const double sFront = 0.3, sBack = 0.8;
+  const double tau = spt::segmentOpticalDepth(
+    length, sFront, sBack, 0.5 * sFront * sFront, 0.5 * sBack * sBack, sFront, 1e-6);
+  EXPECT_NEAR(tau, length * 0.5 * (sFront + sBack), 1e-12);
+}
+
+TEST(OpticalModel, SmallScalarChangeSwitchesToTheLimitContinuously)
+{
+  // sigma(s) = s again; sweep ds through the switch at 1e-6 relative and check
+  // that tau never jumps by more than the first-order term L ds / 2.
+  const double length = 1.0, sFront = 0.5, relativeSwitch = 1e-6;
+  double previous = -1.0;
+  for (double ds = 1e-3; ds > 1e-14; ds *= 0.5)
+  {
+    const double sBack = sFront + ds;
+    const double tau = spt::segmentOpticalDepth(length, sFront, sBack, 0.5 * sFront * sFront,
+      0.5 * sBack * sBack, sFront, relativeSwitch);
+    const double exact = length * (sFront + 0.5 * ds);
+    EXPECT_NEAR(tau, exact, 0.5 * length * ds + 1e-9) << "ds=" << ds;
+    if (previous >= 0.0)
+    {
+      EXPECT_LE(std::abs(tau - previous), length * ds + 1e-9) << "jump at ds=" << ds;
+    }
+    previous = tau;
+  }
+}
+
+TEST(OpticalModel, ExponentialSampleHasUnitMean)
+{
+  // E[-ln(1-u)] = 1 and Var = 1; with n = 200000 the mean's standard error is
+  // 1/sqrt(n) = 0.0022; the tolerance is 5 standard errors (fixed seed).
+  std::mt19937_64 random(20141);
+  std::uniform_real_distribution<double> uniform(0.0, 1.0);
+  const int n = 200000;
+  double sum = 0.0;
+  for (int i = 0; i < n; ++i)
+  {
+    sum += spt::exponentialSample(uniform(random));
+  }
+  EXPECT_NEAR(sum / n, 1.0, 5.0 / std::sqrt(double(n)));
+  EXPECT_EQ(spt::exponentialSample(0.0), 0.0);
+}

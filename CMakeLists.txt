@@ -27,7 +27,8 @@ get_filename_component(SPT_DATA_DIR "${SPT_DATA_DIR}" ABSOLUTE)
 
 set(_spt_vtk_components
   CommonCore CommonDataModel CommonExecutionModel CommonMath CommonSystem
-  CommonTransforms FiltersCore FiltersGeometry IOImage IOXML IOLegacy
+  CommonTransforms FiltersCore FiltersGeneral FiltersGeometry IOImage IOXML IOLegacy
+  ImagingCore jsoncpp
   RenderingCore RenderingOpenGL2 RenderingVolume RenderingVolumeOpenGL2
   TestingCore TestingRendering InteractionStyle)
 if (SPT_WRAP_PYTHON)
@@ -46,6 +47,7 @@ vtk_module_scan(
   MODULE_FILES     ${_spt_module_files}
   REQUEST_MODULES  SPT::StochasticModel SPT::RenderingStochastic
                    SPT::RenderingStochasticOpenGL2 SPT::RenderingHeadless
+                   SPT::RenderingReference
   PROVIDES_MODULES _spt_modules
   ENABLE_TESTS     "${BUILD_TESTING}")  # TEST_DEPENDS; the tests live in Testing/
 

@@ -1,7 +1,13 @@
-# The model's math (SPT-MODEL.md sections 2-5) as small pure functions, shared
-# by the reference renderer, the mapper's CPU side and the unit tests; the GLSL
-# mirrors them line for line.
+# The model's math (SPT-MODEL.md sections 2-5) and the data it works on, with
+# no GL: shared by the reference renderer, the mapper's CPU side and the unit
+# tests. The GLSL mirrors sptOpticalModel.h line for line.
 vtk_module_add_module(SPT::StochasticModel
-  HEADER_ONLY
+  SOURCES
+    sptImageMetrics.cxx
+    sptTetrahedralMesh.cxx
+    sptTransferFunction.cxx
   HEADERS
-    sptOpticalModel.h)
+    sptImageMetrics.h
+    sptOpticalModel.h
+    sptTetrahedralMesh.h
+    sptTransferFunction.h)

@@ -70,6 +70,33 @@ inline Real segmentOpticalDepth(Real length, Real sFront, Real sBack, Real cumul
   return length * std::max((cumulativeBack - cumulativeFront) / ds, Real(0));
 }
 
+/**
+ * Mean of -ln(1 - a) over a in [a0, a1] (either order): the extinction, in
+ * units of 1/u, averaged over a piece where the transfer-function opacity is
+ * linear. Multiplied by the piece's length / u it is the piece's exact optical
+ * depth. Closed form (G(a1) - G(a0)) / (a1 - a0) with G(a) = (1 - a)(ln(1 - a) - 1);
+ * for nearly equal ends, where that quotient cancels, the midpoint rule with
+ * its second-order correction (exact to relative 1e-16 there). Both ends must
+ * already be clamped to [0, MaximumUnitOpacity].
+ */
+template <typename Real>
+inline Real meanExtinctionOfLinearOpacity(Real a0, Real a1)
+{
+  const Real width = std::abs(a1 - a0);
+  const Real middle = Real(0.5) * (a0 + a1);
+  const Real transparency = Real(1) - middle; // 1 - a at the middle, >= 1e-6
+  if (width < Real(1e-3) * transparency)
+  {
+    const Real relative = width / transparency;
+    return -std::log1p(-middle) + relative * relative / Real(24);
+  }
+  auto antiderivative = [](Real a) {
+    const Real t = Real(1) - a;
+    return t * (std::log(t) - Real(1));
+  };
+  return (antiderivative(a1) - antiderivative(a0)) / (a1 - a0);
+}
+
 /// The exponential variate tau* = -ln(1 - u) of a uniform u in [0, 1).
 template <typename Real>
 inline Real exponentialSample(Real u)

@@ -100,3 +100,39 @@ TEST(OpticalModel, ExponentialSampleHasUnitMean)
   EXPECT_NEAR(sum / n, 1.0, 5.0 / std::sqrt(double(n)));
   EXPECT_EQ(spt::exponentialSample(0.0), 0.0);
 }
+
+TEST(OpticalModel, MeanExtinctionOfLinearOpacityMatchesQuadrature)
+{
+  // Reference: composite Simpson on -ln(1-a) with 200000 panels.
+  auto simpson = [](double a0, double a1) {
+    const int n = 200000;
+    const double h = (a1 - a0) / n;
+    double sum = -std::log1p(-a0) - std::log1p(-a1);
+    for (int i = 1; i < n; ++i)
+    {
+      sum += (i % 2 ? 4.0 : 2.0) * -std::log1p(-(a0 + i * h));
+    }
+    return sum * h / 3.0 / (a1 - a0);
+  };
+  const double pairs[][2] = { { 0.0, 0.5 }, { 0.3, 0.30001 }, { 0.9, 0.0 }, { 0.5, 0.999 },
+    { 0.999998, 0.999999 }, { 0.2, 0.2 + 1e-9 } };
+  for (const auto& pair : pairs)
+  {
+    const double mean = spt::meanExtinctionOfLinearOpacity(pair[0], pair[1]);
+    EXPECT_NEAR(mean, simpson(pair[0], pair[1]), 1e-9 * std::max(1.0, mean))
+      << pair[0] << " .. " << pair[1];
+  }
+  // Equal ends: exactly the extinction there.
+  EXPECT_DOUBLE_EQ(spt::meanExtinctionOfLinearOpacity(0.4, 0.4), -std::log1p(-0.4));
+}
+
+TEST(OpticalModel, MeanExtinctionIsContinuousAcrossItsSwitch)
+{
+  // The closed form takes over at width = 1e-3 (1 - middle); both sides agree.
+  const double a0 = 0.6, transparency = 0.4;
+  const double below = spt::meanExtinctionOfLinearOpacity(a0 - 0.49999e-3 * transparency,
+    a0 + 0.49999e-3 * transparency);
+  const double above = spt::meanExtinctionOfLinearOpacity(a0 - 0.50001e-3 * transparency,
+    a0 + 0.50001e-3 * transparency);
+  EXPECT_NEAR(below, above, 1e-11);
+}

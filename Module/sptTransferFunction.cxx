@@ -1,0 +1,293 @@
+#include "sptTransferFunction.h"
+
+#include "sptOpticalModel.h"
+
+#include "vtkColorTransferFunction.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkVolumeProperty.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace spt
+{
+namespace
+{
+bool AllFinite(const std::vector<double>& values)
+{
+  return std::all_of(values.begin(), values.end(), [](double v) { return std::isfinite(v); });
+}
+
+double ClampOpacity(double a)
+{
+  return std::min(std::max(a, 0.0), MaximumUnitOpacity);
+}
+}
+
+//------------------------------------------------------------------------------
+bool TransferFunction::Build(
+  vtkVolumeProperty* property, std::string& error, std::string& warning)
+{
+  error.clear();
+  warning.clear();
+  if (!property)
+  {
+    error = "no volume property";
+    return false;
+  }
+  vtkPiecewiseFunction* opacity = property->GetScalarOpacity(0);
+  if (!opacity || opacity->GetSize() == 0)
+  {
+    error = "the volume property's scalar opacity function has no nodes";
+    return false;
+  }
+  bool nonLinear = false;
+  std::vector<std::array<double, 2>> opacityNodes(opacity->GetSize());
+  for (int i = 0; i < opacity->GetSize(); ++i)
+  {
+    double node[4];
+    opacity->GetNodeValue(i, node);
+    opacityNodes[i] = { node[0], node[1] };
+    nonLinear |= node[2] != 0.5 || node[3] != 0.0;
+  }
+
+  std::vector<std::array<double, 4>> colorNodes;
+  bool colorClamping = true;
+  if (property->GetColorChannels(0) == 1)
+  {
+    vtkPiecewiseFunction* gray = property->GetGrayTransferFunction(0);
+    for (int i = 0; gray && i < gray->GetSize(); ++i)
+    {
+      double node[4];
+      gray->GetNodeValue(i, node);
+      colorNodes.push_back({ node[0], node[1], node[1], node[1] });
+      nonLinear |= node[2] != 0.5 || node[3] != 0.0;
+    }
+    colorClamping = gray ? gray->GetClamping() != 0 : true;
+  }
+  else
+  {
+    vtkColorTransferFunction* rgb = property->GetRGBTransferFunction(0);
+    for (int i = 0; rgb && i < rgb->GetSize(); ++i)
+    {
+      double node[6];
+      rgb->GetNodeValue(i, node);
+      colorNodes.push_back({ node[0], node[1], node[2], node[3] });
+      nonLinear |= node[4] != 0.5 || node[5] != 0.0;
+    }
+    colorClamping = rgb ? rgb->GetClamping() != 0 : true;
+    if (rgb && rgb->GetColorSpace() != VTK_CTF_RGB)
+    {
+      warning += "the colour transfer function interpolates in a colour space other than RGB; "
+                 "it is read as linear in RGB. ";
+    }
+  }
+  if (colorNodes.empty())
+  {
+    colorNodes.push_back({ opacityNodes.front()[0], 1.0, 1.0, 1.0 });
+  }
+  if (nonLinear)
+  {
+    warning += "transfer-function nodes with midpoint/sharpness other than 0.5/0 are read as "
+               "linear. ";
+  }
+  if (!this->Build(opacityNodes, colorNodes, property->GetScalarOpacityUnitDistance(0),
+        opacity->GetClamping() != 0, error))
+  {
+    return false;
+  }
+  this->ColorClamping = colorClamping;
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool TransferFunction::Build(const std::vector<std::array<double, 2>>& opacityNodes,
+  const std::vector<std::array<double, 4>>& colorNodes, double unitDistance, bool clamping,
+  std::string& error)
+{
+  if (opacityNodes.empty())
+  {
+    error = "the opacity transfer function has no nodes";
+    return false;
+  }
+  if (!(unitDistance > 0.0) || !std::isfinite(unitDistance))
+  {
+    std::ostringstream message;
+    message << "the scalar opacity unit distance must be positive and finite (got "
+            << unitDistance << ")";
+    error = message.str();
+    return false;
+  }
+  auto opacitySorted = opacityNodes;
+  std::stable_sort(opacitySorted.begin(), opacitySorted.end(),
+    [](const std::array<double, 2>& a, const std::array<double, 2>& b) { return a[0] < b[0]; });
+  auto colorSorted = colorNodes;
+  std::stable_sort(colorSorted.begin(), colorSorted.end(),
+    [](const std::array<double, 4>& a, const std::array<double, 4>& b) { return a[0] < b[0]; });
+
+  this->OpacityScalars.clear();
+  this->OpacityValues.clear();
+  for (const auto& node : opacitySorted)
+  {
+    this->OpacityScalars.push_back(node[0]);
+    this->OpacityValues.push_back(node[1]);
+  }
+  this->ColorScalars.clear();
+  for (auto& channel : this->ColorValues)
+  {
+    channel.clear();
+  }
+  for (const auto& node : colorSorted)
+  {
+    this->ColorScalars.push_back(node[0]);
+    for (int c = 0; c < 3; ++c)
+    {
+      this->ColorValues[c].push_back(std::min(std::max(node[c + 1], 0.0), 1.0));
+    }
+  }
+  if (!AllFinite(this->OpacityScalars) || !AllFinite(this->OpacityValues) ||
+    !AllFinite(this->ColorScalars) || !AllFinite(this->ColorValues[0]) ||
+    !AllFinite(this->ColorValues[1]) || !AllFinite(this->ColorValues[2]))
+  {
+    error = "a transfer-function node is not a finite number";
+    return false;
+  }
+  this->UnitDistance = unitDistance;
+  this->OpacityClamping = clamping;
+  this->ColorClamping = clamping;
+  this->FinishBuild();
+  return true;
+}
+
+//------------------------------------------------------------------------------
+void TransferFunction::FinishBuild()
+{
+  std::vector<double> kinks = this->OpacityScalars;
+  kinks.insert(kinks.end(), this->ColorScalars.begin(), this->ColorScalars.end());
+  // Where the linear opacity crosses 0 or the clamp 1 - 1e-6, the clamped
+  // opacity has a kink inside the segment.
+  for (size_t i = 0; i + 1 < this->OpacityScalars.size(); ++i)
+  {
+    const double a0 = this->OpacityValues[i], a1 = this->OpacityValues[i + 1];
+    for (double limit : { 0.0, MaximumUnitOpacity })
+    {
+      if ((a0 - limit) * (a1 - limit) < 0.0)
+      {
+        const double w = (limit - a0) / (a1 - a0);
+        kinks.push_back(this->OpacityScalars[i] +
+          w * (this->OpacityScalars[i + 1] - this->OpacityScalars[i]));
+      }
+    }
+  }
+  std::sort(kinks.begin(), kinks.end());
+  kinks.erase(std::unique(kinks.begin(), kinks.end()), kinks.end());
+  this->Kinks = kinks;
+
+  this->CumulativeAtKinks.assign(kinks.size(), 0.0);
+  for (size_t j = 0; j + 1 < kinks.size(); ++j)
+  {
+    // Between kinks the clamped opacity is linear: the mean is exact.
+    const double length = kinks[j + 1] - kinks[j];
+    // Evaluate just inside the interval so that a step at a node (two nodes
+    // at one scalar) takes the value of this side.
+    const double a0 = this->Opacity(kinks[j] + 1e-12 * length);
+    const double a1 = this->Opacity(kinks[j + 1] - 1e-12 * length);
+    this->CumulativeAtKinks[j + 1] = this->CumulativeAtKinks[j] +
+      length / this->UnitDistance * meanExtinctionOfLinearOpacity(a0, a1);
+  }
+}
+
+//------------------------------------------------------------------------------
+double TransferFunction::Interpolate(
+  const std::vector<double>& x, const std::vector<double>& y, double s, bool clamp)
+{
+  if (s < x.front())
+  {
+    return clamp ? y.front() : 0.0;
+  }
+  if (s > x.back())
+  {
+    return clamp ? y.back() : 0.0;
+  }
+  // The last node at or below s; for repeated scalars (a step) this is the
+  // right-hand value, as vtkPiecewiseFunction does.
+  const size_t i = std::upper_bound(x.begin(), x.end(), s) - x.begin() - 1;
+  if (i + 1 >= x.size())
+  {
+    return y.back();
+  }
+  const double w = (s - x[i]) / (x[i + 1] - x[i]);
+  return y[i] + w * (y[i + 1] - y[i]);
+}
+
+//------------------------------------------------------------------------------
+double TransferFunction::Opacity(double s) const
+{
+  return ClampOpacity(Interpolate(this->OpacityScalars, this->OpacityValues, s,
+    this->OpacityClamping));
+}
+
+//------------------------------------------------------------------------------
+double TransferFunction::Extinction(double s) const
+{
+  return extinctionFromOpacity(this->Opacity(s), this->UnitDistance);
+}
+
+//------------------------------------------------------------------------------
+TransferFunction::Color TransferFunction::ColorAt(double s) const
+{
+  Color color;
+  for (int c = 0; c < 3; ++c)
+  {
+    color[c] = Interpolate(this->ColorScalars, this->ColorValues[c], s, this->ColorClamping);
+  }
+  return color;
+}
+
+//------------------------------------------------------------------------------
+double TransferFunction::CumulativeExtinction(double s) const
+{
+  const std::vector<double>& k = this->Kinks;
+  if (s <= k.front())
+  {
+    return (s - k.front()) * this->Extinction(s); // constant below the first kink
+  }
+  if (s >= k.back())
+  {
+    return this->CumulativeAtKinks.back() + (s - k.back()) * this->Extinction(s);
+  }
+  const size_t j = std::upper_bound(k.begin(), k.end(), s) - k.begin() - 1;
+  const double length = s - k[j];
+  const double a0 = this->Opacity(k[j] + 1e-12 * (k[j + 1] - k[j]));
+  return this->CumulativeAtKinks[j] +
+    length / this->UnitDistance * meanExtinctionOfLinearOpacity(a0, this->Opacity(s));
+}
+
+//------------------------------------------------------------------------------
+bool TransferFunction::IsTransparentOn(double s0, double s1) const
+{
+  const double low = std::min(s0, s1), high = std::max(s0, s1);
+  if (this->Opacity(low) > 0.0 || this->Opacity(high) > 0.0)
+  {
+    return false;
+  }
+  for (double kink : this->Kinks)
+  {
+    if (kink > low && kink < high && this->Opacity(kink) > 0.0)
+    {
+      return false;
+    }
+  }
+  // A step up at a node inside the range has opacity > 0 just after it.
+  for (size_t i = 0; i + 1 < this->OpacityScalars.size(); ++i)
+  {
+    const double s = this->OpacityScalars[i];
+    if (s >= low && s < high && std::max(this->OpacityValues[i], this->OpacityValues[i + 1]) > 0.0)
+    {
+      return false;
+    }
+  }
+  return true;
+}
+}

@@ -1,0 +1,13 @@
+# The ground truth: the exact emission-absorption integral on the CPU, with no
+# code shared with the GPU path except the model's functions in Module/.
+vtk_module_add_module(SPT::RenderingReference
+  CLASSES
+    vtkStochasticReferenceRenderer
+  SOURCES
+    sptBoundingVolumeHierarchy.cxx
+    sptRayIntegral.cxx
+  HEADERS
+    sptBoundingVolumeHierarchy.h
+    sptRayIntegral.h
+  TEMPLATES
+    sptRayIntegral.txx)

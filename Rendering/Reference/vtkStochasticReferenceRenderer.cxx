@@ -1,0 +1,571 @@
+#include "vtkStochasticReferenceRenderer.h"
+
+#include "sptBoundingVolumeHierarchy.h"
+#include "sptRayIntegral.h"
+#include "sptTetrahedralMesh.h"
+#include "sptTransferFunction.h"
+
+#include "vtkAbstractVolumeMapper.h"
+#include "vtkCamera.h"
+#include "vtkCellArray.h"
+#include "vtkDataSet.h"
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkMatrix4x4.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkSMPTools.h"
+#include "vtkSmartPointer.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkTriangleFilter.h"
+#include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <string>
+#include <vector>
+
+vtkStandardNewMacro(vtkStochasticReferenceRenderer);
+
+namespace
+{
+using Vec3 = std::array<double, 3>;
+
+Vec3 Subtract(const Vec3& a, const Vec3& b)
+{
+  return { a[0] - b[0], a[1] - b[1], a[2] - b[2] };
+}
+double Dot(const Vec3& a, const Vec3& b)
+{
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+Vec3 Cross(const Vec3& a, const Vec3& b)
+{
+  return { a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0] };
+}
+
+/// p' = M p - origin, in double; the origin (the camera position) keeps the
+/// numbers small where the rays are, whatever offset the mesh has.
+Vec3 ToEyeCentered(vtkMatrix4x4* matrix, const double p[3], const Vec3& origin)
+{
+  double in[4] = { p[0], p[1], p[2], 1.0 }, out[4];
+  if (matrix)
+  {
+    matrix->MultiplyPoint(in, out);
+    for (int i = 0; i < 3; ++i)
+    {
+      out[i] /= out[3];
+    }
+  }
+  else
+  {
+    std::copy(in, in + 3, out);
+  }
+  return { out[0] - origin[0], out[1] - origin[1], out[2] - origin[2] };
+}
+
+struct VolumeInput
+{
+  vtkSmartPointer<vtkDataSet> Grid;
+  spt::ScalarSelection Selection;
+  vtkSmartPointer<vtkVolumeProperty> Property;
+  vtkSmartPointer<vtkMatrix4x4> Matrix;
+};
+
+struct SurfaceInput
+{
+  vtkSmartPointer<vtkPolyData> Surface;
+  Vec3 Color;
+  vtkSmartPointer<vtkMatrix4x4> Matrix;
+};
+
+/// A volume ready for rays: each tetrahedron as four inward face planes and
+/// its scalar as a linear function anchored at its first vertex.
+struct PreparedVolume
+{
+  spt::TransferFunction Transfer;
+  std::vector<std::array<double, 16>> Planes; // (n, d) per face, n.x + d >= 0 inside
+  std::vector<std::array<double, 7>> Field;   // anchor x, y, z, scalar there, gradient
+  spt::BoundingVolumeHierarchy Hierarchy;
+};
+
+struct PreparedSurfaces
+{
+  std::vector<std::array<Vec3, 3>> Triangles;
+  std::vector<Vec3> Colors; // per triangle
+  spt::BoundingVolumeHierarchy Hierarchy;
+};
+
+bool PrepareVolume(const VolumeInput& input, const Vec3& origin, PreparedVolume& prepared,
+  vtkIdType& skipped, std::string& error)
+{
+  std::string warning;
+  if (!prepared.Transfer.Build(input.Property, error, warning))
+  {
+    return false;
+  }
+  spt::TetrahedralMesh mesh;
+  if (!spt::BuildTetrahedralMesh(input.Grid, input.Selection, mesh, error))
+  {
+    return false;
+  }
+  skipped += mesh.SkippedNonFinite;
+  const vtkIdType count = mesh.GetNumberOfTetrahedra();
+  prepared.Planes.clear();
+  prepared.Field.clear();
+  prepared.Planes.reserve(count);
+  prepared.Field.reserve(count);
+  std::vector<spt::BoundingVolumeHierarchy::Box> boxes;
+  boxes.reserve(count);
+  for (vtkIdType t = 0; t < count; ++t)
+  {
+    Vec3 p[4];
+    double s[4];
+    for (int v = 0; v < 4; ++v)
+    {
+      const vtkIdType id = mesh.Tetrahedra[4 * t + v];
+      p[v] = ToEyeCentered(input.Matrix, &mesh.Points[3 * id], origin);
+      s[v] = mesh.CellScalars ? mesh.Scalars[t] : mesh.Scalars[id];
+    }
+    const Vec3 e1 = Subtract(p[1], p[0]), e2 = Subtract(p[2], p[0]), e3 = Subtract(p[3], p[0]);
+    const double det = Dot(e1, Cross(e2, e3));
+    double scale = 0.0;
+    for (const Vec3& e : { e1, e2, e3 })
+    {
+      scale = std::max(scale, std::sqrt(Dot(e, e)));
+    }
+    // Zero-volume cells (repeated or coplanar nodes) hold no medium.
+    if (!(std::abs(det) > 1e-12 * scale * scale * scale))
+    {
+      continue;
+    }
+    std::array<double, 16> planes;
+    static const int faces[4][4] = { { 1, 2, 3, 0 }, { 0, 3, 2, 1 }, { 0, 1, 3, 2 },
+      { 0, 2, 1, 3 } };
+    for (int f = 0; f < 4; ++f)
+    {
+      const Vec3& a = p[faces[f][0]];
+      Vec3 n = Cross(Subtract(p[faces[f][1]], a), Subtract(p[faces[f][2]], a));
+      double d = -Dot(n, a);
+      if (Dot(n, p[faces[f][3]]) + d < 0.0) // orient inward, whatever the winding
+      {
+        n = { -n[0], -n[1], -n[2] };
+        d = -d;
+      }
+      std::copy(n.begin(), n.end(), planes.begin() + 4 * f);
+      planes[4 * f + 3] = d;
+    }
+    // Scalar gradient: g = (ds1 e2 x e3 + ds2 e3 x e1 + ds3 e1 x e2) / det.
+    const Vec3 c23 = Cross(e2, e3), c31 = Cross(e3, e1), c12 = Cross(e1, e2);
+    std::array<double, 7> field = { p[0][0], p[0][1], p[0][2], s[0], 0.0, 0.0, 0.0 };
+    for (int i = 0; i < 3; ++i)
+    {
+      field[4 + i] =
+        ((s[1] - s[0]) * c23[i] + (s[2] - s[0]) * c31[i] + (s[3] - s[0]) * c12[i]) / det;
+    }
+    spt::BoundingVolumeHierarchy::Box box;
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      box[2 * axis] = std::min({ p[0][axis], p[1][axis], p[2][axis], p[3][axis] });
+      box[2 * axis + 1] = std::max({ p[0][axis], p[1][axis], p[2][axis], p[3][axis] });
+    }
+    prepared.Planes.push_back(planes);
+    prepared.Field.push_back(field);
+    boxes.push_back(box);
+  }
+  prepared.Hierarchy.Build(boxes);
+  return true;
+}
+
+void PrepareSurfaces(
+  const std::vector<SurfaceInput>& inputs, const Vec3& origin, PreparedSurfaces& prepared)
+{
+  std::vector<spt::BoundingVolumeHierarchy::Box> boxes;
+  for (const SurfaceInput& input : inputs)
+  {
+    vtkNew<vtkTriangleFilter> triangles;
+    triangles->SetInputData(input.Surface);
+    triangles->PassVertsOff();
+    triangles->PassLinesOff();
+    triangles->Update();
+    vtkPolyData* mesh = triangles->GetOutput();
+    vtkCellArray* polys = mesh->GetPolys();
+    vtkIdType npts;
+    const vtkIdType* ids;
+    for (polys->InitTraversal(); polys->GetNextCell(npts, ids);)
+    {
+      if (npts != 3)
+      {
+        continue;
+      }
+      std::array<Vec3, 3> triangle;
+      spt::BoundingVolumeHierarchy::Box box;
+      for (int v = 0; v < 3; ++v)
+      {
+        triangle[v] = ToEyeCentered(input.Matrix, mesh->GetPoint(ids[v]), origin);
+      }
+      for (int axis = 0; axis < 3; ++axis)
+      {
+        box[2 * axis] = std::min({ triangle[0][axis], triangle[1][axis], triangle[2][axis] });
+        box[2 * axis + 1] = std::max({ triangle[0][axis], triangle[1][axis], triangle[2][axis] });
+      }
+      prepared.Triangles.push_back(triangle);
+      prepared.Colors.push_back(input.Color);
+      boxes.push_back(box);
+    }
+  }
+  prepared.Hierarchy.Build(boxes);
+}
+
+/// Nearest two-sided hit of a ray with a triangle (Moller-Trumbore), or -1.
+double IntersectTriangle(const std::array<Vec3, 3>& tri, const Vec3& o, const Vec3& d)
+{
+  const Vec3 e1 = Subtract(tri[1], tri[0]), e2 = Subtract(tri[2], tri[0]);
+  const Vec3 p = Cross(d, e2);
+  const double det = Dot(e1, p);
+  if (std::abs(det) < 1e-300)
+  {
+    return -1.0;
+  }
+  const double inverse = 1.0 / det;
+  const Vec3 s = Subtract(o, tri[0]);
+  const double u = Dot(s, p) * inverse;
+  if (u < 0.0 || u > 1.0)
+  {
+    return -1.0;
+  }
+  const Vec3 q = Cross(s, e1);
+  const double v = Dot(d, q) * inverse;
+  if (v < 0.0 || u + v > 1.0)
+  {
+    return -1.0;
+  }
+  return Dot(e2, q) * inverse;
+}
+}
+
+//------------------------------------------------------------------------------
+struct vtkStochasticReferenceRenderer::Internals
+{
+  std::vector<VolumeInput> Volumes;
+  std::vector<SurfaceInput> Surfaces;
+  vtkSmartPointer<vtkCamera> Camera;
+};
+
+//------------------------------------------------------------------------------
+vtkStochasticReferenceRenderer::vtkStochasticReferenceRenderer()
+  : Internal(new Internals)
+{
+  this->SetNumberOfInputPorts(0);
+  this->SetNumberOfOutputPorts(1);
+}
+
+//------------------------------------------------------------------------------
+vtkStochasticReferenceRenderer::~vtkStochasticReferenceRenderer() = default;
+
+//------------------------------------------------------------------------------
+int vtkStochasticReferenceRenderer::AddVolume(vtkDataSet* grid, const char* arrayName,
+  int association, int component, vtkVolumeProperty* property, vtkMatrix4x4* matrix)
+{
+  VolumeInput input;
+  input.Grid = grid;
+  input.Selection.ArrayName = arrayName ? arrayName : "";
+  input.Selection.Association =
+    association == CellData ? spt::ScalarSelection::CellData : spt::ScalarSelection::PointData;
+  input.Selection.Component = component;
+  input.Property = property;
+  if (matrix)
+  {
+    input.Matrix = vtkSmartPointer<vtkMatrix4x4>::New();
+    input.Matrix->DeepCopy(matrix);
+  }
+  this->Internal->Volumes.push_back(input);
+  this->Modified();
+  return static_cast<int>(this->Internal->Volumes.size()) - 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkStochasticReferenceRenderer::AddVolume(vtkVolume* volume)
+{
+  vtkAbstractVolumeMapper* mapper = volume ? vtkAbstractVolumeMapper::SafeDownCast(volume->GetMapper()) : nullptr;
+  if (!mapper || !mapper->GetDataSetInput())
+  {
+    vtkErrorMacro("AddVolume: the volume has no mapper with an input dataset.");
+    return -1;
+  }
+  const int mode = mapper->GetScalarMode();
+  const bool cells =
+    mode == VTK_SCALAR_MODE_USE_CELL_DATA || mode == VTK_SCALAR_MODE_USE_CELL_FIELD_DATA;
+  const bool byName =
+    mode == VTK_SCALAR_MODE_USE_POINT_FIELD_DATA || mode == VTK_SCALAR_MODE_USE_CELL_FIELD_DATA;
+  return this->AddVolume(mapper->GetDataSetInput(), byName ? mapper->GetArrayName() : nullptr,
+    cells ? CellData : PointData, -1, volume->GetProperty(), volume->GetMatrix());
+}
+
+//------------------------------------------------------------------------------
+void vtkStochasticReferenceRenderer::RemoveAllVolumes()
+{
+  this->Internal->Volumes.clear();
+  this->Modified();
+}
+
+//------------------------------------------------------------------------------
+int vtkStochasticReferenceRenderer::GetNumberOfVolumes()
+{
+  return static_cast<int>(this->Internal->Volumes.size());
+}
+
+//------------------------------------------------------------------------------
+void vtkStochasticReferenceRenderer::AddSurface(
+  vtkPolyData* surface, double red, double green, double blue, vtkMatrix4x4* matrix)
+{
+  SurfaceInput input;
+  input.Surface = surface;
+  input.Color = { red, green, blue };
+  if (matrix)
+  {
+    input.Matrix = vtkSmartPointer<vtkMatrix4x4>::New();
+    input.Matrix->DeepCopy(matrix);
+  }
+  this->Internal->Surfaces.push_back(input);
+  this->Modified();
+}
+
+//------------------------------------------------------------------------------
+void vtkStochasticReferenceRenderer::RemoveAllSurfaces()
+{
+  this->Internal->Surfaces.clear();
+  this->Modified();
+}
+
+//------------------------------------------------------------------------------
+void vtkStochasticReferenceRenderer::SetCamera(vtkCamera* camera)
+{
+  if (this->Internal->Camera != camera)
+  {
+    this->Internal->Camera = camera;
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+vtkCamera* vtkStochasticReferenceRenderer::GetCamera()
+{
+  return this->Internal->Camera;
+}
+
+//------------------------------------------------------------------------------
+vtkMTimeType vtkStochasticReferenceRenderer::GetMTime()
+{
+  vtkMTimeType time = this->Superclass::GetMTime();
+  if (this->Internal->Camera)
+  {
+    time = std::max(time, this->Internal->Camera->GetMTime());
+  }
+  for (const VolumeInput& volume : this->Internal->Volumes)
+  {
+    time = std::max({ time, volume.Grid ? volume.Grid->GetMTime() : 0,
+      volume.Property ? volume.Property->GetMTime() : 0 });
+  }
+  return time;
+}
+
+//------------------------------------------------------------------------------
+int vtkStochasticReferenceRenderer::FillOutputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkDataObject::DATA_TYPE_NAME(), "vtkImageData");
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkStochasticReferenceRenderer::RequestInformation(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+{
+  vtkInformation* info = outputVector->GetInformationObject(0);
+  const int extent[6] = { 0, this->Size[0] - 1, 0, this->Size[1] - 1, 0, 0 };
+  info->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent, 6);
+  vtkDataObject::SetPointDataActiveScalarInfo(info, VTK_FLOAT, 4);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkStochasticReferenceRenderer::RequestData(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+{
+  vtkImageData* output = vtkImageData::GetData(outputVector, 0);
+  const int width = this->Size[0], height = this->Size[1];
+  if (width <= 0 || height <= 0)
+  {
+    vtkErrorMacro("Size must be positive, got " << width << " x " << height << ".");
+    return 0;
+  }
+  vtkCamera* camera = this->Internal->Camera;
+  if (!camera)
+  {
+    vtkErrorMacro("No camera: call SetCamera() before rendering.");
+    return 0;
+  }
+
+  // Everything is placed relative to the camera position.
+  Vec3 origin;
+  camera->GetPosition(origin.data());
+  this->NumberOfSkippedCells = 0;
+  std::vector<PreparedVolume> volumes(this->Internal->Volumes.size());
+  std::vector<const spt::TransferFunction*> transfers;
+  for (std::size_t m = 0; m < volumes.size(); ++m)
+  {
+    std::string error;
+    if (!PrepareVolume(this->Internal->Volumes[m], origin, volumes[m], this->NumberOfSkippedCells, error))
+    {
+      vtkErrorMacro("Volume " << m << ": " << error << ".");
+      return 0;
+    }
+    transfers.push_back(&volumes[m].Transfer);
+  }
+  if (this->NumberOfSkippedCells > 0)
+  {
+    vtkWarningMacro(<< this->NumberOfSkippedCells
+                    << " cells touch NaN or infinite scalars and were left out.");
+  }
+  PreparedSurfaces surfaces;
+  PrepareSurfaces(this->Internal->Surfaces, origin, surfaces);
+
+  // Pixel centre -> ray from the near plane to the far plane (VTK's camera).
+  vtkNew<vtkMatrix4x4> unproject;
+  unproject->DeepCopy(
+    camera->GetCompositeProjectionTransformMatrix(double(width) / height, -1.0, 1.0));
+  unproject->Invert();
+
+  output->SetExtent(0, width - 1, 0, height - 1, 0, 0);
+  output->SetOrigin(0.0, 0.0, 0.0);
+  output->SetSpacing(1.0, 1.0, 1.0);
+  vtkNew<vtkFloatArray> rgba;
+  rgba->SetName("RGBA");
+  rgba->SetNumberOfComponents(4);
+  rgba->SetNumberOfTuples(vtkIdType(width) * height);
+  float* pixels = rgba->GetPointer(0);
+
+  const double tolerance = this->Tolerance;
+  const Vec3 background = { this->Background[0], this->Background[1], this->Background[2] };
+  auto renderRows = [&](vtkIdType rowBegin, vtkIdType rowEnd) {
+    std::vector<spt::RaySegment> segments;
+    for (vtkIdType row = rowBegin; row < rowEnd; ++row)
+    {
+      for (int column = 0; column < width; ++column)
+      {
+        const double ndc[2] = { 2.0 * (column + 0.5) / width - 1.0,
+          2.0 * (row + 0.5) / height - 1.0 };
+        double nearPoint[4] = { ndc[0], ndc[1], -1.0, 1.0 }, farPoint[4] = { ndc[0], ndc[1], 1.0, 1.0 };
+        unproject->MultiplyPoint(nearPoint, nearPoint);
+        unproject->MultiplyPoint(farPoint, farPoint);
+        Vec3 rayOrigin, direction;
+        for (int i = 0; i < 3; ++i)
+        {
+          rayOrigin[i] = nearPoint[i] / nearPoint[3] - origin[i];
+          direction[i] = farPoint[i] / farPoint[3] - origin[i] - rayOrigin[i];
+        }
+        const double rayLength = std::sqrt(Dot(direction, direction));
+        double inverse[3];
+        for (int i = 0; i < 3; ++i)
+        {
+          direction[i] /= rayLength;
+          inverse[i] = 1.0 / direction[i];
+        }
+
+        double tEnd = rayLength;
+        Vec3 behind = background;
+        surfaces.Hierarchy.Traverse(rayOrigin.data(), inverse, 0.0, tEnd, [&](std::uint32_t t) {
+          const double hit = IntersectTriangle(surfaces.Triangles[t], rayOrigin, direction);
+          if (hit >= 0.0 && hit < tEnd)
+          {
+            tEnd = hit;
+            behind = surfaces.Colors[t];
+          }
+        });
+
+        segments.clear();
+        for (std::size_t m = 0; m < volumes.size(); ++m)
+        {
+          const PreparedVolume& volume = volumes[m];
+          volume.Hierarchy.Traverse(rayOrigin.data(), inverse, 0.0, tEnd, [&](std::uint32_t t) {
+            const std::array<double, 16>& planes = volume.Planes[t];
+            double tIn = 0.0, tOut = tEnd;
+            for (int f = 0; f < 4 && tIn < tOut; ++f)
+            {
+              const double* plane = &planes[4 * f];
+              const double inside = plane[0] * rayOrigin[0] + plane[1] * rayOrigin[1] +
+                plane[2] * rayOrigin[2] + plane[3];
+              const double rate =
+                plane[0] * direction[0] + plane[1] * direction[1] + plane[2] * direction[2];
+              if (rate > 0.0)
+              {
+                tIn = std::max(tIn, -inside / rate);
+              }
+              else if (rate < 0.0)
+              {
+                tOut = std::min(tOut, -inside / rate);
+              }
+              else if (inside < 0.0)
+              {
+                tOut = -1.0;
+              }
+            }
+            if (!(tOut > tIn))
+            {
+              return;
+            }
+            const std::array<double, 7>& field = volume.Field[t];
+            auto scalarAt = [&](double tRay) {
+              double s = field[3];
+              for (int i = 0; i < 3; ++i)
+              {
+                s += field[4 + i] * (rayOrigin[i] + tRay * direction[i] - field[i]);
+              }
+              return s;
+            };
+            segments.push_back({ tIn, tOut, scalarAt(tIn), scalarAt(tOut), static_cast<int>(m) });
+          });
+        }
+
+        const spt::RayIntegral ray = spt::IntegrateRay(segments, transfers, 0.0, tEnd, tolerance);
+        float* pixel = pixels + 4 * (vtkIdType(row) * width + column);
+        for (int c = 0; c < 3; ++c)
+        {
+          pixel[c] = static_cast<float>(ray.Color[c] + ray.Transmittance * behind[c]);
+        }
+        pixel[3] = static_cast<float>(1.0 - ray.Transmittance);
+      }
+    }
+  };
+
+  // Rows in blocks: the threads share a block, progress is reported between.
+  const int block = std::max(1, height / 50);
+  for (int row = 0; row < height && !this->AbortExecute; row += block)
+  {
+    vtkSMPTools::For(row, std::min(height, row + block), renderRows);
+    this->UpdateProgress(double(std::min(height, row + block)) / height);
+  }
+  output->GetPointData()->SetScalars(rgba);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+void vtkStochasticReferenceRenderer::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Size: " << this->Size[0] << " x " << this->Size[1] << "\n";
+  os << indent << "Background: " << this->Background[0] << ", " << this->Background[1] << ", "
+     << this->Background[2] << "\n";
+  os << indent << "Tolerance: " << this->Tolerance << "\n";
+  os << indent << "Volumes: " << this->Internal->Volumes.size() << "\n";
+  os << indent << "Surfaces: " << this->Internal->Surfaces.size() << "\n";
+  os << indent << "Camera: " << this->Internal->Camera.GetPointer() << "\n";
+  os << indent << "NumberOfSkippedCells: " << this->NumberOfSkippedCells << "\n";
+}

@@ -1,0 +1,128 @@
+/**
+ * @class   vtkStochasticReferenceRenderer
+ * @brief   Exact CPU reference image of one or several overlapping unstructured
+ *          volumes: the ground truth every stochastic image is measured against.
+ *
+ * For each pixel it casts the ray VTK's camera gives that pixel's centre (so
+ * the image aligns pixel for pixel with a rendered one), from the near
+ * clipping plane to the far one or to the first opaque surface, and computes
+ * the emission-absorption integral of SPT-MODEL section 1 in double precision:
+ * extinctions of overlapping volumes add and colours mix by extinction. Each
+ * volume has its own grid, scalar array, vtkVolumeProperty and matrix.
+ * The integral is split at every cell boundary and transfer-function
+ * breakpoint and integrated to Tolerance (absolute, per channel); see
+ * sptRayIntegral.h.
+ *
+ * Cells are found with a bounding volume hierarchy per volume; pixels run in
+ * parallel (vtkSMPTools); ProgressEvent is fired as rows complete.
+ * Non-tetrahedral linear cells are split as the mapper splits them
+ * (spt::BuildTetrahedralMesh). Surfaces are opaque, unlit and flat coloured.
+ *
+ * The output is a vtkImageData of Size[0] x Size[1] x 1 with the float RGBA
+ * point array "RGBA": RGB the final colour (background or surface included),
+ * A the volumes' coverage 1 - transmittance.
+ *
+ * @sa vtkStochasticTetrahedraMapper
+ */
+#ifndef vtkStochasticReferenceRenderer_h
+#define vtkStochasticReferenceRenderer_h
+
+#include "sptRenderingReferenceModule.h" // For export macro
+#include "vtkImageAlgorithm.h"
+
+#include <memory> // For the internals
+
+class vtkCamera;
+class vtkDataSet;
+class vtkMatrix4x4;
+class vtkPolyData;
+class vtkVolume;
+class vtkVolumeProperty;
+
+class SPTRENDERINGREFERENCE_EXPORT vtkStochasticReferenceRenderer : public vtkImageAlgorithm
+{
+public:
+  static vtkStochasticReferenceRenderer* New();
+  vtkTypeMacro(vtkStochasticReferenceRenderer, vtkImageAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /// Where a volume's scalars come from.
+  enum Associations
+  {
+    PointData = 0,
+    CellData = 1
+  };
+
+  /**
+   * Add a volume: grid (any dataset of linear 3-D cells), the array to show
+   * (name, PointData or CellData, component or -1 for the magnitude), its
+   * property (component 0 is used) and an optional model matrix (nullptr:
+   * identity). Returns the volume's index.
+   */
+  int AddVolume(vtkDataSet* grid, const char* arrayName, int association, int component,
+    vtkVolumeProperty* property, vtkMatrix4x4* matrix);
+
+  /**
+   * Add the volume a vtkVolume shows: its mapper's input and array selection
+   * (ScalarMode, ArrayName), its property and its matrix.
+   */
+  int AddVolume(vtkVolume* volume);
+
+  void RemoveAllVolumes();
+  int GetNumberOfVolumes();
+
+  /// Add an opaque, unlit surface of one colour (polygons are triangulated).
+  void AddSurface(vtkPolyData* surface, double red, double green, double blue,
+    vtkMatrix4x4* matrix = nullptr);
+  void RemoveAllSurfaces();
+
+  ///@{
+  /// The camera; its clipping range bounds the rays.
+  void SetCamera(vtkCamera* camera);
+  vtkCamera* GetCamera();
+  ///@}
+
+  ///@{
+  /// Image size in pixels; 512 x 512 by default.
+  vtkSetVector2Macro(Size, int);
+  vtkGetVector2Macro(Size, int);
+  ///@}
+
+  ///@{
+  /// Background colour (linear RGB); black by default.
+  vtkSetVector3Macro(Background, double);
+  vtkGetVector3Macro(Background, double);
+  ///@}
+
+  ///@{
+  /// Absolute error allowed per colour channel; 1e-6 by default.
+  vtkSetClampMacro(Tolerance, double, 1e-12, 1e-1);
+  vtkGetMacro(Tolerance, double);
+  ///@}
+
+  /// Cells dropped because a scalar they touch is NaN or infinite (last run).
+  vtkGetMacro(NumberOfSkippedCells, vtkIdType);
+
+protected:
+  vtkStochasticReferenceRenderer();
+  ~vtkStochasticReferenceRenderer() override;
+
+  int FillOutputPortInformation(int port, vtkInformation* info) override;
+  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  vtkMTimeType GetMTime() override;
+
+  int Size[2] = { 512, 512 };
+  double Background[3] = { 0.0, 0.0, 0.0 };
+  double Tolerance = 1e-6;
+  vtkIdType NumberOfSkippedCells = 0;
+
+private:
+  vtkStochasticReferenceRenderer(const vtkStochasticReferenceRenderer&) = delete;
+  void operator=(const vtkStochasticReferenceRenderer&) = delete;
+
+  struct Internals;
+  std::unique_ptr<Internals> Internal;
+};
+
+#endif

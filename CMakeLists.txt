@@ -47,7 +47,7 @@ vtk_module_scan(
   MODULE_FILES     ${_spt_module_files}
   REQUEST_MODULES  SPT::StochasticModel SPT::RenderingStochastic
                    SPT::RenderingStochasticOpenGL2 SPT::RenderingHeadless
-                   SPT::RenderingReference
+                   SPT::RenderingReference SPT::RenderingScene
   PROVIDES_MODULES _spt_modules
   ENABLE_TESTS     "${BUILD_TESTING}")  # TEST_DEPENDS; the tests live in Testing/
 

@@ -95,6 +95,13 @@ bool BuildTetrahedralMesh(
   {
     array = data->GetArray(selection.ArrayName.c_str());
   }
+  if (!array && !selection.ArrayName.empty() && data->GetAbstractArray(selection.ArrayName.c_str()))
+  {
+    error = "the " + std::string(where) + " array '" + selection.ArrayName +
+      "' is not numeric (" + data->GetAbstractArray(selection.ArrayName.c_str())->GetClassName() +
+      ")";
+    return false;
+  }
   if (!array)
   {
     std::ostringstream message;

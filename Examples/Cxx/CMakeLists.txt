@@ -1,11 +1,22 @@
-# spt-volume: render an unstructured grid offscreen to a PNG.
-add_executable(spt-volume RenderUnstructuredVolume.cxx)
+# The command-line tools and the first example.
+#   spt-volume   render one array of a grid offscreen to a PNG (scripts/demo)
+#   spt-render   render a scene file with the reference, the mapper or VTK's mapper
+#   spt-compare  error of one float image against another
+
+# What the tools share: scene rendering with each method, and image files.
+add_library(sptSceneTools STATIC
+  sptImageFiles.cxx
+  sptSceneRendering.cxx)
+target_include_directories(sptSceneTools PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 # SPT::RenderingHeadless goes first: it brings libOSMesa, whose GL entry points
-# must precede VTK's libOpenGL in the executable (vtkOSMesaRenderWindow.h).
-target_link_libraries(spt-volume
-  PRIVATE
+# must precede VTK's libOpenGL in the executables (vtkOSMesaRenderWindow.h).
+target_link_libraries(sptSceneTools
+  PUBLIC
     SPT::RenderingHeadless
     SPT::RenderingStochasticOpenGL2
+    SPT::RenderingReference
+    SPT::RenderingScene
+    SPT::StochasticModel
     VTK::CommonCore
     VTK::CommonSystem
     VTK::IOImage
@@ -14,9 +25,17 @@ target_link_libraries(spt-volume
     VTK::RenderingOpenGL2
     VTK::RenderingVolume
     VTK::RenderingVolumeOpenGL2)
-vtk_module_autoinit(
-  TARGETS spt-volume
-  MODULES SPT::RenderingStochasticOpenGL2 VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2)
+
+set(_spt_tools spt-volume spt-render spt-compare)
+add_executable(spt-volume RenderUnstructuredVolume.cxx)
+add_executable(spt-render SceneRender.cxx)
+add_executable(spt-compare ImageCompare.cxx)
+foreach (tool IN LISTS _spt_tools)
+  target_link_libraries(${tool} PRIVATE sptSceneTools)
+  vtk_module_autoinit(
+    TARGETS ${tool}
+    MODULES SPT::RenderingStochasticOpenGL2 VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2)
+endforeach ()
 if (NOT _spt_examples_standalone)
-  install(TARGETS spt-volume RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
+  install(TARGETS ${_spt_tools} RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
 endif ()

@@ -1,5 +1,16 @@
-# Unit tests of the model's math (no GL), with GoogleTest.
+# Unit tests of the non-GL code (model math, transfer functions, the exact ray
+# integral, the scene parser), with GoogleTest.
 add_executable(sptUnitTests
-  TestOpticalModel.cxx)
-target_link_libraries(sptUnitTests PRIVATE SPT::StochasticModel GTest::gtest_main)
+  TestOpticalModel.cxx
+  TestRayIntegral.cxx
+  TestSceneDescription.cxx
+  TestTransferFunction.cxx)
+target_link_libraries(sptUnitTests
+  PRIVATE
+    SPT::StochasticModel
+    SPT::RenderingReference
+    SPT::RenderingScene
+    VTK::CommonCore
+    VTK::RenderingCore
+    GTest::gtest_main)
 gtest_discover_tests(sptUnitTests TEST_PREFIX "Unit." DISCOVERY_TIMEOUT 30)

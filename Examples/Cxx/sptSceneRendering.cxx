@@ -1,0 +1,298 @@
+#include "sptSceneRendering.h"
+
+#include "sptImageFiles.h"
+
+#include "vtkOffscreenRenderWindowFactory.h"
+#include "vtkStochasticReferenceRenderer.h"
+#include "vtkStochasticScene.h"
+#include "vtkStochasticTetrahedraMapper.h"
+
+#include "vtkActor.h"
+#include "vtkCallbackCommand.h"
+#include "vtkCamera.h"
+#include "vtkCommand.h"
+#include "vtkFloatArray.h"
+#include "vtkNew.h"
+#include "vtkPNGWriter.h"
+#include "vtkPointData.h"
+#include "vtkPolyDataMapper.h"
+#include "vtkProjectedTetrahedraMapper.h"
+#include "vtkProperty.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkTimerLog.h"
+#include "vtkMatrix4x4.h"
+#include "vtkPolyData.h"
+#include "vtkUnstructuredGrid.h"
+#include "vtkVolumeProperty.h"
+#include "vtkVolume.h"
+#include "vtkWindowToImageFilter.h"
+
+#include <cstdio>
+
+namespace spt
+{
+namespace
+{
+void PrintProgress(vtkObject*, unsigned long, void* clientData, void* callData)
+{
+  const double progress = *static_cast<double*>(callData);
+  std::fprintf(stderr, "\r%s: %3d%%", static_cast<const char*>(clientData), int(100 * progress));
+  if (progress >= 1.0)
+  {
+    std::fprintf(stderr, "\n");
+  }
+}
+
+bool RenderReference(vtkStochasticScene* scene, const RenderOptions& options,
+  RenderedImage& image, std::string& error)
+{
+  vtkNew<vtkStochasticReferenceRenderer> reference;
+  for (int v = 0; v < scene->GetNumberOfVolumes(); ++v)
+  {
+    reference->AddVolume(scene->GetVolumeGrid(v), scene->GetVolumeArrayName(v),
+      scene->GetVolumeAssociation(v), scene->GetVolumeComponent(v),
+      scene->GetVolumeProperty(v), scene->GetVolumeMatrix(v));
+  }
+  for (int s = 0; s < scene->GetNumberOfSurfaces(); ++s)
+  {
+    double color[3];
+    scene->GetSurfaceColor(s, color);
+    reference->AddSurface(scene->GetSurface(s), color[0], color[1], color[2]);
+  }
+  vtkNew<vtkCamera> camera;
+  scene->ConfigureCamera(camera);
+  reference->SetCamera(camera);
+  reference->SetSize(scene->GetWidth(), scene->GetHeight());
+  double background[3];
+  scene->GetBackground(background);
+  reference->SetBackground(background);
+  reference->SetTolerance(options.Tolerance);
+  vtkNew<vtkCallbackCommand> progress;
+  progress->SetCallback(PrintProgress);
+  progress->SetClientData(const_cast<char*>("reference"));
+  if (options.Progress)
+  {
+    reference->AddObserver(vtkCommand::ProgressEvent, progress);
+  }
+  // Errors of the reference arrive as vtkErrorMacro; the output tells.
+  vtkNew<vtkTimerLog> timer;
+  timer->StartTimer();
+  reference->Update();
+  timer->StopTimer();
+  image.Seconds = timer->GetElapsedTime();
+  vtkImageData* output = reference->GetOutput();
+  if (!output || !output->GetPointData()->GetArray("RGBA"))
+  {
+    error = "the reference renderer failed (see the error above)";
+    return false;
+  }
+  image.RGBA = vtkSmartPointer<vtkImageData>::New();
+  image.RGBA->ShallowCopy(output);
+  return true;
+}
+
+/// Records whether an object reported an error while rendering.
+struct ErrorFlag
+{
+  bool Raised = false;
+  static void Raise(vtkObject*, unsigned long, void* clientData, void*)
+  {
+    static_cast<ErrorFlag*>(clientData)->Raised = true;
+  }
+};
+
+bool RenderOnGPU(vtkStochasticScene* scene, const RenderOptions& options, RenderedImage& image,
+  std::string& error)
+{
+  vtkSmartPointer<vtkRenderWindow> window =
+    vtkSmartPointer<vtkRenderWindow>::Take(vtkOffscreenRenderWindowFactory::NewRenderWindow());
+  if (!window)
+  {
+    error = "no offscreen render window (see the error above)";
+    return false;
+  }
+  const int width = scene->GetWidth(), height = scene->GetHeight();
+  window->SetSize(width, height);
+  window->SetAlphaBitPlanes(1);
+  vtkNew<vtkRenderer> renderer;
+  double background[3];
+  scene->GetBackground(background);
+  renderer->SetBackground(background);
+  renderer->SetBackgroundAlpha(0.0);
+  window->AddRenderer(renderer);
+  vtkNew<vtkCamera> camera;
+  scene->ConfigureCamera(camera);
+  renderer->SetActiveCamera(camera);
+
+  for (int s = 0; s < scene->GetNumberOfSurfaces(); ++s)
+  {
+    vtkNew<vtkPolyDataMapper> mapper;
+    mapper->SetInputData(scene->GetSurface(s));
+    mapper->ScalarVisibilityOff();
+    vtkNew<vtkActor> actor;
+    actor->SetMapper(mapper);
+    double color[3];
+    scene->GetSurfaceColor(s, color);
+    // Flat and unlit, as the reference draws it.
+    actor->GetProperty()->SetColor(color);
+    actor->GetProperty()->LightingOff();
+    renderer->AddActor(actor);
+  }
+
+  ErrorFlag errors;
+  vtkNew<vtkCallbackCommand> errorObserver;
+  errorObserver->SetCallback(ErrorFlag::Raise);
+  errorObserver->SetClientData(&errors);
+  for (int v = 0; v < scene->GetNumberOfVolumes(); ++v)
+  {
+    vtkSmartPointer<vtkUnstructuredGridVolumeMapper> mapper;
+    if (options.Method == Method::ProjectedTetrahedra)
+    {
+      mapper = vtkSmartPointer<vtkProjectedTetrahedraMapper>::New();
+    }
+    else
+    {
+      auto stochastic =
+        vtkSmartPointer<vtkStochasticTetrahedraMapper>::Take(vtkStochasticTetrahedraMapper::New());
+      if (!stochastic)
+      {
+        error = "no OpenGL implementation of vtkStochasticTetrahedraMapper is loaded";
+        return false;
+      }
+      stochastic->SetRepetitionCount(options.Repetitions);
+      stochastic->SetDepthMode(options.DepthMode);
+      stochastic->SetSeed(options.Seed);
+      mapper = stochastic;
+    }
+    mapper->SetInputData(scene->GetVolumeGrid(v));
+    if (scene->GetVolumeAssociation(v) == 1)
+    {
+      mapper->SetScalarModeToUseCellFieldData();
+    }
+    else
+    {
+      mapper->SetScalarModeToUsePointFieldData();
+    }
+    mapper->SelectScalarArray(scene->GetVolumeArrayName(v));
+    mapper->AddObserver(vtkCommand::ErrorEvent, errorObserver);
+    vtkNew<vtkVolume> volume;
+    volume->SetMapper(mapper);
+    volume->SetProperty(scene->GetVolumeProperty(v));
+    if (scene->GetVolumeMatrix(v))
+    {
+      volume->SetUserMatrix(scene->GetVolumeMatrix(v));
+    }
+    renderer->AddVolume(volume);
+  }
+
+  vtkNew<vtkTimerLog> timer;
+  timer->StartTimer();
+  window->Render();
+  timer->StopTimer();
+  image.Seconds = timer->GetElapsedTime();
+  if (errors.Raised)
+  {
+    error = "the volume mapper reported an error (see above)";
+    return false;
+  }
+
+  vtkNew<vtkWindowToImageFilter> capture;
+  capture->SetInput(window);
+  capture->ReadFrontBufferOff();
+  capture->SetInputBufferTypeToRGB();
+  capture->Update();
+  image.Bytes = vtkSmartPointer<vtkImageData>::New();
+  image.Bytes->DeepCopy(capture->GetOutput());
+
+  vtkNew<vtkFloatArray> pixels;
+  window->GetRGBAPixelData(0, 0, width - 1, height - 1, 0, pixels);
+  pixels->SetName("RGBA");
+  image.RGBA = vtkSmartPointer<vtkImageData>::New();
+  image.RGBA->SetExtent(0, width - 1, 0, height - 1, 0, 0);
+  image.RGBA->GetPointData()->SetScalars(pixels);
+  return true;
+}
+}
+
+//------------------------------------------------------------------------------
+bool ParseMethod(const std::string& name, Method& method)
+{
+  if (name == "reference")
+  {
+    method = Method::Reference;
+  }
+  else if (name == "spt")
+  {
+    method = Method::Stochastic;
+  }
+  else if (name == "vtk-pt")
+  {
+    method = Method::ProjectedTetrahedra;
+  }
+  else
+  {
+    return false;
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool ParseDepthMode(const std::string& name, int& mode)
+{
+  const char* names[] = { "exact", "front", "middle", "back" };
+  for (int m = 0; m < 4; ++m)
+  {
+    if (name == names[m])
+    {
+      mode = m;
+      return true;
+    }
+  }
+  return false;
+}
+
+//------------------------------------------------------------------------------
+const char* MethodName(Method method)
+{
+  switch (method)
+  {
+    case Method::Reference:
+      return "reference";
+    case Method::Stochastic:
+      return "spt";
+    default:
+      return "vtk-pt";
+  }
+}
+
+//------------------------------------------------------------------------------
+bool RenderScene(
+  vtkStochasticScene* scene, const RenderOptions& options, RenderedImage& image, std::string& error)
+{
+  if (options.Method == Method::Reference)
+  {
+    return RenderReference(scene, options, image, error);
+  }
+  return RenderOnGPU(scene, options, image, error);
+}
+
+//------------------------------------------------------------------------------
+bool WritePNG(const RenderedImage& image, const std::string& path, std::string& error)
+{
+  if (!image.Bytes)
+  {
+    return WritePNGFromFloat(image.RGBA, path, error);
+  }
+  vtkNew<vtkPNGWriter> writer;
+  writer->SetFileName(path.c_str());
+  writer->SetInputData(image.Bytes);
+  writer->Write();
+  if (writer->GetErrorCode() != 0)
+  {
+    error = "could not write " + path;
+    return false;
+  }
+  return true;
+}
+}

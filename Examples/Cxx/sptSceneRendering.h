@@ -1,0 +1,60 @@
+/**
+ * @file sptSceneRendering.h
+ * @brief Render a vtkStochasticScene with one method, the same way for every
+ *        command-line tool (spt-render, and the benchmark after it).
+ *
+ * Methods: `reference` (vtkStochasticReferenceRenderer, exact, CPU), `spt`
+ * (vtkStochasticTetrahedraMapper), `vtk-pt` (VTK's
+ * vtkProjectedTetrahedraMapper, one vtkVolume per scene volume; note that it
+ * reads a transfer-function opacity as an extinction per unit distance,
+ * SPT-MODEL section 2, so its images are not expected to match the reference).
+ */
+#ifndef sptSceneRendering_h
+#define sptSceneRendering_h
+
+#include "vtkImageData.h"
+#include "vtkSmartPointer.h"
+
+#include <string>
+
+class vtkStochasticScene;
+
+namespace spt
+{
+enum class Method
+{
+  Reference,
+  Stochastic,
+  ProjectedTetrahedra
+};
+
+struct RenderOptions
+{
+  spt::Method Method = Method::Reference;
+  double Tolerance = 1e-6; ///< reference: absolute error per channel
+  int Repetitions = 32;    ///< spt: LR
+  int DepthMode = 0;       ///< spt: vtkStochasticTetrahedraMapper::DepthModes
+  unsigned int Seed = 0;   ///< spt
+  bool Progress = true;    ///< progress line on stderr
+};
+
+struct RenderedImage
+{
+  vtkSmartPointer<vtkImageData> RGBA;  ///< float "RGBA", SCENE-FORMAT.md's --raw
+  vtkSmartPointer<vtkImageData> Bytes; ///< GPU methods: the window as captured (8-bit RGB)
+  double Seconds = 0.0;                ///< wall time of the rendering itself
+};
+
+bool ParseMethod(const std::string& name, Method& method);
+bool ParseDepthMode(const std::string& name, int& mode);
+const char* MethodName(Method method);
+
+/// Renders the scene at its size; false with error on failure.
+bool RenderScene(vtkStochasticScene* scene, const RenderOptions& options, RenderedImage& image,
+  std::string& error);
+
+/// Writes the 8-bit PNG: the window capture for GPU methods, else the rounded float image.
+bool WritePNG(const RenderedImage& image, const std::string& path, std::string& error);
+}
+
+#endif

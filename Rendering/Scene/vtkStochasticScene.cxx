@@ -1,0 +1,427 @@
+#include "vtkStochasticScene.h"
+
+#include "sptSceneDescription.h"
+#include "sptTransferFunction.h"
+
+#include "vtkCamera.h"
+#include "vtkColorTransferFunction.h"
+#include "vtkDataSet.h"
+#include "vtkDataSetSurfaceFilter.h"
+#include "vtkGenericDataObjectReader.h"
+#include "vtkMath.h"
+#include "vtkMatrix4x4.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkPolyData.h"
+#include "vtkRenderer.h"
+#include "vtkSmartPointer.h"
+#include "vtkUnstructuredGrid.h"
+#include "vtkVolumeProperty.h"
+#include "vtkXMLGenericDataObjectReader.h"
+#include "vtksys/SystemTools.hxx"
+
+#include <algorithm>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <vector>
+
+#ifndef SPT_DEFAULT_DATA_DIR
+#define SPT_DEFAULT_DATA_DIR ""
+#endif
+
+vtkStandardNewMacro(vtkStochasticScene);
+
+namespace
+{
+struct LoadedVolume
+{
+  vtkSmartPointer<vtkUnstructuredGrid> Grid;
+  vtkSmartPointer<vtkVolumeProperty> Property;
+  vtkSmartPointer<vtkMatrix4x4> Matrix;
+};
+
+struct LoadedSurface
+{
+  vtkSmartPointer<vtkPolyData> Surface;
+  double Color[3];
+};
+
+/// Reads a VTK XML (.vt?) or legacy (.vtk) dataset; nullptr with error set.
+vtkSmartPointer<vtkDataObject> ReadDataObject(const std::string& path, std::string& error)
+{
+  if (!vtksys::SystemTools::FileExists(path, true))
+  {
+    error = "file not found: " + path;
+    return nullptr;
+  }
+  const std::string extension = vtksys::SystemTools::GetFilenameLastExtension(path);
+  vtkSmartPointer<vtkDataObject> data;
+  if (extension == ".vtk")
+  {
+    vtkNew<vtkGenericDataObjectReader> reader;
+    reader->SetFileName(path.c_str());
+    reader->Update();
+    data = reader->GetOutput();
+  }
+  else
+  {
+    vtkNew<vtkXMLGenericDataObjectReader> reader;
+    reader->SetFileName(path.c_str());
+    reader->Update();
+    data = reader->GetOutput();
+  }
+  if (!data)
+  {
+    error = "cannot read " + path + " as a VTK dataset";
+    return nullptr;
+  }
+  return data;
+}
+}
+
+//------------------------------------------------------------------------------
+struct vtkStochasticScene::Internals
+{
+  spt::SceneDescription Description;
+  std::vector<LoadedVolume> Volumes;
+  std::vector<LoadedSurface> Surfaces;
+  std::string Error;
+};
+
+//------------------------------------------------------------------------------
+vtkStochasticScene::vtkStochasticScene()
+  : Internal(new Internals)
+{
+}
+
+//------------------------------------------------------------------------------
+vtkStochasticScene::~vtkStochasticScene()
+{
+  this->SetDataDirectory(nullptr);
+}
+
+//------------------------------------------------------------------------------
+std::string vtkStochasticScene::GetEffectiveDataDirectory()
+{
+  if (this->DataDirectory && *this->DataDirectory)
+  {
+    return this->DataDirectory;
+  }
+  const char* environment = std::getenv("SPT_DATA_DIR");
+  if (environment && *environment)
+  {
+    return environment;
+  }
+  return SPT_DEFAULT_DATA_DIR;
+}
+
+//------------------------------------------------------------------------------
+bool vtkStochasticScene::ReadFile(const char* path)
+{
+  this->Internal->Volumes.clear();
+  this->Internal->Surfaces.clear();
+  std::ifstream file(path ? path : "", std::ios::binary);
+  if (!path || !file)
+  {
+    this->Internal->Error = std::string("cannot open scene file ") + (path ? path : "(null)");
+    return false;
+  }
+  std::ostringstream text;
+  text << file.rdbuf();
+  const std::string directory =
+    vtksys::SystemTools::GetFilenamePath(vtksys::SystemTools::CollapseFullPath(path));
+  if (!this->Load(text.str(), directory))
+  {
+    this->Internal->Error = std::string(path) + ": " + this->Internal->Error;
+    return false;
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkStochasticScene::ReadString(const char* json, const char* baseDirectory)
+{
+  this->Internal->Volumes.clear();
+  this->Internal->Surfaces.clear();
+  return this->Load(json ? json : "",
+    baseDirectory ? baseDirectory : vtksys::SystemTools::GetCurrentWorkingDirectory());
+}
+
+//------------------------------------------------------------------------------
+bool vtkStochasticScene::Load(const std::string& text, const std::string& baseDirectory)
+{
+  Internals& internal = *this->Internal;
+  if (!spt::ParseSceneDescription(text, internal.Description, internal.Error))
+  {
+    return false;
+  }
+  const std::string data = this->GetEffectiveDataDirectory();
+  for (std::size_t i = 0; i < internal.Description.Volumes.size(); ++i)
+  {
+    const spt::SceneVolume& volume = internal.Description.Volumes[i];
+    const std::string key = "volumes[" + std::to_string(i) + "]";
+    const std::string path = spt::ResolveScenePath(volume.File, baseDirectory, data);
+    std::string error;
+    vtkSmartPointer<vtkDataObject> object = ReadDataObject(path, error);
+    if (!object)
+    {
+      internal.Error = key + ".file: " + error;
+      return false;
+    }
+    LoadedVolume loaded;
+    loaded.Grid = vtkUnstructuredGrid::SafeDownCast(object);
+    if (!loaded.Grid)
+    {
+      internal.Error = key + ".file: " + path + " holds a " + object->GetClassName() +
+        ", not an unstructured grid";
+      return false;
+    }
+    // The transfer function is checked here, so that a bad one fails at load time.
+    spt::TransferFunction check;
+    if (!check.Build(volume.Opacity, volume.Color, volume.UnitDistance, true, error))
+    {
+      internal.Error = key + ": " + error;
+      return false;
+    }
+    vtkNew<vtkPiecewiseFunction> opacity;
+    for (const auto& node : volume.Opacity)
+    {
+      opacity->AddPoint(node[0], node[1]);
+    }
+    vtkNew<vtkColorTransferFunction> color;
+    for (const auto& node : volume.Color)
+    {
+      color->AddRGBPoint(node[0], node[1], node[2], node[3]);
+    }
+    loaded.Property = vtkSmartPointer<vtkVolumeProperty>::New();
+    loaded.Property->SetScalarOpacity(opacity);
+    loaded.Property->SetColor(color);
+    loaded.Property->SetScalarOpacityUnitDistance(volume.UnitDistance);
+    loaded.Property->SetInterpolationTypeToLinear();
+    loaded.Property->ShadeOff();
+    if (volume.HasTransform)
+    {
+      loaded.Matrix = vtkSmartPointer<vtkMatrix4x4>::New();
+      loaded.Matrix->DeepCopy(volume.Transform.data());
+    }
+    internal.Volumes.push_back(loaded);
+  }
+  for (std::size_t i = 0; i < internal.Description.Surfaces.size(); ++i)
+  {
+    const spt::SceneSurface& surface = internal.Description.Surfaces[i];
+    const std::string key = "surfaces[" + std::to_string(i) + "]";
+    std::string error;
+    const std::string path = spt::ResolveScenePath(surface.File, baseDirectory, data);
+    vtkSmartPointer<vtkDataObject> object = ReadDataObject(path, error);
+    if (!object)
+    {
+      internal.Error = key + ".file: " + error;
+      return false;
+    }
+    LoadedSurface loaded;
+    loaded.Surface = vtkPolyData::SafeDownCast(object);
+    if (!loaded.Surface)
+    {
+      vtkDataSet* dataset = vtkDataSet::SafeDownCast(object);
+      if (!dataset)
+      {
+        internal.Error = key + ".file: " + path + " is not a dataset";
+        return false;
+      }
+      vtkNew<vtkDataSetSurfaceFilter> outer;
+      outer->SetInputData(dataset);
+      outer->Update();
+      loaded.Surface = outer->GetOutput();
+    }
+    std::copy(surface.Color.begin(), surface.Color.end(), loaded.Color);
+    internal.Surfaces.push_back(loaded);
+  }
+  internal.Error.clear();
+  return true;
+}
+
+//------------------------------------------------------------------------------
+const char* vtkStochasticScene::GetErrorMessage()
+{
+  return this->Internal->Error.c_str();
+}
+
+int vtkStochasticScene::GetWidth()
+{
+  return this->Internal->Description.Size[0];
+}
+
+int vtkStochasticScene::GetHeight()
+{
+  return this->Internal->Description.Size[1];
+}
+
+void vtkStochasticScene::SetSize(int width, int height)
+{
+  this->Internal->Description.Size = { width, height };
+  this->Modified();
+}
+
+void vtkStochasticScene::GetBackground(double rgb[3])
+{
+  std::copy(this->Internal->Description.Background.begin(),
+    this->Internal->Description.Background.end(), rgb);
+}
+
+int vtkStochasticScene::GetNumberOfVolumes()
+{
+  return static_cast<int>(this->Internal->Volumes.size());
+}
+
+vtkUnstructuredGrid* vtkStochasticScene::GetVolumeGrid(int index)
+{
+  return index >= 0 && index < this->GetNumberOfVolumes() ? this->Internal->Volumes[index].Grid
+                                                          : nullptr;
+}
+
+const char* vtkStochasticScene::GetVolumeArrayName(int index)
+{
+  return index >= 0 && index < this->GetNumberOfVolumes()
+    ? this->Internal->Description.Volumes[index].Array.c_str()
+    : nullptr;
+}
+
+int vtkStochasticScene::GetVolumeAssociation(int index)
+{
+  return index >= 0 && index < this->GetNumberOfVolumes()
+    ? this->Internal->Description.Volumes[index].Association
+    : 0;
+}
+
+int vtkStochasticScene::GetVolumeComponent(int index)
+{
+  return index >= 0 && index < this->GetNumberOfVolumes()
+    ? this->Internal->Description.Volumes[index].Component
+    : -1;
+}
+
+vtkVolumeProperty* vtkStochasticScene::GetVolumeProperty(int index)
+{
+  return index >= 0 && index < this->GetNumberOfVolumes()
+    ? this->Internal->Volumes[index].Property
+    : nullptr;
+}
+
+vtkMatrix4x4* vtkStochasticScene::GetVolumeMatrix(int index)
+{
+  return index >= 0 && index < this->GetNumberOfVolumes() ? this->Internal->Volumes[index].Matrix
+                                                          : nullptr;
+}
+
+int vtkStochasticScene::GetNumberOfSurfaces()
+{
+  return static_cast<int>(this->Internal->Surfaces.size());
+}
+
+vtkPolyData* vtkStochasticScene::GetSurface(int index)
+{
+  return index >= 0 && index < this->GetNumberOfSurfaces()
+    ? this->Internal->Surfaces[index].Surface
+    : nullptr;
+}
+
+void vtkStochasticScene::GetSurfaceColor(int index, double rgb[3])
+{
+  if (index >= 0 && index < this->GetNumberOfSurfaces())
+  {
+    std::copy(this->Internal->Surfaces[index].Color, this->Internal->Surfaces[index].Color + 3, rgb);
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkStochasticScene::GetVolumeBounds(double bounds[6])
+{
+  vtkMath::UninitializeBounds(bounds);
+  bool first = true;
+  for (const LoadedVolume& volume : this->Internal->Volumes)
+  {
+    double local[6];
+    volume.Grid->GetBounds(local);
+    // The eight corners, transformed: the bounds of the transformed box.
+    for (int corner = 0; corner < 8; ++corner)
+    {
+      double p[4] = { local[corner & 1 ? 1 : 0], local[corner & 2 ? 3 : 2],
+        local[corner & 4 ? 5 : 4], 1.0 };
+      if (volume.Matrix)
+      {
+        volume.Matrix->MultiplyPoint(p, p);
+        for (int i = 0; i < 3; ++i)
+        {
+          p[i] /= p[3];
+        }
+      }
+      for (int i = 0; i < 3; ++i)
+      {
+        if (first)
+        {
+          bounds[2 * i] = bounds[2 * i + 1] = p[i];
+        }
+        bounds[2 * i] = std::min(bounds[2 * i], p[i]);
+        bounds[2 * i + 1] = std::max(bounds[2 * i + 1], p[i]);
+      }
+      first = false;
+    }
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkStochasticScene::ConfigureCamera(vtkCamera* camera)
+{
+  const spt::SceneCamera& description = this->Internal->Description.Camera;
+  double bounds[6];
+  this->GetVolumeBounds(bounds);
+  // A renderer of the scene's size does VTK's own reset arithmetic.
+  vtkNew<vtkRenderer> renderer;
+  vtkNew<vtkCamera> fresh;
+  renderer->SetActiveCamera(fresh);
+  if (description.Reset)
+  {
+    renderer->ResetCamera(bounds);
+    fresh->Azimuth(description.Azimuth);
+    fresh->Elevation(description.Elevation);
+    fresh->OrthogonalizeViewUp();
+    fresh->Zoom(description.Zoom);
+  }
+  else
+  {
+    fresh->SetPosition(description.Position.data());
+    fresh->SetFocalPoint(description.FocalPoint.data());
+    fresh->SetViewUp(description.ViewUp.data());
+    if (description.Parallel)
+    {
+      fresh->ParallelProjectionOn();
+      fresh->SetParallelScale(description.ParallelScale);
+    }
+    else
+    {
+      fresh->SetViewAngle(description.ViewAngle);
+    }
+  }
+  if (description.HasClippingRange)
+  {
+    fresh->SetClippingRange(description.ClippingRange[0], description.ClippingRange[1]);
+  }
+  else
+  {
+    renderer->ResetCameraClippingRange(bounds);
+  }
+  camera->DeepCopy(fresh);
+}
+
+//------------------------------------------------------------------------------
+void vtkStochasticScene::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "DataDirectory: " << (this->DataDirectory ? this->DataDirectory : "(default)")
+     << "\n";
+  os << indent << "Size: " << this->GetWidth() << " x " << this->GetHeight() << "\n";
+  os << indent << "Volumes: " << this->GetNumberOfVolumes() << "\n";
+  os << indent << "Surfaces: " << this->GetNumberOfSurfaces() << "\n";
+}

@@ -1,0 +1,113 @@
+/**
+ * @class   vtkStochasticScene
+ * @brief   A scene file read into VTK objects: the volumes' grids, properties
+ *          and matrices, the opaque surfaces, the camera, size and background.
+ *
+ * The format is the contract of spt-render and spt-bench (docs/SCENE-FORMAT.md
+ * of the shared brief, parsed by spt::ParseSceneDescription). ${DATA} in a path
+ * expands to DataDirectory if set, else the environment variable SPT_DATA_DIR,
+ * else the data folder this build was configured with.
+ *
+ * ConfigureCamera() is the one place the camera is made, so the reference,
+ * the mapper, the benchmark and the tests all render exactly the same view.
+ *
+ * @sa vtkStochasticReferenceRenderer vtkStochasticTetrahedraMapper
+ */
+#ifndef vtkStochasticScene_h
+#define vtkStochasticScene_h
+
+#include "sptRenderingSceneModule.h" // For export macro
+#include "vtkObject.h"
+
+#include <memory> // For the internals
+#include <string> // For the error message
+
+class vtkCamera;
+class vtkMatrix4x4;
+class vtkPolyData;
+class vtkUnstructuredGrid;
+class vtkVolumeProperty;
+
+class SPTRENDERINGSCENE_EXPORT vtkStochasticScene : public vtkObject
+{
+public:
+  static vtkStochasticScene* New();
+  vtkTypeMacro(vtkStochasticScene, vtkObject);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /// Folder that ${DATA} stands for; empty: SPT_DATA_DIR, else the build's default.
+  vtkSetStringMacro(DataDirectory);
+  vtkGetStringMacro(DataDirectory);
+  ///@}
+
+  /// The data folder ${DATA} expands to now.
+  std::string GetEffectiveDataDirectory();
+
+  /**
+   * Parse the scene file and read every dataset it names. Returns false and
+   * sets the error message (naming the key or file) on any problem; nothing
+   * of a previous scene is kept.
+   */
+  bool ReadFile(const char* path);
+
+  /// As ReadFile, from JSON text; relative paths are taken from baseDirectory.
+  bool ReadString(const char* json, const char* baseDirectory);
+
+  /// Why the last ReadFile/ReadString failed.
+  const char* GetErrorMessage();
+
+  ///@{
+  /// Image size (pixels) and background colour.
+  int GetWidth();
+  int GetHeight();
+  void SetSize(int width, int height);
+  void GetBackground(double rgb[3]);
+  ///@}
+
+  ///@{
+  /// The volumes, in file order.
+  int GetNumberOfVolumes();
+  vtkUnstructuredGrid* GetVolumeGrid(int index);
+  const char* GetVolumeArrayName(int index);
+  int GetVolumeAssociation(int index); ///< 0 point, 1 cell
+  int GetVolumeComponent(int index);   ///< -1 magnitude
+  vtkVolumeProperty* GetVolumeProperty(int index);
+  vtkMatrix4x4* GetVolumeMatrix(int index); ///< nullptr when the scene gives no transform
+  ///@}
+
+  ///@{
+  /// The opaque surfaces (outer surfaces of whatever datasets were named).
+  int GetNumberOfSurfaces();
+  vtkPolyData* GetSurface(int index);
+  void GetSurfaceColor(int index, double rgb[3]);
+  ///@}
+
+  /// Union of the volumes' bounds after their transforms.
+  void GetVolumeBounds(double bounds[6]);
+
+  /**
+   * Set camera to the scene's camera for the scene's size: explicit vectors,
+   * or VTK's default camera reset to the volumes' bounds and turned as the
+   * file says (ResetCamera, Azimuth, Elevation, OrthogonalizeViewUp, Zoom,
+   * ResetCameraClippingRange), and the clipping range if given.
+   */
+  void ConfigureCamera(vtkCamera* camera);
+
+protected:
+  vtkStochasticScene();
+  ~vtkStochasticScene() override;
+
+  char* DataDirectory = nullptr;
+
+private:
+  vtkStochasticScene(const vtkStochasticScene&) = delete;
+  void operator=(const vtkStochasticScene&) = delete;
+
+  bool Load(const std::string& text, const std::string& baseDirectory);
+
+  struct Internals;
+  std::unique_ptr<Internals> Internal;
+};
+
+#endif

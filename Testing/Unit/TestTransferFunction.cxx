@@ -1,0 +1,115 @@
+// spt::TransferFunction reads piecewise-linear functions as VTK does and
+// integrates the extinction exactly.
+#include "sptTransferFunction.h"
+
+#include "vtkColorTransferFunction.h"
+#include "vtkNew.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkVolumeProperty.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace
+{
+double SimpsonExtinction(const spt::TransferFunction& tf, double a, double b, int n = 100000)
+{
+  const double h = (b - a) / n;
+  double sum = tf.Extinction(a) + tf.Extinction(b);
+  for (int i = 1; i < n; ++i)
+  {
+    sum += (i % 2 ? 4.0 : 2.0) * tf.Extinction(a + i * h);
+  }
+  return sum * h / 3.0;
+}
+}
+
+TEST(TransferFunction, MatchesVTKFunctionsNodeForNode)
+{
+  vtkNew<vtkPiecewiseFunction> opacity;
+  opacity->AddPoint(0.0, 0.0);
+  opacity->AddPoint(2.0, 0.5);
+  opacity->AddPoint(3.0, 0.1);
+  vtkNew<vtkColorTransferFunction> color;
+  color->AddRGBPoint(0.0, 1.0, 0.0, 0.0);
+  color->AddRGBPoint(3.0, 0.0, 0.0, 1.0);
+  vtkNew<vtkVolumeProperty> property;
+  property->SetScalarOpacity(opacity);
+  property->SetColor(color);
+  property->SetScalarOpacityUnitDistance(2.0);
+  spt::TransferFunction tf;
+  std::string error, warning;
+  ASSERT_TRUE(tf.Build(property, error, warning)) << error;
+  EXPECT_TRUE(warning.empty()) << warning;
+  for (double s : { -1.0, 0.0, 0.7, 2.0, 2.5, 3.0, 4.0 })
+  {
+    EXPECT_NEAR(tf.Opacity(s), opacity->GetValue(s), 1e-12) << s;
+    double rgb[3];
+    color->GetColor(s, rgb);
+    EXPECT_NEAR(tf.ColorAt(s)[0], rgb[0], 1e-12) << s;
+    EXPECT_NEAR(tf.ColorAt(s)[2], rgb[2], 1e-12) << s;
+  }
+  EXPECT_NEAR(tf.Extinction(2.0), -std::log(0.5) / 2.0, 1e-12);
+}
+
+TEST(TransferFunction, CumulativeExtinctionIsTheExactIntegral)
+{
+  spt::TransferFunction tf;
+  std::string error;
+  ASSERT_TRUE(tf.Build({ { 0.0, 0.0 }, { 1.0, 0.9 }, { 1.5, 0.3 }, { 3.0, 0.3 } },
+    { { 0.0, 1.0, 1.0, 1.0 } }, 0.25, true, error));
+  for (double s : { 0.3, 1.0, 1.2, 2.9, 4.0 })
+  {
+    EXPECT_NEAR(tf.CumulativeExtinction(s) - tf.CumulativeExtinction(0.0),
+      SimpsonExtinction(tf, 0.0, s), 1e-8)
+      << s;
+  }
+}
+
+TEST(TransferFunction, BreakpointsIncludeNodesAndClampCrossings)
+{
+  spt::TransferFunction tf;
+  std::string error;
+  // Opacity runs from 0.5 to 1.5: it crosses the clamp 1 - 1e-6 inside.
+  ASSERT_TRUE(tf.Build({ { 0.0, 0.5 }, { 1.0, 1.5 } }, { { 0.5, 0.0, 0.0, 0.0 } }, 1.0, true, error));
+  const auto& kinks = tf.Breakpoints();
+  ASSERT_EQ(kinks.size(), 4u);
+  EXPECT_DOUBLE_EQ(kinks[0], 0.0);
+  EXPECT_NEAR(kinks[1], 0.5 - 1e-6, 1e-12); // 0.5 + s reaches 1 - 1e-6
+  EXPECT_DOUBLE_EQ(kinks[2], 0.5);          // the colour node
+  EXPECT_DOUBLE_EQ(kinks[3], 1.0);
+  EXPECT_TRUE(std::isfinite(tf.Extinction(0.9)));
+}
+
+TEST(TransferFunction, StepsSingleNodesAndTransparentRanges)
+{
+  spt::TransferFunction step, single;
+  std::string error;
+  ASSERT_TRUE(step.Build({ { 0.0, 0.0 }, { 1.0, 0.0 }, { 1.0, 0.8 }, { 2.0, 0.8 } },
+    { { 0.0, 1.0, 1.0, 1.0 } }, 1.0, true, error));
+  EXPECT_EQ(step.Opacity(0.999), 0.0);
+  EXPECT_NEAR(step.Opacity(1.001), 0.8, 1e-12);
+  EXPECT_TRUE(step.IsTransparentOn(0.0, 0.99));
+  EXPECT_FALSE(step.IsTransparentOn(0.5, 1.5));
+  EXPECT_NEAR(step.CumulativeExtinction(2.0) - step.CumulativeExtinction(1.0),
+    -std::log(0.2), 1e-9);
+
+  ASSERT_TRUE(single.Build({ { 5.0, 0.4 } }, { { 5.0, 0.1, 0.2, 0.3 } }, 1.0, true, error));
+  EXPECT_NEAR(single.Opacity(-100.0), 0.4, 1e-15);
+  EXPECT_NEAR(single.Opacity(100.0), 0.4, 1e-15);
+  EXPECT_NEAR(single.CumulativeExtinction(7.0) - single.CumulativeExtinction(5.0),
+    -2.0 * std::log(0.6), 1e-12);
+}
+
+TEST(TransferFunction, RejectsWhatCannotBeRendered)
+{
+  spt::TransferFunction tf;
+  std::string error;
+  EXPECT_FALSE(tf.Build({}, { { 0.0, 1.0, 1.0, 1.0 } }, 1.0, true, error));
+  EXPECT_NE(error.find("no nodes"), std::string::npos);
+  EXPECT_FALSE(tf.Build({ { 0.0, 0.5 } }, { { 0.0, 1.0, 1.0, 1.0 } }, 0.0, true, error));
+  EXPECT_NE(error.find("unit distance"), std::string::npos);
+  EXPECT_FALSE(tf.Build({ { 0.0, NAN } }, { { 0.0, 1.0, 1.0, 1.0 } }, 1.0, true, error));
+  EXPECT_NE(error.find("finite"), std::string::npos);
+}

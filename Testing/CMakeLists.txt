@@ -17,6 +17,7 @@ file(MAKE_DIRECTORY "${_vtk_build_TEST_OUTPUT_DIRECTORY}")
 find_program(SPT_XVFB_RUN xvfb-run DOC "xvfb-run, for the GLX variants of the render tests")
 
 add_subdirectory(Unit)
+add_subdirectory(Reference)
 add_subdirectory(Cxx)
 if (SPT_WRAP_PYTHON)
   add_subdirectory(Python)

@@ -93,6 +93,7 @@ struct PreparedVolume
   spt::TransferFunction Transfer;
   std::vector<std::array<double, 16>> Planes; // (n, d) per face, n.x + d >= 0 inside
   std::vector<std::array<double, 7>> Field;   // anchor x, y, z, scalar there, gradient
+  std::vector<unsigned char> CanonicalInward; // bit f: face f's canonical normal points in
   spt::BoundingVolumeHierarchy Hierarchy;
 };
 
@@ -120,6 +121,7 @@ bool PrepareVolume(const VolumeInput& input, const Vec3& origin, PreparedVolume&
   const vtkIdType count = mesh.GetNumberOfTetrahedra();
   prepared.Planes.clear();
   prepared.Field.clear();
+  prepared.CanonicalInward.clear();
   prepared.Planes.reserve(count);
   prepared.Field.reserve(count);
   std::vector<spt::BoundingVolumeHierarchy::Box> boxes;
@@ -146,21 +148,41 @@ bool PrepareVolume(const VolumeInput& input, const Vec3& origin, PreparedVolume&
     {
       continue;
     }
+    // Each face's plane is computed from its vertices in global-id order, so
+    // the two cells sharing it get bitwise opposite planes; a ray lying in the
+    // face then belongs to exactly one of them (the one the canonical normal
+    // points into), as a rasterizer's fill rule would decide.
     std::array<double, 16> planes;
+    unsigned char canonicalInward = 0;
     static const int faces[4][4] = { { 1, 2, 3, 0 }, { 0, 3, 2, 1 }, { 0, 1, 3, 2 },
       { 0, 2, 1, 3 } };
+    bool flat = false;
     for (int f = 0; f < 4; ++f)
     {
-      const Vec3& a = p[faces[f][0]];
-      Vec3 n = Cross(Subtract(p[faces[f][1]], a), Subtract(p[faces[f][2]], a));
+      int v[3] = { faces[f][0], faces[f][1], faces[f][2] };
+      std::sort(v, v + 3, [&](int x, int y) {
+        return mesh.Tetrahedra[4 * t + x] < mesh.Tetrahedra[4 * t + y];
+      });
+      const Vec3& a = p[v[0]];
+      Vec3 n = Cross(Subtract(p[v[1]], a), Subtract(p[v[2]], a));
       double d = -Dot(n, a);
-      if (Dot(n, p[faces[f][3]]) + d < 0.0) // orient inward, whatever the winding
+      const double opposite = Dot(n, p[faces[f][3]]) + d;
+      flat |= opposite == 0.0;
+      if (opposite < 0.0)
       {
         n = { -n[0], -n[1], -n[2] };
         d = -d;
       }
+      else
+      {
+        canonicalInward |= static_cast<unsigned char>(1u << f);
+      }
       std::copy(n.begin(), n.end(), planes.begin() + 4 * f);
       planes[4 * f + 3] = d;
+    }
+    if (flat)
+    {
+      continue;
     }
     // Scalar gradient: g = (ds1 e2 x e3 + ds2 e3 x e1 + ds3 e1 x e2) / det.
     const Vec3 c23 = Cross(e2, e3), c31 = Cross(e3, e1), c12 = Cross(e1, e2);
@@ -177,6 +199,7 @@ bool PrepareVolume(const VolumeInput& input, const Vec3& origin, PreparedVolume&
       box[2 * axis + 1] = std::max({ p[0][axis], p[1][axis], p[2][axis], p[3][axis] });
     }
     prepared.Planes.push_back(planes);
+    prepared.CanonicalInward.push_back(canonicalInward);
     prepared.Field.push_back(field);
     boxes.push_back(box);
   }
@@ -512,9 +535,9 @@ int vtkStochasticReferenceRenderer::RequestData(
               {
                 tOut = std::min(tOut, -inside / rate);
               }
-              else if (inside < 0.0)
+              else if (inside < 0.0 || (inside == 0.0 && !(volume.CanonicalInward[t] & (1u << f))))
               {
-                tOut = -1.0;
+                tOut = -1.0; // parallel outside, or in the face but not ours
               }
             }
             if (!(tOut > tIn))

@@ -1,0 +1,17 @@
+# The reference renderer as a whole (cameras, cells, transforms, surfaces)
+# against closed forms and against itself under exact equivalences. No GL.
+add_executable(sptReferenceTests TestReferenceRenderer.cxx)
+target_link_libraries(sptReferenceTests
+  PRIVATE
+    SPT::RenderingReference
+    VTK::CommonCore
+    VTK::CommonDataModel
+    VTK::CommonTransforms
+    VTK::FiltersExtraction
+    VTK::FiltersGeneral
+    VTK::FiltersSources
+    VTK::IOXML
+    VTK::RenderingCore
+    GTest::gtest)
+target_compile_definitions(sptReferenceTests PRIVATE "SPT_TEST_DATA_DIR=\"${SPT_DATA_DIR}\"")
+gtest_discover_tests(sptReferenceTests TEST_PREFIX "Reference." DISCOVERY_TIMEOUT 30)

@@ -22,6 +22,7 @@ add_subdirectory(Cxx)
 if (SPT_WRAP_PYTHON)
   add_subdirectory(Python)
 endif ()
+add_subdirectory(Tools)
 add_subdirectory(Install)
 
 ExternalData_add_target(SPTTestData)

@@ -32,10 +32,12 @@ add_executable(spt-render SceneRender.cxx)
 add_executable(spt-compare ImageCompare.cxx)
 foreach (tool IN LISTS _spt_tools)
   target_link_libraries(${tool} PRIVATE sptSceneTools)
-  vtk_module_autoinit(
-    TARGETS ${tool}
-    MODULES SPT::RenderingStochasticOpenGL2 VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2)
 endforeach ()
+# The factories register where the headers are included: the tools and the
+# library that creates the mappers.
+vtk_module_autoinit(
+  TARGETS sptSceneTools ${_spt_tools}
+  MODULES SPT::RenderingStochasticOpenGL2 VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2)
 if (NOT _spt_examples_standalone)
   install(TARGETS ${_spt_tools} RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
 endif ()

@@ -29,6 +29,7 @@
 #include "vtkWindowToImageFilter.h"
 
 #include <cstdio>
+#include <unistd.h>
 
 namespace spt
 {
@@ -71,7 +72,8 @@ bool RenderReference(vtkStochasticScene* scene, const RenderOptions& options,
   vtkNew<vtkCallbackCommand> progress;
   progress->SetCallback(PrintProgress);
   progress->SetClientData(const_cast<char*>("reference"));
-  if (options.Progress)
+  // A progress line for people at a terminal; logs stay clean.
+  if (options.Progress && isatty(fileno(stderr)))
   {
     reference->AddObserver(vtkCommand::ProgressEvent, progress);
   }
@@ -150,6 +152,11 @@ bool RenderOnGPU(vtkStochasticScene* scene, const RenderOptions& options, Render
     if (options.Method == Method::ProjectedTetrahedra)
     {
       mapper = vtkSmartPointer<vtkProjectedTetrahedraMapper>::New();
+      if (!mapper)
+      {
+        error = "no OpenGL implementation of vtkProjectedTetrahedraMapper is loaded";
+        return false;
+      }
     }
     else
     {

@@ -1,0 +1,89 @@
+# The command-line tools, end to end: every example scene renders with the
+# reference, spt-compare measures, and bad input gives a clear error and a
+# non-zero exit (never a crash).
+set(_work "${CMAKE_CURRENT_BINARY_DIR}/work")
+file(MAKE_DIRECTORY "${_work}")
+
+function (spt_add_cli_test name)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "FAIL" "OUTPUT" "COMMAND;FILES;FIXTURES")
+  string(REPLACE ";" "|" files "${arg_FILES}")
+  set(success ON)
+  if (arg_FAIL)
+    set(success OFF)
+  endif ()
+  add_test(NAME "Tools.${name}"
+    COMMAND "${CMAKE_COMMAND}" "-DCOMMAND=${arg_COMMAND}" "-DEXPECT_SUCCESS=${success}"
+            "-DEXPECT_OUTPUT=${arg_OUTPUT}" "-DEXPECT_FILES=${files}"
+            -P "${CMAKE_CURRENT_SOURCE_DIR}/ExpectRun.cmake")
+  set_tests_properties("Tools.${name}" PROPERTIES
+    ENVIRONMENT "SPT_RENDER_WINDOW=osmesa;SPT_DATA_DIR=${SPT_DATA_DIR}"
+    FIXTURES_REQUIRED "${arg_FIXTURES}")
+endfunction ()
+
+# Every example scene, small, with the reference.
+file(GLOB _scenes "${CMAKE_SOURCE_DIR}/Examples/Scenes/*.json")
+foreach (scene IN LISTS _scenes)
+  get_filename_component(name "${scene}" NAME_WE)
+  spt_add_cli_test("RenderReference.${name}"
+    COMMAND $<TARGET_FILE:spt-render> "${scene}" --method reference --size 40x32
+            -o "${_work}/${name}.png" --raw "${_work}/${name}.vti"
+    OUTPUT "reference 40x32 in"
+    FILES "${_work}/${name}.png" "${_work}/${name}.vti")
+  set_tests_properties("Tools.RenderReference.${name}" PROPERTIES
+    FIXTURES_SETUP "raw-${name}")
+endforeach ()
+
+spt_add_cli_test(CompareWithItself
+  COMMAND $<TARGET_FILE:spt-compare> "${_work}/spx.vti" "${_work}/spx.vti"
+  OUTPUT "colour RMSE \\(R, G, B together\\): 0\n" FIXTURES raw-spx)
+spt_add_cli_test(CompareDifferentImages
+  COMMAND $<TARGET_FILE:spt-compare> "${_work}/spx.vti" "${_work}/post_small.vti"
+  OUTPUT "all pixels \\(1280 pixels\\)" FIXTURES raw-spx raw-post_small)
+spt_add_cli_test(CompareMaskRegion
+  COMMAND $<TARGET_FILE:spt-compare> "${_work}/spx.vti" "${_work}/post_small.vti"
+          --mask "${_work}/spx.vti"
+  OUTPUT "mask \\(" FIXTURES raw-spx raw-post_small)
+spt_add_cli_test(CompareMissingFile FAIL
+  COMMAND $<TARGET_FILE:spt-compare> "${_work}/spx.vti" "${_work}/nothing.vti"
+  OUTPUT "file not found: .*nothing.vti" FIXTURES raw-spx)
+spt_add_cli_test(RenderVTKProjectedTetrahedra
+  COMMAND $<TARGET_FILE:spt-render> "${CMAKE_SOURCE_DIR}/Examples/Scenes/spx.json"
+          --method vtk-pt --size 64x64 -o "${_work}/spx-pt.png" --raw "${_work}/spx-pt.vti"
+  FILES "${_work}/spx-pt.png" "${_work}/spx-pt.vti")
+
+# Bad input.
+add_executable(sptMakeBadInputs MakeBadInputs.cxx)
+target_link_libraries(sptMakeBadInputs PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
+vtk_module_autoinit(TARGETS sptMakeBadInputs MODULES VTK::IOXML)
+set(_bad "${CMAKE_CURRENT_BINARY_DIR}/bad")
+file(MAKE_DIRECTORY "${_bad}")
+add_test(NAME Tools.MakeBadInputs COMMAND sptMakeBadInputs "${_bad}")
+set_tests_properties(Tools.MakeBadInputs PROPERTIES FIXTURES_SETUP bad-inputs)
+
+spt_add_cli_test(BadInput.GoodControl
+  COMMAND $<TARGET_FILE:spt-render> "${_bad}/good.json" --method reference -o "${_bad}/good.png"
+  FILES "${_bad}/good.png" FIXTURES bad-inputs)
+foreach (case_and_message IN ITEMS
+    "missing-file|volumes\\[0\\]\\.file: file not found: .*no-such-file.vtu"
+    "missing-array|no point array named 'no-such-array'; the grid has: 's' \\(point\\)"
+    "empty|the grid has no cells"
+    "points-only|the grid has no cells"
+    "nan|no cell has finite scalars"
+    "text|array 'words' is not numeric"
+    "quadratic|unsupported cell type\\(s\\): vtkQuadraticTetra"
+    "malformed|not valid JSON"
+    "typo|volumes\\[0\\]\\.opacty: unknown key")
+  string(REPLACE "|" ";" parts "${case_and_message}")
+  list(GET parts 0 case)
+  list(GET parts 1 message)
+  spt_add_cli_test("BadInput.${case}" FAIL
+    COMMAND $<TARGET_FILE:spt-render> "${_bad}/${case}.json" --method reference
+            -o "${_bad}/${case}.png"
+    OUTPUT "${message}" FIXTURES bad-inputs)
+endforeach ()
+spt_add_cli_test(BadInput.MissingScene FAIL
+  COMMAND $<TARGET_FILE:spt-render> "${_bad}/no-such-scene.json" --method reference -o "${_bad}/x.png"
+  OUTPUT "cannot open scene file .*no-such-scene.json")
+spt_add_cli_test(BadInput.Usage FAIL
+  COMMAND $<TARGET_FILE:spt-render> "${_bad}/good.json" --method magic -o "${_bad}/x.png"
+  OUTPUT "--method must be reference, spt or vtk-pt")

@@ -3,6 +3,7 @@
 // volumes, tolerance). Tolerances are stated per test.
 #include "vtkStochasticReferenceRenderer.h"
 
+#include "vtkCallbackCommand.h"
 #include "vtkCamera.h"
 #include "vtkCellData.h"
 #include "vtkColorTransferFunction.h"
@@ -26,8 +27,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
+#include <vector>
 
 namespace
 {
@@ -351,6 +354,25 @@ TEST(ReferenceRenderer, BadInputIsAnErrorNotACrash)
   none->AddVolume(empty, "density", 0, -1, scene.Color, nullptr);
   none->Update();
   EXPECT_EQ(none->GetOutput()->GetPointData()->GetArray("RGBA"), nullptr);
+}
+
+TEST(ReferenceRenderer, ReportsProgressUpToCompletion)
+{
+  SpxScene scene;
+  ASSERT_TRUE(scene.Grid);
+  auto renderer = scene.Renderer();
+  renderer->AddVolume(scene.Grid, "density", 0, -1, scene.Color, nullptr);
+  std::vector<double> progress;
+  vtkNew<vtkCallbackCommand> observer;
+  observer->SetClientData(&progress);
+  observer->SetCallback([](vtkObject*, unsigned long, void* data, void* call) {
+    static_cast<std::vector<double>*>(data)->push_back(*static_cast<double*>(call));
+  });
+  renderer->AddObserver(vtkCommand::ProgressEvent, observer);
+  renderer->Update();
+  ASSERT_GE(progress.size(), 10u);
+  EXPECT_TRUE(std::is_sorted(progress.begin(), progress.end()));
+  EXPECT_DOUBLE_EQ(progress.back(), 1.0);
 }
 
 int main(int argc, char** argv)

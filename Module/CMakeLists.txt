@@ -6,8 +6,11 @@ vtk_module_add_module(SPT::StochasticModel
     sptImageMetrics.cxx
     sptTetrahedralMesh.cxx
     sptTransferFunction.cxx
+    sptTransferFunctionTable.cxx
   HEADERS
     sptImageMetrics.h
     sptOpticalModel.h
+    sptRandom.h
     sptTetrahedralMesh.h
-    sptTransferFunction.h)
+    sptTransferFunction.h
+    sptTransferFunctionTable.h)

@@ -52,20 +52,21 @@ inline Real transmittance(Real tau)
 /**
  * Optical depth of one ray segment of length L across which the scalar goes
  * linearly from sFront to sBack (SPT-MODEL section 3). cumulativeFront/Back are
- * the cumulative extinction S at the two scalars, sigmaFront the extinction at
- * sFront. Below relativeSwitch the difference quotient has lost its digits and
- * the limit L * sigma(sFront) takes over; the two agree to first order there,
- * so the switch is continuous up to O(ds * sigma').
+ * the cumulative extinction S at the two scalars, sigmaMiddle the extinction
+ * at the middle scalar (sFront + sBack) / 2. When |ds| is below switchWidth
+ * (a scalar width: the mapper uses a fraction of its table's span) the
+ * difference quotient has lost its digits and the limit L * sigma takes over;
+ * taken at the middle, the limit agrees with the quotient to O(ds^2), so the
+ * switch is continuous to that order.
  */
 template <typename Real>
 inline Real segmentOpticalDepth(Real length, Real sFront, Real sBack, Real cumulativeFront,
-  Real cumulativeBack, Real sigmaFront, Real relativeSwitch)
+  Real cumulativeBack, Real sigmaMiddle, Real switchWidth)
 {
   const Real ds = sBack - sFront;
-  const Real scale = std::max(std::abs(sFront), std::abs(sBack));
-  if (std::abs(ds) <= relativeSwitch * std::max(scale, Real(1e-30)))
+  if (std::abs(ds) <= switchWidth)
   {
-    return length * sigmaFront;
+    return length * sigmaMiddle;
   }
   return length * std::max((cumulativeBack - cumulativeFront) / ds, Real(0));
 }

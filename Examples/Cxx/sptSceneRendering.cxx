@@ -26,6 +26,8 @@
 #include "vtkUnstructuredGrid.h"
 #include "vtkVolumeProperty.h"
 #include "vtkVolume.h"
+#include "vtkVolumeCollection.h"
+#include "vtkActorCollection.h"
 #include "vtkWindowToImageFilter.h"
 
 #include <cstdio>
@@ -103,6 +105,50 @@ struct ErrorFlag
     static_cast<ErrorFlag*>(clientData)->Raised = true;
   }
 };
+
+/**
+ * The --raw image of the stochastic mapper, in float: the mean of the
+ * repetitions (premultiplied, alpha = coverage) over what lies behind. With
+ * no surfaces that is the exact background colour; with surfaces, the scene
+ * rendered again without the volumes (8-bit, so exact only for colours that
+ * are multiples of 1/255).
+ */
+bool ComposeStochasticImage(vtkRenderWindow* window, vtkRenderer* renderer, RenderedImage& image,
+  const double background[3], std::string& error)
+{
+  vtkNew<vtkImageData> mean;
+  vtkVolume* volume = vtkVolume::SafeDownCast(renderer->GetVolumes()->GetItemAsObject(0));
+  auto* mapper = volume ? vtkStochasticTetrahedraMapper::SafeDownCast(volume->GetMapper()) : nullptr;
+  if (!mapper || !mapper->GetEnsembleImage(mean))
+  {
+    error = "the stochastic mapper produced no ensemble image";
+    return false;
+  }
+  auto* behind = vtkFloatArray::SafeDownCast(image.RGBA->GetPointData()->GetScalars());
+  const bool surfaces = renderer->GetActors()->GetNumberOfItems() > 0;
+  if (surfaces)
+  {
+    for (int i = 0; i < renderer->GetVolumes()->GetNumberOfItems(); ++i)
+    {
+      vtkVolume::SafeDownCast(renderer->GetVolumes()->GetItemAsObject(i))->VisibilityOff();
+    }
+    window->Render();
+    window->GetRGBAPixelData(0, 0, window->GetSize()[0] - 1, window->GetSize()[1] - 1, 0, behind);
+  }
+  auto* particles = vtkFloatArray::SafeDownCast(mean->GetPointData()->GetScalars());
+  for (vtkIdType p = 0; p < behind->GetNumberOfTuples(); ++p)
+  {
+    float* out = behind->GetPointer(4 * p);
+    const float* in = particles->GetPointer(4 * p);
+    for (int c = 0; c < 3; ++c)
+    {
+      const double under = surfaces ? out[c] : background[c];
+      out[c] = static_cast<float>(in[c] + (1.0 - in[3]) * under);
+    }
+    out[3] = in[3];
+  }
+  return true;
+}
 
 bool RenderOnGPU(vtkStochasticScene* scene, const RenderOptions& options, RenderedImage& image,
   std::string& error)
@@ -218,6 +264,10 @@ bool RenderOnGPU(vtkStochasticScene* scene, const RenderOptions& options, Render
   image.RGBA = vtkSmartPointer<vtkImageData>::New();
   image.RGBA->SetExtent(0, width - 1, 0, height - 1, 0, 0);
   image.RGBA->GetPointData()->SetScalars(pixels);
+  if (options.Method == Method::Stochastic)
+  {
+    return ComposeStochasticImage(window, renderer, image, background, error);
+  }
   return true;
 }
 }

@@ -11,6 +11,12 @@ vtkStochasticTetrahedraMapper::vtkStochasticTetrahedraMapper() = default;
 vtkStochasticTetrahedraMapper::~vtkStochasticTetrahedraMapper() = default;
 
 //------------------------------------------------------------------------------
+bool vtkStochasticTetrahedraMapper::GetEnsembleImage(vtkImageData*)
+{
+  return false;
+}
+
+//------------------------------------------------------------------------------
 const char* vtkStochasticTetrahedraMapper::GetDepthModeName(int mode)
 {
   switch (mode)
@@ -38,4 +44,6 @@ void vtkStochasticTetrahedraMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ProgressiveRefinement: " << (this->ProgressiveRefinement ? "On" : "Off")
      << "\n";
   os << indent << "Seed: " << this->Seed << "\n";
+  os << indent << "ArrayComponent: " << this->ArrayComponent << "\n";
+  os << indent << "AccumulatedRepetitionCount: " << this->AccumulatedRepetitionCount << "\n";
 }

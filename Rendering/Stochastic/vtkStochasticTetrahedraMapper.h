@@ -28,6 +28,8 @@
 #include "sptRenderingStochasticModule.h" // For export macro
 #include "vtkUnstructuredGridVolumeMapper.h"
 
+class vtkImageData;
+
 class SPTRENDERINGSTOCHASTIC_EXPORT vtkStochasticTetrahedraMapper
   : public vtkUnstructuredGridVolumeMapper
 {
@@ -77,6 +79,22 @@ public:
   ///@}
 
   ///@{
+  /// Component of a vector array to show; -1 (the default) shows the magnitude.
+  vtkSetClampMacro(ArrayComponent, int, -1, VTK_INT_MAX);
+  vtkGetMacro(ArrayComponent, int);
+  ///@}
+
+  /**
+   * The last rendered ensemble mean as a float RGBA image of the renderer's
+   * viewport (point array "RGBA"): premultiplied particle colour, and alpha
+   * the coverage 1 - transmittance. Returns false before the first render.
+   */
+  virtual bool GetEnsembleImage(vtkImageData* image);
+
+  /// Repetitions in the last rendered image (progressive refinement adds up).
+  vtkGetMacro(AccumulatedRepetitionCount, int);
+
+  ///@{
   /// Seed of the counter-based random numbers; a fixed seed gives the same
   /// image run after run.
   vtkSetMacro(Seed, unsigned int);
@@ -92,6 +110,8 @@ protected:
   int MaximumRepetitionCount = 1024;
   bool ProgressiveRefinement = true;
   unsigned int Seed = 0;
+  int ArrayComponent = -1;
+  int AccumulatedRepetitionCount = 0;
 
 private:
   vtkStochasticTetrahedraMapper(const vtkStochasticTetrahedraMapper&) = delete;

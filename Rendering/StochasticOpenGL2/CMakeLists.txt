@@ -8,8 +8,35 @@ vtk_object_factory_configure(
   HEADER_FILE  factory_header
   EXPORT_MACRO SPTRENDERINGSTOCHASTICOPENGL2_EXPORT)
 
+# Shaders live in glsl/ and are embedded as C strings at build time.
+set(shader_files
+  glsl/sptEnsembleAccumulateFS.glsl
+  glsl/sptEnsembleCompositeFS.glsl
+  glsl/sptStochasticTetrahedraFS.glsl
+  glsl/sptStochasticTetrahedraVS.glsl)
+set(shader_sources)
+set(shader_headers)
+foreach (shader_file IN LISTS shader_files)
+  vtk_encode_string(
+    INPUT         "${shader_file}"
+    EXPORT_SYMBOL "SPTRENDERINGSTOCHASTICOPENGL2_NO_EXPORT"
+    EXPORT_HEADER "sptRenderingStochasticOpenGL2Module.h"
+    HEADER_OUTPUT header
+    SOURCE_OUTPUT source)
+  list(APPEND shader_sources "${source}")
+  list(APPEND shader_headers "${header}")
+endforeach ()
+
 vtk_module_add_module(SPT::RenderingStochasticOpenGL2
   CLASSES
     vtkOpenGLStochasticTetrahedraMapper
-  SOURCES         ${factory_source}
-  PRIVATE_HEADERS ${factory_header})
+  SOURCES
+    ${factory_source}
+    ${shader_sources}
+    sptCellBuffers.cxx
+    sptEnsembleBuffers.cxx
+  PRIVATE_HEADERS
+    ${factory_header}
+    ${shader_headers}
+    sptCellBuffers.h
+    sptEnsembleBuffers.h)

@@ -3,10 +3,20 @@
  * @brief   OpenGL2 implementation of vtkStochasticTetrahedraMapper.
  *
  * Returned by vtkStochasticTetrahedraMapper::New() through VTK's object
- * factory once SPT::RenderingStochasticOpenGL2 is loaded.
+ * factory once SPT::RenderingStochasticOpenGL2 is loaded. Render() runs the
+ * algorithm in the order it happens (design note: README, "The mapper"):
  *
- * @note This first version validates its input and reports that the GPU path
- * is not yet implemented; it draws nothing.
+ * 1. the input becomes tetrahedra and scalars (spt::BuildTetrahedralMesh,
+ *    cached until the input or the array selection changes);
+ * 2. the property becomes tables of S(s), sigma(s), c(s) (cached per property);
+ * 3. the scene's opaque depth is captured;
+ * 4. per repetition: every cell's back faces are rasterized, each fragment
+ *    intersects its own ray with its cell and becomes a particle or not
+ *    (sptStochasticTetrahedraFS.glsl), and the particles are added to a float sum;
+ * 5. the mean is blended over the scene.
+ *
+ * GL objects live in spt::CellBuffers and spt::EnsembleBuffers and are freed
+ * by ReleaseGraphicsResources().
  *
  * @sa vtkStochasticTetrahedraMapper
  */
@@ -15,6 +25,8 @@
 
 #include "sptRenderingStochasticOpenGL2Module.h" // For export macro
 #include "vtkStochasticTetrahedraMapper.h"
+
+#include <memory> // For the internals
 
 class SPTRENDERINGSTOCHASTICOPENGL2_EXPORT vtkOpenGLStochasticTetrahedraMapper
   : public vtkStochasticTetrahedraMapper
@@ -26,6 +38,7 @@ public:
 
   void Render(vtkRenderer* renderer, vtkVolume* volume) override;
   void ReleaseGraphicsResources(vtkWindow* window) override;
+  bool GetEnsembleImage(vtkImageData* image) override;
 
 protected:
   vtkOpenGLStochasticTetrahedraMapper();
@@ -34,6 +47,12 @@ protected:
 private:
   vtkOpenGLStochasticTetrahedraMapper(const vtkOpenGLStochasticTetrahedraMapper&) = delete;
   void operator=(const vtkOpenGLStochasticTetrahedraMapper&) = delete;
+
+  bool PrepareMesh();
+  bool PrepareTables(vtkVolume* volume);
+
+  struct Internals;
+  std::unique_ptr<Internals> Internal;
 };
 
 #endif

@@ -1,10 +1,12 @@
 // Unit tests of sptOpticalModel.h against closed forms (SPT-MODEL sections 2-5).
 #include "sptOpticalModel.h"
+#include "sptRandom.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <random>
+#include <vector>
 
 TEST(OpticalModel, ExtinctionMatchesVTKUnitDistance)
 {
@@ -48,7 +50,7 @@ TEST(OpticalModel, SegmentOpticalDepthOfConstantExtinction)
     for (double sBack : { 0.2, 0.5, 0.9, 0.5 + 1e-13 })
     {
       const double tau = spt::segmentOpticalDepth(
-        length, sFront, sBack, cumulative(sFront), cumulative(sBack), c, 1e-6);
+        length, sFront, sBack, cumulative(sFront), cumulative(sBack), c, 1e-6 * 0.7);
       EXPECT_NEAR(tau, length * c, 1e-12) << sFront << " -> " << sBack;
     }
   }
@@ -60,23 +62,23 @@ TEST(OpticalModel, SegmentOpticalDepthOfLinearExtinction)
   const double length = 2.0;
   const double sFront = 0.3, sBack = 0.8;
   const double tau = spt::segmentOpticalDepth(
-    length, sFront, sBack, 0.5 * sFront * sFront, 0.5 * sBack * sBack, sFront, 1e-6);
+    length, sFront, sBack, 0.5 * sFront * sFront, 0.5 * sBack * sBack, 0.5 * (sFront + sBack), 1e-6);
   EXPECT_NEAR(tau, length * 0.5 * (sFront + sBack), 1e-12);
 }
 
 TEST(OpticalModel, SmallScalarChangeSwitchesToTheLimitContinuously)
 {
-  // sigma(s) = s again; sweep ds through the switch at 1e-6 relative and check
-  // that tau never jumps by more than the first-order term L ds / 2.
-  const double length = 1.0, sFront = 0.5, relativeSwitch = 1e-6;
+  // sigma(s) = s again; sweep ds through the switch at width 1e-6 and check
+  // that tau never jumps by more than the rounding of the quotient.
+  const double length = 1.0, sFront = 0.5, switchWidth = 1e-6;
   double previous = -1.0;
   for (double ds = 1e-3; ds > 1e-14; ds *= 0.5)
   {
     const double sBack = sFront + ds;
     const double tau = spt::segmentOpticalDepth(length, sFront, sBack, 0.5 * sFront * sFront,
-      0.5 * sBack * sBack, sFront, relativeSwitch);
+      0.5 * sBack * sBack, sFront + 0.5 * ds, switchWidth);
     const double exact = length * (sFront + 0.5 * ds);
-    EXPECT_NEAR(tau, exact, 0.5 * length * ds + 1e-9) << "ds=" << ds;
+    EXPECT_NEAR(tau, exact, 1e-9) << "ds=" << ds;
     if (previous >= 0.0)
     {
       EXPECT_LE(std::abs(tau - previous), length * ds + 1e-9) << "jump at ds=" << ds;
@@ -135,4 +137,47 @@ TEST(OpticalModel, MeanExtinctionIsContinuousAcrossItsSwitch)
   const double above = spt::meanExtinctionOfLinearOpacity(a0 - 0.50001e-3 * transparency,
     a0 + 0.50001e-3 * transparency);
   EXPECT_NEAR(below, above, 1e-11);
+}
+
+TEST(Random, FragmentUniformsAreUniformAndIndependent)
+{
+  // 64 x 64 pixels x 16 cells: chi-square of 32 bins against uniform, and the
+  // correlation of neighbouring pixels, neighbouring cells and successive
+  // repetitions. Thresholds: chi-square 99.9 % quantile for 31 degrees of
+  // freedom (61.1); |correlation| < 5 / sqrt(n).
+  std::vector<int> bins(32, 0);
+  const int n = 64 * 64 * 16;
+  double sumPixel = 0.0, sumCell = 0.0, sumRepetition = 0.0, sum = 0.0, sumSquares = 0.0;
+  for (std::uint32_t cell = 0; cell < 16; ++cell)
+  {
+    for (std::uint32_t y = 0; y < 64; ++y)
+    {
+      for (std::uint32_t x = 0; x < 64; ++x)
+      {
+        const double u = spt::fragmentUniform(x, y, cell, 3, 7) - 0.5;
+        ASSERT_GE(u, -0.5);
+        ASSERT_LT(u, 0.5);
+        bins[int((u + 0.5) * 32)]++;
+        sum += u;
+        sumSquares += u * u;
+        sumPixel += u * (spt::fragmentUniform(x + 1, y, cell, 3, 7) - 0.5);
+        sumCell += u * (spt::fragmentUniform(x, y, cell + 1, 3, 7) - 0.5);
+        sumRepetition += u * (spt::fragmentUniform(x, y, cell, 4, 7) - 0.5);
+      }
+    }
+  }
+  double chiSquare = 0.0;
+  for (int count : bins)
+  {
+    const double expected = n / 32.0;
+    chiSquare += (count - expected) * (count - expected) / expected;
+  }
+  EXPECT_LT(chiSquare, 61.1);
+  const double variance = sumSquares / n;
+  EXPECT_NEAR(variance, 1.0 / 12.0, 0.002);
+  for (double correlation : { sumPixel, sumCell, sumRepetition })
+  {
+    EXPECT_LT(std::abs(correlation / n / variance), 5.0 / std::sqrt(double(n)));
+  }
+  EXPECT_NE(spt::fragmentUniform(1, 2, 3, 4, 5), spt::fragmentUniform(1, 2, 3, 4, 6));
 }

@@ -1,6 +1,7 @@
 // spt::TransferFunction reads piecewise-linear functions as VTK does and
 // integrates the extinction exactly.
 #include "sptTransferFunction.h"
+#include "sptTransferFunctionTable.h"
 
 #include "vtkColorTransferFunction.h"
 #include "vtkNew.h"
@@ -9,7 +10,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <random>
+#include <vector>
 
 namespace
 {
@@ -112,4 +116,58 @@ TEST(TransferFunction, RejectsWhatCannotBeRendered)
   EXPECT_NE(error.find("unit distance"), std::string::npos);
   EXPECT_FALSE(tf.Build({ { 0.0, NAN } }, { { 0.0, 1.0, 1.0, 1.0 } }, 1.0, true, error));
   EXPECT_NE(error.find("finite"), std::string::npos);
+}
+
+TEST(TransferFunctionTable, ExactDepthSamplesTheNearestParticle)
+{
+  // Opacity ramp over s in [0, 1], a segment with s going 0 -> 1 (and back):
+  // the sampled fraction w must follow P(w* <= x) = 1 - exp(-tau(0, x)),
+  // tested by Kolmogorov-Smirnov over 20000 fragments (fixed seed; 99.9 %
+  // critical value 1.95 / sqrt(n)). Particles must exist with probability
+  // 1 - exp(-tau_seg) (5 standard errors).
+  spt::TransferFunction tf;
+  std::string error;
+  ASSERT_TRUE(tf.Build({ { 0.0, 0.05 }, { 0.5, 0.0 }, { 0.6, 0.0 }, { 1.0, 0.9 } },
+    { { 0.0, 1.0, 1.0, 1.0 } }, 0.5, true, error));
+  const spt::TransferFunctionTable table = spt::BuildTransferFunctionTable(tf, 0.0, 1.0, 4096);
+  const double length = 0.8;
+  for (bool forward : { true, false })
+  {
+    const double sFront = forward ? 0.0 : 1.0, sBack = forward ? 1.0 : 0.0;
+    auto tauTo = [&](double x) { // exact optical depth from the front to fraction x
+      const double s = sFront + x * (sBack - sFront);
+      return length * (tf.CumulativeExtinction(s) - tf.CumulativeExtinction(sFront)) /
+        (sBack - sFront);
+    };
+    const double tauSegment = tauTo(1.0);
+    std::mt19937 random(4242);
+    std::uniform_real_distribution<double> uniform(0.0, 1.0);
+    std::vector<double> fractions;
+    const int n = 20000;
+    for (int i = 0; i < n; ++i)
+    {
+      double w;
+      if (spt::SampleParticleFraction(table, length, sFront, sBack, uniform(random), w))
+      {
+        fractions.push_back(w);
+      }
+    }
+    const double expected = 1.0 - std::exp(-tauSegment);
+    EXPECT_NEAR(double(fractions.size()) / n, expected, 5.0 * std::sqrt(expected * (1 - expected) / n));
+    std::sort(fractions.begin(), fractions.end());
+    double ks = 0.0;
+    for (std::size_t i = 0; i < fractions.size(); ++i)
+    {
+      const double cdf = (1.0 - std::exp(-tauTo(fractions[i]))) / expected;
+      ks = std::max({ ks, std::abs(cdf - double(i) / fractions.size()),
+        std::abs(cdf - double(i + 1) / fractions.size()) });
+    }
+    EXPECT_LT(ks, 1.95 / std::sqrt(double(fractions.size()))) << (forward ? "forward" : "backward");
+    // No particle lies where the opacity is zero (s in (0.5, 0.6)).
+    for (double w : fractions)
+    {
+      const double s = sFront + w * (sBack - sFront);
+      EXPECT_FALSE(s > 0.5 + 1e-3 && s < 0.6 - 1e-3) << "particle at s = " << s;
+    }
+  }
 }

@@ -1,0 +1,175 @@
+#include "sptTransferFunctionTable.h"
+
+#include "sptOpticalModel.h"
+#include "sptTransferFunction.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace spt
+{
+TransferFunctionTable BuildTransferFunctionTable(
+  const TransferFunction& tf, double low, double high, int size)
+{
+  TransferFunctionTable table;
+  table.Size = std::max(size, 2);
+  if (!(high > low))
+  {
+    const double pad = std::max(1e-6 * std::abs(low), 1e-12);
+    low -= pad;
+    high += pad;
+  }
+  table.ScalarMin = low;
+  table.ScalarMax = high;
+  table.Extinction.assign(4 * table.Size, 0.0f);
+  table.Color.assign(4 * table.Size, 1.0f);
+  const double origin = tf.CumulativeExtinction(low);
+  for (int i = 0; i < table.Size; ++i)
+  {
+    const double s = table.ScalarAt(i);
+    table.Extinction[4 * i + 0] = static_cast<float>(tf.CumulativeExtinction(s) - origin);
+    table.Extinction[4 * i + 1] = static_cast<float>(tf.Extinction(s));
+    const TransferFunction::Color color = tf.ColorAt(s);
+    for (int c = 0; c < 3; ++c)
+    {
+      table.Color[4 * i + c] = static_cast<float>(color[c]);
+    }
+  }
+  // Rounding to float must not make S decrease: the shader's inverse relies on it.
+  for (int i = 1; i < table.Size; ++i)
+  {
+    table.Extinction[4 * i] = std::max(table.Extinction[4 * i], table.Extinction[4 * (i - 1)]);
+  }
+  return table;
+}
+}
+
+namespace spt
+{
+namespace
+{
+/// Position of s in entries, clamped: entry index and fraction towards the next.
+void Locate(const TransferFunctionTable& table, double s, int& index, double& fraction)
+{
+  const double x = std::min(std::max((s - table.ScalarMin) / (table.ScalarMax - table.ScalarMin), 0.0), 1.0) *
+    (table.Size - 1);
+  index = std::min(static_cast<int>(std::floor(x)), table.Size - 2);
+  fraction = x - index;
+}
+
+double Entry(const TransferFunctionTable& table, int i, int channel)
+{
+  return table.Extinction[4 * i + channel];
+}
+}
+
+//------------------------------------------------------------------------------
+double TableCumulative(const TransferFunctionTable& table, double s)
+{
+  int i;
+  double f;
+  Locate(table, s, i, f);
+  return Entry(table, i, 0) + f * (Entry(table, i + 1, 0) - Entry(table, i, 0));
+}
+
+//------------------------------------------------------------------------------
+double TableExtinction(const TransferFunctionTable& table, double s)
+{
+  int i;
+  double f;
+  Locate(table, s, i, f);
+  return Entry(table, i, 1) + f * (Entry(table, i + 1, 1) - Entry(table, i, 1));
+}
+
+//------------------------------------------------------------------------------
+double TableInverseCumulative(const TransferFunctionTable& table, double target, bool increasing)
+{
+  const int last = table.Size - 1;
+  double entryScalar;
+  if (increasing)
+  {
+    // Smallest entry i with S[i] >= target, then back along [i-1, i].
+    int low = 0, high = last;
+    while (low < high)
+    {
+      const int middle = (low + high) / 2;
+      if (Entry(table, middle, 0) >= target)
+      {
+        high = middle;
+      }
+      else
+      {
+        low = middle + 1;
+      }
+    }
+    if (low == 0)
+    {
+      return table.ScalarMin;
+    }
+    const double s0 = Entry(table, low - 1, 0), s1 = Entry(table, low, 0);
+    const double f = s1 > s0 ? (target - s0) / (s1 - s0) : 1.0;
+    entryScalar = (low - 1) + std::min(std::max(f, 0.0), 1.0);
+  }
+  else
+  {
+    // Largest entry i with S[i] <= target, then on along [i, i+1].
+    int low = 0, high = last;
+    while (low < high)
+    {
+      const int middle = (low + high + 1) / 2;
+      if (Entry(table, middle, 0) <= target)
+      {
+        low = middle;
+      }
+      else
+      {
+        high = middle - 1;
+      }
+    }
+    if (low == last)
+    {
+      return table.ScalarMax;
+    }
+    const double s0 = Entry(table, low, 0), s1 = Entry(table, low + 1, 0);
+    const double f = s1 > s0 ? (target - s0) / (s1 - s0) : 0.0;
+    entryScalar = low + std::min(std::max(f, 0.0), 1.0);
+  }
+  return table.ScalarMin + (table.ScalarMax - table.ScalarMin) * entryScalar / last;
+}
+
+//------------------------------------------------------------------------------
+double LimitSwitchWidth(const TransferFunctionTable& table)
+{
+  return 1e-3 * (table.ScalarMax - table.ScalarMin) / (table.Size - 1);
+}
+
+//------------------------------------------------------------------------------
+bool SampleParticleFraction(const TransferFunctionTable& table, double length, double sFront,
+  double sBack, double u, double& w)
+{
+  const double cumulativeFront = TableCumulative(table, sFront);
+  const double cumulativeBack = TableCumulative(table, sBack);
+  const double sigmaMiddle = TableExtinction(table, 0.5 * (sFront + sBack));
+  const double switchWidth = LimitSwitchWidth(table);
+  const double tauSegment = segmentOpticalDepth(
+    length, sFront, sBack, cumulativeFront, cumulativeBack, sigmaMiddle, switchWidth);
+  const double tauStar = exponentialSample(u);
+  if (!(tauStar < tauSegment))
+  {
+    return false;
+  }
+  const double ds = sBack - sFront;
+  if (std::abs(ds) <= switchWidth)
+  {
+    w = tauStar / tauSegment;
+  }
+  else
+  {
+    const double target = cumulativeFront + tauStar * ds / length;
+    const double sStar = TableInverseCumulative(table, target, ds > 0.0);
+    w = (sStar - sFront) / ds;
+  }
+  w = std::min(std::max(w, 0.0), 1.0);
+  return true;
+}
+}

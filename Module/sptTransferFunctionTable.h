@@ -1,0 +1,75 @@
+/**
+ * @file sptTransferFunctionTable.h
+ * @brief The per-transfer-function tables the GPU samples: cumulative
+ *        extinction S(s), extinction sigma(s) and colour c(s) at Size evenly
+ *        spaced scalars over [ScalarMin, ScalarMax] (SPT-MODEL sections 3-4).
+ *
+ * S is exact at every entry (spt::TransferFunction::CumulativeExtinction) and
+ * stored relative to S(ScalarMin), so float keeps its digits where the data
+ * is. Between entries the shader interpolates linearly, and inverts that same
+ * piecewise-linear S when it samples a particle's depth.
+ */
+#ifndef sptTransferFunctionTable_h
+#define sptTransferFunctionTable_h
+
+#include "sptStochasticModelModule.h" // For export macro
+
+#include <vector>
+
+namespace spt
+{
+class TransferFunction;
+
+struct TransferFunctionTable
+{
+  double ScalarMin = 0.0, ScalarMax = 1.0;
+  int Size = 0;
+  std::vector<float> Extinction; ///< Size x 4: S(s_i) - S(min), sigma(s_i), 0, 0
+  std::vector<float> Color;      ///< Size x 4: r, g, b, 1
+
+  /// Scalar of entry i.
+  double ScalarAt(int i) const
+  {
+    return this->ScalarMin + (this->ScalarMax - this->ScalarMin) * i / (this->Size - 1);
+  }
+};
+
+///@{
+/**
+ * The table as the shader reads it (sptStochasticTetrahedraFS.glsl mirrors
+ * these line for line): S and sigma interpolated linearly between entries,
+ * scalars clamped to the table's range.
+ */
+SPTSTOCHASTICMODEL_EXPORT double TableCumulative(const TransferFunctionTable& table, double s);
+SPTSTOCHASTICMODEL_EXPORT double TableExtinction(const TransferFunctionTable& table, double s);
+///@}
+
+/**
+ * Inverse of the table's S: the scalar where S reaches target first when
+ * walking the scalars upwards (increasing) or downwards; in flat stretches
+ * (zero opacity) that is the stretch's near end, seen along the ray.
+ */
+SPTSTOCHASTICMODEL_EXPORT double TableInverseCumulative(
+  const TransferFunctionTable& table, double target, bool increasing);
+
+/// Scalar width below which a segment uses the small-ds limit (SPT-MODEL section 5).
+SPTSTOCHASTICMODEL_EXPORT double LimitSwitchWidth(const TransferFunctionTable& table);
+
+/**
+ * The stochastic rule for one fragment (SPT-MODEL section 4): a segment of
+ * length L whose scalar goes from sFront to sBack gets a particle iff
+ * tau* = -ln(1 - u) < tau_seg; then w in [0, 1] is where it lies (fraction of
+ * the segment from the front). Returns false when there is no particle.
+ */
+SPTSTOCHASTICMODEL_EXPORT bool SampleParticleFraction(const TransferFunctionTable& table,
+  double length, double sFront, double sBack, double u, double& w);
+
+/**
+ * Tabulates tf over the scalar range [low, high] (the data's range). A zero
+ * range is widened a little around the value so the table stays well formed.
+ */
+SPTSTOCHASTICMODEL_EXPORT TransferFunctionTable BuildTransferFunctionTable(
+  const TransferFunction& tf, double low, double high, int size);
+}
+
+#endif

@@ -1,0 +1,280 @@
+//VTK::System::Dec
+//VTK::Output::Dec
+// Stochastic projected tetrahedra, fragment stage: one fragment per cell and
+// pixel. It intersects the pixel's ray with its tetrahedron, clips the segment
+// to the near plane and to the opaque scene, and applies the stochastic rule
+// of SPT-MODEL section 4: a particle exists iff tau* = -ln(1 - u) < tau_seg,
+// and lies at the depth selected by SPT_DEPTH_MODE. The functions mirror
+// Module/sptOpticalModel.h, sptRandom.h and sptTransferFunctionTable.cxx
+// line for line, with the same names.
+//SPT::Defines
+
+uniform samplerBuffer cells;        // 4 texels per cell: vertex xyz (model, shifted), scalar
+uniform sampler2D opaqueDepth;      // the scene's depth under this viewport
+uniform sampler1D extinctionTable;  // per entry: S(s) - S(min), sigma(s)
+uniform sampler1D colorTable;       // per entry: r, g, b
+uniform mat4 modelToEye;
+uniform mat4 eyeToClip;
+uniform mat4 clipToEye;
+uniform vec2 viewportSize;
+uniform float nearDistance;
+uniform float tableMin;
+uniform float tableSpan;
+uniform int tableSize;
+uniform float switchWidth;
+uniform int cellOffset;
+uniform int repetition;
+uniform int seed;
+
+in vec3 eyePosition;
+
+// ---- sptRandom.h --------------------------------------------------------
+uvec4 hashPCG4D(uvec4 v)
+{
+  v = v * 1664525u + 1013904223u;
+  v.x += v.y * v.w;
+  v.y += v.z * v.x;
+  v.z += v.x * v.y;
+  v.w += v.y * v.z;
+  v ^= v >> 16u;
+  v.x += v.y * v.w;
+  v.y += v.z * v.x;
+  v.z += v.x * v.y;
+  v.w += v.y * v.z;
+  return v;
+}
+
+float uniformFromHash(uint word)
+{
+  return float(word >> 8u) * (1.0 / 16777216.0);
+}
+
+float fragmentUniform(uint pixelX, uint pixelY, uint cell, uint rep, uint seedValue)
+{
+  return uniformFromHash(hashPCG4D(uvec4(pixelX, pixelY, cell, rep ^ (seedValue * 0x9E3779B9u))).x);
+}
+
+// ---- sptOpticalModel.h --------------------------------------------------
+float exponentialSample(float u)
+{
+  return -log(1.0 - u);
+}
+
+float segmentOpticalDepth(float len, float sFront, float sBack, float cumulativeFront,
+  float cumulativeBack, float sigmaMiddle, float width)
+{
+  float ds = sBack - sFront;
+  if (abs(ds) <= width)
+  {
+    return len * sigmaMiddle;
+  }
+  return len * max((cumulativeBack - cumulativeFront) / ds, 0.0);
+}
+
+// ---- sptTransferFunctionTable.cxx ---------------------------------------
+void locate(float s, out int index, out float fraction)
+{
+  float x = clamp((s - tableMin) / tableSpan, 0.0, 1.0) * float(tableSize - 1);
+  index = min(int(floor(x)), tableSize - 2);
+  fraction = x - float(index);
+}
+
+float entryCumulative(int i)
+{
+  return texelFetch(extinctionTable, i, 0).r;
+}
+
+float tableCumulative(float s)
+{
+  int i;
+  float f;
+  locate(s, i, f);
+  return mix(entryCumulative(i), entryCumulative(i + 1), f);
+}
+
+float tableExtinction(float s)
+{
+  int i;
+  float f;
+  locate(s, i, f);
+  return mix(texelFetch(extinctionTable, i, 0).g, texelFetch(extinctionTable, i + 1, 0).g, f);
+}
+
+float tableInverseCumulative(float target, bool increasing)
+{
+  int last = tableSize - 1;
+  float entryScalar;
+  if (increasing)
+  {
+    int low = 0;
+    int high = last;
+    while (low < high)
+    {
+      int middle = (low + high) / 2;
+      if (entryCumulative(middle) >= target)
+      {
+        high = middle;
+      }
+      else
+      {
+        low = middle + 1;
+      }
+    }
+    if (low == 0)
+    {
+      return tableMin;
+    }
+    float s0 = entryCumulative(low - 1);
+    float s1 = entryCumulative(low);
+    float f = s1 > s0 ? (target - s0) / (s1 - s0) : 1.0;
+    entryScalar = float(low - 1) + clamp(f, 0.0, 1.0);
+  }
+  else
+  {
+    int low = 0;
+    int high = last;
+    while (low < high)
+    {
+      int middle = (low + high + 1) / 2;
+      if (entryCumulative(middle) <= target)
+      {
+        low = middle;
+      }
+      else
+      {
+        high = middle - 1;
+      }
+    }
+    if (low == last)
+    {
+      return tableMin + tableSpan;
+    }
+    float s0 = entryCumulative(low);
+    float s1 = entryCumulative(low + 1);
+    float f = s1 > s0 ? (target - s0) / (s1 - s0) : 0.0;
+    entryScalar = float(low) + clamp(f, 0.0, 1.0);
+  }
+  return tableMin + tableSpan * entryScalar / float(last);
+}
+
+vec3 tableColor(float s)
+{
+  int i;
+  float f;
+  locate(s, i, f);
+  return mix(texelFetch(colorTable, i, 0).rgb, texelFetch(colorTable, i + 1, 0).rgb, f);
+}
+
+// ---- the fragment ---------------------------------------------------------
+void main()
+{
+  int cell = gl_PrimitiveID / 4 + cellOffset;
+  vec3 p[4];
+  float s[4];
+  for (int k = 0; k < 4; ++k)
+  {
+    vec4 texel = texelFetch(cells, 4 * cell + k);
+    vec4 eye = modelToEye * vec4(texel.xyz, 1.0);
+    p[k] = eye.xyz / eye.w;
+    s[k] = texel.w;
+  }
+
+#ifdef SPT_PARALLEL_PROJECTION
+  vec3 origin = vec3(eyePosition.xy, 0.0);
+  vec3 direction = vec3(0.0, 0.0, -1.0);
+  float tNear = nearDistance;
+#else
+  vec3 origin = vec3(0.0);
+  vec3 direction = normalize(eyePosition);
+  float tNear = nearDistance / max(-direction.z, 1e-20);
+#endif
+
+  // The segment: clip the ray by the four inward face planes; the
+  // barycentric coordinate of vertex k is its face plane's distance, scaled.
+  float tIn = tNear;
+  float tOut = 3.0e38;
+  vec4 weightAtOrigin;
+  vec4 weightRate;
+  for (int k = 0; k < 4; ++k)
+  {
+    vec3 a = p[(k + 1) % 4];
+    vec3 n = cross(p[(k + 2) % 4] - a, p[(k + 3) % 4] - a);
+    float height = dot(n, p[k] - a);
+    n /= height; // now dot(n, x - a) is vertex k's barycentric coordinate
+    float inside = dot(n, origin - a);
+    float rate = dot(n, direction);
+    weightAtOrigin[k] = inside;
+    weightRate[k] = rate;
+    if (rate > 0.0)
+    {
+      tIn = max(tIn, -inside / rate);
+    }
+    else if (rate < 0.0)
+    {
+      tOut = min(tOut, -inside / rate);
+    }
+    else if (inside < 0.0)
+    {
+      discard;
+    }
+  }
+
+  // The opaque scene ends the segment.
+  vec2 pixel = gl_FragCoord.xy;
+  float depth = texelFetch(opaqueDepth, ivec2(pixel), 0).r;
+  vec4 opaqueEye = clipToEye * vec4(2.0 * pixel / viewportSize - 1.0, 2.0 * depth - 1.0, 1.0);
+  float opaqueZ = opaqueEye.z / opaqueEye.w;
+#ifdef SPT_PARALLEL_PROJECTION
+  tOut = min(tOut, -opaqueZ);
+#else
+  tOut = min(tOut, opaqueZ / direction.z);
+#endif
+  if (!(tOut > tIn))
+  {
+    discard;
+  }
+
+  vec4 weightIn = weightAtOrigin + tIn * weightRate;
+  vec4 weightOut = weightAtOrigin + tOut * weightRate;
+  float sFront = dot(weightIn, vec4(s[0], s[1], s[2], s[3]));
+  float sBack = dot(weightOut, vec4(s[0], s[1], s[2], s[3]));
+  float len = tOut - tIn;
+
+  float cumulativeFront = tableCumulative(sFront);
+  float cumulativeBack = tableCumulative(sBack);
+  float sigmaMiddle = tableExtinction(0.5 * (sFront + sBack));
+  float tauSegment = segmentOpticalDepth(
+    len, sFront, sBack, cumulativeFront, cumulativeBack, sigmaMiddle, switchWidth);
+  float u = fragmentUniform(uint(pixel.x), uint(pixel.y), uint(cell), uint(repetition), uint(seed));
+  float tauStar = exponentialSample(u);
+  if (!(tauStar < tauSegment))
+  {
+    discard;
+  }
+
+#if SPT_DEPTH_MODE == 0
+  float ds = sBack - sFront;
+  float w;
+  if (abs(ds) <= switchWidth)
+  {
+    w = tauStar / tauSegment;
+  }
+  else
+  {
+    float target = cumulativeFront + tauStar * ds / len;
+    w = (tableInverseCumulative(target, ds > 0.0) - sFront) / ds;
+  }
+  w = clamp(w, 0.0, 1.0);
+#elif SPT_DEPTH_MODE == 1
+  float w = 0.0;
+#elif SPT_DEPTH_MODE == 2
+  float w = 0.5;
+#else
+  float w = 1.0;
+#endif
+
+  float sParticle = mix(sFront, sBack, w);
+  vec4 clip = eyeToClip * vec4(origin + (tIn + w * len) * direction, 1.0);
+  gl_FragDepth = clamp(0.5 * clip.z / clip.w + 0.5, 0.0, 1.0);
+  gl_FragData[0] = vec4(tableColor(sParticle), 1.0);
+}

@@ -1,0 +1,122 @@
+#include "sptCellBuffers.h"
+
+#include "sptTetrahedralMesh.h"
+
+#include "vtkOpenGLBufferObject.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLVertexArrayObject.h"
+#include "vtkShaderProgram.h"
+#include "vtkTextureObject.h"
+#include "vtk_glew.h"
+
+#include <vector>
+
+namespace spt
+{
+CellBuffers::CellBuffers() = default;
+CellBuffers::~CellBuffers() = default;
+
+//------------------------------------------------------------------------------
+bool CellBuffers::Upload(
+  vtkOpenGLRenderWindow* window, const TetrahedralMesh& mesh, const double shift[3])
+{
+  const vtkIdType points = static_cast<vtkIdType>(mesh.Points.size() / 3);
+  const vtkIdType cells = mesh.GetNumberOfTetrahedra();
+  std::vector<float> vertices(3 * points);
+  for (vtkIdType p = 0; p < points; ++p)
+  {
+    for (int i = 0; i < 3; ++i)
+    {
+      vertices[3 * p + i] = static_cast<float>(mesh.Points[3 * p + i] - shift[i]);
+    }
+  }
+  // Four triangles per cell, one per face, in cell order: gl_PrimitiveID / 4
+  // is the cell. The winding does not matter; the shader clips by planes.
+  std::vector<unsigned int> indices(12 * cells);
+  std::vector<float> cellData(16 * cells);
+  static const int faces[4][3] = { { 1, 2, 3 }, { 0, 3, 2 }, { 0, 1, 3 }, { 0, 2, 1 } };
+  for (vtkIdType c = 0; c < cells; ++c)
+  {
+    const vtkIdType* ids = &mesh.Tetrahedra[4 * c];
+    for (int f = 0; f < 4; ++f)
+    {
+      for (int v = 0; v < 3; ++v)
+      {
+        indices[12 * c + 3 * f + v] = static_cast<unsigned int>(ids[faces[f][v]]);
+      }
+    }
+    for (int v = 0; v < 4; ++v)
+    {
+      for (int i = 0; i < 3; ++i)
+      {
+        cellData[16 * c + 4 * v + i] = vertices[3 * ids[v] + i];
+      }
+      cellData[16 * c + 4 * v + 3] =
+        static_cast<float>(mesh.CellScalars ? mesh.Scalars[c] : mesh.Scalars[ids[v]]);
+    }
+  }
+  if (!this->Vertices->Upload(vertices, vtkOpenGLBufferObject::ArrayBuffer) ||
+    !this->Indices->Upload(indices, vtkOpenGLBufferObject::ElementArrayBuffer) ||
+    !this->CellData->Upload(cellData, vtkOpenGLBufferObject::TextureBuffer))
+  {
+    return false;
+  }
+  this->CellTexture->SetContext(window);
+  this->CellTexture->ReleaseGraphicsResources(window);
+  if (!this->CellTexture->CreateTextureBuffer(
+        static_cast<unsigned int>(4 * cells), 4, VTK_FLOAT, this->CellData))
+  {
+    return false;
+  }
+  this->BoundProgram = nullptr;
+  this->NumberOfCells = cells;
+  this->Bytes = sizeof(float) * (vertices.size() + cellData.size()) +
+    sizeof(unsigned int) * indices.size();
+  return true;
+}
+
+//------------------------------------------------------------------------------
+int CellBuffers::Bind(vtkShaderProgram* program)
+{
+  this->VertexArray->Bind();
+  if (this->BoundProgram != program)
+  {
+    this->VertexArray->ReleaseGraphicsResources();
+    this->VertexArray->Bind();
+    this->VertexArray->AddAttributeArray(
+      program, this->Vertices, "vertexMC", 0, 3 * sizeof(float), VTK_FLOAT, 3, false);
+    this->BoundProgram = program;
+  }
+  this->Indices->Bind();
+  this->CellTexture->Activate();
+  return this->CellTexture->GetTextureUnit();
+}
+
+//------------------------------------------------------------------------------
+void CellBuffers::Draw()
+{
+  glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(12 * this->NumberOfCells), GL_UNSIGNED_INT,
+    nullptr);
+}
+
+//------------------------------------------------------------------------------
+void CellBuffers::Release()
+{
+  this->CellTexture->Deactivate();
+  this->Indices->Release();
+  this->VertexArray->Release();
+}
+
+//------------------------------------------------------------------------------
+void CellBuffers::ReleaseGraphicsResources(vtkWindow* window)
+{
+  this->Vertices->ReleaseGraphicsResources();
+  this->Indices->ReleaseGraphicsResources();
+  this->CellData->ReleaseGraphicsResources();
+  this->CellTexture->ReleaseGraphicsResources(window);
+  this->VertexArray->ReleaseGraphicsResources();
+  this->BoundProgram = nullptr;
+  this->NumberOfCells = 0;
+  this->Bytes = 0;
+}
+}

@@ -1,0 +1,256 @@
+#include "sptEnsembleBuffers.h"
+
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
+#include "vtkOpenGLFramebufferObject.h"
+#include "vtkOpenGLQuadHelper.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLShaderCache.h"
+#include "vtkOpenGLState.h"
+#include "vtkPixelBufferObject.h"
+#include "vtkPointData.h"
+#include "vtkShaderProgram.h"
+#include "vtkTextureObject.h"
+#include "vtk_glew.h"
+
+#include "sptEnsembleAccumulateFS.h"
+#include "sptEnsembleCompositeFS.h"
+
+namespace spt
+{
+EnsembleBuffers::EnsembleBuffers() = default;
+EnsembleBuffers::~EnsembleBuffers() = default;
+
+namespace
+{
+bool AllocateFloatRGBA(vtkTextureObject* texture, vtkOpenGLRenderWindow* window, int w, int h)
+{
+  texture->SetContext(window);
+  texture->SetInternalFormat(GL_RGBA32F);
+  texture->SetFormat(GL_RGBA);
+  texture->SetDataType(GL_FLOAT);
+  texture->SetMinificationFilter(vtkTextureObject::Nearest);
+  texture->SetMagnificationFilter(vtkTextureObject::Nearest);
+  return texture->Allocate2D(w, h, 4, VTK_FLOAT);
+}
+
+bool AllocateDepth(vtkTextureObject* texture, vtkOpenGLRenderWindow* window, int w, int h, int format)
+{
+  texture->SetContext(window);
+  texture->SetMinificationFilter(vtkTextureObject::Nearest);
+  texture->SetMagnificationFilter(vtkTextureObject::Nearest);
+  return texture->AllocateDepth(w, h, format);
+}
+}
+
+//------------------------------------------------------------------------------
+bool EnsembleBuffers::Resize(vtkOpenGLRenderWindow* window, int width, int height)
+{
+  if (window == this->Window && width == this->Size[0] && height == this->Size[1])
+  {
+    return true;
+  }
+  if (this->Window && this->Window != window)
+  {
+    this->ReleaseGraphicsResources(this->Window);
+  }
+  this->Window = window;
+  this->Size[0] = width;
+  this->Size[1] = height;
+  for (vtkTextureObject* texture : { this->OpaqueDepth.GetPointer(), this->ParticleColor.GetPointer(),
+         this->ParticleDepth.GetPointer(), this->Sum.GetPointer() })
+  {
+    texture->ReleaseGraphicsResources(window);
+  }
+  // The opaque depth is copied from VTK's framebuffer, whose depth (VTK 9.1)
+  // is 32-bit fixed point; glCopyTexSubImage2D needs the same format.
+  if (!AllocateDepth(this->OpaqueDepth, window, width, height, vtkTextureObject::Fixed32) ||
+    !AllocateFloatRGBA(this->ParticleColor, window, width, height) ||
+    !AllocateDepth(this->ParticleDepth, window, width, height, vtkTextureObject::Float32) ||
+    !AllocateFloatRGBA(this->Sum, window, width, height))
+  {
+    return false;
+  }
+  vtkOpenGLState* state = window->GetState();
+  state->PushFramebufferBindings();
+  this->ParticleFramebuffer->SetContext(window);
+  this->ParticleFramebuffer->Bind();
+  this->ParticleFramebuffer->AddColorAttachment(0, this->ParticleColor);
+  this->ParticleFramebuffer->AddDepthAttachment(this->ParticleDepth);
+  this->ParticleFramebuffer->ActivateDrawBuffers(1);
+  this->OpaqueFramebuffer->SetContext(window);
+  this->OpaqueFramebuffer->Bind();
+  this->OpaqueFramebuffer->AddDepthAttachment(this->OpaqueDepth);
+  this->SumFramebuffer->SetContext(window);
+  this->SumFramebuffer->Bind();
+  this->SumFramebuffer->AddColorAttachment(0, this->Sum);
+  this->SumFramebuffer->ActivateDrawBuffers(1);
+  const bool complete = this->ParticleFramebuffer->CheckFrameBufferStatus(GL_FRAMEBUFFER) != 0;
+  state->PopFramebufferBindings();
+  return complete;
+}
+
+//------------------------------------------------------------------------------
+void EnsembleBuffers::CaptureOpaqueDepth(int x, int y)
+{
+  // A blit, not glCopyTexSubImage2D: VTK's framebuffer may be multisampled,
+  // and a depth blit resolves it (same format, nearest filter).
+  vtkOpenGLState* state = this->Window->GetState();
+  state->PushDrawFramebufferBinding();
+  this->OpaqueFramebuffer->Bind(GL_DRAW_FRAMEBUFFER);
+  const int source[4] = { x, x + this->Size[0], y, y + this->Size[1] };
+  const int target[4] = { 0, this->Size[0], 0, this->Size[1] };
+  vtkOpenGLFramebufferObject::Blit(source, target, GL_DEPTH_BUFFER_BIT, GL_NEAREST);
+  state->PopDrawFramebufferBinding();
+}
+
+//------------------------------------------------------------------------------
+void EnsembleBuffers::ClearSum()
+{
+  vtkOpenGLState* state = this->Window->GetState();
+  state->PushFramebufferBindings();
+  this->SumFramebuffer->Bind();
+  this->SumFramebuffer->ActivateDrawBuffers(1);
+  state->vtkglViewport(0, 0, this->Size[0], this->Size[1]);
+  state->vtkglScissor(0, 0, this->Size[0], this->Size[1]);
+  state->vtkglClearColor(0.0, 0.0, 0.0, 0.0);
+  state->vtkglClear(GL_COLOR_BUFFER_BIT);
+  state->PopFramebufferBindings();
+}
+
+//------------------------------------------------------------------------------
+void EnsembleBuffers::BeginRepetition()
+{
+  vtkOpenGLState* state = this->Window->GetState();
+  state->PushFramebufferBindings();
+  this->ParticleFramebuffer->Bind();
+  this->ParticleFramebuffer->ActivateDrawBuffers(1);
+  state->vtkglViewport(0, 0, this->Size[0], this->Size[1]);
+  state->vtkglScissor(0, 0, this->Size[0], this->Size[1]);
+  state->vtkglClearColor(0.0, 0.0, 0.0, 0.0);
+  state->vtkglClearDepth(1.0);
+  state->vtkglDepthMask(GL_TRUE);
+  state->vtkglColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  state->vtkglClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  // The nearest particle wins; particles are opaque.
+  state->vtkglEnable(GL_DEPTH_TEST);
+  state->vtkglDepthFunc(GL_LESS);
+  state->vtkglDisable(GL_BLEND);
+  state->vtkglDisable(GL_CULL_FACE);
+}
+
+//------------------------------------------------------------------------------
+void EnsembleBuffers::EndRepetition()
+{
+  vtkOpenGLState* state = this->Window->GetState();
+  this->SumFramebuffer->Bind();
+  this->SumFramebuffer->ActivateDrawBuffers(1);
+  state->vtkglDisable(GL_DEPTH_TEST);
+  state->vtkglDepthMask(GL_FALSE);
+  state->vtkglEnable(GL_BLEND);
+  state->vtkglBlendFuncSeparate(GL_ONE, GL_ONE, GL_ONE, GL_ONE);
+  if (!this->Accumulate)
+  {
+    this->Accumulate.reset(
+      new vtkOpenGLQuadHelper(this->Window, nullptr, sptEnsembleAccumulateFS, ""));
+  }
+  else
+  {
+    this->Window->GetShaderCache()->ReadyShaderProgram(this->Accumulate->Program);
+  }
+  this->ParticleColor->Activate();
+  this->Accumulate->Program->SetUniformi("particles", this->ParticleColor->GetTextureUnit());
+  this->Accumulate->Render();
+  this->ParticleColor->Deactivate();
+  state->PopFramebufferBindings();
+}
+
+//------------------------------------------------------------------------------
+void EnsembleBuffers::Composite(int x, int y, float inverseCount)
+{
+  vtkOpenGLState* state = this->Window->GetState();
+  state->vtkglViewport(x, y, this->Size[0], this->Size[1]);
+  state->vtkglScissor(x, y, this->Size[0], this->Size[1]);
+  state->vtkglDisable(GL_DEPTH_TEST);
+  state->vtkglDepthMask(GL_FALSE);
+  state->vtkglEnable(GL_BLEND);
+  // Premultiplied "over": the mean particle colour already carries its coverage.
+  state->vtkglBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  if (!this->Over)
+  {
+    this->Over.reset(new vtkOpenGLQuadHelper(this->Window, nullptr, sptEnsembleCompositeFS, ""));
+  }
+  else
+  {
+    this->Window->GetShaderCache()->ReadyShaderProgram(this->Over->Program);
+  }
+  this->Sum->Activate();
+  this->Over->Program->SetUniformi("ensembleSum", this->Sum->GetTextureUnit());
+  this->Over->Program->SetUniformf("inverseCount", inverseCount);
+  this->Over->Render();
+  this->Sum->Deactivate();
+  state->vtkglDepthMask(GL_TRUE);
+}
+
+//------------------------------------------------------------------------------
+bool EnsembleBuffers::DownloadMean(vtkImageData* image, float inverseCount)
+{
+  if (!this->Window || this->Size[0] == 0)
+  {
+    return false;
+  }
+  vtkPixelBufferObject* pixels = this->Sum->Download();
+  if (!pixels)
+  {
+    return false;
+  }
+  const vtkIdType count = vtkIdType(this->Size[0]) * this->Size[1];
+  vtkNew<vtkFloatArray> rgba;
+  rgba->SetName("RGBA");
+  rgba->SetNumberOfComponents(4);
+  rgba->SetNumberOfTuples(count);
+  unsigned int dims[2] = { static_cast<unsigned int>(this->Size[0]),
+    static_cast<unsigned int>(this->Size[1]) };
+  vtkIdType increments[2] = { 0, 0 };
+  pixels->Download2D(VTK_FLOAT, rgba->GetPointer(0), dims, 4, increments);
+  pixels->Delete();
+  for (vtkIdType i = 0; i < 4 * count; ++i)
+  {
+    rgba->GetPointer(0)[i] *= inverseCount;
+  }
+  image->SetExtent(0, this->Size[0] - 1, 0, this->Size[1] - 1, 0, 0);
+  image->GetPointData()->SetScalars(rgba);
+  return true;
+}
+
+//------------------------------------------------------------------------------
+std::size_t EnsembleBuffers::GetGPUBytes() const
+{
+  // Two depth (4 B) and two RGBA32F (16 B) textures per pixel.
+  return std::size_t(this->Size[0]) * this->Size[1] * (2 * 4 + 2 * 16);
+}
+
+//------------------------------------------------------------------------------
+void EnsembleBuffers::ReleaseGraphicsResources(vtkWindow* window)
+{
+  this->OpaqueDepth->ReleaseGraphicsResources(window);
+  this->ParticleColor->ReleaseGraphicsResources(window);
+  this->ParticleDepth->ReleaseGraphicsResources(window);
+  this->Sum->ReleaseGraphicsResources(window);
+  this->ParticleFramebuffer->ReleaseGraphicsResources(window);
+  this->SumFramebuffer->ReleaseGraphicsResources(window);
+  this->OpaqueFramebuffer->ReleaseGraphicsResources(window);
+  if (this->Accumulate)
+  {
+    this->Accumulate->ReleaseGraphicsResources(window);
+  }
+  if (this->Over)
+  {
+    this->Over->ReleaseGraphicsResources(window);
+  }
+  this->Accumulate.reset();
+  this->Over.reset();
+  this->Window = nullptr;
+  this->Size[0] = this->Size[1] = 0;
+}
+}

@@ -1,0 +1,68 @@
+/**
+ * @file sptEnsembleBuffers.h
+ * @brief The stochastic ensemble on the GPU: the scene's opaque depth, the
+ *        per-repetition particle buffer (colour + depth test), the float sum
+ *        of all repetitions, and the passes between them.
+ *
+ * Per repetition: BeginRepetition() clears the particle buffer, the caller
+ * draws every cell, EndRepetition() adds the particles to the sum (float,
+ * never 8-bit). Composite() blends sum / count over the scene.
+ */
+#ifndef sptEnsembleBuffers_h
+#define sptEnsembleBuffers_h
+
+#include "vtkNew.h"
+
+#include <memory>
+
+class vtkImageData;
+class vtkOpenGLFramebufferObject;
+class vtkOpenGLQuadHelper;
+class vtkOpenGLRenderWindow;
+class vtkTextureObject;
+class vtkWindow;
+
+namespace spt
+{
+class EnsembleBuffers
+{
+public:
+  EnsembleBuffers();
+  ~EnsembleBuffers();
+
+  /// (Re)allocates everything for a width x height viewport.
+  bool Resize(vtkOpenGLRenderWindow* window, int width, int height);
+
+  /// Copies the depth of the framebuffer bound for reading at (x, y).
+  void CaptureOpaqueDepth(int x, int y);
+  vtkTextureObject* GetOpaqueDepth() { return this->OpaqueDepth; }
+
+  void ClearSum();
+  void BeginRepetition();
+  void EndRepetition();
+
+  /// Blends sum * inverseCount over the framebuffer bound before BeginRepetition.
+  void Composite(int x, int y, float inverseCount);
+
+  /// The mean of the repetitions as a float RGBA image ("RGBA", premultiplied).
+  bool DownloadMean(vtkImageData* image, float inverseCount);
+
+  std::size_t GetGPUBytes() const;
+  void ReleaseGraphicsResources(vtkWindow* window);
+
+private:
+  vtkOpenGLRenderWindow* Window = nullptr;
+  int Size[2] = { 0, 0 };
+  vtkNew<vtkTextureObject> OpaqueDepth;
+  vtkNew<vtkTextureObject> ParticleColor;
+  vtkNew<vtkTextureObject> ParticleDepth;
+  vtkNew<vtkTextureObject> Sum;
+  vtkNew<vtkOpenGLFramebufferObject> ParticleFramebuffer;
+  vtkNew<vtkOpenGLFramebufferObject> SumFramebuffer;
+  vtkNew<vtkOpenGLFramebufferObject> OpaqueFramebuffer;
+  std::unique_ptr<vtkOpenGLQuadHelper> Accumulate;
+  std::unique_ptr<vtkOpenGLQuadHelper> Over;
+};
+}
+
+#endif

@@ -31,18 +31,35 @@ bool CellBuffers::Upload(
     }
   }
   // Four triangles per cell, one per face, in cell order: gl_PrimitiveID / 4
-  // is the cell. The winding does not matter; the shader clips by planes.
+  // is the cell. Faces are wound outward, whatever the file's winding (spx is
+  // inverted), so that culling front faces leaves one fragment per cell and
+  // pixel: on its exit face.
   std::vector<unsigned int> indices(12 * cells);
   std::vector<float> cellData(16 * cells);
   static const int faces[4][3] = { { 1, 2, 3 }, { 0, 3, 2 }, { 0, 1, 3 }, { 0, 2, 1 } };
   for (vtkIdType c = 0; c < cells; ++c)
   {
     const vtkIdType* ids = &mesh.Tetrahedra[4 * c];
+    const double* p0 = &mesh.Points[3 * ids[0]];
+    double e[3][3];
+    for (int k = 0; k < 3; ++k)
+    {
+      for (int i = 0; i < 3; ++i)
+      {
+        e[k][i] = mesh.Points[3 * ids[k + 1] + i] - p0[i];
+      }
+    }
+    const double volume6 = e[0][0] * (e[1][1] * e[2][2] - e[1][2] * e[2][1]) -
+      e[0][1] * (e[1][0] * e[2][2] - e[1][2] * e[2][0]) +
+      e[0][2] * (e[1][0] * e[2][1] - e[1][1] * e[2][0]);
+    // The face table is outward for positive volume; swap two vertices otherwise.
+    const bool inverted = volume6 < 0.0;
     for (int f = 0; f < 4; ++f)
     {
       for (int v = 0; v < 3; ++v)
       {
-        indices[12 * c + 3 * f + v] = static_cast<unsigned int>(ids[faces[f][v]]);
+        const int corner = faces[f][inverted ? 2 - v : v];
+        indices[12 * c + 3 * f + v] = static_cast<unsigned int>(ids[corner]);
       }
     }
     for (int v = 0; v < 4; ++v)

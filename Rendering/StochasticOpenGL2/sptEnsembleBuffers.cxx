@@ -136,7 +136,6 @@ void EnsembleBuffers::BeginRepetition()
   state->vtkglEnable(GL_DEPTH_TEST);
   state->vtkglDepthFunc(GL_LESS);
   state->vtkglDisable(GL_BLEND);
-  state->vtkglDisable(GL_CULL_FACE);
 }
 
 //------------------------------------------------------------------------------

@@ -335,6 +335,7 @@ void vtkOpenGLStochasticTetrahedraMapper::Render(vtkRenderer* renderer, vtkVolum
     program->SetUniformi("cellOffset", 0);
     program->SetUniformi("seed", static_cast<int>(this->Seed));
 
+
     vtkNew<vtkTimerLog> timer;
     timer->StartTimer();
     // 4. The repetitions: one exact sample of the particle model each.
@@ -350,7 +351,13 @@ void vtkOpenGLStochasticTetrahedraMapper::Render(vtkRenderer* renderer, vtkVolum
       program->SetUniformi("extinctionTable", internal.ExtinctionTexture->GetTextureUnit());
       internal.ColorTexture->Activate();
       program->SetUniformi("colorTable", internal.ColorTexture->GetTextureUnit());
+      // Exit faces only: faces are wound outward (spt::CellBuffers), so the
+      // exit faces are the back faces; a mirroring matrix turns that over.
+      // The shader checks the exit face anyway (one fragment per cell).
+      state->vtkglEnable(GL_CULL_FACE);
+      state->vtkglCullFace(volume->GetMatrix()->Determinant() < 0.0 ? GL_BACK : GL_FRONT);
       internal.Cells.Draw();
+      state->vtkglDisable(GL_CULL_FACE);
       internal.ColorTexture->Deactivate();
       internal.ExtinctionTexture->Deactivate();
       internal.Ensemble.GetOpaqueDepth()->Deactivate();

@@ -233,6 +233,14 @@ void main()
   {
     discard;
   }
+  // One fragment per cell and pixel: the one on the face the ray leaves
+  // through (its barycentric coordinate falls along the ray). The exit face
+  // lies beyond the near plane whenever any of the segment does, so cells
+  // around or behind the camera are never lost.
+  if (!(weightRate[gl_PrimitiveID % 4] < 0.0))
+  {
+    discard;
+  }
 
   vec4 weightIn = weightAtOrigin + tIn * weightRate;
   vec4 weightOut = weightAtOrigin + tOut * weightRate;
@@ -252,7 +260,8 @@ void main()
     discard;
   }
 
-#if SPT_DEPTH_MODE == 0
+  // Where the nearest particle lies (SPT-MODEL section 4): its scalar gives
+  // the colour in every depth mode.
   float ds = sBack - sFront;
   float w;
   if (abs(ds) <= switchWidth)
@@ -265,15 +274,17 @@ void main()
     w = (tableInverseCumulative(target, ds > 0.0) - sFront) / ds;
   }
   w = clamp(w, 0.0, 1.0);
-#elif SPT_DEPTH_MODE == 1
-  float w = 0.0;
-#elif SPT_DEPTH_MODE == 2
-  float w = 0.5;
-#else
-  float w = 1.0;
-#endif
-
   float sParticle = mix(sFront, sBack, w);
+
+  // The depth it is written at: there (Exact), or at a fixed point of the
+  // segment as the original SPT does (Front, Middle, Back).
+#if SPT_DEPTH_MODE == 1
+  w = 0.0;
+#elif SPT_DEPTH_MODE == 2
+  w = 0.5;
+#elif SPT_DEPTH_MODE == 3
+  w = 1.0;
+#endif
   vec4 clip = eyeToClip * vec4(origin + (tIn + w * len) * direction, 1.0);
   gl_FragDepth = clamp(0.5 * clip.z / clip.w + 0.5, 0.0, 1.0);
   gl_FragData[0] = vec4(tableColor(sParticle), 1.0);

@@ -41,15 +41,18 @@ namespace
 constexpr int TableSize = 4096;
 
 /// What the accumulated ensemble depends on; any change restarts it.
+/// (The repetition counts are not in it: changing them keeps accumulating.)
 struct EnsembleKey
 {
-  vtkMTimeType Times[6] = { 0, 0, 0, 0, 0, 0 };
+  std::string Settings; // what of the mapper changes the image
+  vtkMTimeType Times[5] = { 0, 0, 0, 0, 0 };
   int Viewport[4] = { 0, 0, 0, 0 };
   vtkWindow* Window = nullptr;
 
   bool operator==(const EnsembleKey& other) const
   {
-    return std::equal(this->Times, this->Times + 6, other.Times) &&
+    return this->Settings == other.Settings &&
+      std::equal(this->Times, this->Times + 5, other.Times) &&
       std::equal(this->Viewport, this->Viewport + 4, other.Viewport) &&
       this->Window == other.Window;
   }
@@ -251,10 +254,11 @@ void vtkOpenGLStochasticTetrahedraMapper::Render(vtkRenderer* renderer, vtkVolum
   // Restart the ensemble when anything it depends on changed.
   vtkCamera* camera = renderer->GetActiveCamera();
   EnsembleKey key;
-  const vtkMTimeType times[6] = { this->GetMTime(), this->GetInput()->GetMTime(),
-    volume->GetProperty()->GetMTime(), volume->GetMatrix()->GetMTime(), camera->GetMTime(),
-    volume->GetMTime() };
-  std::copy(times, times + 6, key.Times);
+  key.Settings = std::to_string(this->DepthMode) + "/" + std::to_string(this->Seed) + "/" +
+    internal.MeshSelection;
+  const vtkMTimeType times[5] = { this->GetInput()->GetMTime(), volume->GetProperty()->GetMTime(),
+    volume->GetMatrix()->GetMTime(), camera->GetMTime(), volume->GetMTime() };
+  std::copy(times, times + 5, key.Times);
   const int viewport[4] = { x, y, width, height };
   std::copy(viewport, viewport + 4, key.Viewport);
   key.Window = window;

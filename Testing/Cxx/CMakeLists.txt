@@ -11,8 +11,8 @@ set(spt_api_tests
   TestStochasticMapperAPI.cxx,NO_VALID,NO_OUTPUT)
 
 vtk_add_test_cxx(sptRenderingCxxTests spt_tests ${spt_image_tests} ${spt_api_tests})
-# Registered by hand below (under xvfb-run), but compiled into the same driver.
-list(APPEND spt_tests TestOffscreenBackendsAgree.cxx)
+# Registered by hand below, but compiled into the same driver.
+list(APPEND spt_tests TestOffscreenBackendsAgree.cxx TestStochasticConvergence.cxx)
 vtk_test_cxx_executable(sptRenderingCxxTests spt_tests RENDERING_FACTORY)
 
 set(_spt_test_prefix "${_vtk_build_test}Cxx-")
@@ -56,3 +56,28 @@ add_test(NAME "${_spt_test_prefix}MissingDatasetIsAnError"
 set_tests_properties("${_spt_test_prefix}MissingDatasetIsAnError" PROPERTIES
   ENVIRONMENT "SPT_RENDER_WINDOW=osmesa"
   PASS_REGULAR_EXPRESSION "no-such-data-dir/spx.vtu")
+
+# Convergence to the exact reference: slope and bias floor (statistical, fixed
+# seed; see the test's header). Scene, image size, largest LR.
+set(_scenes "${CMAKE_SOURCE_DIR}/Examples/Scenes")
+foreach (case IN ITEMS
+    "spx|spx.json|96|256|depth-modes"
+    "post_small|post_small.json|96|256|"
+    "bluntfin|bluntfin.json|64|128|"
+    "bluntfin-inside|bluntfin-inside.json|64|128|"
+    "spx-parallel|spx-parallel.json|96|256|")
+  string(REPLACE "|" ";" parts "${case}")
+  list(GET parts 0 name)
+  list(GET parts 1 scene)
+  list(GET parts 2 size)
+  list(GET parts 3 repetitions)
+  list(GET parts 4 modes)
+  add_test(NAME "${_spt_test_prefix}Convergence-${name}"
+    COMMAND "$<TARGET_FILE:sptRenderingCxxTests>" TestStochasticConvergence
+            "${_scenes}/${scene}" ${size} ${repetitions} ${modes})
+  set_tests_properties("${_spt_test_prefix}Convergence-${name}" PROPERTIES
+    ENVIRONMENT "SPT_RENDER_WINDOW=osmesa;SPT_DATA_DIR=${SPT_DATA_DIR}"
+    ENVIRONMENT_MODIFICATION "DISPLAY=unset:"
+    FAIL_REGULAR_EXPRESSION "(\n|^)ERROR: ;ERR\\|"
+    TIMEOUT 600)
+endforeach ()

@@ -1,0 +1,254 @@
+// The mapper converges to the exact reference (issue: "Correctness, measured
+// against the reference renderer"), with a fixed seed:
+//   TestStochasticConvergence SCENE.json SIZE MAX_LR [depth-modes]
+// - RMSE(LR) of the ensemble mean against vtkStochasticReferenceRenderer, for
+//   LR = 4, 8, ..., MAX_LR (progressive refinement gives the nested snapshots);
+// - the fitted log-log slope of RMSE over LR must lie in [-0.6, -0.4];
+// - the bias floor must be at most 1/255 per channel. A bright scene's noise
+//   at LR = 1024 is itself above 1/255, so bias and noise are separated: two
+//   runs A, B with independent seeds give the noise variance per pixel,
+//   sigma^2 / LR = MSE(A - B) / 2, and the bias
+//   b^2 = MSE((A + B) / 2 - reference) - sigma^2 / (2 LR), an unbiased
+//   estimate (RMSE at LR = MAX_LR is printed too);
+// - with "depth-modes", Front, Middle and Back give the same image as Exact
+//   (one conforming mesh: segments are disjoint, SPT-MODEL section 4), to
+//   RMSE 1e-3 at LR = 64.
+#include "sptImageMetrics.h"
+#include "sptTestSupport.h"
+
+#include "vtkCamera.h"
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
+#include "vtkMatrix4x4.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkRenderer.h"
+#include "vtkStochasticReferenceRenderer.h"
+#include "vtkStochasticScene.h"
+#include "vtkStochasticTetrahedraMapper.h"
+#include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+namespace
+{
+/// Least-squares slope of log RMSE over log LR.
+double FitSlope(const std::vector<int>& counts, const std::vector<spt::ImageError>& errors)
+{
+  const double n = double(counts.size());
+  double sx = 0, sy = 0, sxx = 0, sxy = 0;
+  for (std::size_t i = 0; i < counts.size(); ++i)
+  {
+    const double x = std::log(double(counts[i])), y = std::log(errors[i].ColorRMSE());
+    sx += x;
+    sy += y;
+    sxx += x * x;
+    sxy += x * y;
+  }
+  return (n * sxy - sx * sy) / (n * sxx - sx * sx);
+}
+
+/// The float image SCENE-FORMAT.md's --raw describes: mean over the background.
+std::vector<float> Compose(vtkImageData* mean, const double background[3])
+{
+  auto* rgba = vtkFloatArray::SafeDownCast(mean->GetPointData()->GetScalars());
+  std::vector<float> out(rgba->GetNumberOfValues());
+  for (vtkIdType p = 0; p < rgba->GetNumberOfTuples(); ++p)
+  {
+    const float* in = rgba->GetPointer(4 * p);
+    for (int c = 0; c < 3; ++c)
+    {
+      out[4 * p + c] = static_cast<float>(in[c] + (1.0 - in[3]) * background[c]);
+    }
+    out[4 * p + 3] = in[3];
+  }
+  return out;
+}
+}
+
+int TestStochasticConvergence(int argc, char* argv[])
+{
+  if (argc < 4)
+  {
+    std::cerr << "ERROR: usage: TestStochasticConvergence SCENE.json SIZE MAX_LR [depth-modes]\n";
+    return EXIT_FAILURE;
+  }
+  const std::string scenePath = argv[1];
+  const int size = std::atoi(argv[2]);
+  const int maximum = std::atoi(argv[3]);
+  const bool allModes = argc > 4 && std::string(argv[4]) == "depth-modes";
+
+  vtkNew<vtkStochasticScene> scene;
+  if (!scene->ReadFile(scenePath.c_str()))
+  {
+    std::cerr << "ERROR: " << scene->GetErrorMessage() << "\n";
+    return EXIT_FAILURE;
+  }
+  scene->SetSize(size, size);
+  if (scene->GetNumberOfSurfaces() > 0)
+  {
+    std::cerr << "ERROR: this test composes over the background only; use a scene without surfaces\n";
+    return EXIT_FAILURE;
+  }
+  double background[3];
+  scene->GetBackground(background);
+  vtkNew<vtkCamera> camera;
+  scene->ConfigureCamera(camera);
+
+  vtkNew<vtkStochasticReferenceRenderer> reference;
+  for (int v = 0; v < scene->GetNumberOfVolumes(); ++v)
+  {
+    reference->AddVolume(scene->GetVolumeGrid(v), scene->GetVolumeArrayName(v),
+      scene->GetVolumeAssociation(v), scene->GetVolumeComponent(v), scene->GetVolumeProperty(v),
+      scene->GetVolumeMatrix(v));
+  }
+  reference->SetCamera(camera);
+  reference->SetSize(size, size);
+  reference->SetBackground(background);
+  reference->Update();
+  auto* exact =
+    vtkFloatArray::SafeDownCast(reference->GetOutput()->GetPointData()->GetArray("RGBA"));
+  if (!exact)
+  {
+    std::cerr << "ERROR: the reference failed\n";
+    return EXIT_FAILURE;
+  }
+
+  if (scene->GetNumberOfVolumes() != 1)
+  {
+    std::cerr << "ERROR: one volume per scene here (the composite mapper has its own test)\n";
+    return EXIT_FAILURE;
+  }
+
+  // One mapper in its own window; Render(target) accumulates up to target.
+  struct Run
+  {
+    vtkSmartPointer<vtkRenderWindow> Window = spt::test::NewRenderWindow();
+    vtkSmartPointer<vtkStochasticTetrahedraMapper> Mapper =
+      vtkSmartPointer<vtkStochasticTetrahedraMapper>::Take(vtkStochasticTetrahedraMapper::New());
+    std::vector<float> Image;
+
+    Run(vtkStochasticScene* scene, vtkCamera* camera, int size, const double background[3],
+      int mode, unsigned int seed, int maximum)
+    {
+      this->Window->SetSize(size, size);
+      vtkNew<vtkRenderer> renderer;
+      renderer->SetBackground(background[0], background[1], background[2]);
+      renderer->SetActiveCamera(camera);
+      this->Window->AddRenderer(renderer);
+      this->Mapper->SetInputData(scene->GetVolumeGrid(0));
+      this->Mapper->SetScalarModeToUsePointFieldData();
+      this->Mapper->SelectScalarArray(scene->GetVolumeArrayName(0));
+      this->Mapper->SetArrayComponent(scene->GetVolumeComponent(0));
+      this->Mapper->SetDepthMode(mode);
+      this->Mapper->SetSeed(seed);
+      this->Mapper->SetMaximumRepetitionCount(maximum);
+      vtkNew<vtkVolume> volume;
+      volume->SetMapper(this->Mapper);
+      volume->SetProperty(scene->GetVolumeProperty(0));
+      if (scene->GetVolumeMatrix(0))
+      {
+        volume->SetUserMatrix(scene->GetVolumeMatrix(0));
+      }
+      renderer->AddVolume(volume);
+    }
+
+    bool Render(int target, const double background[3])
+    {
+      this->Mapper->SetRepetitionCount(target - this->Mapper->GetAccumulatedRepetitionCount());
+      this->Window->Render();
+      vtkNew<vtkImageData> mean;
+      if (this->Mapper->GetAccumulatedRepetitionCount() != target ||
+        !this->Mapper->GetEnsembleImage(mean))
+      {
+        std::cerr << "ERROR: expected " << target << " accumulated repetitions, got "
+                  << this->Mapper->GetAccumulatedRepetitionCount() << "\n";
+        return false;
+      }
+      this->Image = Compose(mean, background);
+      return true;
+    }
+  };
+
+  const std::size_t pixels = std::size_t(size) * size;
+  int failures = 0;
+  Run a(scene, camera, size, background, 0, 2014, maximum);
+  Run b(scene, camera, size, background, 0, 7, maximum);
+  std::vector<int> counts;
+  std::vector<spt::ImageError> errors;
+  for (int target = 4; target <= maximum; target *= 2)
+  {
+    if (!a.Render(target, background))
+    {
+      return EXIT_FAILURE;
+    }
+    counts.push_back(target);
+    errors.push_back(spt::CompareImages(a.Image.data(), exact->GetPointer(0), pixels));
+    std::printf("LR=%4d RMSE=%.6f\n", target, errors.back().ColorRMSE());
+  }
+  const double slope = FitSlope(counts, errors);
+  std::printf("slope of log RMSE over log LR: %.3f (accepted: -0.6 .. -0.4)\n", slope);
+  if (slope < -0.6 || slope > -0.4)
+  {
+    std::cerr << "ERROR: RMSE does not fall like 1/sqrt(LR)\n";
+    ++failures;
+  }
+
+  if (!b.Render(maximum, background))
+  {
+    return EXIT_FAILURE;
+  }
+  std::vector<float> mean(a.Image.size());
+  for (std::size_t i = 0; i < mean.size(); ++i)
+  {
+    mean[i] = 0.5f * (a.Image[i] + b.Image[i]);
+  }
+  const spt::ImageError spread = spt::CompareImages(a.Image.data(), b.Image.data(), pixels);
+  const spt::ImageError pooled = spt::CompareImages(mean.data(), exact->GetPointer(0), pixels);
+  const char* channels = "RGB";
+  for (int c = 0; c < 3; ++c)
+  {
+    const double noise = 0.5 * spread.All[c].RMSE * spread.All[c].RMSE; // sigma^2 / LR
+    const double bias2 = pooled.All[c].RMSE * pooled.All[c].RMSE - 0.5 * noise;
+    const double floor = std::sqrt(std::max(bias2, 0.0));
+    std::printf("%c: RMSE at LR=%d %.5f, noise %.5f, bias floor %.5f (limit %.5f)\n", channels[c],
+      maximum, errors.back().All[c].RMSE, std::sqrt(noise), floor, 1.0 / 255.0);
+    if (floor > 1.0 / 255.0)
+    {
+      std::cerr << "ERROR: bias floor above 1/255 in channel " << channels[c] << "\n";
+      ++failures;
+    }
+  }
+
+  if (allModes)
+  {
+    Run exactMode(scene, camera, size, background, 0, 99, 64);
+    if (!exactMode.Render(64, background))
+    {
+      return EXIT_FAILURE;
+    }
+    for (int mode = 1; mode < 4; ++mode)
+    {
+      Run fixed(scene, camera, size, background, mode, 99, 64);
+      if (!fixed.Render(64, background))
+      {
+        return EXIT_FAILURE;
+      }
+      const double difference =
+        spt::CompareImages(fixed.Image.data(), exactMode.Image.data(), pixels).ColorRMSE();
+      std::printf("%s vs Exact at LR=64: RMSE %.6f\n",
+        vtkStochasticTetrahedraMapper::GetDepthModeName(mode), difference);
+      if (difference > 1e-3)
+      {
+        std::cerr << "ERROR: depth mode " << vtkStochasticTetrahedraMapper::GetDepthModeName(mode)
+                  << " differs from Exact on a single volume\n";
+        ++failures;
+      }
+    }
+  }
+  return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+}

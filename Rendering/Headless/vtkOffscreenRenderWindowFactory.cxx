@@ -22,6 +22,17 @@ vtkRenderWindow* NewVTKOffscreenWindow()
   window->SetOffScreenRendering(1);
   return window;
 }
+
+/// One sample per pixel, at its centre: images then align pixel for pixel
+/// with the reference renderer's rays (multisampling blends edge pixels).
+vtkRenderWindow* SingleSampled(vtkRenderWindow* window)
+{
+  if (window)
+  {
+    window->SetMultiSamples(0);
+  }
+  return window;
+}
 }
 
 //------------------------------------------------------------------------------
@@ -65,9 +76,9 @@ vtkRenderWindow* vtkOffscreenRenderWindowFactory::NewRenderWindow(int backend)
     case OSMesa:
 #if defined(VTK_OPENGL_HAS_OSMESA) || defined(VTK_OPENGL_HAS_EGL)
       // VTK has a headless window of its own; the factory returns it.
-      return NewVTKOffscreenWindow();
+      return SingleSampled(NewVTKOffscreenWindow());
 #else
-      return vtkOSMesaRenderWindow::New();
+      return SingleSampled(vtkOSMesaRenderWindow::New());
 #endif
     case GLX:
     {
@@ -79,7 +90,7 @@ vtkRenderWindow* vtkOffscreenRenderWindowFactory::NewRenderWindow(int backend)
                                "set (run under xvfb-run, or use SPT_RENDER_WINDOW=osmesa).");
         return nullptr;
       }
-      return NewVTKOffscreenWindow();
+      return SingleSampled(NewVTKOffscreenWindow());
     }
     default:
     {

@@ -9,6 +9,10 @@
  * - where VTK was built with OSMesa or EGL, VTK's own offscreen window is used
  *   for `osmesa` and this project's OSMesa plumbing stays unused.
  *
+ * Windows are single-sampled (SetMultiSamples(0)): every pixel is sampled at
+ * its centre, as the reference renderer's rays are, so images align pixel
+ * for pixel.
+ *
  * The backend comes from the environment variable `SPT_RENDER_WINDOW`
  * (`osmesa` | `glx`) unless a program passes one. Both backends render the
  * same image up to llvmpipe's own differences (tested).

@@ -214,6 +214,11 @@ bool vtkOpenGLStochasticTetrahedraMapper::PrepareTables(vtkVolume* volume)
 void vtkOpenGLStochasticTetrahedraMapper::Render(vtkRenderer* renderer, vtkVolume* volume)
 {
   Internals& internal = *this->Internal;
+  // 1. Tetrahedra and scalars (no GL needed: bad input is reported first).
+  if (!this->PrepareMesh())
+  {
+    return;
+  }
   auto* window = vtkOpenGLRenderWindow::SafeDownCast(renderer->GetRenderWindow());
   if (!window)
   {
@@ -226,8 +231,8 @@ void vtkOpenGLStochasticTetrahedraMapper::Render(vtkRenderer* renderer, vtkVolum
   }
   internal.Window = window;
 
-  // 1. Tetrahedra and scalars; 2. transfer-function tables.
-  if (!this->PrepareMesh() || !this->PrepareTables(volume))
+  // 2. Transfer-function tables.
+  if (!this->PrepareTables(volume))
   {
     return;
   }

@@ -6,28 +6,49 @@ set(_vtk_build_test SPT::RenderingStochasticOpenGL2)
 # Image tests run twice: through OSMesa with no X server (DISPLAY removed), and
 # through VTK's GLX window under xvfb-run; both compare to the same baseline.
 set(spt_image_tests
-  TestProjectedTetrahedraSPX.cxx)
+  TestProjectedTetrahedraSPX.cxx
+  TestStochasticSPX,TestStochasticMapperScene.cxx
+  TestStochasticBluntfinDensity,TestStochasticMapperScene.cxx
+  TestStochasticBluntfinPressure,TestStochasticMapperScene.cxx
+  TestStochasticNotchStress,TestStochasticMapperScene.cxx
+  TestStochasticDiskOutRef,TestStochasticMapperScene.cxx
+  TestStochasticCameraInside,TestStochasticMapperScene.cxx
+  TestStochasticOpaqueSurface,TestStochasticMapperScene.cxx
+  TestStochasticParallel,TestStochasticMapperScene.cxx)
+# The mapper's baselines: scene, width, repetitions (fixed seed).
+set(_scenes "${CMAKE_SOURCE_DIR}/Examples/Scenes")
+set(TestStochasticSPX_ARGS "${_scenes}/spx.json" 200 16)
+set(TestStochasticBluntfinDensity_ARGS "${_scenes}/bluntfin.json" 200 16)
+set(TestStochasticBluntfinPressure_ARGS "${_scenes}/bluntfin-pressure.json" 200 16)
+set(TestStochasticNotchStress_ARGS "${_scenes}/notch_stress.json" 240 16)
+set(TestStochasticDiskOutRef_ARGS "${_scenes}/disk_out_ref.json" 200 16)
+set(TestStochasticCameraInside_ARGS "${_scenes}/bluntfin-inside.json" 200 16)
+set(TestStochasticOpaqueSurface_ARGS "${_scenes}/bluntfin-surface.json" 200 16)
+set(TestStochasticParallel_ARGS "${_scenes}/spx-parallel.json" 200 16)
 set(spt_api_tests
   TestStochasticMapperAPI.cxx,NO_VALID,NO_OUTPUT)
 
 vtk_add_test_cxx(sptRenderingCxxTests spt_tests ${spt_image_tests} ${spt_api_tests})
 # Registered by hand below, but compiled into the same driver.
 list(APPEND spt_tests TestOffscreenBackendsAgree.cxx TestStochasticConvergence.cxx)
+list(REMOVE_DUPLICATES spt_tests)
 vtk_test_cxx_executable(sptRenderingCxxTests spt_tests RENDERING_FACTORY)
 
 set(_spt_test_prefix "${_vtk_build_test}Cxx-")
-foreach (test_file IN LISTS spt_image_tests spt_api_tests)
-  string(REGEX REPLACE ",.*" "" test_file "${test_file}")
-  get_filename_component(test_name "${test_file}" NAME_WE)
+foreach (test_spec IN LISTS spt_image_tests spt_api_tests)
+  string(REGEX REPLACE ",.*" "" test_name "${test_spec}")
+  get_filename_component(test_name "${test_name}" NAME_WE)
   set_property(TEST "${_spt_test_prefix}${test_name}" APPEND PROPERTY
     ENVIRONMENT "SPT_RENDER_WINDOW=osmesa")
   set_property(TEST "${_spt_test_prefix}${test_name}" APPEND PROPERTY
     ENVIRONMENT_MODIFICATION "DISPLAY=unset:")
+  set_property(TEST "${_spt_test_prefix}${test_name}" APPEND PROPERTY
+    ENVIRONMENT "SPT_DATA_DIR=${SPT_DATA_DIR}")
 endforeach ()
 
 if (SPT_XVFB_RUN)
-  foreach (test_file IN LISTS spt_image_tests)
-    get_filename_component(test_name "${test_file}" NAME_WE)
+  # The GLX variant of the harness's first image test (VTK's own mapper).
+  foreach (test_name IN ITEMS TestProjectedTetrahedraSPX)
     add_test(NAME "${_spt_test_prefix}GLX-${test_name}"
       COMMAND "${SPT_XVFB_RUN}" -a -s "-screen 0 1280x1024x24"
               "$<TARGET_FILE:sptRenderingCxxTests>" "${test_name}"
@@ -65,7 +86,10 @@ foreach (case IN ITEMS
     "post_small|post_small.json|96|256|"
     "bluntfin|bluntfin.json|64|128|"
     "bluntfin-inside|bluntfin-inside.json|64|128|"
-    "spx-parallel|spx-parallel.json|96|256|")
+    "bluntfin-surface|bluntfin-surface.json|64|128|"
+    "spx-parallel|spx-parallel.json|96|256|"
+    "notch_stress|notch_stress.json|64|128|"
+    "disk_out_ref|disk_out_ref.json|64|256|")
   string(REPLACE "|" ";" parts "${case}")
   list(GET parts 0 name)
   list(GET parts 1 scene)

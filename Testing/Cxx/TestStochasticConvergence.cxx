@@ -16,7 +16,10 @@
 #include "sptImageMetrics.h"
 #include "sptTestSupport.h"
 
+#include "vtkActor.h"
 #include "vtkCamera.h"
+#include "vtkPolyDataMapper.h"
+#include "vtkProperty.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkMatrix4x4.h"
@@ -43,7 +46,7 @@ double FitSlope(const std::vector<int>& counts, const std::vector<spt::ImageErro
   double sx = 0, sy = 0, sxx = 0, sxy = 0;
   for (std::size_t i = 0; i < counts.size(); ++i)
   {
-    const double x = std::log(double(counts[i])), y = std::log(errors[i].ColorRMSE());
+    const double x = std::log(double(counts[i])), y = std::log(errors[i].ColorRMSE(true));
     sx += x;
     sy += y;
     sxx += x * x;
@@ -52,8 +55,9 @@ double FitSlope(const std::vector<int>& counts, const std::vector<spt::ImageErro
   return (n * sxy - sx * sy) / (n * sxx - sx * sx);
 }
 
-/// The float image SCENE-FORMAT.md's --raw describes: mean over the background.
-std::vector<float> Compose(vtkImageData* mean, const double background[3])
+/// The float image SCENE-FORMAT.md's --raw describes: the mean over what
+/// lies behind (background and surfaces, rendered without the volume).
+std::vector<float> Compose(vtkImageData* mean, const std::vector<float>& behind)
 {
   auto* rgba = vtkFloatArray::SafeDownCast(mean->GetPointData()->GetScalars());
   std::vector<float> out(rgba->GetNumberOfValues());
@@ -62,7 +66,7 @@ std::vector<float> Compose(vtkImageData* mean, const double background[3])
     const float* in = rgba->GetPointer(4 * p);
     for (int c = 0; c < 3; ++c)
     {
-      out[4 * p + c] = static_cast<float>(in[c] + (1.0 - in[3]) * background[c]);
+      out[4 * p + c] = static_cast<float>(in[c] + (1.0 - in[3]) * behind[4 * p + c]);
     }
     out[4 * p + 3] = in[3];
   }
@@ -89,11 +93,6 @@ int TestStochasticConvergence(int argc, char* argv[])
     return EXIT_FAILURE;
   }
   scene->SetSize(size, size);
-  if (scene->GetNumberOfSurfaces() > 0)
-  {
-    std::cerr << "ERROR: this test composes over the background only; use a scene without surfaces\n";
-    return EXIT_FAILURE;
-  }
   double background[3];
   scene->GetBackground(background);
   vtkNew<vtkCamera> camera;
@@ -105,6 +104,12 @@ int TestStochasticConvergence(int argc, char* argv[])
     reference->AddVolume(scene->GetVolumeGrid(v), scene->GetVolumeArrayName(v),
       scene->GetVolumeAssociation(v), scene->GetVolumeComponent(v), scene->GetVolumeProperty(v),
       scene->GetVolumeMatrix(v));
+  }
+  for (int i = 0; i < scene->GetNumberOfSurfaces(); ++i)
+  {
+    double color[3];
+    scene->GetSurfaceColor(i, color);
+    reference->AddSurface(scene->GetSurface(i), color[0], color[1], color[2]);
   }
   reference->SetCamera(camera);
   reference->SetSize(size, size);
@@ -131,6 +136,7 @@ int TestStochasticConvergence(int argc, char* argv[])
     vtkSmartPointer<vtkStochasticTetrahedraMapper> Mapper =
       vtkSmartPointer<vtkStochasticTetrahedraMapper>::Take(vtkStochasticTetrahedraMapper::New());
     std::vector<float> Image;
+    std::vector<float> Behind;
 
     Run(vtkStochasticScene* scene, vtkCamera* camera, int size, const double background[3],
       int mode, unsigned int seed, int maximum)
@@ -140,6 +146,25 @@ int TestStochasticConvergence(int argc, char* argv[])
       renderer->SetBackground(background[0], background[1], background[2]);
       renderer->SetActiveCamera(camera);
       this->Window->AddRenderer(renderer);
+      // Opaque surfaces, flat and unlit as the reference draws them; what
+      // lies behind the volume is captured before the volume is added.
+      for (int i = 0; i < scene->GetNumberOfSurfaces(); ++i)
+      {
+        vtkNew<vtkPolyDataMapper> surfaceMapper;
+        surfaceMapper->SetInputData(scene->GetSurface(i));
+        surfaceMapper->ScalarVisibilityOff();
+        vtkNew<vtkActor> actor;
+        actor->SetMapper(surfaceMapper);
+        double color[3];
+        scene->GetSurfaceColor(i, color);
+        actor->GetProperty()->SetColor(color);
+        actor->GetProperty()->LightingOff();
+        renderer->AddActor(actor);
+      }
+      this->Window->Render();
+      vtkNew<vtkFloatArray> behind;
+      this->Window->GetRGBAPixelData(0, 0, size - 1, size - 1, 0, behind);
+      this->Behind.assign(behind->GetPointer(0), behind->GetPointer(0) + 4 * size * size);
       this->Mapper->SetInputData(scene->GetVolumeGrid(0));
       this->Mapper->SetScalarModeToUsePointFieldData();
       this->Mapper->SelectScalarArray(scene->GetVolumeArrayName(0));
@@ -157,7 +182,7 @@ int TestStochasticConvergence(int argc, char* argv[])
       renderer->AddVolume(volume);
     }
 
-    bool Render(int target, const double background[3])
+    bool Render(int target)
     {
       this->Mapper->SetRepetitionCount(target - this->Mapper->GetAccumulatedRepetitionCount());
       this->Window->Render();
@@ -169,7 +194,7 @@ int TestStochasticConvergence(int argc, char* argv[])
                   << this->Mapper->GetAccumulatedRepetitionCount() << "\n";
         return false;
       }
-      this->Image = Compose(mean, background);
+      this->Image = Compose(mean, this->Behind);
       return true;
     }
   };
@@ -178,17 +203,58 @@ int TestStochasticConvergence(int argc, char* argv[])
   int failures = 0;
   Run a(scene, camera, size, background, 0, 2014, maximum);
   Run b(scene, camera, size, background, 0, 7, maximum);
+
+  // Opaque surfaces are rasterized by VTK in float and ray traced by the
+  // reference in double: a pixel centre on a surface's edge may fall on
+  // different sides. Such pixels measure the surface, not the volume
+  // algorithm; they are left out (at most 0.5 % of the image may be).
+  std::vector<unsigned char> mask(pixels, 1);
+  if (scene->GetNumberOfSurfaces() > 0)
+  {
+    vtkNew<vtkStochasticReferenceRenderer> surfacesOnly;
+    for (int i = 0; i < scene->GetNumberOfSurfaces(); ++i)
+    {
+      double color[3];
+      scene->GetSurfaceColor(i, color);
+      surfacesOnly->AddSurface(scene->GetSurface(i), color[0], color[1], color[2]);
+    }
+    surfacesOnly->SetCamera(camera);
+    surfacesOnly->SetSize(size, size);
+    surfacesOnly->SetBackground(background);
+    surfacesOnly->Update();
+    const float* exactBehind = vtkFloatArray::SafeDownCast(
+      surfacesOnly->GetOutput()->GetPointData()->GetArray("RGBA"))->GetPointer(0);
+    std::size_t excluded = 0;
+    for (std::size_t p = 0; p < pixels; ++p)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        if (std::abs(a.Behind[4 * p + c] - exactBehind[4 * p + c]) > 2.0 / 255.0)
+        {
+          mask[p] = 0;
+        }
+      }
+      excluded += mask[p] ? 0 : 1;
+    }
+    std::printf("surface edge pixels left out: %zu of %zu\n", excluded, pixels);
+    if (excluded > pixels / 200)
+    {
+      std::cerr << "ERROR: the opaque surfaces differ from the reference's on " << excluded
+                << " pixels\n";
+      ++failures;
+    }
+  }
   std::vector<int> counts;
   std::vector<spt::ImageError> errors;
   for (int target = 4; target <= maximum; target *= 2)
   {
-    if (!a.Render(target, background))
+    if (!a.Render(target))
     {
       return EXIT_FAILURE;
     }
     counts.push_back(target);
-    errors.push_back(spt::CompareImages(a.Image.data(), exact->GetPointer(0), pixels));
-    std::printf("LR=%4d RMSE=%.6f\n", target, errors.back().ColorRMSE());
+    errors.push_back(spt::CompareImages(a.Image.data(), exact->GetPointer(0), pixels, mask));
+    std::printf("LR=%4d RMSE=%.6f\n", target, errors.back().ColorRMSE(true));
   }
   const double slope = FitSlope(counts, errors);
   std::printf("slope of log RMSE over log LR: %.3f (accepted: -0.6 .. -0.4)\n", slope);
@@ -198,7 +264,7 @@ int TestStochasticConvergence(int argc, char* argv[])
     ++failures;
   }
 
-  if (!b.Render(maximum, background))
+  if (!b.Render(maximum))
   {
     return EXIT_FAILURE;
   }
@@ -207,16 +273,36 @@ int TestStochasticConvergence(int argc, char* argv[])
   {
     mean[i] = 0.5f * (a.Image[i] + b.Image[i]);
   }
-  const spt::ImageError spread = spt::CompareImages(a.Image.data(), b.Image.data(), pixels);
-  const spt::ImageError pooled = spt::CompareImages(mean.data(), exact->GetPointer(0), pixels);
+  const spt::ImageError spread = spt::CompareImages(a.Image.data(), b.Image.data(), pixels, mask);
+  const spt::ImageError pooled = spt::CompareImages(mean.data(), exact->GetPointer(0), pixels, mask);
   const char* channels = "RGB";
   for (int c = 0; c < 3; ++c)
   {
-    const double noise = 0.5 * spread.All[c].RMSE * spread.All[c].RMSE; // sigma^2 / LR
-    const double bias2 = pooled.All[c].RMSE * pooled.All[c].RMSE - 0.5 * noise;
+    const double noise = 0.5 * spread.Masked[c].RMSE * spread.Masked[c].RMSE; // sigma^2 / LR
+    const double bias2 = pooled.Masked[c].RMSE * pooled.Masked[c].RMSE - 0.5 * noise;
     const double floor = std::sqrt(std::max(bias2, 0.0));
-    std::printf("%c: RMSE at LR=%d %.5f, noise %.5f, bias floor %.5f (limit %.5f)\n", channels[c],
-      maximum, errors.back().All[c].RMSE, std::sqrt(noise), floor, 1.0 / 255.0);
+    // Standard error of the b^2 estimate, from its per-pixel terms
+    // (mean - reference)^2 - (a - b)^2 / 4, to say how well it resolves 1/255.
+    double sum = 0.0, sumSquares = 0.0;
+    const double included = double(pooled.MaskedPixels);
+    for (std::size_t p = 0; p < pixels; ++p)
+    {
+      if (!mask[p])
+      {
+        continue;
+      }
+      const double d = mean[4 * p + c] - exact->GetPointer(0)[4 * p + c];
+      const double n = a.Image[4 * p + c] - b.Image[4 * p + c];
+      const double term = d * d - 0.25 * n * n;
+      sum += term;
+      sumSquares += term * term;
+    }
+    const double variance = sumSquares / included - (sum / included) * (sum / included);
+    const double upper = std::sqrt(std::max(bias2 + 2.0 * std::sqrt(variance / included), 0.0));
+    std::printf("%c: RMSE at LR=%d %.5f, noise %.5f, bias floor %.5f (2-sigma upper %.5f; "
+                "limit %.5f)\n",
+      channels[c], maximum, errors.back().Masked[c].RMSE, std::sqrt(noise), floor, upper,
+      1.0 / 255.0);
     if (floor > 1.0 / 255.0)
     {
       std::cerr << "ERROR: bias floor above 1/255 in channel " << channels[c] << "\n";
@@ -227,19 +313,19 @@ int TestStochasticConvergence(int argc, char* argv[])
   if (allModes)
   {
     Run exactMode(scene, camera, size, background, 0, 99, 64);
-    if (!exactMode.Render(64, background))
+    if (!exactMode.Render(64))
     {
       return EXIT_FAILURE;
     }
     for (int mode = 1; mode < 4; ++mode)
     {
       Run fixed(scene, camera, size, background, mode, 99, 64);
-      if (!fixed.Render(64, background))
+      if (!fixed.Render(64))
       {
         return EXIT_FAILURE;
       }
       const double difference =
-        spt::CompareImages(fixed.Image.data(), exactMode.Image.data(), pixels).ColorRMSE();
+        spt::CompareImages(fixed.Image.data(), exactMode.Image.data(), pixels, mask).ColorRMSE(true);
       std::printf("%s vs Exact at LR=64: RMSE %.6f\n",
         vtkStochasticTetrahedraMapper::GetDepthModeName(mode), difference);
       if (difference > 1e-3)

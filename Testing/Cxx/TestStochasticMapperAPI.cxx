@@ -61,7 +61,7 @@ int TestStochasticMapperAPI(int, char*[])
   vtkNew<vtkRenderer> renderer;
   vtkNew<vtkVolume> volume;
   mapper->Render(renderer, volume);
-  Expect(errors->GetError() && errors->CheckErrorMessage("without cells") == 0,
+  Expect(errors->GetError() && errors->CheckErrorMessage("the grid has no cells") == 0,
     "an error about the empty input");
 
   return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;

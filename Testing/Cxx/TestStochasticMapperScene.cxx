@@ -1,0 +1,91 @@
+// Regression baseline of the mapper on a scene file (vtkRegressionTestImage):
+//   TestStochasticMapperScene SCENE.json SIZE LR  (-D, -T, -V from the driver)
+// A fixed seed makes the image the same run after run; the scene's
+// agreement with the exact reference is TestStochasticConvergence's job.
+#include "sptTestSupport.h"
+
+#include "vtkActor.h"
+#include "vtkCamera.h"
+#include "vtkNew.h"
+#include "vtkPolyDataMapper.h"
+#include "vtkProperty.h"
+#include "vtkRegressionTestImage.h"
+#include "vtkRenderer.h"
+#include "vtkStochasticScene.h"
+#include "vtkStochasticTetrahedraMapper.h"
+#include "vtkVolume.h"
+
+int TestStochasticMapperScene(int argc, char* argv[])
+{
+  if (argc < 4)
+  {
+    std::cerr << "ERROR: usage: TestStochasticMapperScene SCENE.json SIZE LR\n";
+    return EXIT_FAILURE;
+  }
+  vtkNew<vtkStochasticScene> scene;
+  if (!scene->ReadFile(argv[1]))
+  {
+    std::cerr << "ERROR: " << scene->GetErrorMessage() << "\n";
+    return EXIT_FAILURE;
+  }
+  const int size = std::atoi(argv[2]);
+  scene->SetSize(size, size * scene->GetHeight() / scene->GetWidth());
+
+  vtkNew<vtkRenderer> renderer;
+  double background[3];
+  scene->GetBackground(background);
+  renderer->SetBackground(background);
+  vtkNew<vtkCamera> camera;
+  scene->ConfigureCamera(camera);
+  renderer->SetActiveCamera(camera);
+  for (int i = 0; i < scene->GetNumberOfSurfaces(); ++i)
+  {
+    vtkNew<vtkPolyDataMapper> surfaceMapper;
+    surfaceMapper->SetInputData(scene->GetSurface(i));
+    surfaceMapper->ScalarVisibilityOff();
+    vtkNew<vtkActor> actor;
+    actor->SetMapper(surfaceMapper);
+    double color[3];
+    scene->GetSurfaceColor(i, color);
+    actor->GetProperty()->SetColor(color);
+    actor->GetProperty()->LightingOff();
+    renderer->AddActor(actor);
+  }
+  for (int v = 0; v < scene->GetNumberOfVolumes(); ++v)
+  {
+    auto mapper =
+      vtkSmartPointer<vtkStochasticTetrahedraMapper>::Take(vtkStochasticTetrahedraMapper::New());
+    mapper->SetInputData(scene->GetVolumeGrid(v));
+    if (scene->GetVolumeAssociation(v) == 1)
+    {
+      mapper->SetScalarModeToUseCellFieldData();
+    }
+    else
+    {
+      mapper->SetScalarModeToUsePointFieldData();
+    }
+    mapper->SelectScalarArray(scene->GetVolumeArrayName(v));
+    mapper->SetArrayComponent(scene->GetVolumeComponent(v));
+    mapper->SetRepetitionCount(std::atoi(argv[3]));
+    mapper->SetSeed(1);
+    vtkNew<vtkVolume> volume;
+    volume->SetMapper(mapper);
+    volume->SetProperty(scene->GetVolumeProperty(v));
+    if (scene->GetVolumeMatrix(v))
+    {
+      volume->SetUserMatrix(scene->GetVolumeMatrix(v));
+    }
+    renderer->AddVolume(volume);
+  }
+
+  vtkSmartPointer<vtkRenderWindow> window = spt::test::NewRenderWindow();
+  if (!window)
+  {
+    return EXIT_FAILURE;
+  }
+  window->SetSize(scene->GetWidth(), scene->GetHeight());
+  window->AddRenderer(renderer);
+  window->Render();
+  const int result = vtkRegressionTestImage(window);
+  return result == vtkRegressionTester::FAILED ? EXIT_FAILURE : EXIT_SUCCESS;
+}

@@ -37,6 +37,27 @@ namespace spt
 {
 namespace
 {
+/// Keeps the last error an object reported (an observer silences VTK's own
+/// print), so the tool can say what went wrong in its one error line.
+struct ErrorFlag
+{
+  bool Raised = false;
+  std::string Message;
+  static void Raise(vtkObject*, unsigned long, void* clientData, void* callData)
+  {
+    auto* self = static_cast<ErrorFlag*>(clientData);
+    self->Raised = true;
+    std::string text = callData ? static_cast<const char*>(callData) : "";
+    // vtkErrorMacro's text is "ERROR: In file, line N\nClass (address): message".
+    const std::size_t colon = text.find("): ");
+    self->Message = colon == std::string::npos ? text : text.substr(colon + 3);
+    while (!self->Message.empty() && (self->Message.back() == '\n' || self->Message.back() == ' '))
+    {
+      self->Message.pop_back();
+    }
+  }
+};
+
 void PrintProgress(vtkObject*, unsigned long, void* clientData, void* callData)
 {
   const double progress = *static_cast<double*>(callData);
@@ -79,16 +100,20 @@ bool RenderReference(vtkStochasticScene* scene, const RenderOptions& options,
   {
     reference->AddObserver(vtkCommand::ProgressEvent, progress);
   }
-  // Errors of the reference arrive as vtkErrorMacro; the output tells.
+  ErrorFlag errors;
+  vtkNew<vtkCallbackCommand> errorObserver;
+  errorObserver->SetCallback(ErrorFlag::Raise);
+  errorObserver->SetClientData(&errors);
+  reference->AddObserver(vtkCommand::ErrorEvent, errorObserver);
   vtkNew<vtkTimerLog> timer;
   timer->StartTimer();
   reference->Update();
   timer->StopTimer();
   image.Seconds = timer->GetElapsedTime();
   vtkImageData* output = reference->GetOutput();
-  if (!output || !output->GetPointData()->GetArray("RGBA"))
+  if (errors.Raised || !output || !output->GetPointData()->GetArray("RGBA"))
   {
-    error = "the reference renderer failed (see the error above)";
+    error = "reference: " + (errors.Message.empty() ? std::string("failed") : errors.Message);
     return false;
   }
   image.RGBA = vtkSmartPointer<vtkImageData>::New();
@@ -96,15 +121,6 @@ bool RenderReference(vtkStochasticScene* scene, const RenderOptions& options,
   return true;
 }
 
-/// Records whether an object reported an error while rendering.
-struct ErrorFlag
-{
-  bool Raised = false;
-  static void Raise(vtkObject*, unsigned long, void* clientData, void*)
-  {
-    static_cast<ErrorFlag*>(clientData)->Raised = true;
-  }
-};
 
 /**
  * The --raw image of the stochastic mapper, in float: the mean of the
@@ -246,7 +262,7 @@ bool RenderOnGPU(vtkStochasticScene* scene, const RenderOptions& options, Render
   image.Seconds = timer->GetElapsedTime();
   if (errors.Raised)
   {
-    error = "the volume mapper reported an error (see above)";
+    error = std::string(MethodName(options.Method)) + ": " + errors.Message;
     return false;
   }
 

@@ -26,7 +26,8 @@ set(TestStochasticCameraInside_ARGS "${_scenes}/bluntfin-inside.json" 200 16)
 set(TestStochasticOpaqueSurface_ARGS "${_scenes}/bluntfin-surface.json" 200 16)
 set(TestStochasticParallel_ARGS "${_scenes}/spx-parallel.json" 200 16)
 set(spt_api_tests
-  TestStochasticMapperAPI.cxx,NO_VALID,NO_OUTPUT)
+  TestStochasticMapperAPI.cxx,NO_VALID,NO_OUTPUT
+  TestStochasticMapperBehaviour.cxx,NO_VALID,NO_OUTPUT)
 
 vtk_add_test_cxx(sptRenderingCxxTests spt_tests ${spt_image_tests} ${spt_api_tests})
 # Registered by hand below, but compiled into the same driver.

@@ -16,6 +16,7 @@
 #include "vtkProjectedTetrahedraMapper.h"
 #include "vtkRenderer.h"
 #include "vtkVolume.h"
+#include "vtkVolumeCollection.h"
 #include "vtkVolumeProperty.h"
 #include "vtkRenderWindow.h"
 #include "vtkSmartPointer.h"

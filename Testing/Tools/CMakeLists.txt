@@ -63,6 +63,14 @@ set_tests_properties(Tools.MakeBadInputs PROPERTIES FIXTURES_SETUP bad-inputs)
 spt_add_cli_test(BadInput.GoodControl
   COMMAND $<TARGET_FILE:spt-render> "${_bad}/good.json" --method reference -o "${_bad}/good.png"
   FILES "${_bad}/good.png" FIXTURES bad-inputs)
+spt_add_cli_test(BadInput.GoodControlSPT
+  COMMAND $<TARGET_FILE:spt-render> "${_bad}/good.json" --method spt -o "${_bad}/good-spt.png"
+  FILES "${_bad}/good-spt.png" FIXTURES bad-inputs)
+spt_add_cli_test(RenderStochastic
+  COMMAND $<TARGET_FILE:spt-render> "${CMAKE_SOURCE_DIR}/Examples/Scenes/spx.json"
+          --method spt --size 64x64 --repetitions 8 --depth-mode middle --seed 3
+          -o "${_work}/spx-spt.png" --raw "${_work}/spx-spt.vti"
+  OUTPUT "spt 64x64 in" FILES "${_work}/spx-spt.png" "${_work}/spx-spt.vti")
 foreach (case_and_message IN ITEMS
     "missing-file|volumes\\[0\\]\\.file: file not found: .*no-such-file.vtu"
     "missing-array|no point array named 'no-such-array'; the grid has: 's' \\(point\\)"
@@ -76,10 +84,12 @@ foreach (case_and_message IN ITEMS
   string(REPLACE "|" ";" parts "${case_and_message}")
   list(GET parts 0 case)
   list(GET parts 1 message)
-  spt_add_cli_test("BadInput.${case}" FAIL
-    COMMAND $<TARGET_FILE:spt-render> "${_bad}/${case}.json" --method reference
-            -o "${_bad}/${case}.png"
-    OUTPUT "${message}" FIXTURES bad-inputs)
+  foreach (method IN ITEMS reference spt)
+    spt_add_cli_test("BadInput.${method}.${case}" FAIL
+      COMMAND $<TARGET_FILE:spt-render> "${_bad}/${case}.json" --method ${method}
+              -o "${_bad}/${case}-${method}.png"
+      OUTPUT "${message}" FIXTURES bad-inputs)
+  endforeach ()
 endforeach ()
 spt_add_cli_test(BadInput.MissingScene FAIL
   COMMAND $<TARGET_FILE:spt-render> "${_bad}/no-such-scene.json" --method reference -o "${_bad}/x.png"

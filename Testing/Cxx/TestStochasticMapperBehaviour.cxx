@@ -1,0 +1,144 @@
+// The mapper's ensemble as a VTK user meets it: a fixed seed gives the same
+// image run after run (and another seed another one), progressive refinement
+// accumulates while nothing changes and restarts when the camera moves, up to
+// MaximumRepetitionCount, two viewports of one window render what one would,
+// and ReleaseGraphicsResources leaves the mapper ready to render again.
+#include "sptTestSupport.h"
+
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
+#include "vtkStochasticTetrahedraMapper.h"
+#include "vtkUnsignedCharArray.h"
+#include "vtkWindowToImageFilter.h"
+
+#include <cstring>
+
+namespace
+{
+int failures = 0;
+void Expect(bool condition, const char* what)
+{
+  if (!condition)
+  {
+    std::cerr << "ERROR: expected " << what << "\n";
+    ++failures;
+  }
+}
+
+vtkSmartPointer<vtkRenderer> Scene(vtkUnstructuredGrid* grid, vtkStochasticTetrahedraMapper* mapper)
+{
+  // The same scene as the harness's first test, with the stochastic mapper.
+  vtkSmartPointer<vtkRenderer> renderer = spt::test::NewProjectedTetrahedraScene(grid, "density");
+  vtkVolumeCollection* volumes = renderer->GetVolumes();
+  volumes->InitTraversal();
+  vtkVolume* volume = volumes->GetNextVolume();
+  mapper->SetInputData(grid);
+  volume->SetMapper(mapper);
+  return renderer;
+}
+
+std::vector<float> Ensemble(vtkStochasticTetrahedraMapper* mapper)
+{
+  vtkNew<vtkImageData> image;
+  if (!mapper->GetEnsembleImage(image))
+  {
+    return {};
+  }
+  auto* rgba = vtkFloatArray::SafeDownCast(image->GetPointData()->GetScalars());
+  return std::vector<float>(rgba->GetPointer(0), rgba->GetPointer(0) + rgba->GetNumberOfValues());
+}
+
+std::vector<float> RenderOnce(vtkUnstructuredGrid* grid, unsigned int seed)
+{
+  auto mapper =
+    vtkSmartPointer<vtkStochasticTetrahedraMapper>::Take(vtkStochasticTetrahedraMapper::New());
+  mapper->SetSeed(seed);
+  mapper->SetRepetitionCount(4);
+  vtkSmartPointer<vtkRenderWindow> window = spt::test::NewRenderWindow();
+  window->SetSize(64, 64);
+  window->AddRenderer(Scene(grid, mapper));
+  window->Render();
+  return Ensemble(mapper);
+}
+}
+
+int TestStochasticMapperBehaviour(int argc, char* argv[])
+{
+  vtkSmartPointer<vtkUnstructuredGrid> grid = spt::test::ReadDataset(argc, argv, "spx.vtu");
+  if (!grid)
+  {
+    return EXIT_FAILURE;
+  }
+
+  // Determinism.
+  const std::vector<float> first = RenderOnce(grid, 11), again = RenderOnce(grid, 11),
+                           other = RenderOnce(grid, 12);
+  Expect(!first.empty() && first == again, "the same image for the same seed");
+  Expect(!first.empty() && first != other, "another image for another seed");
+
+  // Progressive refinement.
+  auto mapper =
+    vtkSmartPointer<vtkStochasticTetrahedraMapper>::Take(vtkStochasticTetrahedraMapper::New());
+  mapper->SetRepetitionCount(8);
+  mapper->SetMaximumRepetitionCount(20);
+  vtkSmartPointer<vtkRenderWindow> window = spt::test::NewRenderWindow();
+  window->SetSize(64, 64);
+  vtkSmartPointer<vtkRenderer> renderer = Scene(grid, mapper);
+  window->AddRenderer(renderer);
+  window->Render();
+  Expect(mapper->GetAccumulatedRepetitionCount() == 8, "8 repetitions after one render");
+  window->Render();
+  Expect(mapper->GetAccumulatedRepetitionCount() == 16, "16 after a second, unchanged render");
+  window->Render();
+  Expect(mapper->GetAccumulatedRepetitionCount() == 20, "MaximumRepetitionCount (20) to cap it");
+  renderer->GetActiveCamera()->Azimuth(5.0);
+  window->Render();
+  Expect(mapper->GetAccumulatedRepetitionCount() == 8, "a camera move to restart the ensemble");
+  mapper->ProgressiveRefinementOff();
+  window->Render();
+  Expect(mapper->GetAccumulatedRepetitionCount() == 8, "no accumulation when switched off");
+
+  // Release and render again.
+  mapper->ReleaseGraphicsResources(window);
+  window->Render();
+  Expect(mapper->GetAccumulatedRepetitionCount() == 8 && !Ensemble(mapper).empty(),
+    "a render after ReleaseGraphicsResources");
+
+  // Two viewports side by side show the same picture as each other.
+  vtkSmartPointer<vtkRenderWindow> wide = spt::test::NewRenderWindow();
+  wide->SetSize(128, 64);
+  vtkSmartPointer<vtkStochasticTetrahedraMapper> halves[2];
+  for (int h = 0; h < 2; ++h)
+  {
+    halves[h] =
+      vtkSmartPointer<vtkStochasticTetrahedraMapper>::Take(vtkStochasticTetrahedraMapper::New());
+    halves[h]->SetSeed(5);
+    halves[h]->SetRepetitionCount(4);
+    vtkSmartPointer<vtkRenderer> half = Scene(grid, halves[h]);
+    half->SetViewport(0.5 * h, 0.0, 0.5 * (h + 1), 1.0);
+    wide->AddRenderer(half);
+  }
+  wide->Render();
+  vtkNew<vtkWindowToImageFilter> capture;
+  capture->SetInput(wide);
+  capture->ReadFrontBufferOff();
+  capture->Update();
+  auto* pixels = vtkUnsignedCharArray::SafeDownCast(capture->GetOutput()->GetPointData()->GetScalars());
+  const int components = pixels->GetNumberOfComponents();
+  bool same = true, lit = false;
+  for (int y = 0; y < 64; ++y)
+  {
+    for (int x = 0; x < 64; ++x)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        const int left = pixels->GetValue(components * (128 * y + x) + c);
+        const int right = pixels->GetValue(components * (128 * y + x + 64) + c);
+        same &= left == right;
+        lit |= left > 0;
+      }
+    }
+  }
+  Expect(lit && same, "the two viewports to show the same, non-empty picture");
+  return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+}

@@ -189,20 +189,7 @@ bool RenderOnGPU(vtkStochasticScene* scene, const RenderOptions& options, Render
   scene->ConfigureCamera(camera);
   renderer->SetActiveCamera(camera);
 
-  for (int s = 0; s < scene->GetNumberOfSurfaces(); ++s)
-  {
-    vtkNew<vtkPolyDataMapper> mapper;
-    mapper->SetInputData(scene->GetSurface(s));
-    mapper->ScalarVisibilityOff();
-    vtkNew<vtkActor> actor;
-    actor->SetMapper(mapper);
-    double color[3];
-    scene->GetSurfaceColor(s, color);
-    // Flat and unlit, as the reference draws it.
-    actor->GetProperty()->SetColor(color);
-    actor->GetProperty()->LightingOff();
-    renderer->AddActor(actor);
-  }
+  scene->AddSurfaceActors(renderer);
 
   ErrorFlag errors;
   vtkNew<vtkCallbackCommand> errorObserver;
@@ -234,24 +221,8 @@ bool RenderOnGPU(vtkStochasticScene* scene, const RenderOptions& options, Render
       stochastic->SetSeed(options.Seed);
       mapper = stochastic;
     }
-    mapper->SetInputData(scene->GetVolumeGrid(v));
-    if (scene->GetVolumeAssociation(v) == 1)
-    {
-      mapper->SetScalarModeToUseCellFieldData();
-    }
-    else
-    {
-      mapper->SetScalarModeToUsePointFieldData();
-    }
-    mapper->SelectScalarArray(scene->GetVolumeArrayName(v));
     mapper->AddObserver(vtkCommand::ErrorEvent, errorObserver);
-    vtkNew<vtkVolume> volume;
-    volume->SetMapper(mapper);
-    volume->SetProperty(scene->GetVolumeProperty(v));
-    if (scene->GetVolumeMatrix(v))
-    {
-      volume->SetUserMatrix(scene->GetVolumeMatrix(v));
-    }
+    auto volume = vtkSmartPointer<vtkVolume>::Take(scene->NewVolume(v, mapper));
     renderer->AddVolume(volume);
   }
 

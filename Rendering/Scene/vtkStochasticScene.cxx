@@ -3,6 +3,8 @@
 #include "sptSceneDescription.h"
 #include "sptTransferFunction.h"
 
+#include "vtkAbstractVolumeMapper.h"
+#include "vtkActor.h"
 #include "vtkCamera.h"
 #include "vtkColorTransferFunction.h"
 #include "vtkDataSet.h"
@@ -14,9 +16,13 @@
 #include "vtkObjectFactory.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkPolyData.h"
+#include "vtkPolyDataMapper.h"
+#include "vtkProperty.h"
 #include "vtkRenderer.h"
 #include "vtkSmartPointer.h"
+#include "vtkStochasticTetrahedraMapper.h"
 #include "vtkUnstructuredGrid.h"
+#include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
 #include "vtkXMLGenericDataObjectReader.h"
 #include "vtksys/SystemTools.hxx"
@@ -413,6 +419,56 @@ void vtkStochasticScene::ConfigureCamera(vtkCamera* camera)
     renderer->ResetCameraClippingRange(bounds);
   }
   camera->DeepCopy(fresh);
+}
+
+//------------------------------------------------------------------------------
+vtkVolume* vtkStochasticScene::NewVolume(int index, vtkAbstractVolumeMapper* mapper)
+{
+  if (index < 0 || index >= this->GetNumberOfVolumes() || !mapper)
+  {
+    vtkErrorMacro("NewVolume: no volume " << index << " or no mapper.");
+    return nullptr;
+  }
+  const LoadedVolume& loaded = this->Internal->Volumes[index];
+  const spt::SceneVolume& description = this->Internal->Description.Volumes[index];
+  mapper->SetInputDataObject(loaded.Grid);
+  if (description.Association == 1)
+  {
+    mapper->SetScalarModeToUseCellFieldData();
+  }
+  else
+  {
+    mapper->SetScalarModeToUsePointFieldData();
+  }
+  mapper->SelectScalarArray(description.Array.c_str());
+  if (auto* stochastic = vtkStochasticTetrahedraMapper::SafeDownCast(mapper))
+  {
+    stochastic->SetArrayComponent(description.Component);
+  }
+  vtkVolume* volume = vtkVolume::New();
+  volume->SetMapper(mapper);
+  volume->SetProperty(loaded.Property);
+  if (loaded.Matrix)
+  {
+    volume->SetUserMatrix(loaded.Matrix);
+  }
+  return volume;
+}
+
+//------------------------------------------------------------------------------
+void vtkStochasticScene::AddSurfaceActors(vtkRenderer* renderer)
+{
+  for (const LoadedSurface& surface : this->Internal->Surfaces)
+  {
+    vtkNew<vtkPolyDataMapper> mapper;
+    mapper->SetInputData(surface.Surface);
+    mapper->ScalarVisibilityOff();
+    vtkNew<vtkActor> actor;
+    actor->SetMapper(mapper);
+    actor->GetProperty()->SetColor(surface.Color[0], surface.Color[1], surface.Color[2]);
+    actor->GetProperty()->LightingOff();
+    renderer->AddActor(actor);
+  }
 }
 
 //------------------------------------------------------------------------------

@@ -22,8 +22,11 @@
 #include <memory> // For the internals
 #include <string> // For the error message
 
+class vtkAbstractVolumeMapper;
 class vtkCamera;
 class vtkMatrix4x4;
+class vtkRenderer;
+class vtkVolume;
 class vtkPolyData;
 class vtkUnstructuredGrid;
 class vtkVolumeProperty;
@@ -93,6 +96,17 @@ public:
    * ResetCameraClippingRange), and the clipping range if given.
    */
   void ConfigureCamera(vtkCamera* camera);
+
+  /**
+   * A new vtkVolume (the caller owns it) showing volume index through mapper:
+   * the mapper gets the grid and the array selection (point or cell field data
+   * by name; the component too when it is a vtkStochasticTetrahedraMapper), the
+   * volume the property and the matrix.
+   */
+  vtkVolume* NewVolume(int index, vtkAbstractVolumeMapper* mapper);
+
+  /// Adds the surfaces to renderer as flat, unlit actors, as the reference draws them.
+  void AddSurfaceActors(vtkRenderer* renderer);
 
 protected:
   vtkStochasticScene();

@@ -16,10 +16,7 @@
 #include "sptImageMetrics.h"
 #include "sptTestSupport.h"
 
-#include "vtkActor.h"
 #include "vtkCamera.h"
-#include "vtkPolyDataMapper.h"
-#include "vtkProperty.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkMatrix4x4.h"
@@ -148,37 +145,15 @@ int TestStochasticConvergence(int argc, char* argv[])
       this->Window->AddRenderer(renderer);
       // Opaque surfaces, flat and unlit as the reference draws them; what
       // lies behind the volume is captured before the volume is added.
-      for (int i = 0; i < scene->GetNumberOfSurfaces(); ++i)
-      {
-        vtkNew<vtkPolyDataMapper> surfaceMapper;
-        surfaceMapper->SetInputData(scene->GetSurface(i));
-        surfaceMapper->ScalarVisibilityOff();
-        vtkNew<vtkActor> actor;
-        actor->SetMapper(surfaceMapper);
-        double color[3];
-        scene->GetSurfaceColor(i, color);
-        actor->GetProperty()->SetColor(color);
-        actor->GetProperty()->LightingOff();
-        renderer->AddActor(actor);
-      }
+      scene->AddSurfaceActors(renderer);
       this->Window->Render();
       vtkNew<vtkFloatArray> behind;
       this->Window->GetRGBAPixelData(0, 0, size - 1, size - 1, 0, behind);
       this->Behind.assign(behind->GetPointer(0), behind->GetPointer(0) + 4 * size * size);
-      this->Mapper->SetInputData(scene->GetVolumeGrid(0));
-      this->Mapper->SetScalarModeToUsePointFieldData();
-      this->Mapper->SelectScalarArray(scene->GetVolumeArrayName(0));
-      this->Mapper->SetArrayComponent(scene->GetVolumeComponent(0));
       this->Mapper->SetDepthMode(mode);
       this->Mapper->SetSeed(seed);
       this->Mapper->SetMaximumRepetitionCount(maximum);
-      vtkNew<vtkVolume> volume;
-      volume->SetMapper(this->Mapper);
-      volume->SetProperty(scene->GetVolumeProperty(0));
-      if (scene->GetVolumeMatrix(0))
-      {
-        volume->SetUserMatrix(scene->GetVolumeMatrix(0));
-      }
+      auto volume = vtkSmartPointer<vtkVolume>::Take(scene->NewVolume(0, this->Mapper));
       renderer->AddVolume(volume);
     }
 

@@ -14,15 +14,7 @@
 
 namespace
 {
-int failures = 0;
-void Expect(bool condition, const char* what)
-{
-  if (!condition)
-  {
-    std::cerr << "ERROR: expected " << what << "\n";
-    ++failures;
-  }
-}
+spt::test::Expectations Expect;
 }
 
 int TestStochasticMapperAPI(int, char*[])
@@ -64,5 +56,5 @@ int TestStochasticMapperAPI(int, char*[])
   Expect(errors->GetError() && errors->CheckErrorMessage("the grid has no cells") == 0,
     "an error about the empty input");
 
-  return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+  return Expect.Failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
 }

@@ -15,15 +15,7 @@
 
 namespace
 {
-int failures = 0;
-void Expect(bool condition, const char* what)
-{
-  if (!condition)
-  {
-    std::cerr << "ERROR: expected " << what << "\n";
-    ++failures;
-  }
-}
+spt::test::Expectations Expect;
 
 vtkSmartPointer<vtkRenderer> Scene(vtkUnstructuredGrid* grid, vtkStochasticTetrahedraMapper* mapper)
 {
@@ -140,5 +132,5 @@ int TestStochasticMapperBehaviour(int argc, char* argv[])
     }
   }
   Expect(lit && same, "the two viewports to show the same, non-empty picture");
-  return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+  return Expect.Failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
 }

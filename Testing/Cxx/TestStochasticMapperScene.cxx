@@ -4,11 +4,8 @@
 // agreement with the exact reference is TestStochasticConvergence's job.
 #include "sptTestSupport.h"
 
-#include "vtkActor.h"
 #include "vtkCamera.h"
 #include "vtkNew.h"
-#include "vtkPolyDataMapper.h"
-#include "vtkProperty.h"
 #include "vtkRegressionTestImage.h"
 #include "vtkRenderer.h"
 #include "vtkStochasticScene.h"
@@ -38,43 +35,14 @@ int TestStochasticMapperScene(int argc, char* argv[])
   vtkNew<vtkCamera> camera;
   scene->ConfigureCamera(camera);
   renderer->SetActiveCamera(camera);
-  for (int i = 0; i < scene->GetNumberOfSurfaces(); ++i)
-  {
-    vtkNew<vtkPolyDataMapper> surfaceMapper;
-    surfaceMapper->SetInputData(scene->GetSurface(i));
-    surfaceMapper->ScalarVisibilityOff();
-    vtkNew<vtkActor> actor;
-    actor->SetMapper(surfaceMapper);
-    double color[3];
-    scene->GetSurfaceColor(i, color);
-    actor->GetProperty()->SetColor(color);
-    actor->GetProperty()->LightingOff();
-    renderer->AddActor(actor);
-  }
+  scene->AddSurfaceActors(renderer);
   for (int v = 0; v < scene->GetNumberOfVolumes(); ++v)
   {
     auto mapper =
       vtkSmartPointer<vtkStochasticTetrahedraMapper>::Take(vtkStochasticTetrahedraMapper::New());
-    mapper->SetInputData(scene->GetVolumeGrid(v));
-    if (scene->GetVolumeAssociation(v) == 1)
-    {
-      mapper->SetScalarModeToUseCellFieldData();
-    }
-    else
-    {
-      mapper->SetScalarModeToUsePointFieldData();
-    }
-    mapper->SelectScalarArray(scene->GetVolumeArrayName(v));
-    mapper->SetArrayComponent(scene->GetVolumeComponent(v));
     mapper->SetRepetitionCount(std::atoi(argv[3]));
     mapper->SetSeed(1);
-    vtkNew<vtkVolume> volume;
-    volume->SetMapper(mapper);
-    volume->SetProperty(scene->GetVolumeProperty(v));
-    if (scene->GetVolumeMatrix(v))
-    {
-      volume->SetUserMatrix(scene->GetVolumeMatrix(v));
-    }
+    auto volume = vtkSmartPointer<vtkVolume>::Take(scene->NewVolume(v, mapper));
     renderer->AddVolume(volume);
   }
 

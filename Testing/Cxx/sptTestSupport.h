@@ -96,6 +96,20 @@ inline vtkSmartPointer<vtkRenderer> NewProjectedTetrahedraScene(
   return renderer;
 }
 
+/// Counts and reports failed expectations of a test (with FAIL_REGULAR_EXPRESSION "ERROR: ").
+struct Expectations
+{
+  int Failures = 0;
+  void operator()(bool condition, const char* what)
+  {
+    if (!condition)
+    {
+      std::cerr << "ERROR: expected " << what << "\n";
+      ++this->Failures;
+    }
+  }
+};
+
 /// The offscreen window SPT_RENDER_WINDOW selects (osmesa by default).
 inline vtkSmartPointer<vtkRenderWindow> NewRenderWindow()
 {

@@ -169,6 +169,16 @@ bool ComposeStochasticImage(vtkRenderWindow* window, vtkRenderer* renderer, Rend
 bool RenderOnGPU(vtkStochasticScene* scene, const RenderOptions& options, RenderedImage& image,
   std::string& error)
 {
+  if (options.Method == Method::Stochastic && scene->GetNumberOfVolumes() > 1)
+  {
+    // One vtkVolume per grid would composite per prop, which is exactly the
+    // overlap error SPT removes; the shared-buffer composite mapper is not
+    // written yet, so say so rather than draw a wrong image.
+    error = "--method spt renders one volume; this scene has " +
+      std::to_string(scene->GetNumberOfVolumes()) +
+      " (several volumes in one shared buffer need the composite mapper, not yet available)";
+    return false;
+  }
   vtkSmartPointer<vtkRenderWindow> window =
     vtkSmartPointer<vtkRenderWindow>::Take(vtkOffscreenRenderWindowFactory::NewRenderWindow());
   if (!window)

@@ -14,7 +14,9 @@ run("cmake --install" "${CMAKE_COMMAND}" --install "${BUILD_DIR}" --prefix "${pr
 foreach (installed IN ITEMS
     "include/StochasticTetra/vtkStochasticTetrahedraMapper.h"
     "lib/cmake/StochasticTetra/StochasticTetraConfig.cmake"
-    "bin/spt-volume")
+    "bin/spt-volume"
+    "bin/spt-render"
+    "bin/spt-compare")
   if (NOT EXISTS "${prefix}/${installed}")
     message(FATAL_ERROR "not installed: ${installed}")
   endif ()

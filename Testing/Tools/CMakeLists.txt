@@ -91,6 +91,10 @@ foreach (case_and_message IN ITEMS
       OUTPUT "${message}" FIXTURES bad-inputs)
   endforeach ()
 endforeach ()
+spt_add_cli_test(StochasticRefusesSeveralVolumes FAIL
+  COMMAND $<TARGET_FILE:spt-render> "${CMAKE_SOURCE_DIR}/Examples/Scenes/bluntfin-density-pressure.json"
+          --method spt --size 16x16 -o "${_work}/several.png"
+  OUTPUT "--method spt renders one volume; this scene has 2")
 spt_add_cli_test(BadInput.MissingScene FAIL
   COMMAND $<TARGET_FILE:spt-render> "${_bad}/no-such-scene.json" --method reference -o "${_bad}/x.png"
   OUTPUT "cannot open scene file .*no-such-scene.json")

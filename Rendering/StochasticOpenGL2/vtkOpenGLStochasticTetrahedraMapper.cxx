@@ -106,22 +106,23 @@ bool vtkOpenGLStochasticTetrahedraMapper::PrepareMesh()
   vtkUnstructuredGridBase* input = this->GetInput();
   spt::ScalarSelection selection;
   const int mode = this->ScalarMode;
-  selection.Association = (mode == VTK_SCALAR_MODE_USE_CELL_DATA ||
-                            mode == VTK_SCALAR_MODE_USE_CELL_FIELD_DATA)
-    ? spt::ScalarSelection::CellData
-    : spt::ScalarSelection::PointData;
-  if ((mode == VTK_SCALAR_MODE_USE_POINT_FIELD_DATA ||
-        mode == VTK_SCALAR_MODE_USE_CELL_FIELD_DATA) &&
-    this->ArrayAccessMode == VTK_GET_ARRAY_BY_NAME && this->ArrayName)
+  const bool byField =
+    mode == VTK_SCALAR_MODE_USE_POINT_FIELD_DATA || mode == VTK_SCALAR_MODE_USE_CELL_FIELD_DATA;
+  bool cells = mode == VTK_SCALAR_MODE_USE_CELL_DATA || mode == VTK_SCALAR_MODE_USE_CELL_FIELD_DATA;
+  if (mode == VTK_SCALAR_MODE_DEFAULT && input && !input->GetPointData()->GetScalars() &&
+    input->GetCellData()->GetScalars())
+  {
+    cells = true; // as VTK's mappers do: point scalars if any, else cell scalars
+  }
+  selection.Association = cells ? spt::ScalarSelection::CellData : spt::ScalarSelection::PointData;
+  if (byField && this->ArrayAccessMode == VTK_GET_ARRAY_BY_NAME && this->ArrayName)
   {
     selection.ArrayName = this->ArrayName;
   }
-  else if (mode == VTK_SCALAR_MODE_USE_POINT_FIELD_DATA ||
-    mode == VTK_SCALAR_MODE_USE_CELL_FIELD_DATA)
+  else if (byField)
   {
-    vtkFieldData* data = input ? (selection.Association == spt::ScalarSelection::CellData
-                                     ? static_cast<vtkFieldData*>(input->GetCellData())
-                                     : static_cast<vtkFieldData*>(input->GetPointData()))
+    vtkFieldData* data = input ? (cells ? static_cast<vtkFieldData*>(input->GetCellData())
+                                        : static_cast<vtkFieldData*>(input->GetPointData()))
                                : nullptr;
     const char* name = data && data->GetAbstractArray(this->ArrayId)
       ? data->GetAbstractArray(this->ArrayId)->GetName()

@@ -5,7 +5,12 @@
 // and ReleaseGraphicsResources leaves the mapper ready to render again.
 #include "sptTestSupport.h"
 
+#include "sptImageMetrics.h"
+
+#include "vtkCellData.h"
 #include "vtkFloatArray.h"
+#include "vtkPointDataToCellData.h"
+#include "vtkStochasticReferenceRenderer.h"
 #include "vtkImageData.h"
 #include "vtkStochasticTetrahedraMapper.h"
 #include "vtkUnsignedCharArray.h"
@@ -132,5 +137,43 @@ int TestStochasticMapperBehaviour(int argc, char* argv[])
     }
   }
   Expect(lit && same, "the two viewports to show the same, non-empty picture");
+
+  // Cell data, chosen the way VTK's mappers choose (the default scalar mode
+  // takes cell scalars when there are no point scalars), agrees with the
+  // reference on the same cells: colour RMSE at LR = 256 within 4 noise-levels.
+  vtkNew<vtkPointDataToCellData> toCells;
+  toCells->SetInputData(grid);
+  toCells->Update();
+  auto cellGrid = vtkSmartPointer<vtkUnstructuredGrid>::New();
+  cellGrid->ShallowCopy(toCells->GetOutput());
+  cellGrid->GetPointData()->Initialize();
+  cellGrid->GetCellData()->SetActiveScalars("density");
+  auto cellMapper =
+    vtkSmartPointer<vtkStochasticTetrahedraMapper>::Take(vtkStochasticTetrahedraMapper::New());
+  cellMapper->SetRepetitionCount(256);
+  vtkSmartPointer<vtkRenderWindow> cellWindow = spt::test::NewRenderWindow();
+  cellWindow->SetSize(64, 64);
+  vtkSmartPointer<vtkRenderer> cellRenderer = Scene(cellGrid, cellMapper);
+  cellWindow->AddRenderer(cellRenderer);
+  cellWindow->Render();
+  const std::vector<float> cellImage = Ensemble(cellMapper);
+  vtkNew<vtkStochasticReferenceRenderer> reference;
+  vtkVolumeCollection* volumes = cellRenderer->GetVolumes();
+  volumes->InitTraversal();
+  reference->AddVolume(cellGrid, "density", vtkStochasticReferenceRenderer::CellData, -1,
+    volumes->GetNextVolume()->GetProperty(), nullptr);
+  reference->SetCamera(cellRenderer->GetActiveCamera());
+  reference->SetSize(64, 64);
+  reference->Update();
+  auto* exact = vtkFloatArray::SafeDownCast(reference->GetOutput()->GetPointData()->GetArray("RGBA"));
+  Expect(!cellImage.empty() && exact, "an ensemble and a reference of the cell-data grid");
+  if (!cellImage.empty() && exact)
+  {
+    // Background is black: the premultiplied mean is the final colour.
+    const double rmse =
+      spt::CompareImages(cellImage.data(), exact->GetPointer(0), 64 * 64).ColorRMSE();
+    std::cout << "cell data: colour RMSE at LR=256 " << rmse << "\n";
+    Expect(rmse < 0.012, "cell scalars to match the reference (RMSE < 0.012 at LR = 256)");
+  }
   return Expect.Failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
 }

@@ -9,6 +9,7 @@
 #include "vtkOffscreenRenderWindowFactory.h"
 
 #include "vtkCamera.h"
+#include "vtkCellData.h"
 #include "vtkColorTransferFunction.h"
 #include "vtkDataArray.h"
 #include "vtkPiecewiseFunction.h"
@@ -64,9 +65,22 @@ inline vtkSmartPointer<vtkUnstructuredGrid> ReadDataset(int argc, char* argv[], 
 inline vtkSmartPointer<vtkRenderer> NewProjectedTetrahedraScene(
   vtkUnstructuredGrid* grid, const char* arrayName)
 {
-  grid->GetPointData()->SetActiveScalars(arrayName);
-  double range[2];
-  grid->GetPointData()->GetArray(arrayName)->GetRange(range);
+  // The array as point data, or else as cell data.
+  vtkDataArray* array = grid->GetPointData()->GetArray(arrayName);
+  if (array)
+  {
+    grid->GetPointData()->SetActiveScalars(arrayName);
+  }
+  else
+  {
+    array = grid->GetCellData()->GetArray(arrayName);
+    grid->GetCellData()->SetActiveScalars(arrayName);
+  }
+  double range[2] = { 0.0, 1.0 };
+  if (array)
+  {
+    array->GetRange(range);
+  }
 
   vtkNew<vtkColorTransferFunction> color;
   color->AddRGBPoint(range[0], 0.1, 0.2, 1.0);

@@ -171,3 +171,24 @@ TEST(TransferFunctionTable, ExactDepthSamplesTheNearestParticle)
     }
   }
 }
+
+TEST(TransferFunction, GrayColourAndNonLinearNodesAreRead)
+{
+  vtkNew<vtkPiecewiseFunction> opacity;
+  opacity->AddPoint(0.0, 0.2);
+  opacity->AddPoint(1.0, 0.6, 0.3, 0.0); // midpoint 0.3: read as linear, with a warning
+  vtkNew<vtkPiecewiseFunction> gray;
+  gray->AddPoint(0.0, 0.25);
+  gray->AddPoint(1.0, 0.75);
+  vtkNew<vtkVolumeProperty> property;
+  property->SetScalarOpacity(opacity);
+  property->SetColor(gray);
+  spt::TransferFunction tf;
+  std::string error, warning;
+  ASSERT_TRUE(tf.Build(property, error, warning)) << error;
+  EXPECT_NE(warning.find("midpoint"), std::string::npos);
+  const auto c = tf.ColorAt(0.5);
+  EXPECT_NEAR(c[0], 0.5, 1e-12);
+  EXPECT_NEAR(c[1], 0.5, 1e-12);
+  EXPECT_NEAR(c[2], 0.5, 1e-12);
+}

@@ -45,5 +45,6 @@ void vtkStochasticTetrahedraMapper::PrintSelf(ostream& os, vtkIndent indent)
      << "\n";
   os << indent << "Seed: " << this->Seed << "\n";
   os << indent << "ArrayComponent: " << this->ArrayComponent << "\n";
+  os << indent << "NumberOfDrawnCells: " << this->NumberOfDrawnCells << "\n";
   os << indent << "AccumulatedRepetitionCount: " << this->AccumulatedRepetitionCount << "\n";
 }

@@ -91,6 +91,10 @@ public:
    */
   virtual bool GetEnsembleImage(vtkImageData* image);
 
+  /// Cells drawn per repetition: cells whose scalar range maps to zero
+  /// opacity under the current transfer function are left out.
+  vtkGetMacro(NumberOfDrawnCells, vtkIdType);
+
   /// Repetitions in the last rendered image (progressive refinement adds up).
   vtkGetMacro(AccumulatedRepetitionCount, int);
 
@@ -112,6 +116,7 @@ protected:
   unsigned int Seed = 0;
   int ArrayComponent = -1;
   int AccumulatedRepetitionCount = 0;
+  vtkIdType NumberOfDrawnCells = 0;
 
 private:
   vtkStochasticTetrahedraMapper(const vtkStochasticTetrahedraMapper&) = delete;

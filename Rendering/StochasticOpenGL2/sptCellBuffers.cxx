@@ -17,11 +17,19 @@ CellBuffers::CellBuffers() = default;
 CellBuffers::~CellBuffers() = default;
 
 //------------------------------------------------------------------------------
-bool CellBuffers::Upload(
-  vtkOpenGLRenderWindow* window, const TetrahedralMesh& mesh, const double shift[3])
+bool CellBuffers::Upload(vtkOpenGLRenderWindow* window, const TetrahedralMesh& mesh,
+  const double shift[3], const std::vector<unsigned char>& keep)
 {
   const vtkIdType points = static_cast<vtkIdType>(mesh.Points.size() / 3);
-  const vtkIdType cells = mesh.GetNumberOfTetrahedra();
+  std::vector<vtkIdType> kept;
+  for (vtkIdType c = 0; c < mesh.GetNumberOfTetrahedra(); ++c)
+  {
+    if (keep.empty() || keep[c])
+    {
+      kept.push_back(c);
+    }
+  }
+  const vtkIdType cells = static_cast<vtkIdType>(kept.size());
   std::vector<float> vertices(3 * points);
   for (vtkIdType p = 0; p < points; ++p)
   {
@@ -39,7 +47,8 @@ bool CellBuffers::Upload(
   static const int faces[4][3] = { { 1, 2, 3 }, { 0, 3, 2 }, { 0, 1, 3 }, { 0, 2, 1 } };
   for (vtkIdType c = 0; c < cells; ++c)
   {
-    const vtkIdType* ids = &mesh.Tetrahedra[4 * c];
+    const vtkIdType cell = kept[c];
+    const vtkIdType* ids = &mesh.Tetrahedra[4 * cell];
     const double* p0 = &mesh.Points[3 * ids[0]];
     double e[3][3];
     for (int k = 0; k < 3; ++k)
@@ -69,8 +78,14 @@ bool CellBuffers::Upload(
         cellData[16 * c + 4 * v + i] = vertices[3 * ids[v] + i];
       }
       cellData[16 * c + 4 * v + 3] =
-        static_cast<float>(mesh.CellScalars ? mesh.Scalars[c] : mesh.Scalars[ids[v]]);
+        static_cast<float>(mesh.CellScalars ? mesh.Scalars[cell] : mesh.Scalars[ids[v]]);
     }
+  }
+  if (cells == 0)
+  {
+    this->NumberOfCells = 0;
+    this->Bytes = 0;
+    return true; // nothing visible: nothing to draw
   }
   if (!this->Vertices->Upload(vertices, vtkOpenGLBufferObject::ArrayBuffer) ||
     !this->Indices->Upload(indices, vtkOpenGLBufferObject::ElementArrayBuffer) ||

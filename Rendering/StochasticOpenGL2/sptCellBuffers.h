@@ -15,6 +15,7 @@
 #include "vtkType.h"
 
 #include <array>
+#include <vector>
 
 class vtkOpenGLBufferObject;
 class vtkOpenGLRenderWindow;
@@ -33,8 +34,12 @@ public:
   CellBuffers();
   ~CellBuffers();
 
-  /// Uploads the mesh; shift is subtracted from every point first.
-  bool Upload(vtkOpenGLRenderWindow* window, const TetrahedralMesh& mesh, const double shift[3]);
+  /**
+   * Uploads the mesh's cells for which keep is nonzero (all when keep is
+   * empty); shift is subtracted from every point first.
+   */
+  bool Upload(vtkOpenGLRenderWindow* window, const TetrahedralMesh& mesh, const double shift[3],
+    const std::vector<unsigned char>& keep);
 
   /// Binds the vertex array for program and the cell texture; returns the texture unit.
   int Bind(vtkShaderProgram* program);

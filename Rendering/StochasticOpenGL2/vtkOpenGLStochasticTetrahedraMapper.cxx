@@ -77,6 +77,7 @@ struct vtkOpenGLStochasticTetrahedraMapper::Internals
   double Shift[3] = { 0.0, 0.0, 0.0 };
 
   spt::TransferFunctionTable Table;
+  std::vector<unsigned char> Visible; // per cell: can its scalars give any opacity?
   vtkMTimeType TableTime = 0;
   vtkNew<vtkTextureObject> ExtinctionTexture;
   vtkNew<vtkTextureObject> ColorTexture;
@@ -194,6 +195,23 @@ bool vtkOpenGLStochasticTetrahedraMapper::PrepareTables(vtkVolume* volume)
   }
   internal.Table = spt::BuildTransferFunctionTable(
     tf, internal.Mesh.ScalarRange[0], internal.Mesh.ScalarRange[1], TableSize);
+  // Leave out cells whose whole scalar range maps to zero opacity: they can
+  // never hold a particle. The scalar is linear in a cell, so its range is
+  // that of its vertices.
+  const spt::TetrahedralMesh& mesh = internal.Mesh;
+  internal.Visible.assign(mesh.GetNumberOfTetrahedra(), 1);
+  for (vtkIdType c = 0; c < mesh.GetNumberOfTetrahedra(); ++c)
+  {
+    double low = VTK_DOUBLE_MAX, high = -VTK_DOUBLE_MAX;
+    for (int v = 0; v < 4; ++v)
+    {
+      const double s = mesh.CellScalars ? mesh.Scalars[c] : mesh.Scalars[mesh.Tetrahedra[4 * c + v]];
+      low = std::min(low, s);
+      high = std::max(high, s);
+    }
+    internal.Visible[c] = tf.IsTransparentOn(low, high) ? 0 : 1;
+  }
+  internal.CellsUploaded = false;
   for (vtkTextureObject* texture :
     { internal.ExtinctionTexture.GetPointer(), internal.ColorTexture.GetPointer() })
   {
@@ -239,7 +257,7 @@ void vtkOpenGLStochasticTetrahedraMapper::Render(vtkRenderer* renderer, vtkVolum
   }
   if (!internal.CellsUploaded)
   {
-    if (!internal.Cells.Upload(window, internal.Mesh, internal.Shift))
+    if (!internal.Cells.Upload(window, internal.Mesh, internal.Shift, internal.Visible))
     {
       vtkErrorMacro("Could not upload " << internal.Mesh.GetNumberOfTetrahedra()
                                         << " cells to the GPU.");
@@ -247,6 +265,7 @@ void vtkOpenGLStochasticTetrahedraMapper::Render(vtkRenderer* renderer, vtkVolum
     }
     internal.CellsUploaded = true;
     internal.LastKey = EnsembleKey();
+    this->NumberOfDrawnCells = internal.Cells.GetNumberOfCells();
   }
 
   int width, height, x, y;
@@ -349,7 +368,7 @@ void vtkOpenGLStochasticTetrahedraMapper::Render(vtkRenderer* renderer, vtkVolum
     vtkNew<vtkTimerLog> timer;
     timer->StartTimer();
     // 4. The repetitions: one exact sample of the particle model each.
-    for (int r = 0; r < repetitions; ++r)
+    for (int r = 0; r < repetitions && internal.Cells.GetNumberOfCells() > 0; ++r)
     {
       internal.Ensemble.BeginRepetition();
       window->GetShaderCache()->ReadyShaderProgram(program);

@@ -9,7 +9,9 @@
 
 #include "vtkCellData.h"
 #include "vtkFloatArray.h"
+#include "vtkPiecewiseFunction.h"
 #include "vtkPointDataToCellData.h"
+#include "vtkVolumeProperty.h"
 #include "vtkStochasticReferenceRenderer.h"
 #include "vtkImageData.h"
 #include "vtkStochasticTetrahedraMapper.h"
@@ -175,5 +177,54 @@ int TestStochasticMapperBehaviour(int argc, char* argv[])
     std::cout << "cell data: colour RMSE at LR=256 " << rmse << "\n";
     Expect(rmse < 0.012, "cell scalars to match the reference (RMSE < 0.012 at LR = 256)");
   }
+
+  // Cells whose scalars all map to zero opacity are not drawn, and the image
+  // is still the reference's (transparent cells hold no particle anyway).
+  auto culled =
+    vtkSmartPointer<vtkStochasticTetrahedraMapper>::Take(vtkStochasticTetrahedraMapper::New());
+  culled->SetRepetitionCount(256);
+  vtkSmartPointer<vtkRenderWindow> culledWindow = spt::test::NewRenderWindow();
+  culledWindow->SetSize(64, 64);
+  vtkSmartPointer<vtkRenderer> culledRenderer = Scene(grid, culled);
+  vtkVolumeCollection* culledVolumes = culledRenderer->GetVolumes();
+  culledVolumes->InitTraversal();
+  vtkVolumeProperty* property = culledVolumes->GetNextVolume()->GetProperty();
+  vtkNew<vtkPiecewiseFunction> gap;
+  gap->AddPoint(0.2, 0.0);
+  gap->AddPoint(0.6, 0.0);
+  gap->AddPoint(1.0, 0.8);
+  property->SetScalarOpacity(gap);
+  culledWindow->AddRenderer(culledRenderer);
+  culledWindow->Render();
+  std::cout << "drawn cells: " << culled->GetNumberOfDrawnCells() << " of "
+            << grid->GetNumberOfCells() << "\n";
+  Expect(culled->GetNumberOfDrawnCells() > 0 &&
+      culled->GetNumberOfDrawnCells() < grid->GetNumberOfCells() / 2,
+    "fewer than half of spx's cells drawn when density < 0.6 is transparent");
+  vtkNew<vtkStochasticReferenceRenderer> gapReference;
+  gapReference->AddVolume(grid, "density", vtkStochasticReferenceRenderer::PointData, -1,
+    property, nullptr);
+  gapReference->SetCamera(culledRenderer->GetActiveCamera());
+  gapReference->SetSize(64, 64);
+  gapReference->Update();
+  const std::vector<float> culledImage = Ensemble(culled);
+  auto* gapExact =
+    vtkFloatArray::SafeDownCast(gapReference->GetOutput()->GetPointData()->GetArray("RGBA"));
+  if (!culledImage.empty() && gapExact)
+  {
+    const double rmse =
+      spt::CompareImages(culledImage.data(), gapExact->GetPointer(0), 64 * 64).ColorRMSE();
+    std::cout << "culled: colour RMSE at LR=256 " << rmse << "\n";
+    Expect(rmse < 0.012, "the culled image to match the reference (RMSE < 0.012 at LR = 256)");
+  }
+  // A new transfer function redraws what it makes visible.
+  vtkNew<vtkPiecewiseFunction> ramp;
+  ramp->AddPoint(0.2, 0.1);
+  ramp->AddPoint(1.0, 0.8);
+  property->SetScalarOpacity(ramp);
+  culledWindow->Render();
+  Expect(culled->GetNumberOfDrawnCells() == grid->GetNumberOfCells() - 1 ||
+      culled->GetNumberOfDrawnCells() == grid->GetNumberOfCells(),
+    "every (non-degenerate) cell drawn once no scalar is transparent");
   return Expect.Failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
 }

@@ -393,6 +393,8 @@ void vtkOpenGLStochasticTetrahedraMapper::Render(vtkRenderer* renderer, vtkVolum
       internal.Cells.Release();
       internal.Ensemble.EndRepetition();
     }
+    // Wait for the GPU so the time per repetition is real: it budgets the
+    // repetitions of interactive renders.
     glFinish();
     timer->StopTimer();
     internal.SecondsPerRepetition = timer->GetElapsedTime() / repetitions;

@@ -14,4 +14,5 @@ target_link_libraries(sptReferenceTests
     VTK::RenderingCore
     GTest::gtest)
 target_compile_definitions(sptReferenceTests PRIVATE "SPT_TEST_DATA_DIR=\"${SPT_DATA_DIR}\"")
-gtest_discover_tests(sptReferenceTests TEST_PREFIX "Reference." DISCOVERY_TIMEOUT 30)
+gtest_discover_tests(sptReferenceTests TEST_PREFIX "Reference." DISCOVERY_TIMEOUT 30
+  PROPERTIES LABELS nongl)

@@ -5,7 +5,7 @@ set(_work "${CMAKE_CURRENT_BINARY_DIR}/work")
 file(MAKE_DIRECTORY "${_work}")
 
 function (spt_add_cli_test name)
-  cmake_parse_arguments(PARSE_ARGV 1 arg "FAIL" "OUTPUT" "COMMAND;FILES;FIXTURES")
+  cmake_parse_arguments(PARSE_ARGV 1 arg "FAIL;NONGL" "OUTPUT" "COMMAND;FILES;FIXTURES")
   string(REPLACE ";" "|" files "${arg_FILES}")
   set(success ON)
   if (arg_FAIL)
@@ -18,13 +18,17 @@ function (spt_add_cli_test name)
   set_tests_properties("Tools.${name}" PROPERTIES
     ENVIRONMENT "SPT_RENDER_WINDOW=osmesa;SPT_DATA_DIR=${SPT_DATA_DIR}"
     FIXTURES_REQUIRED "${arg_FIXTURES}")
+  if (arg_NONGL)
+    # Needs no GL: also run under AddressSanitizer/UBSan by scripts/sanitize.
+    set_tests_properties("Tools.${name}" PROPERTIES LABELS nongl)
+  endif ()
 endfunction ()
 
 # Every example scene, small, with the reference.
 file(GLOB _scenes "${CMAKE_SOURCE_DIR}/Examples/Scenes/*.json")
 foreach (scene IN LISTS _scenes)
   get_filename_component(name "${scene}" NAME_WE)
-  spt_add_cli_test("RenderReference.${name}"
+  spt_add_cli_test("RenderReference.${name}" NONGL
     COMMAND $<TARGET_FILE:spt-render> "${scene}" --method reference --size 40x32
             -o "${_work}/${name}.png" --raw "${_work}/${name}.vti"
     OUTPUT "reference 40x32 in"
@@ -33,17 +37,17 @@ foreach (scene IN LISTS _scenes)
     FIXTURES_SETUP "raw-${name}")
 endforeach ()
 
-spt_add_cli_test(CompareWithItself
+spt_add_cli_test(CompareWithItself NONGL
   COMMAND $<TARGET_FILE:spt-compare> "${_work}/spx.vti" "${_work}/spx.vti"
   OUTPUT "colour RMSE \\(R, G, B together\\): 0\n" FIXTURES raw-spx)
-spt_add_cli_test(CompareDifferentImages
+spt_add_cli_test(CompareDifferentImages NONGL
   COMMAND $<TARGET_FILE:spt-compare> "${_work}/spx.vti" "${_work}/post_small.vti"
   OUTPUT "all pixels \\(1280 pixels\\)" FIXTURES raw-spx raw-post_small)
-spt_add_cli_test(CompareMaskRegion
+spt_add_cli_test(CompareMaskRegion NONGL
   COMMAND $<TARGET_FILE:spt-compare> "${_work}/spx.vti" "${_work}/post_small.vti"
           --mask "${_work}/spx.vti"
   OUTPUT "mask \\(" FIXTURES raw-spx raw-post_small)
-spt_add_cli_test(CompareMissingFile FAIL
+spt_add_cli_test(CompareMissingFile FAIL NONGL
   COMMAND $<TARGET_FILE:spt-compare> "${_work}/spx.vti" "${_work}/nothing.vti"
   OUTPUT "file not found: .*nothing.vti" FIXTURES raw-spx)
 spt_add_cli_test(RenderVTKProjectedTetrahedra
@@ -58,9 +62,9 @@ vtk_module_autoinit(TARGETS sptMakeBadInputs MODULES VTK::IOXML)
 set(_bad "${CMAKE_CURRENT_BINARY_DIR}/bad")
 file(MAKE_DIRECTORY "${_bad}")
 add_test(NAME Tools.MakeBadInputs COMMAND sptMakeBadInputs "${_bad}")
-set_tests_properties(Tools.MakeBadInputs PROPERTIES FIXTURES_SETUP bad-inputs)
+set_tests_properties(Tools.MakeBadInputs PROPERTIES FIXTURES_SETUP bad-inputs LABELS nongl)
 
-spt_add_cli_test(BadInput.GoodControl
+spt_add_cli_test(BadInput.GoodControl NONGL
   COMMAND $<TARGET_FILE:spt-render> "${_bad}/good.json" --method reference -o "${_bad}/good.png"
   FILES "${_bad}/good.png" FIXTURES bad-inputs)
 spt_add_cli_test(BadInput.GoodControlSPT
@@ -85,7 +89,11 @@ foreach (case_and_message IN ITEMS
   list(GET parts 0 case)
   list(GET parts 1 message)
   foreach (method IN ITEMS reference spt)
-    spt_add_cli_test("BadInput.${method}.${case}" FAIL
+    set(nongl)
+    if (method STREQUAL "reference")
+      set(nongl NONGL)
+    endif ()
+    spt_add_cli_test("BadInput.${method}.${case}" FAIL ${nongl}
       COMMAND $<TARGET_FILE:spt-render> "${_bad}/${case}.json" --method ${method}
               -o "${_bad}/${case}-${method}.png"
       OUTPUT "${message}" FIXTURES bad-inputs)
@@ -95,9 +103,9 @@ spt_add_cli_test(StochasticRefusesSeveralVolumes FAIL
   COMMAND $<TARGET_FILE:spt-render> "${CMAKE_SOURCE_DIR}/Examples/Scenes/bluntfin-density-pressure.json"
           --method spt --size 16x16 -o "${_work}/several.png"
   OUTPUT "--method spt renders one volume; this scene has 2")
-spt_add_cli_test(BadInput.MissingScene FAIL
+spt_add_cli_test(BadInput.MissingScene FAIL NONGL
   COMMAND $<TARGET_FILE:spt-render> "${_bad}/no-such-scene.json" --method reference -o "${_bad}/x.png"
   OUTPUT "cannot open scene file .*no-such-scene.json")
-spt_add_cli_test(BadInput.Usage FAIL
+spt_add_cli_test(BadInput.Usage FAIL NONGL
   COMMAND $<TARGET_FILE:spt-render> "${_bad}/good.json" --method magic -o "${_bad}/x.png"
   OUTPUT "--method must be reference, spt or vtk-pt")

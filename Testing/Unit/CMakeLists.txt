@@ -13,4 +13,6 @@ target_link_libraries(sptUnitTests
     VTK::CommonCore
     VTK::RenderingCore
     GTest::gtest_main)
-gtest_discover_tests(sptUnitTests TEST_PREFIX "Unit." DISCOVERY_TIMEOUT 30)
+# Label "nongl": also run under AddressSanitizer/UBSan by scripts/sanitize.
+gtest_discover_tests(sptUnitTests TEST_PREFIX "Unit." DISCOVERY_TIMEOUT 30
+  PROPERTIES LABELS nongl)

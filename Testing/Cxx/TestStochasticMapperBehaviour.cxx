@@ -11,6 +11,7 @@
 #include "vtkFloatArray.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkPointDataToCellData.h"
+#include "vtkPoints.h"
 #include "vtkVolumeProperty.h"
 #include "vtkStochasticReferenceRenderer.h"
 #include "vtkImageData.h"
@@ -226,5 +227,47 @@ int TestStochasticMapperBehaviour(int argc, char* argv[])
   Expect(culled->GetNumberOfDrawnCells() == grid->GetNumberOfCells() - 1 ||
       culled->GetNumberOfDrawnCells() == grid->GetNumberOfCells(),
     "every (non-degenerate) cell drawn once no scalar is transparent");
+
+  // Far from the origin: spx moved by 1e6 (double points), with the camera
+  // reset to it, renders what spx at home does. Coordinates reach the GPU relative to
+  // the data's centre, and model-to-eye is composed in double.
+  auto far = vtkSmartPointer<vtkUnstructuredGrid>::New();
+  far->DeepCopy(grid);
+  vtkNew<vtkPoints> moved;
+  moved->SetDataTypeToDouble();
+  moved->SetNumberOfPoints(grid->GetNumberOfPoints());
+  for (vtkIdType p = 0; p < grid->GetNumberOfPoints(); ++p)
+  {
+    double x[3];
+    grid->GetPoint(p, x);
+    moved->SetPoint(p, x[0] + 1e6, x[1] - 1e6, x[2] + 1e6);
+  }
+  far->SetPoints(moved);
+  std::vector<float> images[2];
+  for (int f = 0; f < 2; ++f)
+  {
+    auto placed =
+      vtkSmartPointer<vtkStochasticTetrahedraMapper>::Take(vtkStochasticTetrahedraMapper::New());
+    placed->SetRepetitionCount(16);
+    placed->SetSeed(9);
+    vtkSmartPointer<vtkRenderWindow> placedWindow = spt::test::NewRenderWindow();
+    placedWindow->SetSize(64, 64);
+    vtkSmartPointer<vtkRenderer> placedRenderer = Scene(f ? far.GetPointer() : grid.GetPointer(), placed);
+    // The scene resets its camera to the data: moved with it, in double.
+    placedWindow->AddRenderer(placedRenderer);
+    placedWindow->Render();
+    images[f] = Ensemble(placed);
+  }
+  if (!images[0].empty() && images[0].size() == images[1].size())
+  {
+    const double rmse =
+      spt::CompareImages(images[1].data(), images[0].data(), 64 * 64).ColorRMSE();
+    std::cout << "translated by 1e6: colour RMSE against home " << rmse << "\n";
+    Expect(rmse < 2e-3, "spx moved by 1e6 to render as spx at home (RMSE < 2e-3)");
+  }
+  else
+  {
+    Expect(false, "ensemble images of spx at home and moved by 1e6");
+  }
   return Expect.Failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
 }

@@ -1,5 +1,9 @@
 #include "vtkStochasticTetrahedraMapper.h"
 
+#include "vtkAlgorithm.h"
+#include "vtkCompositeDataSet.h"
+#include "vtkInformation.h"
+#include "vtkMath.h"
 #include "vtkObjectFactory.h"
 
 vtkAbstractObjectFactoryNewMacro(vtkStochasticTetrahedraMapper);
@@ -9,6 +13,26 @@ vtkStochasticTetrahedraMapper::vtkStochasticTetrahedraMapper() = default;
 
 //------------------------------------------------------------------------------
 vtkStochasticTetrahedraMapper::~vtkStochasticTetrahedraMapper() = default;
+
+//------------------------------------------------------------------------------
+int vtkStochasticTetrahedraMapper::FillInputPortInformation(int port, vtkInformation* info)
+{
+  this->Superclass::FillInputPortInformation(port, info);
+  info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkCompositeDataSet");
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+double* vtkStochasticTetrahedraMapper::GetBounds()
+{
+  auto* composite = vtkCompositeDataSet::SafeDownCast(this->GetInputDataObject(0, 0));
+  if (!composite)
+  {
+    return this->Superclass::GetBounds();
+  }
+  composite->GetBounds(this->Bounds);
+  return this->Bounds;
+}
 
 //------------------------------------------------------------------------------
 bool vtkStochasticTetrahedraMapper::GetEnsembleImage(vtkImageData*)

@@ -15,6 +15,11 @@
  * where several volumes overlap; Front, Middle and Back are the fixed depths
  * of the original SPT, kept for comparison.
  *
+ * The input is one vtkUnstructuredGrid, or a composite dataset of them
+ * (vtkMultiBlockDataSet, vtkPartitionedDataSet(Collection): the sub-domains of
+ * a parallel simulation, in any order) shown with one property: all blocks go
+ * into the same stochastic buffer, so they need no visibility order.
+ *
  * This is the abstract API; New() returns the OpenGL implementation
  * (vtkOpenGLStochasticTetrahedraMapper) once SPT::RenderingStochasticOpenGL2
  * is loaded, and nullptr otherwise.
@@ -95,6 +100,10 @@ public:
   /// opacity under the current transfer function are left out.
   vtkGetMacro(NumberOfDrawnCells, vtkIdType);
 
+  /// Bounds of the input, composite inputs included.
+  double* GetBounds() VTK_SIZEHINT(6) override;
+  using Superclass::GetBounds;
+
   /// Repetitions in the last rendered image (progressive refinement adds up).
   vtkGetMacro(AccumulatedRepetitionCount, int);
 
@@ -107,6 +116,9 @@ public:
 
 protected:
   vtkStochasticTetrahedraMapper();
+
+  /// Accepts vtkUnstructuredGridBase and composite datasets of them.
+  int FillInputPortInformation(int port, vtkInformation* info) override;
   ~vtkStochasticTetrahedraMapper() override;
 
   int DepthMode = Exact;

@@ -9,6 +9,9 @@
 #include "vtkAbstractArray.h"
 #include "vtkCamera.h"
 #include "vtkCellData.h"
+#include "vtkCompositeDataIterator.h"
+#include "vtkCompositeDataSet.h"
+#include "vtkDataSet.h"
 #include "vtkPointData.h"
 #include "vtkImageData.h"
 #include "vtkMatrix4x4.h"
@@ -58,6 +61,58 @@ struct EnsembleKey
   }
 };
 
+/// The input's datasets: the grid itself, or every leaf of a composite input
+/// (the sub-domains of a parallel simulation, drawn into one shared buffer).
+std::vector<vtkDataSet*> InputDatasets(vtkDataObject* input)
+{
+  std::vector<vtkDataSet*> datasets;
+  if (auto* composite = vtkCompositeDataSet::SafeDownCast(input))
+  {
+    vtkSmartPointer<vtkCompositeDataIterator> it;
+    it.TakeReference(composite->NewIterator());
+    for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
+    {
+      if (auto* leaf = vtkDataSet::SafeDownCast(it->GetCurrentDataObject()))
+      {
+        datasets.push_back(leaf);
+      }
+    }
+  }
+  else if (auto* dataset = vtkDataSet::SafeDownCast(input))
+  {
+    datasets.push_back(dataset);
+  }
+  return datasets;
+}
+
+/// Latest modification of the input, leaves of a composite included.
+vtkMTimeType InputTime(vtkDataObject* input)
+{
+  vtkMTimeType time = input ? input->GetMTime() : 0;
+  for (vtkDataSet* dataset : InputDatasets(input))
+  {
+    time = std::max(time, dataset->GetMTime());
+  }
+  return time;
+}
+
+/// Appends mesh to total (point ids shifted past total's points).
+void AppendMesh(const spt::TetrahedralMesh& mesh, spt::TetrahedralMesh& total, bool first)
+{
+  const vtkIdType offset = static_cast<vtkIdType>(total.Points.size() / 3);
+  total.Points.insert(total.Points.end(), mesh.Points.begin(), mesh.Points.end());
+  for (vtkIdType id : mesh.Tetrahedra)
+  {
+    total.Tetrahedra.push_back(id + offset);
+  }
+  total.Scalars.insert(total.Scalars.end(), mesh.Scalars.begin(), mesh.Scalars.end());
+  total.CellScalars = mesh.CellScalars;
+  total.SkippedNonFinite += mesh.SkippedNonFinite;
+  total.InputCells += mesh.InputCells;
+  total.ScalarRange[0] = first ? mesh.ScalarRange[0] : std::min(total.ScalarRange[0], mesh.ScalarRange[0]);
+  total.ScalarRange[1] = first ? mesh.ScalarRange[1] : std::max(total.ScalarRange[1], mesh.ScalarRange[1]);
+}
+
 /// Row-major VTK matrix -> the column-major floats GLSL expects, via vtkMatrix4x4.
 void UploadMatrix(vtkShaderProgram* program, const char* name, vtkMatrix4x4* matrix)
 {
@@ -104,7 +159,10 @@ vtkOpenGLStochasticTetrahedraMapper::~vtkOpenGLStochasticTetrahedraMapper() = de
 bool vtkOpenGLStochasticTetrahedraMapper::PrepareMesh()
 {
   Internals& internal = *this->Internal;
-  vtkUnstructuredGridBase* input = this->GetInput();
+  vtkDataObject* inputObject = this->GetInputDataObject(0, 0);
+  const std::vector<vtkDataSet*> datasets = InputDatasets(inputObject);
+  // The array is chosen on the first dataset; every other one must have it too.
+  vtkDataSet* input = datasets.empty() ? nullptr : datasets.front();
   spt::ScalarSelection selection;
   const int mode = this->ScalarMode;
   const bool byField =
@@ -133,7 +191,7 @@ bool vtkOpenGLStochasticTetrahedraMapper::PrepareMesh()
   selection.Component = this->ArrayComponent;
   const std::string key = selection.ArrayName + "/" + std::to_string(selection.Association) +
     "/" + std::to_string(selection.Component);
-  const vtkMTimeType time = input ? input->GetMTime() : 0;
+  const vtkMTimeType time = InputTime(inputObject);
   if (time == internal.MeshTime && key == internal.MeshSelection)
   {
     return internal.MeshValid; // unchanged: the error, if any, was reported already
@@ -143,7 +201,30 @@ bool vtkOpenGLStochasticTetrahedraMapper::PrepareMesh()
   internal.CellsUploaded = false;
   internal.TableTime = 0;
   std::string error;
-  internal.MeshValid = spt::BuildTetrahedralMesh(input, selection, internal.Mesh, error);
+  if (datasets.size() <= 1)
+  {
+    internal.MeshValid = spt::BuildTetrahedralMesh(input, selection, internal.Mesh, error);
+  }
+  else
+  {
+    // All sub-domains become one set of cells: their particles meet in the
+    // same depth test of every repetition, whatever order they come in.
+    internal.Mesh = spt::TetrahedralMesh();
+    internal.MeshValid = true;
+    for (std::size_t d = 0; d < datasets.size() && internal.MeshValid; ++d)
+    {
+      spt::TetrahedralMesh part;
+      internal.MeshValid = spt::BuildTetrahedralMesh(datasets[d], selection, part, error);
+      if (!internal.MeshValid)
+      {
+        error = "block " + std::to_string(d) + ": " + error;
+      }
+      else
+      {
+        AppendMesh(part, internal.Mesh, d == 0);
+      }
+    }
+  }
   if (!internal.MeshValid)
   {
     vtkErrorMacro("Nothing is drawn for this volume: " << error << ".");
@@ -281,7 +362,8 @@ void vtkOpenGLStochasticTetrahedraMapper::Render(vtkRenderer* renderer, vtkVolum
   EnsembleKey key;
   key.Settings = std::to_string(this->DepthMode) + "/" + std::to_string(this->Seed) + "/" +
     internal.MeshSelection;
-  const vtkMTimeType times[5] = { this->GetInput()->GetMTime(), volume->GetProperty()->GetMTime(),
+  const vtkMTimeType times[5] = { InputTime(this->GetInputDataObject(0, 0)),
+    volume->GetProperty()->GetMTime(),
     volume->GetMatrix()->GetMTime(), camera->GetMTime(), volume->GetMTime() };
   std::copy(times, times + 5, key.Times);
   const int viewport[4] = { x, y, width, height };

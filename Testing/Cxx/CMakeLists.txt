@@ -90,13 +90,14 @@ foreach (case IN ITEMS
     "bluntfin-surface|bluntfin-surface.json|64|128|"
     "spx-parallel|spx-parallel.json|96|256|"
     "notch_stress|notch_stress.json|64|128|"
-    "disk_out_ref|disk_out_ref.json|64|256|")
+    "disk_out_ref|disk_out_ref.json|64|256|"
+    "bluntfin-4-partitions|bluntfin.json|64|256|partitions;4")
   string(REPLACE "|" ";" parts "${case}")
   list(GET parts 0 name)
   list(GET parts 1 scene)
   list(GET parts 2 size)
   list(GET parts 3 repetitions)
-  list(GET parts 4 modes)
+  list(SUBLIST parts 4 -1 modes) # extra arguments, if any
   add_test(NAME "${_spt_test_prefix}Convergence-${name}"
     COMMAND "$<TARGET_FILE:sptRenderingCxxTests>" TestStochasticConvergence
             "${_scenes}/${scene}" ${size} ${repetitions} ${modes})

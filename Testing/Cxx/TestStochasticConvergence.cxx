@@ -1,6 +1,6 @@
 // The mapper converges to the exact reference (issue: "Correctness, measured
 // against the reference renderer"), with a fixed seed:
-//   TestStochasticConvergence SCENE.json SIZE MAX_LR [depth-modes]
+//   TestStochasticConvergence SCENE.json SIZE MAX_LR [depth-modes | partitions N]
 // - RMSE(LR) of the ensemble mean against vtkStochasticReferenceRenderer, for
 //   LR = 4, 8, ..., MAX_LR (progressive refinement gives the nested snapshots);
 // - the fitted log-log slope of RMSE over LR must lie in [-0.6, -0.4];
@@ -10,6 +10,10 @@
 //   sigma^2 / LR = MSE(A - B) / 2, and the bias
 //   b^2 = MSE((A + B) / 2 - reference) - sigma^2 / (2 LR), an unbiased
 //   estimate (RMSE at LR = MAX_LR is printed too);
+// - with "partitions N", the mapper gets the grid split into N interleaved
+//   partitions (cell id modulo N) as one vtkPartitionedDataSet, the
+//   sub-domains of a parallel run in no visibility order; the reference keeps
+//   the unsplit grid, so the split must converge to the same image;
 // - with "depth-modes", Front, Middle and Back give the same image as Exact
 //   (one conforming mesh: segments are disjoint, SPT-MODEL section 4), to
 //   RMSE 1e-3 at LR = 64.
@@ -17,7 +21,10 @@
 #include "sptTestSupport.h"
 
 #include "vtkCamera.h"
+#include "vtkExtractCells.h"
 #include "vtkFloatArray.h"
+#include "vtkIdList.h"
+#include "vtkPartitionedDataSet.h"
 #include "vtkImageData.h"
 #include "vtkMatrix4x4.h"
 #include "vtkNew.h"
@@ -82,6 +89,7 @@ int TestStochasticConvergence(int argc, char* argv[])
   const int size = std::atoi(argv[2]);
   const int maximum = std::atoi(argv[3]);
   const bool allModes = argc > 4 && std::string(argv[4]) == "depth-modes";
+  const int partitions = argc > 5 && std::string(argv[4]) == "partitions" ? std::atoi(argv[5]) : 1;
 
   vtkNew<vtkStochasticScene> scene;
   if (!scene->ReadFile(scenePath.c_str()))
@@ -136,7 +144,7 @@ int TestStochasticConvergence(int argc, char* argv[])
     std::vector<float> Behind;
 
     Run(vtkStochasticScene* scene, vtkCamera* camera, int size, const double background[3],
-      int mode, unsigned int seed, int maximum)
+      int mode, unsigned int seed, int maximum, int partitions = 1)
     {
       this->Window->SetSize(size, size);
       vtkNew<vtkRenderer> renderer;
@@ -154,6 +162,28 @@ int TestStochasticConvergence(int argc, char* argv[])
       this->Mapper->SetSeed(seed);
       this->Mapper->SetMaximumRepetitionCount(maximum);
       auto volume = vtkSmartPointer<vtkVolume>::Take(scene->NewVolume(0, this->Mapper));
+      if (partitions > 1)
+      {
+        vtkUnstructuredGrid* grid = scene->GetVolumeGrid(0);
+        vtkNew<vtkPartitionedDataSet> split;
+        split->SetNumberOfPartitions(partitions);
+        for (int part = 0; part < partitions; ++part)
+        {
+          vtkNew<vtkIdList> cells;
+          for (vtkIdType c = part; c < grid->GetNumberOfCells(); c += partitions)
+          {
+            cells->InsertNextId(c);
+          }
+          vtkNew<vtkExtractCells> extract;
+          extract->SetInputData(grid);
+          extract->SetCellList(cells);
+          extract->Update();
+          auto piece = vtkSmartPointer<vtkUnstructuredGrid>::New();
+          piece->ShallowCopy(extract->GetOutput());
+          split->SetPartition(part, piece);
+        }
+        this->Mapper->SetInputDataObject(split);
+      }
       renderer->AddVolume(volume);
     }
 
@@ -176,8 +206,8 @@ int TestStochasticConvergence(int argc, char* argv[])
 
   const std::size_t pixels = std::size_t(size) * size;
   int failures = 0;
-  Run a(scene, camera, size, background, 0, 2014, maximum);
-  Run b(scene, camera, size, background, 0, 7, maximum);
+  Run a(scene, camera, size, background, 0, 2014, maximum, partitions);
+  Run b(scene, camera, size, background, 0, 7, maximum, partitions);
 
   // Opaque surfaces are rasterized by VTK in float and ray traced by the
   // reference in double: a pixel centre on a surface's edge may fall on

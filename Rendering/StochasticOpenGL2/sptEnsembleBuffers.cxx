@@ -105,15 +105,22 @@ void EnsembleBuffers::CaptureOpaqueDepth(int x, int y)
 }
 
 //------------------------------------------------------------------------------
+void EnsembleBuffers::BindWholly(vtkOpenGLFramebufferObject* framebuffer)
+{
+  vtkOpenGLState* state = this->Window->GetState();
+  framebuffer->Bind();
+  framebuffer->ActivateDrawBuffers(1);
+  state->vtkglViewport(0, 0, this->Size[0], this->Size[1]);
+  state->vtkglScissor(0, 0, this->Size[0], this->Size[1]);
+  state->vtkglClearColor(0.0, 0.0, 0.0, 0.0);
+}
+
+//------------------------------------------------------------------------------
 void EnsembleBuffers::ClearSum()
 {
   vtkOpenGLState* state = this->Window->GetState();
   state->PushFramebufferBindings();
-  this->SumFramebuffer->Bind();
-  this->SumFramebuffer->ActivateDrawBuffers(1);
-  state->vtkglViewport(0, 0, this->Size[0], this->Size[1]);
-  state->vtkglScissor(0, 0, this->Size[0], this->Size[1]);
-  state->vtkglClearColor(0.0, 0.0, 0.0, 0.0);
+  this->BindWholly(this->SumFramebuffer);
   state->vtkglClear(GL_COLOR_BUFFER_BIT);
   state->PopFramebufferBindings();
 }
@@ -123,11 +130,7 @@ void EnsembleBuffers::BeginRepetition()
 {
   vtkOpenGLState* state = this->Window->GetState();
   state->PushFramebufferBindings();
-  this->ParticleFramebuffer->Bind();
-  this->ParticleFramebuffer->ActivateDrawBuffers(1);
-  state->vtkglViewport(0, 0, this->Size[0], this->Size[1]);
-  state->vtkglScissor(0, 0, this->Size[0], this->Size[1]);
-  state->vtkglClearColor(0.0, 0.0, 0.0, 0.0);
+  this->BindWholly(this->ParticleFramebuffer);
   state->vtkglClearDepth(1.0);
   state->vtkglDepthMask(GL_TRUE);
   state->vtkglColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);

@@ -51,6 +51,9 @@ public:
   void ReleaseGraphicsResources(vtkWindow* window);
 
 private:
+  /// Binds framebuffer for drawing over all of it, clear colour transparent.
+  void BindWholly(vtkOpenGLFramebufferObject* framebuffer);
+
   vtkOpenGLRenderWindow* Window = nullptr;
   int Size[2] = { 0, 0 };
   vtkNew<vtkTextureObject> OpaqueDepth;

@@ -37,6 +37,31 @@ vtkSmartPointer<vtkRenderer> Scene(vtkUnstructuredGrid* grid, vtkStochasticTetra
   return renderer;
 }
 
+/// A stochastic mapper showing grid in its own 64 x 64 window.
+struct View
+{
+  vtkSmartPointer<vtkStochasticTetrahedraMapper> Mapper =
+    vtkSmartPointer<vtkStochasticTetrahedraMapper>::Take(vtkStochasticTetrahedraMapper::New());
+  vtkSmartPointer<vtkRenderWindow> Window = spt::test::NewRenderWindow();
+  vtkSmartPointer<vtkRenderer> Renderer;
+
+  View(vtkUnstructuredGrid* grid, int repetitions, unsigned int seed = 0)
+  {
+    this->Mapper->SetRepetitionCount(repetitions);
+    this->Mapper->SetSeed(seed);
+    this->Window->SetSize(64, 64);
+    this->Renderer = Scene(grid, this->Mapper);
+    this->Window->AddRenderer(this->Renderer);
+  }
+
+  vtkVolumeProperty* Property()
+  {
+    vtkVolumeCollection* volumes = this->Renderer->GetVolumes();
+    volumes->InitTraversal();
+    return volumes->GetNextVolume()->GetProperty();
+  }
+};
+
 std::vector<float> Ensemble(vtkStochasticTetrahedraMapper* mapper)
 {
   vtkNew<vtkImageData> image;
@@ -50,15 +75,9 @@ std::vector<float> Ensemble(vtkStochasticTetrahedraMapper* mapper)
 
 std::vector<float> RenderOnce(vtkUnstructuredGrid* grid, unsigned int seed)
 {
-  auto mapper =
-    vtkSmartPointer<vtkStochasticTetrahedraMapper>::Take(vtkStochasticTetrahedraMapper::New());
-  mapper->SetSeed(seed);
-  mapper->SetRepetitionCount(4);
-  vtkSmartPointer<vtkRenderWindow> window = spt::test::NewRenderWindow();
-  window->SetSize(64, 64);
-  window->AddRenderer(Scene(grid, mapper));
-  window->Render();
-  return Ensemble(mapper);
+  View view(grid, 4, seed);
+  view.Window->Render();
+  return Ensemble(view.Mapper);
 }
 }
 
@@ -77,21 +96,17 @@ int TestStochasticMapperBehaviour(int argc, char* argv[])
   Expect(!first.empty() && first != other, "another image for another seed");
 
   // Progressive refinement.
-  auto mapper =
-    vtkSmartPointer<vtkStochasticTetrahedraMapper>::Take(vtkStochasticTetrahedraMapper::New());
-  mapper->SetRepetitionCount(8);
+  View progressive(grid, 8);
+  vtkStochasticTetrahedraMapper* mapper = progressive.Mapper;
+  vtkRenderWindow* window = progressive.Window;
   mapper->SetMaximumRepetitionCount(20);
-  vtkSmartPointer<vtkRenderWindow> window = spt::test::NewRenderWindow();
-  window->SetSize(64, 64);
-  vtkSmartPointer<vtkRenderer> renderer = Scene(grid, mapper);
-  window->AddRenderer(renderer);
   window->Render();
   Expect(mapper->GetAccumulatedRepetitionCount() == 8, "8 repetitions after one render");
   window->Render();
   Expect(mapper->GetAccumulatedRepetitionCount() == 16, "16 after a second, unchanged render");
   window->Render();
   Expect(mapper->GetAccumulatedRepetitionCount() == 20, "MaximumRepetitionCount (20) to cap it");
-  renderer->GetActiveCamera()->Azimuth(5.0);
+  progressive.Renderer->GetActiveCamera()->Azimuth(5.0);
   window->Render();
   Expect(mapper->GetAccumulatedRepetitionCount() == 8, "a camera move to restart the ensemble");
   mapper->ProgressiveRefinementOff();
@@ -151,21 +166,13 @@ int TestStochasticMapperBehaviour(int argc, char* argv[])
   cellGrid->ShallowCopy(toCells->GetOutput());
   cellGrid->GetPointData()->Initialize();
   cellGrid->GetCellData()->SetActiveScalars("density");
-  auto cellMapper =
-    vtkSmartPointer<vtkStochasticTetrahedraMapper>::Take(vtkStochasticTetrahedraMapper::New());
-  cellMapper->SetRepetitionCount(256);
-  vtkSmartPointer<vtkRenderWindow> cellWindow = spt::test::NewRenderWindow();
-  cellWindow->SetSize(64, 64);
-  vtkSmartPointer<vtkRenderer> cellRenderer = Scene(cellGrid, cellMapper);
-  cellWindow->AddRenderer(cellRenderer);
-  cellWindow->Render();
-  const std::vector<float> cellImage = Ensemble(cellMapper);
+  View cells(cellGrid, 256);
+  cells.Window->Render();
+  const std::vector<float> cellImage = Ensemble(cells.Mapper);
   vtkNew<vtkStochasticReferenceRenderer> reference;
-  vtkVolumeCollection* volumes = cellRenderer->GetVolumes();
-  volumes->InitTraversal();
   reference->AddVolume(cellGrid, "density", vtkStochasticReferenceRenderer::CellData, -1,
-    volumes->GetNextVolume()->GetProperty(), nullptr);
-  reference->SetCamera(cellRenderer->GetActiveCamera());
+    cells.Property(), nullptr);
+  reference->SetCamera(cells.Renderer->GetActiveCamera());
   reference->SetSize(64, 64);
   reference->Update();
   auto* exact = vtkFloatArray::SafeDownCast(reference->GetOutput()->GetPointData()->GetArray("RGBA"));
@@ -181,22 +188,15 @@ int TestStochasticMapperBehaviour(int argc, char* argv[])
 
   // Cells whose scalars all map to zero opacity are not drawn, and the image
   // is still the reference's (transparent cells hold no particle anyway).
-  auto culled =
-    vtkSmartPointer<vtkStochasticTetrahedraMapper>::Take(vtkStochasticTetrahedraMapper::New());
-  culled->SetRepetitionCount(256);
-  vtkSmartPointer<vtkRenderWindow> culledWindow = spt::test::NewRenderWindow();
-  culledWindow->SetSize(64, 64);
-  vtkSmartPointer<vtkRenderer> culledRenderer = Scene(grid, culled);
-  vtkVolumeCollection* culledVolumes = culledRenderer->GetVolumes();
-  culledVolumes->InitTraversal();
-  vtkVolumeProperty* property = culledVolumes->GetNextVolume()->GetProperty();
+  View gapView(grid, 256);
+  vtkStochasticTetrahedraMapper* culled = gapView.Mapper;
+  vtkVolumeProperty* property = gapView.Property();
   vtkNew<vtkPiecewiseFunction> gap;
   gap->AddPoint(0.2, 0.0);
   gap->AddPoint(0.6, 0.0);
   gap->AddPoint(1.0, 0.8);
   property->SetScalarOpacity(gap);
-  culledWindow->AddRenderer(culledRenderer);
-  culledWindow->Render();
+  gapView.Window->Render();
   std::cout << "drawn cells: " << culled->GetNumberOfDrawnCells() << " of "
             << grid->GetNumberOfCells() << "\n";
   Expect(culled->GetNumberOfDrawnCells() > 0 &&
@@ -205,7 +205,7 @@ int TestStochasticMapperBehaviour(int argc, char* argv[])
   vtkNew<vtkStochasticReferenceRenderer> gapReference;
   gapReference->AddVolume(grid, "density", vtkStochasticReferenceRenderer::PointData, -1,
     property, nullptr);
-  gapReference->SetCamera(culledRenderer->GetActiveCamera());
+  gapReference->SetCamera(gapView.Renderer->GetActiveCamera());
   gapReference->SetSize(64, 64);
   gapReference->Update();
   const std::vector<float> culledImage = Ensemble(culled);
@@ -223,7 +223,7 @@ int TestStochasticMapperBehaviour(int argc, char* argv[])
   ramp->AddPoint(0.2, 0.1);
   ramp->AddPoint(1.0, 0.8);
   property->SetScalarOpacity(ramp);
-  culledWindow->Render();
+  gapView.Window->Render();
   Expect(culled->GetNumberOfDrawnCells() == grid->GetNumberOfCells() - 1 ||
       culled->GetNumberOfDrawnCells() == grid->GetNumberOfCells(),
     "every (non-degenerate) cell drawn once no scalar is transparent");
@@ -246,17 +246,10 @@ int TestStochasticMapperBehaviour(int argc, char* argv[])
   std::vector<float> images[2];
   for (int f = 0; f < 2; ++f)
   {
-    auto placed =
-      vtkSmartPointer<vtkStochasticTetrahedraMapper>::Take(vtkStochasticTetrahedraMapper::New());
-    placed->SetRepetitionCount(16);
-    placed->SetSeed(9);
-    vtkSmartPointer<vtkRenderWindow> placedWindow = spt::test::NewRenderWindow();
-    placedWindow->SetSize(64, 64);
-    vtkSmartPointer<vtkRenderer> placedRenderer = Scene(f ? far.GetPointer() : grid.GetPointer(), placed);
     // The scene resets its camera to the data: moved with it, in double.
-    placedWindow->AddRenderer(placedRenderer);
-    placedWindow->Render();
-    images[f] = Ensemble(placed);
+    View placed(f ? far.GetPointer() : grid.GetPointer(), 16, 9);
+    placed.Window->Render();
+    images[f] = Ensemble(placed.Mapper);
   }
   if (!images[0].empty() && images[0].size() == images[1].size())
   {

@@ -2,4 +2,5 @@
 # ../StochasticOpenGL2 overrides vtkStochasticTetrahedraMapper::New().
 vtk_module_add_module(SPT::RenderingStochastic
   CLASSES
+    vtkStochasticMultiVolume
     vtkStochasticTetrahedraMapper)

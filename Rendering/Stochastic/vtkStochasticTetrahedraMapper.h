@@ -20,6 +20,17 @@
  * a parallel simulation, in any order) shown with one property: all blocks go
  * into the same stochastic buffer, so they need no visibility order.
  *
+ * Several volumes, each with its own property and transform, are drawn the
+ * way vtkGPUVolumeRayCastMapper draws them: one input per port
+ * (SetInputConnection(port, ...)), and a vtkMultiVolume (use
+ * vtkStochasticMultiVolume, whose bounds know this mapper) whose volume on
+ * port p gives that input's property and matrix. Every volume's particles go
+ * into the same buffer in every repetition, so they compete in one depth test
+ * and interpenetrating volumes come out right. Each port may show its own
+ * array (SelectInputScalarArray); otherwise the mapper's ScalarMode and
+ * array selection apply to every port. Shown by a plain vtkVolume, the
+ * mapper draws port 0 only.
+ *
  * This is the abstract API; New() returns the OpenGL implementation
  * (vtkOpenGLStochasticTetrahedraMapper) once SPT::RenderingStochasticOpenGL2
  * is loaded, and nullptr otherwise.
@@ -100,9 +111,28 @@ public:
   /// opacity under the current transfer function are left out.
   vtkGetMacro(NumberOfDrawnCells, vtkIdType);
 
-  /// Bounds of the input, composite inputs included.
+  /// Bounds of the input on port 0, composite inputs included.
   double* GetBounds() VTK_SIZEHINT(6) override;
   using Superclass::GetBounds;
+
+  /// Input ports: the most volumes one vtkMultiVolume can show.
+  enum
+  {
+    MaximumNumberOfInputs = 16
+  };
+
+  /// Bounds of the input on port (data coordinates); false when it has none.
+  bool GetInputBounds(int port, double bounds[6]);
+
+  /**
+   * The array the input on port shows, when the ports of a vtkMultiVolume
+   * differ: name, vtkDataObject::FIELD_ASSOCIATION_POINTS or _CELLS, and the
+   * component of a vector array (-1: magnitude). The same as
+   * SetInputArrayToProcess(port, port, 0, association, name), plus the
+   * component. Ports without one use ScalarMode, the array selection and
+   * ArrayComponent.
+   */
+  void SelectInputScalarArray(int port, const char* name, int association, int component = -1);
 
   /// Repetitions in the last rendered image (progressive refinement adds up).
   vtkGetMacro(AccumulatedRepetitionCount, int);
@@ -129,6 +159,15 @@ protected:
   int ArrayComponent = -1;
   int AccumulatedRepetitionCount = 0;
   vtkIdType NumberOfDrawnCells = 0;
+
+  /**
+   * The array selected for port by SelectInputScalarArray (or
+   * SetInputArrayToProcess(port, port, ...)): false when there is none.
+   */
+  bool GetInputScalarArray(int port, const char*& name, int& association, int& component);
+
+  /// Components set by SelectInputScalarArray; -1 (magnitude) by default.
+  int InputComponents[MaximumNumberOfInputs];
 
 private:
   vtkStochasticTetrahedraMapper(const vtkStochasticTetrahedraMapper&) = delete;

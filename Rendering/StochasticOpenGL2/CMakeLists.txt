@@ -35,8 +35,10 @@ vtk_module_add_module(SPT::RenderingStochasticOpenGL2
     ${shader_sources}
     sptCellBuffers.cxx
     sptEnsembleBuffers.cxx
+    sptGPUVolume.cxx
   PRIVATE_HEADERS
     ${factory_header}
     ${shader_headers}
     sptCellBuffers.h
-    sptEnsembleBuffers.h)
+    sptEnsembleBuffers.h
+    sptGPUVolume.h)

@@ -28,6 +28,14 @@
 
 #include <memory> // For the internals
 
+class vtkCamera;
+class vtkOpenGLRenderWindow;
+class vtkShaderProgram;
+namespace spt
+{
+struct ScalarSelection;
+}
+
 class SPTRENDERINGSTOCHASTICOPENGL2_EXPORT vtkOpenGLStochasticTetrahedraMapper
   : public vtkStochasticTetrahedraMapper
 {
@@ -48,8 +56,21 @@ private:
   vtkOpenGLStochasticTetrahedraMapper(const vtkOpenGLStochasticTetrahedraMapper&) = delete;
   void operator=(const vtkOpenGLStochasticTetrahedraMapper&) = delete;
 
-  bool PrepareMesh();
-  bool PrepareTables(vtkVolume* volume);
+  /// The array port shows: SelectInputScalarArray's, else the mapper's selection.
+  spt::ScalarSelection SelectScalars(int port, vtkDataObject* input);
+
+  /**
+   * Collects the inputs volume shows (port 0 of a vtkVolume, every registered
+   * port of a vtkMultiVolume) and builds their meshes; bad inputs are
+   * reported and left out. False when nothing can be drawn.
+   */
+  bool PrepareVolumes(vtkVolume* volume);
+
+  /// Tables and cells of the prepared inputs on the GPU (cached); false when none is left.
+  bool UploadVolumes(vtkOpenGLRenderWindow* window);
+
+  /// The shader variant for this mapper's settings and camera.
+  vtkShaderProgram* ReadyProgram(vtkOpenGLRenderWindow* window, vtkCamera* camera);
 
   struct Internals;
   std::unique_ptr<Internals> Internal;

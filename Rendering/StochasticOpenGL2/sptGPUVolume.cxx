@@ -1,0 +1,296 @@
+#include "sptGPUVolume.h"
+
+#include "sptTransferFunction.h"
+
+#include "vtkCompositeDataIterator.h"
+#include "vtkCompositeDataSet.h"
+#include "vtkDataSet.h"
+#include "vtkMatrix4x4.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLState.h"
+#include "vtkShaderProgram.h"
+#include "vtkSmartPointer.h"
+#include "vtkTextureObject.h"
+#include "vtkVolumeProperty.h"
+#include "vtk_glew.h"
+
+#include <algorithm>
+
+namespace spt
+{
+namespace
+{
+/// Entries of the transfer-function tables (SPT-MODEL section 4).
+constexpr int TableSize = 4096;
+
+/// The input's datasets: the grid itself, or every leaf of a composite input
+/// (the sub-domains of a parallel simulation, drawn into one shared buffer).
+std::vector<vtkDataSet*> InputDatasets(vtkDataObject* input)
+{
+  std::vector<vtkDataSet*> datasets;
+  if (auto* composite = vtkCompositeDataSet::SafeDownCast(input))
+  {
+    vtkSmartPointer<vtkCompositeDataIterator> it;
+    it.TakeReference(composite->NewIterator());
+    for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
+    {
+      if (auto* leaf = vtkDataSet::SafeDownCast(it->GetCurrentDataObject()))
+      {
+        datasets.push_back(leaf);
+      }
+    }
+  }
+  else if (auto* dataset = vtkDataSet::SafeDownCast(input))
+  {
+    datasets.push_back(dataset);
+  }
+  return datasets;
+}
+
+/// Latest modification of the input, leaves of a composite included.
+vtkMTimeType InputTime(vtkDataObject* input)
+{
+  vtkMTimeType time = input ? input->GetMTime() : 0;
+  for (vtkDataSet* dataset : InputDatasets(input))
+  {
+    time = std::max(time, dataset->GetMTime());
+  }
+  return time;
+}
+
+/// Appends mesh to total (point ids shifted past total's points).
+void AppendMesh(const TetrahedralMesh& mesh, TetrahedralMesh& total, bool first)
+{
+  const vtkIdType offset = static_cast<vtkIdType>(total.Points.size() / 3);
+  total.Points.insert(total.Points.end(), mesh.Points.begin(), mesh.Points.end());
+  for (vtkIdType id : mesh.Tetrahedra)
+  {
+    total.Tetrahedra.push_back(id + offset);
+  }
+  total.Scalars.insert(total.Scalars.end(), mesh.Scalars.begin(), mesh.Scalars.end());
+  total.CellScalars = mesh.CellScalars;
+  total.SkippedNonFinite += mesh.SkippedNonFinite;
+  total.InputCells += mesh.InputCells;
+  total.ScalarRange[0] =
+    first ? mesh.ScalarRange[0] : std::min(total.ScalarRange[0], mesh.ScalarRange[0]);
+  total.ScalarRange[1] =
+    first ? mesh.ScalarRange[1] : std::max(total.ScalarRange[1], mesh.ScalarRange[1]);
+}
+
+/// Row-major VTK matrix -> the column-major floats GLSL expects.
+void UploadMatrix(vtkShaderProgram* program, const char* name, vtkMatrix4x4* matrix)
+{
+  vtkNew<vtkMatrix4x4> transposed;
+  vtkMatrix4x4::Transpose(matrix, transposed);
+  program->SetUniformMatrix(name, transposed);
+}
+}
+
+//------------------------------------------------------------------------------
+GPUVolume::GPUVolume() = default;
+GPUVolume::~GPUVolume() = default;
+
+//------------------------------------------------------------------------------
+bool GPUVolume::PrepareMesh(vtkDataObject* input, const ScalarSelection& selection,
+  std::string& error, std::string& warning)
+{
+  const std::string key = selection.ArrayName + "/" + std::to_string(selection.Association) +
+    "/" + std::to_string(selection.Component);
+  const vtkMTimeType time = InputTime(input);
+  if (time == this->MeshTime && key == this->SelectionKey)
+  {
+    return this->MeshValid; // unchanged: the error, if any, was reported already
+
+  }
+  this->MeshTime = time;
+  this->SelectionKey = key;
+  this->CellsUploaded = false;
+  this->TablesValid = false; // the tables span the scalar range
+  this->Changed = true;
+  const std::vector<vtkDataSet*> datasets = InputDatasets(input);
+  if (datasets.size() <= 1)
+  {
+    this->MeshValid = BuildTetrahedralMesh(
+      datasets.empty() ? nullptr : datasets.front(), selection, this->Mesh, error);
+  }
+  else
+  {
+    // All sub-domains become one set of cells: their particles meet in the
+    // same depth test of every repetition, whatever order they come in.
+    this->Mesh = TetrahedralMesh();
+    this->MeshValid = true;
+    for (std::size_t d = 0; d < datasets.size() && this->MeshValid; ++d)
+    {
+      TetrahedralMesh part;
+      this->MeshValid = BuildTetrahedralMesh(datasets[d], selection, part, error);
+      if (!this->MeshValid)
+      {
+        error = "block " + std::to_string(d) + ": " + error;
+      }
+      else
+      {
+        AppendMesh(part, this->Mesh, d == 0);
+      }
+    }
+  }
+  if (!this->MeshValid)
+  {
+    return false;
+  }
+  if (this->Mesh.SkippedNonFinite > 0)
+  {
+    warning = std::to_string(this->Mesh.SkippedNonFinite) +
+      " cells touch NaN or infinite scalars and are not drawn.";
+  }
+  // Upload coordinates relative to the centre: floats keep their digits there.
+  double bounds[6] = { VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX,
+    VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
+  for (std::size_t p = 0; p < this->Mesh.Points.size(); p += 3)
+  {
+    for (int i = 0; i < 3; ++i)
+    {
+      bounds[2 * i] = std::min(bounds[2 * i], this->Mesh.Points[p + i]);
+      bounds[2 * i + 1] = std::max(bounds[2 * i + 1], this->Mesh.Points[p + i]);
+    }
+  }
+  for (int i = 0; i < 3; ++i)
+  {
+    this->Shift[i] = 0.5 * (bounds[2 * i] + bounds[2 * i + 1]);
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool GPUVolume::PrepareTables(vtkVolumeProperty* property, vtkOpenGLRenderWindow* window,
+  std::string& error, std::string& warning)
+{
+  const vtkMTimeType time = property ? property->GetMTime() : 0;
+  if (this->TablesValid && this->TableTime == time)
+  {
+    return true;
+  }
+  TransferFunction tf;
+  if (!tf.Build(property, error, warning))
+  {
+    this->TablesValid = false;
+    return false;
+  }
+  this->Table =
+    BuildTransferFunctionTable(tf, this->Mesh.ScalarRange[0], this->Mesh.ScalarRange[1], TableSize);
+  // Leave out cells whose whole scalar range maps to zero opacity: they can
+  // never hold a particle. The scalar is linear in a cell, so its range is
+  // that of its vertices.
+  const TetrahedralMesh& mesh = this->Mesh;
+  this->Visible.assign(mesh.GetNumberOfTetrahedra(), 1);
+  for (vtkIdType c = 0; c < mesh.GetNumberOfTetrahedra(); ++c)
+  {
+    double low = VTK_DOUBLE_MAX, high = -VTK_DOUBLE_MAX;
+    for (int v = 0; v < 4; ++v)
+    {
+      const double s =
+        mesh.CellScalars ? mesh.Scalars[c] : mesh.Scalars[mesh.Tetrahedra[4 * c + v]];
+      low = std::min(low, s);
+      high = std::max(high, s);
+    }
+    this->Visible[c] = tf.IsTransparentOn(low, high) ? 0 : 1;
+  }
+  for (vtkTextureObject* texture :
+    { this->ExtinctionTexture.GetPointer(), this->ColorTexture.GetPointer() })
+  {
+    texture->SetContext(window);
+    texture->ReleaseGraphicsResources(window);
+    texture->SetInternalFormat(GL_RGBA32F);
+    texture->SetFormat(GL_RGBA);
+    texture->SetDataType(GL_FLOAT);
+  }
+  this->ExtinctionTexture->Create1DFromRaw(TableSize, 4, VTK_FLOAT, this->Table.Extinction.data());
+  this->ColorTexture->Create1DFromRaw(TableSize, 4, VTK_FLOAT, this->Table.Color.data());
+  this->TableTime = time;
+  this->TablesValid = true;
+  this->CellsUploaded = false;
+  this->Changed = true;
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool GPUVolume::UploadCells(vtkOpenGLRenderWindow* window, std::string& error)
+{
+  if (this->CellsUploaded)
+  {
+    return true;
+  }
+  if (!this->Cells.Upload(window, this->Mesh, this->Shift, this->Visible))
+  {
+    error = "could not upload " + std::to_string(this->Mesh.GetNumberOfTetrahedra()) +
+      " cells to the GPU";
+    return false;
+  }
+  this->CellsUploaded = true;
+  this->Changed = true;
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool GPUVolume::TakeChanged()
+{
+  const bool changed = this->Changed;
+  this->Changed = false;
+  return changed;
+}
+
+//------------------------------------------------------------------------------
+void GPUVolume::Draw(vtkOpenGLState* state, vtkShaderProgram* program, vtkMatrix4x4* worldToEye,
+  vtkMatrix4x4* modelToWorld, int cellOffset)
+{
+  if (this->Cells.GetNumberOfCells() == 0)
+  {
+    return;
+  }
+  // Model (shifted) -> eye in double, then float.
+  vtkNew<vtkMatrix4x4> shift, modelToEye;
+  shift->SetElement(0, 3, this->Shift[0]);
+  shift->SetElement(1, 3, this->Shift[1]);
+  shift->SetElement(2, 3, this->Shift[2]);
+  vtkMatrix4x4::Multiply4x4(modelToWorld, shift, modelToEye);
+  vtkMatrix4x4::Multiply4x4(worldToEye, modelToEye, modelToEye);
+  UploadMatrix(program, "modelToEye", modelToEye);
+  program->SetUniformf("tableMin", static_cast<float>(this->Table.ScalarMin));
+  program->SetUniformf(
+    "tableSpan", static_cast<float>(this->Table.ScalarMax - this->Table.ScalarMin));
+  program->SetUniformi("tableSize", this->Table.Size);
+  program->SetUniformf("switchWidth", static_cast<float>(LimitSwitchWidth(this->Table)));
+  program->SetUniformi("cellOffset", cellOffset);
+  program->SetUniformi("cells", this->Cells.Bind(program));
+  this->ExtinctionTexture->Activate();
+  program->SetUniformi("extinctionTable", this->ExtinctionTexture->GetTextureUnit());
+  this->ColorTexture->Activate();
+  program->SetUniformi("colorTable", this->ColorTexture->GetTextureUnit());
+  // Exit faces only: faces are wound outward (CellBuffers), so the exit faces
+  // are the back faces; a mirroring matrix turns that over. The shader checks
+  // the exit face anyway (one fragment per cell).
+  state->vtkglEnable(GL_CULL_FACE);
+  state->vtkglCullFace(modelToWorld->Determinant() < 0.0 ? GL_BACK : GL_FRONT);
+  this->Cells.Draw();
+  state->vtkglDisable(GL_CULL_FACE);
+  this->ColorTexture->Deactivate();
+  this->ExtinctionTexture->Deactivate();
+  this->Cells.Release();
+}
+
+//------------------------------------------------------------------------------
+std::size_t GPUVolume::GetGPUBytes() const
+{
+  return this->Cells.GetGPUBytes() + 2 * std::size_t(TableSize) * 4 * sizeof(float);
+}
+
+//------------------------------------------------------------------------------
+void GPUVolume::ReleaseGraphicsResources(vtkWindow* window)
+{
+  this->Cells.ReleaseGraphicsResources(window);
+  this->ExtinctionTexture->ReleaseGraphicsResources(window);
+  this->ColorTexture->ReleaseGraphicsResources(window);
+  this->CellsUploaded = false;
+  this->TablesValid = false;
+  this->Changed = true;
+}
+}

@@ -1,0 +1,107 @@
+/**
+ * @file sptGPUVolume.h
+ * @brief One volume as the stochastic mapper draws it: its tetrahedra and
+ *        scalars, its transfer-function tables, and their GPU copies.
+ *
+ * The mapper keeps one GPUVolume per input (one for a single vtkVolume, one
+ * per port for a vtkMultiVolume) and draws all of them into the same
+ * stochastic buffer in every repetition, so their particles meet in one depth
+ * test: that, with exact particle depths, is what makes overlapping volumes
+ * right without a visibility sort (SPT-MODEL section 1).
+ *
+ * Each step is cached: the mesh until the input or the array selection
+ * changes, the tables until the property changes, the GPU cells until either
+ * does. Moving the camera or the volume re-uploads nothing.
+ */
+#ifndef sptGPUVolume_h
+#define sptGPUVolume_h
+
+#include "sptCellBuffers.h"
+#include "sptTetrahedralMesh.h"
+#include "sptTransferFunctionTable.h"
+
+#include "vtkNew.h"
+#include "vtkType.h"
+
+#include <string>
+#include <vector>
+
+class vtkDataObject;
+class vtkMatrix4x4;
+class vtkOpenGLRenderWindow;
+class vtkOpenGLState;
+class vtkShaderProgram;
+class vtkTextureObject;
+class vtkVolumeProperty;
+class vtkWindow;
+
+namespace spt
+{
+class GPUVolume
+{
+public:
+  GPUVolume();
+  ~GPUVolume();
+  GPUVolume(const GPUVolume&) = delete;
+  GPUVolume& operator=(const GPUVolume&) = delete;
+
+  /**
+   * The tetrahedra of input (a grid, or every leaf of a composite dataset,
+   * all in one cell set) with the selected scalars. Rebuilt only when the
+   * input or the selection changed; returns false when nothing can be drawn,
+   * with the reason in error the first time (empty while nothing changed),
+   * and sets warning when cells were skipped.
+   */
+  bool PrepareMesh(vtkDataObject* input, const ScalarSelection& selection, std::string& error,
+    std::string& warning);
+
+  /**
+   * Tables of S(s), sigma(s), c(s) over the mesh's scalar range, and which
+   * cells can hold a particle at all. Rebuilt when the property changed.
+   */
+  bool PrepareTables(vtkVolumeProperty* property, vtkOpenGLRenderWindow* window,
+    std::string& error, std::string& warning);
+
+  /// Uploads the cells that can hold a particle, if not done since the last change.
+  bool UploadCells(vtkOpenGLRenderWindow* window, std::string& error);
+
+  /// True when the last Prepare/Upload call rebuilt something (the image must restart).
+  bool TakeChanged();
+
+  /**
+   * Sets this volume's uniforms and draws its cells into the bound buffer.
+   * worldToEye: the camera's view matrix; modelToWorld: the volume's matrix;
+   * cellOffset: this volume's first cell number for the random numbers, so
+   * that no two volumes share a stream.
+   */
+  void Draw(vtkOpenGLState* state, vtkShaderProgram* program, vtkMatrix4x4* worldToEye,
+    vtkMatrix4x4* modelToWorld, int cellOffset);
+
+  vtkIdType GetNumberOfDrawnCells() const { return this->Cells.GetNumberOfCells(); }
+  std::size_t GetGPUBytes() const;
+  const TetrahedralMesh& GetMesh() const { return this->Mesh; }
+  const std::string& GetSelectionKey() const { return this->SelectionKey; }
+
+  void ReleaseGraphicsResources(vtkWindow* window);
+
+private:
+  TetrahedralMesh Mesh;
+  vtkMTimeType MeshTime = 0;
+  std::string SelectionKey;
+  bool MeshValid = false;
+  double Shift[3] = { 0.0, 0.0, 0.0 }; // the mesh's centre, folded into the matrix in double
+
+  TransferFunctionTable Table;
+  std::vector<unsigned char> Visible; // per cell: can its scalars give any opacity?
+  vtkMTimeType TableTime = 0;
+  bool TablesValid = false;
+  vtkNew<vtkTextureObject> ExtinctionTexture;
+  vtkNew<vtkTextureObject> ColorTexture;
+
+  CellBuffers Cells;
+  bool CellsUploaded = false;
+  bool Changed = true;
+};
+}
+
+#endif

@@ -169,16 +169,6 @@ bool ComposeStochasticImage(vtkRenderWindow* window, vtkRenderer* renderer, Rend
 bool RenderOnGPU(vtkStochasticScene* scene, const RenderOptions& options, RenderedImage& image,
   std::string& error)
 {
-  if (options.Method == Method::Stochastic && scene->GetNumberOfVolumes() > 1)
-  {
-    // One vtkVolume per grid would composite per prop, which is exactly the
-    // overlap error SPT removes; the shared-buffer composite mapper is not
-    // written yet, so say so rather than draw a wrong image.
-    error = "--method spt renders one volume; this scene has " +
-      std::to_string(scene->GetNumberOfVolumes()) +
-      " (several volumes in one shared buffer need the composite mapper, not yet available)";
-    return false;
-  }
   vtkSmartPointer<vtkRenderWindow> window =
     vtkSmartPointer<vtkRenderWindow>::Take(vtkOffscreenRenderWindowFactory::NewRenderWindow());
   if (!window)
@@ -205,34 +195,39 @@ bool RenderOnGPU(vtkStochasticScene* scene, const RenderOptions& options, Render
   vtkNew<vtkCallbackCommand> errorObserver;
   errorObserver->SetCallback(ErrorFlag::Raise);
   errorObserver->SetClientData(&errors);
-  for (int v = 0; v < scene->GetNumberOfVolumes(); ++v)
+  if (options.Method == Method::ProjectedTetrahedra)
   {
-    vtkSmartPointer<vtkUnstructuredGridVolumeMapper> mapper;
-    if (options.Method == Method::ProjectedTetrahedra)
+    // What a VTK user does: one vtkVolume per grid, composited per prop.
+    for (int v = 0; v < scene->GetNumberOfVolumes(); ++v)
     {
-      mapper = vtkSmartPointer<vtkProjectedTetrahedraMapper>::New();
-      if (!mapper)
-      {
-        error = "no OpenGL implementation of vtkProjectedTetrahedraMapper is loaded";
-        return false;
-      }
+      vtkNew<vtkProjectedTetrahedraMapper> mapper;
+      mapper->AddObserver(vtkCommand::ErrorEvent, errorObserver);
+      auto volume = vtkSmartPointer<vtkVolume>::Take(scene->NewVolume(v, mapper));
+      renderer->AddVolume(volume);
     }
-    else
+  }
+  else
+  {
+    auto mapper =
+      vtkSmartPointer<vtkStochasticTetrahedraMapper>::Take(vtkStochasticTetrahedraMapper::New());
+    if (!mapper)
     {
-      auto stochastic =
-        vtkSmartPointer<vtkStochasticTetrahedraMapper>::Take(vtkStochasticTetrahedraMapper::New());
-      if (!stochastic)
-      {
-        error = "no OpenGL implementation of vtkStochasticTetrahedraMapper is loaded";
-        return false;
-      }
-      stochastic->SetRepetitionCount(options.Repetitions);
-      stochastic->SetDepthMode(options.DepthMode);
-      stochastic->SetSeed(options.Seed);
-      mapper = stochastic;
+      error = "no OpenGL implementation of vtkStochasticTetrahedraMapper is loaded";
+      return false;
     }
+    mapper->SetRepetitionCount(options.Repetitions);
+    mapper->SetDepthMode(options.DepthMode);
+    mapper->SetSeed(options.Seed);
     mapper->AddObserver(vtkCommand::ErrorEvent, errorObserver);
-    auto volume = vtkSmartPointer<vtkVolume>::Take(scene->NewVolume(v, mapper));
+    // Several volumes share one mapper and one stochastic buffer.
+    auto volume = vtkSmartPointer<vtkVolume>::Take(scene->GetNumberOfVolumes() > 1
+        ? scene->NewMultiVolume(mapper)
+        : scene->NewVolume(0, mapper));
+    if (!volume)
+    {
+      error = "spt: the scene's volumes cannot share one mapper";
+      return false;
+    }
     renderer->AddVolume(volume);
   }
 

@@ -20,6 +20,7 @@
 #include "vtkProperty.h"
 #include "vtkRenderer.h"
 #include "vtkSmartPointer.h"
+#include "vtkStochasticMultiVolume.h"
 #include "vtkStochasticTetrahedraMapper.h"
 #include "vtkUnstructuredGrid.h"
 #include "vtkVolume.h"
@@ -453,6 +454,40 @@ vtkVolume* vtkStochasticScene::NewVolume(int index, vtkAbstractVolumeMapper* map
     volume->SetUserMatrix(loaded.Matrix);
   }
   return volume;
+}
+
+//------------------------------------------------------------------------------
+vtkVolume* vtkStochasticScene::NewMultiVolume(vtkStochasticTetrahedraMapper* mapper)
+{
+  const int count = this->GetNumberOfVolumes();
+  if (!mapper || count == 0 || count > vtkStochasticTetrahedraMapper::MaximumNumberOfInputs)
+  {
+    vtkErrorMacro("NewMultiVolume: " << (mapper ? "" : "no mapper; ") << count
+                                     << " volumes (1.."
+                                     << int(vtkStochasticTetrahedraMapper::MaximumNumberOfInputs)
+                                     << " can share one mapper).");
+    return nullptr;
+  }
+  vtkStochasticMultiVolume* multiVolume = vtkStochasticMultiVolume::New();
+  for (int index = 0; index < count; ++index)
+  {
+    const LoadedVolume& loaded = this->Internal->Volumes[index];
+    const spt::SceneVolume& description = this->Internal->Description.Volumes[index];
+    mapper->SetInputDataObject(index, loaded.Grid);
+    mapper->SelectInputScalarArray(index, description.Array.c_str(),
+      description.Association == 1 ? vtkDataObject::FIELD_ASSOCIATION_CELLS
+                                   : vtkDataObject::FIELD_ASSOCIATION_POINTS,
+      description.Component);
+    vtkNew<vtkVolume> volume;
+    volume->SetProperty(loaded.Property);
+    if (loaded.Matrix)
+    {
+      volume->SetUserMatrix(loaded.Matrix);
+    }
+    multiVolume->SetVolume(volume, index);
+  }
+  multiVolume->SetMapper(mapper);
+  return multiVolume;
 }
 
 //------------------------------------------------------------------------------

@@ -23,6 +23,7 @@
 #include <string> // For the error message
 
 class vtkAbstractVolumeMapper;
+class vtkStochasticTetrahedraMapper;
 class vtkCamera;
 class vtkMatrix4x4;
 class vtkRenderer;
@@ -104,6 +105,15 @@ public:
    * volume the property and the matrix.
    */
   vtkVolume* NewVolume(int index, vtkAbstractVolumeMapper* mapper);
+
+  /**
+   * A new vtkStochasticMultiVolume (the caller owns it) showing every volume
+   * of the scene through one stochastic mapper, in one shared buffer: volume
+   * i goes to input port i with its own array (SelectInputScalarArray), and
+   * the multi-volume's volume i holds its property and matrix. nullptr (with
+   * an error) when the scene has more volumes than the mapper has ports.
+   */
+  vtkVolume* NewMultiVolume(vtkStochasticTetrahedraMapper* mapper);
 
   /// Adds the surfaces to renderer as flat, unlit actors, as the reference draws them.
   void AddSurfaceActors(vtkRenderer* renderer);

@@ -16,7 +16,10 @@
 //   the unsplit grid, so the split must converge to the same image;
 // - with "depth-modes", Front, Middle and Back give the same image as Exact
 //   (one conforming mesh: segments are disjoint, SPT-MODEL section 4), to
-//   RMSE 1e-3 at LR = 64.
+//   RMSE 1e-3 at LR = 64;
+// - a scene of several volumes goes through one mapper and a
+//   vtkStochasticMultiVolume (one shared buffer); the reference renders the
+//   mixture of all volumes exactly (SPT-MODEL section 1).
 #include "sptImageMetrics.h"
 #include "sptTestSupport.h"
 
@@ -128,9 +131,9 @@ int TestStochasticConvergence(int argc, char* argv[])
     return EXIT_FAILURE;
   }
 
-  if (scene->GetNumberOfVolumes() != 1)
+  if (partitions > 1 && scene->GetNumberOfVolumes() != 1)
   {
-    std::cerr << "ERROR: one volume per scene here (the composite mapper has its own test)\n";
+    std::cerr << "ERROR: partitions split a scene of one volume\n";
     return EXIT_FAILURE;
   }
 
@@ -161,7 +164,10 @@ int TestStochasticConvergence(int argc, char* argv[])
       this->Mapper->SetDepthMode(mode);
       this->Mapper->SetSeed(seed);
       this->Mapper->SetMaximumRepetitionCount(maximum);
-      auto volume = vtkSmartPointer<vtkVolume>::Take(scene->NewVolume(0, this->Mapper));
+      // Several volumes: one mapper, one shared buffer (vtkStochasticMultiVolume).
+      auto volume = vtkSmartPointer<vtkVolume>::Take(scene->GetNumberOfVolumes() > 1
+          ? scene->NewMultiVolume(this->Mapper)
+          : scene->NewVolume(0, this->Mapper));
       if (partitions > 1)
       {
         vtkUnstructuredGrid* grid = scene->GetVolumeGrid(0);

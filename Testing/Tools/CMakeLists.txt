@@ -99,10 +99,15 @@ foreach (case_and_message IN ITEMS
       OUTPUT "${message}" FIXTURES bad-inputs)
   endforeach ()
 endforeach ()
-spt_add_cli_test(StochasticRefusesSeveralVolumes FAIL
-  COMMAND $<TARGET_FILE:spt-render> "${CMAKE_SOURCE_DIR}/Examples/Scenes/bluntfin-density-pressure.json"
-          --method spt --size 16x16 -o "${_work}/several.png"
-  OUTPUT "--method spt renders one volume; this scene has 2")
+# Several volumes: one shared buffer (spt), one vtkVolume each (vtk-pt).
+foreach (method IN ITEMS spt vtk-pt)
+  spt_add_cli_test("RenderSeveralVolumes.${method}"
+    COMMAND $<TARGET_FILE:spt-render> "${CMAKE_SOURCE_DIR}/Examples/Scenes/bluntfin-post.json"
+            --method ${method} --size 40x32 --repetitions 4
+            -o "${_work}/bluntfin-post-${method}.png" --raw "${_work}/bluntfin-post-${method}.vti"
+    OUTPUT "${method} 40x32 in"
+    FILES "${_work}/bluntfin-post-${method}.png" "${_work}/bluntfin-post-${method}.vti")
+endforeach ()
 spt_add_cli_test(BadInput.MissingScene FAIL NONGL
   COMMAND $<TARGET_FILE:spt-render> "${_bad}/no-such-scene.json" --method reference -o "${_bad}/x.png"
   OUTPUT "cannot open scene file .*no-such-scene.json")

@@ -22,7 +22,7 @@ uniform float tableMin;
 uniform float tableSpan;
 uniform int tableSize;
 uniform float switchWidth;
-uniform int cellOffset;
+uniform int cellOffset;             // this volume's first cell number in the random numbers
 uniform int repetition;
 uniform int seed;
 
@@ -168,7 +168,7 @@ vec3 tableColor(float s)
 // ---- the fragment ---------------------------------------------------------
 void main()
 {
-  int cell = gl_PrimitiveID / 4 + cellOffset;
+  int cell = gl_PrimitiveID / 4; // in this volume's cell buffer
   vec3 p[4];
   float s[4];
   for (int k = 0; k < 4; ++k)
@@ -253,7 +253,7 @@ void main()
   float sigmaMiddle = tableExtinction(0.5 * (sFront + sBack));
   float tauSegment = segmentOpticalDepth(
     len, sFront, sBack, cumulativeFront, cumulativeBack, sigmaMiddle, switchWidth);
-  float u = fragmentUniform(uint(pixel.x), uint(pixel.y), uint(cell), uint(repetition), uint(seed));
+  float u = fragmentUniform(uint(pixel.x), uint(pixel.y), uint(cell + cellOffset), uint(repetition), uint(seed));
   float tauStar = exponentialSample(u);
   if (!(tauStar < tauSegment))
   {

@@ -231,6 +231,12 @@ bool RenderOnGPU(vtkStochasticScene* scene, const RenderOptions& options, Render
     renderer->AddVolume(volume);
   }
 
+  if (options.Method == Method::ProjectedTetrahedra)
+  {
+    // VTK 9.1's projected tetrahedra draw nothing in the first render of a
+    // fresh window (seen under OSMesa and GLX): warm up, then time a frame.
+    window->Render();
+  }
   vtkNew<vtkTimerLog> timer;
   timer->StartTimer();
   window->Render();

@@ -4,10 +4,12 @@
  *        command-line tool (spt-render, and the benchmark after it).
  *
  * Methods: `reference` (vtkStochasticReferenceRenderer, exact, CPU), `spt`
- * (vtkStochasticTetrahedraMapper), `vtk-pt` (VTK's
- * vtkProjectedTetrahedraMapper, one vtkVolume per scene volume; note that it
- * reads a transfer-function opacity as an extinction per unit distance,
- * SPT-MODEL section 2, so its images are not expected to match the reference).
+ * (vtkStochasticTetrahedraMapper; several volumes share one mapper and one
+ * buffer through vtkStochasticMultiVolume), `vtk-pt` (VTK's
+ * vtkProjectedTetrahedraMapper, one vtkVolume per scene volume, composited
+ * per prop, as a VTK user would; it reads a transfer-function opacity as an
+ * extinction per unit distance, SPT-MODEL section 2, so the scene hands it
+ * the opacity converted to that convention: vtkStochasticScene::NewVolume).
  */
 #ifndef sptSceneRendering_h
 #define sptSceneRendering_h

@@ -17,6 +17,7 @@
 #include "vtkPiecewiseFunction.h"
 #include "vtkPolyData.h"
 #include "vtkPolyDataMapper.h"
+#include "vtkProjectedTetrahedraMapper.h"
 #include "vtkProperty.h"
 #include "vtkRenderer.h"
 #include "vtkSmartPointer.h"
@@ -46,8 +47,43 @@ struct LoadedVolume
 {
   vtkSmartPointer<vtkUnstructuredGrid> Grid;
   vtkSmartPointer<vtkVolumeProperty> Property;
+  vtkSmartPointer<vtkVolumeProperty> ExtinctionProperty; // for vtkProjectedTetrahedraMapper
   vtkSmartPointer<vtkMatrix4x4> Matrix;
 };
+
+/**
+ * The same colours, with the opacity a(s) replaced by a'(s) = -ln(1 - a(s)),
+ * sampled at every breakpoint and 512 points between: what
+ * vtkProjectedTetrahedraMapper needs to give the opacity VTK documents. It
+ * reads a as an extinction, alpha = 1 - exp(-a l / u) (SPT-MODEL section 2);
+ * with a' it gives 1 - (1 - a)^(l / u), as the reference does.
+ */
+vtkSmartPointer<vtkVolumeProperty> NewExtinctionProperty(vtkVolumeProperty* property)
+{
+  spt::TransferFunction tf;
+  std::string error, warning;
+  auto converted = vtkSmartPointer<vtkVolumeProperty>::New();
+  converted->DeepCopy(property);
+  if (!tf.Build(property, error, warning) || tf.Breakpoints().empty())
+  {
+    return converted; // nothing to convert; the mapper reports what is wrong
+  }
+  std::vector<double> samples = tf.Breakpoints();
+  const double low = samples.front(), high = samples.back();
+  for (int i = 0; i <= 512; ++i)
+  {
+    samples.push_back(low + (high - low) * i / 512.0);
+  }
+  vtkNew<vtkPiecewiseFunction> opacity;
+  for (double s : samples)
+  {
+    opacity->AddPoint(s, tf.Extinction(s) * tf.GetUnitDistance());
+  }
+  opacity->SetClamping(property->GetScalarOpacity()->GetClamping());
+  converted->SetScalarOpacity(opacity);
+  converted->SetScalarOpacityUnitDistance(tf.GetUnitDistance());
+  return converted;
+}
 
 struct LoadedSurface
 {
@@ -448,7 +484,20 @@ vtkVolume* vtkStochasticScene::NewVolume(int index, vtkAbstractVolumeMapper* map
   }
   vtkVolume* volume = vtkVolume::New();
   volume->SetMapper(mapper);
-  volume->SetProperty(loaded.Property);
+  if (vtkProjectedTetrahedraMapper::SafeDownCast(mapper))
+  {
+    // Its opacity convention differs: give it the opacity VTK documents.
+    LoadedVolume& cached = this->Internal->Volumes[index];
+    if (!cached.ExtinctionProperty)
+    {
+      cached.ExtinctionProperty = NewExtinctionProperty(loaded.Property);
+    }
+    volume->SetProperty(cached.ExtinctionProperty);
+  }
+  else
+  {
+    volume->SetProperty(loaded.Property);
+  }
   if (loaded.Matrix)
   {
     volume->SetUserMatrix(loaded.Matrix);

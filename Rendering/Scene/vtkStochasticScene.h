@@ -102,7 +102,10 @@ public:
    * A new vtkVolume (the caller owns it) showing volume index through mapper:
    * the mapper gets the grid and the array selection (point or cell field data
    * by name; the component too when it is a vtkStochasticTetrahedraMapper), the
-   * volume the property and the matrix.
+   * volume the property and the matrix. A vtkProjectedTetrahedraMapper gets
+   * the same colours with the opacity turned into its own convention
+   * (a' = -ln(1 - a), SPT-MODEL section 2), so that it draws the opacity VTK
+   * documents and its error against the reference is a fair comparison.
    */
   vtkVolume* NewVolume(int index, vtkAbstractVolumeMapper* mapper);
 

@@ -14,7 +14,9 @@ set(spt_image_tests
   TestStochasticDiskOutRef,TestStochasticMapperScene.cxx
   TestStochasticCameraInside,TestStochasticMapperScene.cxx
   TestStochasticOpaqueSurface,TestStochasticMapperScene.cxx
-  TestStochasticParallel,TestStochasticMapperScene.cxx)
+  TestStochasticParallel,TestStochasticMapperScene.cxx
+  TestStochasticTwoVolumes,TestStochasticMapperScene.cxx
+  TestStochasticInterpenetrating,TestStochasticMapperScene.cxx)
 # The mapper's baselines: scene, width, repetitions (fixed seed).
 set(_scenes "${CMAKE_SOURCE_DIR}/Examples/Scenes")
 set(TestStochasticSPX_ARGS "${_scenes}/spx.json" 200 16)
@@ -25,13 +27,16 @@ set(TestStochasticDiskOutRef_ARGS "${_scenes}/disk_out_ref.json" 200 16)
 set(TestStochasticCameraInside_ARGS "${_scenes}/bluntfin-inside.json" 200 16)
 set(TestStochasticOpaqueSurface_ARGS "${_scenes}/bluntfin-surface.json" 200 16)
 set(TestStochasticParallel_ARGS "${_scenes}/spx-parallel.json" 200 16)
+set(TestStochasticTwoVolumes_ARGS "${_scenes}/bluntfin-density-pressure.json" 200 16)
+set(TestStochasticInterpenetrating_ARGS "${_scenes}/bluntfin-post.json" 200 16)
 set(spt_api_tests
   TestStochasticMapperAPI.cxx,NO_VALID,NO_OUTPUT
   TestStochasticMapperBehaviour.cxx,NO_VALID,NO_OUTPUT)
 
 vtk_add_test_cxx(sptRenderingCxxTests spt_tests ${spt_image_tests} ${spt_api_tests})
 # Registered by hand below, but compiled into the same driver.
-list(APPEND spt_tests TestOffscreenBackendsAgree.cxx TestStochasticConvergence.cxx)
+list(APPEND spt_tests TestOffscreenBackendsAgree.cxx TestStochasticConvergence.cxx
+  TestStochasticOverlap.cxx)
 list(REMOVE_DUPLICATES spt_tests)
 vtk_test_cxx_executable(sptRenderingCxxTests spt_tests RENDERING_FACTORY)
 
@@ -104,6 +109,32 @@ foreach (case IN ITEMS
     COMMAND "$<TARGET_FILE:sptRenderingCxxTests>" TestStochasticConvergence
             "${_scenes}/${scene}" ${size} ${repetitions} ${modes})
   set_tests_properties("${_spt_test_prefix}Convergence-${name}" PROPERTIES
+    ENVIRONMENT "SPT_RENDER_WINDOW=osmesa;SPT_DATA_DIR=${SPT_DATA_DIR}"
+    ENVIRONMENT_MODIFICATION "DISPLAY=unset:"
+    FAIL_REGULAR_EXPRESSION "(\n|^)ERROR: ;ERR\\|"
+    TIMEOUT 600)
+endforeach ()
+
+# Where volumes overlap: Exact's bias floor stays below 1/255 and below VTK's
+# per-prop (or per-partition) compositing; on the coarse scenes Front, Middle
+# and Back keep a clear bias (see the test's header). Scene, image size, LR,
+# depth modes, extra arguments.
+foreach (case IN ITEMS
+    "coarse-blobs|coarse-blobs.json|64|512|exact,front,middle,back|artifact"
+    "coarse-blobs-coincident|coarse-blobs-coincident.json|64|512|exact,front,middle,back|artifact"
+    "bluntfin-post|bluntfin-post.json|64|64|exact,front|"
+    "bluntfin-4-partitions|bluntfin.json|64|128|exact|partitions;4")
+  string(REPLACE "|" ";" parts "${case}")
+  list(GET parts 0 name)
+  list(GET parts 1 scene)
+  list(GET parts 2 size)
+  list(GET parts 3 repetitions)
+  list(GET parts 4 modes)
+  list(SUBLIST parts 5 -1 extra)
+  add_test(NAME "${_spt_test_prefix}Overlap-${name}"
+    COMMAND "$<TARGET_FILE:sptRenderingCxxTests>" TestStochasticOverlap
+            "${_scenes}/${scene}" ${size} ${repetitions} ${modes} ${extra})
+  set_tests_properties("${_spt_test_prefix}Overlap-${name}" PROPERTIES
     ENVIRONMENT "SPT_RENDER_WINDOW=osmesa;SPT_DATA_DIR=${SPT_DATA_DIR}"
     ENVIRONMENT_MODIFICATION "DISPLAY=unset:"
     FAIL_REGULAR_EXPRESSION "(\n|^)ERROR: ;ERR\\|"

@@ -21,6 +21,7 @@
 //   vtkStochasticMultiVolume (one shared buffer); the reference renders the
 //   mixture of all volumes exactly (SPT-MODEL section 1).
 #include "sptImageMetrics.h"
+#include "sptStochasticRun.h"
 #include "sptTestSupport.h"
 
 #include "vtkCamera.h"
@@ -62,23 +63,6 @@ double FitSlope(const std::vector<int>& counts, const std::vector<spt::ImageErro
   return (n * sxy - sx * sy) / (n * sxx - sx * sx);
 }
 
-/// The float image SCENE-FORMAT.md's --raw describes: the mean over what
-/// lies behind (background and surfaces, rendered without the volume).
-std::vector<float> Compose(vtkImageData* mean, const std::vector<float>& behind)
-{
-  auto* rgba = vtkFloatArray::SafeDownCast(mean->GetPointData()->GetScalars());
-  std::vector<float> out(rgba->GetNumberOfValues());
-  for (vtkIdType p = 0; p < rgba->GetNumberOfTuples(); ++p)
-  {
-    const float* in = rgba->GetPointer(4 * p);
-    for (int c = 0; c < 3; ++c)
-    {
-      out[4 * p + c] = static_cast<float>(in[c] + (1.0 - in[3]) * behind[4 * p + c]);
-    }
-    out[4 * p + 3] = in[3];
-  }
-  return out;
-}
 }
 
 int TestStochasticConvergence(int argc, char* argv[])
@@ -106,30 +90,12 @@ int TestStochasticConvergence(int argc, char* argv[])
   vtkNew<vtkCamera> camera;
   scene->ConfigureCamera(camera);
 
-  vtkNew<vtkStochasticReferenceRenderer> reference;
-  for (int v = 0; v < scene->GetNumberOfVolumes(); ++v)
+  const std::vector<float> exactImage = spt::test::RenderReference(scene, camera, size);
+  if (exactImage.empty())
   {
-    reference->AddVolume(scene->GetVolumeGrid(v), scene->GetVolumeArrayName(v),
-      scene->GetVolumeAssociation(v), scene->GetVolumeComponent(v), scene->GetVolumeProperty(v),
-      scene->GetVolumeMatrix(v));
-  }
-  for (int i = 0; i < scene->GetNumberOfSurfaces(); ++i)
-  {
-    double color[3];
-    scene->GetSurfaceColor(i, color);
-    reference->AddSurface(scene->GetSurface(i), color[0], color[1], color[2]);
-  }
-  reference->SetCamera(camera);
-  reference->SetSize(size, size);
-  reference->SetBackground(background);
-  reference->Update();
-  auto* exact =
-    vtkFloatArray::SafeDownCast(reference->GetOutput()->GetPointData()->GetArray("RGBA"));
-  if (!exact)
-  {
-    std::cerr << "ERROR: the reference failed\n";
     return EXIT_FAILURE;
   }
+  const float* exact = exactImage.data();
 
   if (partitions > 1 && scene->GetNumberOfVolumes() != 1)
   {
@@ -137,83 +103,10 @@ int TestStochasticConvergence(int argc, char* argv[])
     return EXIT_FAILURE;
   }
 
-  // One mapper in its own window; Render(target) accumulates up to target.
-  struct Run
-  {
-    vtkSmartPointer<vtkRenderWindow> Window = spt::test::NewRenderWindow();
-    vtkSmartPointer<vtkStochasticTetrahedraMapper> Mapper =
-      vtkSmartPointer<vtkStochasticTetrahedraMapper>::Take(vtkStochasticTetrahedraMapper::New());
-    std::vector<float> Image;
-    std::vector<float> Behind;
-
-    Run(vtkStochasticScene* scene, vtkCamera* camera, int size, const double background[3],
-      int mode, unsigned int seed, int maximum, int partitions = 1)
-    {
-      this->Window->SetSize(size, size);
-      vtkNew<vtkRenderer> renderer;
-      renderer->SetBackground(background[0], background[1], background[2]);
-      renderer->SetActiveCamera(camera);
-      this->Window->AddRenderer(renderer);
-      // Opaque surfaces, flat and unlit as the reference draws them; what
-      // lies behind the volume is captured before the volume is added.
-      scene->AddSurfaceActors(renderer);
-      this->Window->Render();
-      vtkNew<vtkFloatArray> behind;
-      this->Window->GetRGBAPixelData(0, 0, size - 1, size - 1, 0, behind);
-      this->Behind.assign(behind->GetPointer(0), behind->GetPointer(0) + 4 * size * size);
-      this->Mapper->SetDepthMode(mode);
-      this->Mapper->SetSeed(seed);
-      this->Mapper->SetMaximumRepetitionCount(maximum);
-      // Several volumes: one mapper, one shared buffer (vtkStochasticMultiVolume).
-      auto volume = vtkSmartPointer<vtkVolume>::Take(scene->GetNumberOfVolumes() > 1
-          ? scene->NewMultiVolume(this->Mapper)
-          : scene->NewVolume(0, this->Mapper));
-      if (partitions > 1)
-      {
-        vtkUnstructuredGrid* grid = scene->GetVolumeGrid(0);
-        vtkNew<vtkPartitionedDataSet> split;
-        split->SetNumberOfPartitions(partitions);
-        for (int part = 0; part < partitions; ++part)
-        {
-          vtkNew<vtkIdList> cells;
-          for (vtkIdType c = part; c < grid->GetNumberOfCells(); c += partitions)
-          {
-            cells->InsertNextId(c);
-          }
-          vtkNew<vtkExtractCells> extract;
-          extract->SetInputData(grid);
-          extract->SetCellList(cells);
-          extract->Update();
-          auto piece = vtkSmartPointer<vtkUnstructuredGrid>::New();
-          piece->ShallowCopy(extract->GetOutput());
-          split->SetPartition(part, piece);
-        }
-        this->Mapper->SetInputDataObject(split);
-      }
-      renderer->AddVolume(volume);
-    }
-
-    bool Render(int target)
-    {
-      this->Mapper->SetRepetitionCount(target - this->Mapper->GetAccumulatedRepetitionCount());
-      this->Window->Render();
-      vtkNew<vtkImageData> mean;
-      if (this->Mapper->GetAccumulatedRepetitionCount() != target ||
-        !this->Mapper->GetEnsembleImage(mean))
-      {
-        std::cerr << "ERROR: expected " << target << " accumulated repetitions, got "
-                  << this->Mapper->GetAccumulatedRepetitionCount() << "\n";
-        return false;
-      }
-      this->Image = Compose(mean, this->Behind);
-      return true;
-    }
-  };
-
   const std::size_t pixels = std::size_t(size) * size;
   int failures = 0;
-  Run a(scene, camera, size, background, 0, 2014, maximum, partitions);
-  Run b(scene, camera, size, background, 0, 7, maximum, partitions);
+  spt::test::StochasticRun a(scene, camera, size, background, 0, 2014, maximum, partitions);
+  spt::test::StochasticRun b(scene, camera, size, background, 0, 7, maximum, partitions);
 
   // Opaque surfaces are rasterized by VTK in float and ray traced by the
   // reference in double: a pixel centre on a surface's edge may fall on
@@ -264,7 +157,7 @@ int TestStochasticConvergence(int argc, char* argv[])
       return EXIT_FAILURE;
     }
     counts.push_back(target);
-    errors.push_back(spt::CompareImages(a.Image.data(), exact->GetPointer(0), pixels, mask));
+    errors.push_back(spt::CompareImages(a.Image.data(), exact, pixels, mask));
     std::printf("LR=%4d RMSE=%.6f\n", target, errors.back().ColorRMSE(true));
   }
   const double slope = FitSlope(counts, errors);
@@ -279,42 +172,16 @@ int TestStochasticConvergence(int argc, char* argv[])
   {
     return EXIT_FAILURE;
   }
-  std::vector<float> mean(a.Image.size());
-  for (std::size_t i = 0; i < mean.size(); ++i)
-  {
-    mean[i] = 0.5f * (a.Image[i] + b.Image[i]);
-  }
-  const spt::ImageError spread = spt::CompareImages(a.Image.data(), b.Image.data(), pixels, mask);
-  const spt::ImageError pooled = spt::CompareImages(mean.data(), exact->GetPointer(0), pixels, mask);
+  const spt::test::BiasEstimate bias =
+    spt::test::EstimateBias(a.Image, b.Image, exact, mask);
   const char* channels = "RGB";
   for (int c = 0; c < 3; ++c)
   {
-    const double noise = 0.5 * spread.Masked[c].RMSE * spread.Masked[c].RMSE; // sigma^2 / LR
-    const double bias2 = pooled.Masked[c].RMSE * pooled.Masked[c].RMSE - 0.5 * noise;
-    const double floor = std::sqrt(std::max(bias2, 0.0));
-    // Standard error of the b^2 estimate, from its per-pixel terms
-    // (mean - reference)^2 - (a - b)^2 / 4, to say how well it resolves 1/255.
-    double sum = 0.0, sumSquares = 0.0;
-    const double included = double(pooled.MaskedPixels);
-    for (std::size_t p = 0; p < pixels; ++p)
-    {
-      if (!mask[p])
-      {
-        continue;
-      }
-      const double d = mean[4 * p + c] - exact->GetPointer(0)[4 * p + c];
-      const double n = a.Image[4 * p + c] - b.Image[4 * p + c];
-      const double term = d * d - 0.25 * n * n;
-      sum += term;
-      sumSquares += term * term;
-    }
-    const double variance = sumSquares / included - (sum / included) * (sum / included);
-    const double upper = std::sqrt(std::max(bias2 + 2.0 * std::sqrt(variance / included), 0.0));
     std::printf("%c: RMSE at LR=%d %.5f, noise %.5f, bias floor %.5f (2-sigma upper %.5f; "
                 "limit %.5f)\n",
-      channels[c], maximum, errors.back().Masked[c].RMSE, std::sqrt(noise), floor, upper,
-      1.0 / 255.0);
-    if (floor > 1.0 / 255.0)
+      channels[c], maximum, errors.back().Masked[c].RMSE, bias.Noise[c], bias.Floor[c],
+      bias.Upper[c], 1.0 / 255.0);
+    if (bias.Floor[c] > 1.0 / 255.0)
     {
       std::cerr << "ERROR: bias floor above 1/255 in channel " << channels[c] << "\n";
       ++failures;
@@ -323,14 +190,14 @@ int TestStochasticConvergence(int argc, char* argv[])
 
   if (allModes)
   {
-    Run exactMode(scene, camera, size, background, 0, 99, 64);
+    spt::test::StochasticRun exactMode(scene, camera, size, background, 0, 99, 64);
     if (!exactMode.Render(64))
     {
       return EXIT_FAILURE;
     }
     for (int mode = 1; mode < 4; ++mode)
     {
-      Run fixed(scene, camera, size, background, mode, 99, 64);
+      spt::test::StochasticRun fixed(scene, camera, size, background, mode, 99, 64);
       if (!fixed.Render(64))
       {
         return EXIT_FAILURE;

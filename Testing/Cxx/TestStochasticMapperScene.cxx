@@ -36,15 +36,15 @@ int TestStochasticMapperScene(int argc, char* argv[])
   scene->ConfigureCamera(camera);
   renderer->SetActiveCamera(camera);
   scene->AddSurfaceActors(renderer);
-  for (int v = 0; v < scene->GetNumberOfVolumes(); ++v)
-  {
-    auto mapper =
-      vtkSmartPointer<vtkStochasticTetrahedraMapper>::Take(vtkStochasticTetrahedraMapper::New());
-    mapper->SetRepetitionCount(std::atoi(argv[3]));
-    mapper->SetSeed(1);
-    auto volume = vtkSmartPointer<vtkVolume>::Take(scene->NewVolume(v, mapper));
-    renderer->AddVolume(volume);
-  }
+  // Several volumes share the mapper and its buffer (vtkStochasticMultiVolume).
+  auto mapper =
+    vtkSmartPointer<vtkStochasticTetrahedraMapper>::Take(vtkStochasticTetrahedraMapper::New());
+  mapper->SetRepetitionCount(std::atoi(argv[3]));
+  mapper->SetSeed(1);
+  auto volume = vtkSmartPointer<vtkVolume>::Take(scene->GetNumberOfVolumes() > 1
+      ? scene->NewMultiVolume(mapper)
+      : scene->NewVolume(0, mapper));
+  renderer->AddVolume(volume);
 
   vtkSmartPointer<vtkRenderWindow> window = spt::test::NewRenderWindow();
   if (!window)

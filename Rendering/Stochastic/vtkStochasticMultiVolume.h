@@ -43,6 +43,9 @@ public:
   double* GetBounds() VTK_SIZEHINT(6) override;
   using Superclass::GetBounds;
 
+  /// The volume registered for port, or nullptr (unlike GetVolume, no error).
+  vtkVolume* FindVolumeOfPort(int port) { return this->FindVolume(port); }
+
 protected:
   vtkStochasticMultiVolume();
   ~vtkStochasticMultiVolume() override;

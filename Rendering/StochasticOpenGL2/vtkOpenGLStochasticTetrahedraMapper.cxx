@@ -13,6 +13,7 @@
 #include "vtkImageData.h"
 #include "vtkMatrix4x4.h"
 #include "vtkMultiVolume.h"
+#include "vtkStochasticMultiVolume.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLRenderWindow.h"
@@ -200,7 +201,10 @@ bool vtkOpenGLStochasticTetrahedraMapper::PrepareVolumes(vtkVolume* volume)
       }
       continue;
     }
-    vtkVolume* shownBy = multiVolume ? multiVolume->GetVolume(port) : volume;
+    // (vtkMultiVolume::GetVolume reports an error itself for a missing port.)
+    auto* ours = vtkStochasticMultiVolume::SafeDownCast(multiVolume);
+    vtkVolume* shownBy =
+      ours ? ours->FindVolumeOfPort(port) : (multiVolume ? multiVolume->GetVolume(port) : volume);
     if (!shownBy)
     {
       vtkErrorMacro("Input port " << port << " has no vtkVolume in the vtkMultiVolume "

@@ -2,6 +2,7 @@
 #   spt-volume   render one array of a grid offscreen to a PNG (scripts/demo)
 #   spt-render   render a scene file with the reference, the mapper or VTK's mapper
 #   spt-compare  error of one float image against another
+#   spt-bench    error against frame time, per method (a table and a CSV)
 
 # What the tools share: scene rendering with each method, and image files.
 add_library(sptSceneTools STATIC
@@ -26,10 +27,11 @@ target_link_libraries(sptSceneTools
     VTK::RenderingVolume
     VTK::RenderingVolumeOpenGL2)
 
-set(_spt_tools spt-volume spt-render spt-compare)
+set(_spt_tools spt-volume spt-render spt-compare spt-bench)
 add_executable(spt-volume RenderUnstructuredVolume.cxx)
 add_executable(spt-render SceneRender.cxx)
 add_executable(spt-compare ImageCompare.cxx)
+add_executable(spt-bench Bench.cxx)
 foreach (tool IN LISTS _spt_tools)
   target_link_libraries(${tool} PRIVATE sptSceneTools)
 endforeach ()

@@ -114,3 +114,26 @@ spt_add_cli_test(BadInput.MissingScene FAIL NONGL
 spt_add_cli_test(BadInput.Usage FAIL NONGL
   COMMAND $<TARGET_FILE:spt-render> "${_bad}/good.json" --method magic -o "${_bad}/x.png"
   OUTPUT "--method must be reference, spt or vtk-pt")
+
+# The benchmark, small: every method, a table and a CSV; the reference
+# (cached) and --split on a one-volume scene.
+spt_add_cli_test(Bench
+  COMMAND $<TARGET_FILE:spt-bench> "${CMAKE_SOURCE_DIR}/Examples/Scenes/coarse-blobs.json"
+          --size 32x32 --methods spt,vtk-pt,vtk-zsweep,vtk-raycast --repetitions 1,4
+          --depth-modes exact,front --frames 1 --cache "${_work}/bench-cache"
+          --csv "${_work}/bench.csv"
+  OUTPUT "\\| spt \\| Front \\| 4 \\| 2 \\|.*\\| vtk-raycast \\| - \\| - \\| 2 \\|"
+  FILES "${_work}/bench.csv")
+set_tests_properties(Tools.Bench PROPERTIES FIXTURES_SETUP bench-cache)
+spt_add_cli_test(BenchSplit
+  COMMAND $<TARGET_FILE:spt-bench> "${CMAKE_SOURCE_DIR}/Examples/Scenes/spx.json"
+          --size 32x32 --methods spt,vtk-pt --repetitions 2 --split 1,3 --frames 1
+          --cache "${_work}/bench-cache"
+  OUTPUT "\\| spt \\| Exact \\| 2 \\| 3 \\|.*\\| vtk-pt \\| - \\| - \\| 3 \\|")
+spt_add_cli_test(BenchUsage FAIL
+  COMMAND $<TARGET_FILE:spt-bench> "${CMAKE_SOURCE_DIR}/Examples/Scenes/spx.json" --methods magic
+  OUTPUT "unknown method magic")
+spt_add_cli_test(BenchSplitNeedsOneVolume FAIL
+  COMMAND $<TARGET_FILE:spt-bench> "${CMAKE_SOURCE_DIR}/Examples/Scenes/coarse-blobs.json"
+          --split 2 --size 16x16 --cache "${_work}/bench-cache"
+  OUTPUT "--split needs a scene of one volume")

@@ -45,13 +45,15 @@ namespace
 struct EnsembleKey
 {
   std::string Settings;             // what of the mapper and the inputs changes the image
-  std::vector<vtkMTimeType> Times;  // camera, prop, and per volume: property, matrix, volume
+  std::vector<vtkMTimeType> Times;  // camera, and per volume its property
+  std::vector<double> Matrices;     // per volume its matrix, by value
   int Viewport[4] = { 0, 0, 0, 0 };
   vtkWindow* Window = nullptr;
 
   bool operator==(const EnsembleKey& other) const
   {
     return this->Settings == other.Settings && this->Times == other.Times &&
+      this->Matrices == other.Matrices &&
       std::equal(this->Viewport, this->Viewport + 4, other.Viewport) &&
       this->Window == other.Window;
   }
@@ -311,14 +313,16 @@ void vtkOpenGLStochasticTetrahedraMapper::Render(vtkRenderer* renderer, vtkVolum
   vtkCamera* camera = renderer->GetActiveCamera();
   EnsembleKey key;
   key.Settings = std::to_string(this->DepthMode) + "/" + std::to_string(this->Seed);
-  key.Times = { camera->GetMTime(), volume->GetMTime() };
+  key.Times = { camera->GetMTime() };
   for (const Internals::DrawnInput& input : internal.Inputs)
   {
     key.Settings += "|" + std::to_string(input.Port) + ":" +
       internal.Volume(input.Port).GetSelectionKey();
     key.Times.push_back(input.Volume->GetProperty()->GetMTime());
-    key.Times.push_back(input.Volume->GetMatrix()->GetMTime());
-    key.Times.push_back(input.Volume->GetMTime());
+    // The matrix by value, not by time: ParaView's LOD prop (vtkLODProp3D)
+    // sets the same matrix on its inner volume, modifying both, every render.
+    const double* matrix = input.Volume->GetMatrix()->GetData();
+    key.Matrices.insert(key.Matrices.end(), matrix, matrix + 16);
   }
   const int viewport[4] = { x, y, width, height };
   std::copy(viewport, viewport + 4, key.Viewport);

@@ -4,6 +4,7 @@ add_executable(sptUnitTests
   TestOpticalModel.cxx
   TestRayIntegral.cxx
   TestSceneDescription.cxx
+  TestSceneParserFuzz.cxx
   TestTransferFunction.cxx)
 target_link_libraries(sptUnitTests
   PRIVATE
@@ -13,6 +14,8 @@ target_link_libraries(sptUnitTests
     VTK::CommonCore
     VTK::RenderingCore
     GTest::gtest_main)
+# The fuzz test mutates the example scenes in the source tree.
+target_compile_definitions(sptUnitTests PRIVATE "SPT_SOURCE_DIR=\"${CMAKE_SOURCE_DIR}\"")
 # Label "nongl": also run under AddressSanitizer/UBSan by scripts/sanitize.
 gtest_discover_tests(sptUnitTests TEST_PREFIX "Unit." DISCOVERY_TIMEOUT 30
   PROPERTIES LABELS nongl)

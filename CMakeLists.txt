@@ -30,7 +30,8 @@ set(_spt_vtk_components
   CommonTransforms FiltersCore FiltersGeneral FiltersGeometry IOImage IOXML IOLegacy
   ImagingCore jsoncpp
   RenderingCore RenderingOpenGL2 RenderingVolume RenderingVolumeOpenGL2
-  TestingCore TestingRendering InteractionStyle)
+  TestingCore TestingRendering InteractionStyle
+  ChartsCore ViewsContext2D RenderingContext2D RenderingContextOpenGL2 RenderingFreeType)
 if (SPT_WRAP_PYTHON)
   list(APPEND _spt_vtk_components Python WrappingPythonCore)
 endif ()

@@ -5,7 +5,7 @@
 //   spt-bench SCENE.json [--methods spt,vtk-pt,vtk-zsweep,vtk-raycast]
 //             [--repetitions 1,4,16,64] [--depth-modes exact,front,middle,back]
 //             [--frames N] [--size WxH] [--split 1,2,4,8] [--csv out.csv]
-//             [--cache DIR] [--data-dir DIR]
+//             [--plot out.png] [--progressive] [--cache DIR] [--data-dir DIR]
 //
 // Each configuration gets its own window; one warm-up frame, then N timed
 // frames (median, min, max; the GPU is waited for). Errors are colour RMSE
@@ -20,10 +20,18 @@
 // cost must not grow with N (spt: N ports of one vtkStochasticMultiVolume in
 // one buffer; VTK's mappers: N vtkVolumes). The image stays the same.
 //
+// --plot draws error (log) against median frame time (log): one line per SPT
+// depth mode over LR, one point per other method (VTK's charts, offscreen).
+// --progressive also measures, for spt Exact with the camera still, the time
+// until the accumulated image reaches RMSE 0.02, 0.01 and 0.005 (4
+// repetitions per frame, up to 4096), to set against one frame of each VTK
+// method in the table.
+//
 // Opacity conventions (SPT-MODEL section 2): spt and the reference read the
 // transfer function as VTK documents it; vtk-pt gets it converted to its own
 // convention (vtkStochasticScene::NewVolume); vtk-zsweep and vtk-raycast get
 // the property as it is.
+#include "sptBenchPlot.h"
 #include "sptImageFiles.h"
 #include "sptImageMetrics.h"
 
@@ -33,7 +41,9 @@
 #include "vtkStochasticScene.h"
 #include "vtkStochasticTetrahedraMapper.h"
 
+#include "vtkCallbackCommand.h"
 #include "vtkCamera.h"
+#include "vtkCommand.h"
 #include "vtkCellData.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
@@ -62,7 +72,8 @@ namespace
 {
 struct Options
 {
-  std::string ScenePath, CsvPath, DataDirectory, CacheDirectory = "spt-bench-cache";
+  std::string ScenePath, CsvPath, PlotPath, DataDirectory, CacheDirectory = "spt-bench-cache";
+  bool Progressive = false;
   std::vector<std::string> Methods = { "spt", "vtk-pt" };
   std::vector<int> Repetitions = { 1, 4, 16, 64 };
   std::vector<int> DepthModes = { 0 };
@@ -105,7 +116,7 @@ int Usage(const char* message)
     "usage: spt-bench SCENE.json [--methods spt,vtk-pt,vtk-zsweep,vtk-raycast]\n"
     "                 [--repetitions 1,4,16,64] [--depth-modes exact,front,middle,back]\n"
     "                 [--frames N] [--size WxH] [--split 1,2,4,8] [--csv out.csv]\n"
-    "                 [--cache DIR] [--data-dir DIR]\n");
+    "                 [--plot out.png] [--progressive] [--cache DIR] [--data-dir DIR]\n");
   return 2;
 }
 
@@ -207,9 +218,21 @@ bool Reference(vtkStochasticScene* scene, const Options& options, int only,
   return spt::WriteRawImage(output, path, error);
 }
 
+/// Set by any error a window or mapper reports: a failed render is never a row.
+struct ErrorFlag
+{
+  bool Raised = false;
+  static void Raise(vtkObject*, unsigned long, void* clientData, void*)
+  {
+    static_cast<ErrorFlag*>(clientData)->Raised = true;
+  }
+};
+
 /// One configuration rendered: the window, and how to read its float image.
 struct Setup
 {
+  ErrorFlag Errors;
+  vtkNew<vtkCallbackCommand> ErrorObserver;
   vtkSmartPointer<vtkRenderWindow> Window;
   vtkSmartPointer<vtkRenderer> Renderer;
   vtkSmartPointer<vtkStochasticTetrahedraMapper> Stochastic; // spt only
@@ -243,6 +266,9 @@ bool Build(vtkStochasticScene* scene, const std::string& method, int mode, int r
     error = "no offscreen render window";
     return false;
   }
+  setup.ErrorObserver->SetCallback(ErrorFlag::Raise);
+  setup.ErrorObserver->SetClientData(&setup.Errors);
+  setup.Window->AddObserver(vtkCommand::ErrorEvent, setup.ErrorObserver);
   const int width = scene->GetWidth(), height = scene->GetHeight();
   setup.Window->SetSize(width, height);
   setup.Window->SetAlphaBitPlanes(1);
@@ -274,6 +300,7 @@ bool Build(vtkStochasticScene* scene, const std::string& method, int mode, int r
       error = "no OpenGL implementation of vtkStochasticTetrahedraMapper is loaded";
       return false;
     }
+    setup.Stochastic->AddObserver(vtkCommand::ErrorEvent, setup.ErrorObserver);
     setup.Stochastic->SetRepetitionCount(repetitions);
     setup.Stochastic->SetDepthMode(mode);
     setup.Stochastic->ProgressiveRefinementOff();
@@ -318,6 +345,7 @@ bool Build(vtkStochasticScene* scene, const std::string& method, int mode, int r
       error = "unknown method '" + method + "'";
       return false;
     }
+    mapper->AddObserver(vtkCommand::ErrorEvent, setup.ErrorObserver);
     auto volume = vtkSmartPointer<vtkVolume>::Take(scene->NewVolume(split > 1 ? 0 : v, mapper));
     if (split > 1)
     {
@@ -377,6 +405,11 @@ bool Measure(vtkStochasticScene* scene, const Options& options, Row& row, int mo
     timer->StopTimer();
     times.push_back(1000.0 * timer->GetElapsedTime());
   }
+  if (setup.Errors.Raised)
+  {
+    error = "rendering failed (see the error above)";
+    return false;
+  }
   std::sort(times.begin(), times.end());
   row.Median = times[times.size() / 2];
   row.Min = times.front();
@@ -390,6 +423,65 @@ bool Measure(vtkStochasticScene* scene, const Options& options, Row& row, int mo
   if (!overlap.empty())
   {
     row.OverlapRMSE = spt::CompareImages(image.data(), exact.data(), pixels, overlap).ColorRMSE(true);
+  }
+  return true;
+}
+}
+
+namespace
+{
+/**
+ * Progressive refinement with the camera still: frames of 4 repetitions each
+ * accumulate; the time (all frames so far, warm-up excluded) at which the
+ * image first reaches each target RMSE, and the LR then.
+ */
+bool MeasureProgressive(vtkStochasticScene* scene, const std::vector<float>& exact,
+  const std::vector<double>& targets, std::vector<double>& milliseconds,
+  std::vector<int>& reached, std::string& error)
+{
+  Setup setup;
+  if (!Build(scene, "spt", 0, 4, 1, setup, error))
+  {
+    return false;
+  }
+  setup.Stochastic->ProgressiveRefinementOn();
+  setup.Stochastic->SetMaximumRepetitionCount(4096);
+  setup.Window->Render(); // warm-up: uploads and shader compilation
+  setup.Renderer->GetActiveCamera()->Modified(); // then start again from nothing
+  milliseconds.assign(targets.size(), -1.0);
+  reached.assign(targets.size(), 0);
+  const int width = scene->GetWidth(), height = scene->GetHeight();
+  const std::size_t pixels = std::size_t(width) * height;
+  double total = 0.0;
+  vtkNew<vtkTimerLog> timer;
+  while (setup.Stochastic->GetAccumulatedRepetitionCount() < 4096 && total < 600000.0)
+  {
+    timer->StartTimer();
+    setup.Window->Render();
+    setup.Window->WaitForCompletion();
+    timer->StopTimer();
+    total += 1000.0 * timer->GetElapsedTime();
+    if (setup.Errors.Raised)
+    {
+      error = "rendering failed (see the error above)";
+      return false;
+    }
+    const std::vector<float> image = Capture(setup, width, height);
+    const double rmse = spt::CompareImages(image.data(), exact.data(), pixels).ColorRMSE(false);
+    bool all = true;
+    for (std::size_t t = 0; t < targets.size(); ++t)
+    {
+      if (milliseconds[t] < 0.0 && rmse <= targets[t])
+      {
+        milliseconds[t] = total;
+        reached[t] = setup.Stochastic->GetAccumulatedRepetitionCount();
+      }
+      all = all && milliseconds[t] >= 0.0;
+    }
+    if (all)
+    {
+      break;
+    }
   }
   return true;
 }
@@ -451,6 +543,14 @@ int main(int argc, char* argv[])
     else if (argument == "--csv" && hasValue)
     {
       options.CsvPath = argv[++i];
+    }
+    else if (argument == "--plot" && hasValue)
+    {
+      options.PlotPath = argv[++i];
+    }
+    else if (argument == "--progressive")
+    {
+      options.Progressive = true;
     }
     else if (argument == "--cache" && hasValue)
     {
@@ -598,6 +698,72 @@ int main(int argc, char* argv[])
   {
     std::fprintf(stderr, "spt-bench: could not write %s\n", options.CsvPath.c_str());
     return 1;
+  }
+
+  if (options.Progressive)
+  {
+    const std::vector<double> targets = { 0.02, 0.01, 0.005 };
+    std::vector<double> milliseconds;
+    std::vector<int> reached;
+    if (!MeasureProgressive(scene, exact, targets, milliseconds, reached, error))
+    {
+      std::fprintf(stderr, "spt-bench: progressive: %s\n", error.c_str());
+      return 1;
+    }
+    std::printf("\nprogressive spt Exact, camera still (4 repetitions per frame):\n\n"
+                "| target RMSE | time to reach it (ms) | LR then |\n|---|---|---|\n");
+    for (std::size_t t = 0; t < targets.size(); ++t)
+    {
+      if (milliseconds[t] >= 0.0)
+      {
+        std::printf("| %.3f | %.1f | %d |\n", targets[t], milliseconds[t], reached[t]);
+      }
+      else
+      {
+        std::printf("| %.3f | not reached by LR = 4096 | - |\n", targets[t]);
+      }
+    }
+  }
+
+  if (!options.PlotPath.empty())
+  {
+    // One line per SPT depth mode (and split), over LR; one point per other method.
+    std::vector<spt::PlotSeries> series;
+    for (const Row& row : rows)
+    {
+      std::string name = row.Method;
+      if (row.Method == "spt")
+      {
+        name += " " + row.Depth;
+      }
+      if (splitting)
+      {
+        name += " (" + std::to_string(row.Volumes) + " volumes)";
+      }
+      auto found = std::find_if(series.begin(), series.end(),
+        [&](const spt::PlotSeries& one) { return one.Name == name; });
+      if (found == series.end())
+      {
+        series.push_back({ name, {}, {} });
+        found = series.end() - 1;
+      }
+      found->Milliseconds.push_back(row.Median);
+      found->Errors.push_back(row.RMSE);
+    }
+    const std::string title = vtksys::SystemTools::GetFilenameName(options.ScenePath) + ", " +
+      std::to_string(scene->GetWidth()) + "x" + std::to_string(scene->GetHeight());
+    vtkSmartPointer<vtkRenderWindow> plotWindow =
+      vtkSmartPointer<vtkRenderWindow>::Take(vtkOffscreenRenderWindowFactory::NewRenderWindow());
+    if (plotWindow)
+    {
+      plotWindow->SetSize(800, 600);
+    }
+    if (!spt::WriteErrorTimePlot(plotWindow, series, title, options.PlotPath, error))
+    {
+      std::fprintf(stderr, "spt-bench: %s\n", error.c_str());
+      return 1;
+    }
+    std::fprintf(stderr, "spt-bench: plot written to %s\n", options.PlotPath.c_str());
   }
   return 0;
 }

@@ -27,6 +27,13 @@ target_link_libraries(sptSceneTools
     VTK::RenderingVolume
     VTK::RenderingVolumeOpenGL2)
 
+# spt-bench's plot (VTK's charts, offscreen).
+add_library(sptBenchPlot STATIC sptBenchPlot.cxx)
+target_link_libraries(sptBenchPlot
+  PUBLIC
+    VTK::ChartsCore VTK::ViewsContext2D VTK::RenderingContext2D VTK::RenderingContextOpenGL2
+    VTK::RenderingFreeType VTK::IOImage)
+
 set(_spt_tools spt-volume spt-render spt-compare spt-bench)
 add_executable(spt-volume RenderUnstructuredVolume.cxx)
 add_executable(spt-render SceneRender.cxx)
@@ -35,11 +42,19 @@ add_executable(spt-bench Bench.cxx)
 foreach (tool IN LISTS _spt_tools)
   target_link_libraries(${tool} PRIVATE sptSceneTools)
 endforeach ()
+# After sptSceneTools, whose headless module must load libOSMesa before the
+# libOpenGL the charts bring (check: ldd bin/spt-bench); so sptBenchPlot does
+# not depend on the headless module itself: spt-bench hands it the window.
+target_link_libraries(spt-bench PRIVATE sptBenchPlot)
+
 # The factories register where the headers are included: the tools and the
 # library that creates the mappers.
 vtk_module_autoinit(
   TARGETS sptSceneTools ${_spt_tools}
   MODULES SPT::RenderingStochasticOpenGL2 VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2)
+# The plot's 2-D context and fonts.
+vtk_module_autoinit(TARGETS spt-bench sptBenchPlot
+  MODULES VTK::RenderingContextOpenGL2 VTK::RenderingFreeType)
 if (NOT _spt_examples_standalone)
   install(TARGETS ${_spt_tools} RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
 endif ()

@@ -121,9 +121,9 @@ spt_add_cli_test(Bench
   COMMAND $<TARGET_FILE:spt-bench> "${CMAKE_SOURCE_DIR}/Examples/Scenes/coarse-blobs.json"
           --size 32x32 --methods spt,vtk-pt,vtk-zsweep,vtk-raycast --repetitions 1,4
           --depth-modes exact,front --frames 1 --cache "${_work}/bench-cache"
-          --csv "${_work}/bench.csv"
-  OUTPUT "\\| spt \\| Front \\| 4 \\| 2 \\|.*\\| vtk-raycast \\| - \\| - \\| 2 \\|"
-  FILES "${_work}/bench.csv")
+          --csv "${_work}/bench.csv" --plot "${_work}/bench.png" --progressive
+  OUTPUT "\\| spt \\| Front \\| 4 \\| 2 \\|.*\\| vtk-raycast \\| - \\| - \\| 2 \\|.*\\| 0.005 \\| "
+  FILES "${_work}/bench.csv" "${_work}/bench.png")
 set_tests_properties(Tools.Bench PROPERTIES FIXTURES_SETUP bench-cache)
 spt_add_cli_test(BenchSplit
   COMMAND $<TARGET_FILE:spt-bench> "${CMAKE_SOURCE_DIR}/Examples/Scenes/spx.json"

@@ -1,5 +1,7 @@
 #include "sptCellBuffers.h"
 
+#include <algorithm>
+
 #include "sptTetrahedralMesh.h"
 
 #include "vtkOpenGLBufferObject.h"
@@ -30,12 +32,27 @@ bool CellBuffers::Upload(vtkOpenGLRenderWindow* window, const TetrahedralMesh& m
     }
   }
   const vtkIdType cells = static_cast<vtkIdType>(kept.size());
-  std::vector<float> vertices(3 * points);
-  for (vtkIdType p = 0; p < points; ++p)
+  // Only the points the kept cells use, numbered in the order they are first
+  // used: a grid whose cells use few of its points (a partition sharing the
+  // whole point set, or most cells left out as transparent) uploads and
+  // transforms no more than it draws, and neighbouring cells stay near in
+  // the vertex buffer.
+  std::vector<unsigned int> renumbered(points, ~0u);
+  std::vector<float> vertices;
+  vertices.reserve(3 * std::min<vtkIdType>(points, 4 * cells));
+  for (vtkIdType cell : kept)
   {
-    for (int i = 0; i < 3; ++i)
+    for (int v = 0; v < 4; ++v)
     {
-      vertices[3 * p + i] = static_cast<float>(mesh.Points[3 * p + i] - shift[i]);
+      const vtkIdType id = mesh.Tetrahedra[4 * cell + v];
+      if (renumbered[id] == ~0u)
+      {
+        renumbered[id] = static_cast<unsigned int>(vertices.size() / 3);
+        for (int i = 0; i < 3; ++i)
+        {
+          vertices.push_back(static_cast<float>(mesh.Points[3 * id + i] - shift[i]));
+        }
+      }
     }
   }
   // Four triangles per cell, one per face, in cell order: gl_PrimitiveID / 4
@@ -68,14 +85,14 @@ bool CellBuffers::Upload(vtkOpenGLRenderWindow* window, const TetrahedralMesh& m
       for (int v = 0; v < 3; ++v)
       {
         const int corner = faces[f][inverted ? 2 - v : v];
-        indices[12 * c + 3 * f + v] = static_cast<unsigned int>(ids[corner]);
+        indices[12 * c + 3 * f + v] = renumbered[ids[corner]];
       }
     }
     for (int v = 0; v < 4; ++v)
     {
       for (int i = 0; i < 3; ++i)
       {
-        cellData[16 * c + 4 * v + i] = vertices[3 * ids[v] + i];
+        cellData[16 * c + 4 * v + i] = vertices[3 * renumbered[ids[v]] + i];
       }
       cellData[16 * c + 4 * v + 3] =
         static_cast<float>(mesh.CellScalars ? mesh.Scalars[cell] : mesh.Scalars[ids[v]]);

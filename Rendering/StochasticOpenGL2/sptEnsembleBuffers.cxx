@@ -41,6 +41,64 @@ bool AllocateDepth(vtkTextureObject* texture, vtkOpenGLRenderWindow* window, int
   texture->SetMagnificationFilter(vtkTextureObject::Nearest);
   return texture->AllocateDepth(w, h, format);
 }
+
+/// The depth format of the bound read framebuffer as a GL internal format
+/// vtkTextureObject can allocate (0 if none): a depth blit needs the same
+/// format on both sides. VTK's windows have 32-bit fixed-point depth, or 24-bit
+/// depth with 8-bit stencil when they are stencil-capable (ParaView's are).
+unsigned int ReadDepthFormat()
+{
+  GLint framebuffer = 0;
+  glGetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &framebuffer);
+  const GLenum depth = framebuffer ? GL_DEPTH_ATTACHMENT : GL_DEPTH;
+  GLint type = GL_NONE, bits = 0, component = GL_NONE, stencilBits = 0;
+  glGetFramebufferAttachmentParameteriv(
+    GL_READ_FRAMEBUFFER, depth, GL_FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE, &type);
+  if (type == GL_NONE)
+  {
+    return 0;
+  }
+  // The sizes are those of the attached image's format: a depth-stencil image
+  // has stencil bits even where it is attached as depth only.
+  glGetFramebufferAttachmentParameteriv(
+    GL_READ_FRAMEBUFFER, depth, GL_FRAMEBUFFER_ATTACHMENT_DEPTH_SIZE, &bits);
+  glGetFramebufferAttachmentParameteriv(
+    GL_READ_FRAMEBUFFER, depth, GL_FRAMEBUFFER_ATTACHMENT_STENCIL_SIZE, &stencilBits);
+  glGetFramebufferAttachmentParameteriv(
+    GL_READ_FRAMEBUFFER, depth, GL_FRAMEBUFFER_ATTACHMENT_COMPONENT_TYPE, &component);
+  if (stencilBits > 0)
+  {
+    return bits == 24 && component != GL_FLOAT ? GL_DEPTH24_STENCIL8 : 0;
+  }
+  if (component == GL_FLOAT)
+  {
+    return bits == 32 ? GL_DEPTH_COMPONENT32F : 0;
+  }
+  return bits == 16 ? GL_DEPTH_COMPONENT16
+    : bits == 24    ? GL_DEPTH_COMPONENT24
+    : bits == 32    ? GL_DEPTH_COMPONENT32
+                    : 0;
+}
+
+/// Allocates texture as a depth (or depth-stencil) texture of GL format format.
+bool AllocateDepthAs(
+  vtkTextureObject* texture, vtkOpenGLRenderWindow* window, int w, int h, unsigned int format)
+{
+  texture->ReleaseGraphicsResources(window);
+  texture->SetInternalFormat(0); // AllocateDepth keeps a format set before
+  if (format == GL_DEPTH24_STENCIL8)
+  {
+    texture->SetContext(window);
+    texture->SetMinificationFilter(vtkTextureObject::Nearest);
+    texture->SetMagnificationFilter(vtkTextureObject::Nearest);
+    return texture->AllocateDepthStencil(w, h);
+  }
+  const int vtkFormat = format == GL_DEPTH_COMPONENT16 ? vtkTextureObject::Fixed16
+    : format == GL_DEPTH_COMPONENT24                  ? vtkTextureObject::Fixed24
+    : format == GL_DEPTH_COMPONENT32F                 ? vtkTextureObject::Float32
+                                                      : vtkTextureObject::Fixed32;
+  return AllocateDepth(texture, window, w, h, vtkFormat);
+}
 }
 
 //------------------------------------------------------------------------------
@@ -63,8 +121,8 @@ bool EnsembleBuffers::Resize(vtkOpenGLRenderWindow* window, int width, int heigh
     texture->ReleaseGraphicsResources(window);
   }
   // The opaque depth is copied from VTK's framebuffer, whose depth (VTK 9.1)
-  // is 32-bit fixed point; glCopyTexSubImage2D needs the same format.
-  if (!AllocateDepth(this->OpaqueDepth, window, width, height, vtkTextureObject::Fixed32) ||
+  // is 32-bit fixed point; CaptureOpaqueDepth follows another format.
+  if (!AllocateDepthAs(this->OpaqueDepth, window, width, height, GL_DEPTH_COMPONENT32) ||
     !AllocateFloatRGBA(this->ParticleColor, window, width, height) ||
     !AllocateDepth(this->ParticleDepth, window, width, height, vtkTextureObject::Float32) ||
     !AllocateFloatRGBA(this->Sum, window, width, height))
@@ -96,6 +154,18 @@ void EnsembleBuffers::CaptureOpaqueDepth(int x, int y)
   // A blit, not glCopyTexSubImage2D: VTK's framebuffer may be multisampled,
   // and a depth blit resolves it (same format, nearest filter).
   vtkOpenGLState* state = this->Window->GetState();
+  const unsigned int format = ReadDepthFormat();
+  if (format != 0 && format != this->OpaqueDepth->GetInternalFormat(VTK_FLOAT, 1, false))
+  {
+    state->PushFramebufferBindings();
+    if (AllocateDepthAs(this->OpaqueDepth, this->Window, this->Size[0], this->Size[1], format))
+    {
+      this->OpaqueFramebuffer->Bind();
+      this->OpaqueFramebuffer->RemoveDepthAttachment(); // else it keeps the old texture
+      this->OpaqueFramebuffer->AddDepthAttachment(this->OpaqueDepth);
+    }
+    state->PopFramebufferBindings();
+  }
   state->PushDrawFramebufferBinding();
   this->OpaqueFramebuffer->Bind(GL_DRAW_FRAMEBUFFER);
   const int source[4] = { x, x + this->Size[0], y, y + this->Size[1] };

@@ -1,0 +1,171 @@
+<ServerManagerConfiguration>
+  <!-- The mapper's settings, as a proxy of its own: the representation below
+       holds one as a subproxy and exposes these properties. -->
+  <ProxyGroup name="mappers">
+    <Proxy name="StochasticTetrahedraMapper"
+           class="vtkStochasticTetrahedraMapper"
+           processes="client|renderserver|dataserver">
+      <Documentation short_help="Stochastic projected tetrahedra.">
+        Sorting-free volume rendering of tetrahedra: every repetition draws
+        each cell once, each fragment becomes an opaque particle with the
+        probability given by its optical depth, and the mean of the
+        repetitions converges to the emission-absorption integral.
+      </Documentation>
+      <IntVectorProperty name="RepetitionCount"
+                         command="SetRepetitionCount"
+                         number_of_elements="1"
+                         default_values="32">
+        <IntRangeDomain name="range" min="1" max="65536" />
+        <Documentation>
+          Repetitions (LR) averaged per still frame. The noise falls as
+          1/sqrt(LR); the time grows as LR.
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="DepthMode"
+                         command="SetDepthMode"
+                         number_of_elements="1"
+                         default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Exact" />
+          <Entry value="1" text="Front" />
+          <Entry value="2" text="Middle" />
+          <Entry value="3" text="Back" />
+        </EnumerationDomain>
+        <Documentation>
+          Where a particle lies inside its cell: Exact samples the depth of
+          the nearest particle (correct where volumes overlap); Front, Middle
+          and Back are the fixed depths of the original SPT.
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="Seed"
+                         command="SetSeed"
+                         number_of_elements="1"
+                         default_values="0">
+        <IntRangeDomain name="range" min="0" />
+        <Documentation>
+          Seed of the counter-based random numbers: a fixed seed gives the
+          same image run after run.
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="ProgressiveRefinement"
+                         command="SetProgressiveRefinement"
+                         number_of_elements="1"
+                         default_values="1">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Keep adding repetitions over successive still renders while the
+          camera, data and transfer functions stay unchanged, up to
+          MaximumRepetitionCount.
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="MaximumRepetitionCount"
+                         command="SetMaximumRepetitionCount"
+                         number_of_elements="1"
+                         default_values="1024">
+        <IntRangeDomain name="range" min="1" max="1048576" />
+        <Documentation>
+          Upper bound of the repetitions progressive refinement accumulates.
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="AccumulatedRepetitionCount"
+                         command="GetAccumulatedRepetitionCount"
+                         information_only="1">
+        <SimpleIntInformationHelper />
+        <Documentation>
+          Repetitions in the last rendered image (of the first rank).
+        </Documentation>
+      </IntVectorProperty>
+      <IdTypeVectorProperty name="NumberOfDrawnCells"
+                            command="GetNumberOfDrawnCells"
+                            information_only="1">
+        <SimpleIdTypeInformationHelper />
+        <Documentation>
+          Cells drawn per repetition (of the first rank): cells whose scalar
+          range maps to zero opacity are left out.
+        </Documentation>
+      </IdTypeVectorProperty>
+    </Proxy>
+  </ProxyGroup>
+
+  <ProxyGroup name="representations">
+    <!-- ParaView's unstructured-grid volume representation with the
+         stochastic mapper as its only mapper. -->
+    <RepresentationProxy name="StochasticVolumeRepresentation"
+                         class="vtkStochasticVolumeRepresentation"
+                         processes="client|renderserver|dataserver"
+                         base_proxygroup="representations"
+                         base_proxyname="UnstructuredGridVolumeRepresentation">
+      <Documentation>
+        Volume rendering of unstructured grids with stochastic projected
+        tetrahedra. Multi-block inputs are merged into one grid first, so all
+        blocks share one stochastic buffer.
+      </Documentation>
+      <StringVectorProperty name="SelectMapper"
+                            override="1"
+                            command="SetActiveVolumeMapper"
+                            number_of_elements="1"
+                            default_values="Stochastic tetra"
+                            panel_visibility="never">
+        <StringListDomain name="list">
+          <String value="Stochastic tetra" />
+        </StringListDomain>
+        <Documentation>
+          The volume mapper: always the stochastic one here.
+        </Documentation>
+      </StringVectorProperty>
+      <SubProxy command="SetStochasticMapper">
+        <Proxy name="StochasticMapper"
+               proxygroup="mappers"
+               proxyname="StochasticTetrahedraMapper" />
+        <ExposedProperties>
+          <Property name="RepetitionCount" />
+          <Property name="DepthMode" />
+          <Property name="Seed" />
+          <Property name="ProgressiveRefinement" />
+          <Property name="MaximumRepetitionCount" />
+          <Property name="AccumulatedRepetitionCount" />
+          <Property name="NumberOfDrawnCells" />
+        </ExposedProperties>
+      </SubProxy>
+    </RepresentationProxy>
+
+    <!-- "Stochastic Volume" next to "Volume" for unstructured grids and
+         multi-block datasets of them. It shares the array, colour map,
+         opacity function and transform with the other representations. -->
+    <Extension name="UnstructuredGridRepresentation">
+      <RepresentationType subproxy="StochasticVolumeRepresentation"
+                          text="Stochastic Volume" />
+      <SubProxy>
+        <Proxy name="StochasticVolumeRepresentation"
+               proxygroup="representations"
+               proxyname="StochasticVolumeRepresentation" />
+        <ShareProperties subproxy="SurfaceRepresentation">
+          <Exception name="Input" />
+          <Exception name="Visibility" />
+        </ShareProperties>
+        <ShareProperties subproxy="VolumeRepresentation">
+          <Exception name="Input" />
+          <Exception name="Visibility" />
+          <Exception name="SelectMapper" />
+        </ShareProperties>
+        <ExposedProperties>
+          <PropertyGroup label="Stochastic Tetrahedra">
+            <Property name="RepetitionCount" />
+            <Property name="DepthMode" />
+            <Property name="Seed" />
+            <Property name="ProgressiveRefinement" />
+            <Property name="MaximumRepetitionCount" panel_visibility="advanced" />
+            <Property name="AccumulatedRepetitionCount" panel_visibility="advanced" />
+            <Property name="NumberOfDrawnCells" panel_visibility="advanced" />
+            <Hints>
+              <PropertyWidgetDecorator type="GenericDecorator"
+                                       mode="visibility"
+                                       property="Representation"
+                                       value="Stochastic Volume" />
+            </Hints>
+          </PropertyGroup>
+        </ExposedProperties>
+      </SubProxy>
+    </Extension>
+  </ProxyGroup>
+</ServerManagerConfiguration>

@@ -9,25 +9,26 @@ images that TestStochasticVolume.py left in DIR (seed 1 and seed 2).
 
 The check is statistical (README, "Parallel rendering"). Serial and parallel
 images are independent estimates of the same expected image (the parallel one
-draws its cells in another order, so its random numbers differ). Per channel,
-over the pixels the volume covers:
+draws its cells in another order, so its random numbers differ). With P1, P2
+the parallel images of seeds 1 and 2 and S1, S2 the serial ones, per channel,
+over the pixels the volume covers,
 
-    D  = mean (P - S1)^2 - mean (S2 - S1)^2
+    D = MSE(P1, S1) - MSE(P1, P2)/2 - MSE(S1, S2)/2
 
-where P is the parallel image and S1, S2 the serial images of seeds 1 and 2.
-Without bias E[D] = Var(P) - Var(S) <= 0 (a partitioned estimate is not noisier
-than the serial one), and a bias b adds mean b^2. Pixels are independent, so D
-has the standard error SE = std((P - S1)^2 - (S2 - S1)^2) / sqrt(N), and the
-test asks, per channel,
+estimates the squared bias b^2 of the parallel image (E[MSE(P1, S1)] =
+Var(P) + Var(S) + b^2, E[MSE(X1, X2)] = 2 Var(X)); the pixels' noise is
+independent, so D has the standard error SE = std(d)/sqrt(N) of its per-pixel
+terms, and the test asks D <= 3 SE + (1/255)^2, i.e.
 
-    RMSE(P, S1) <= bound = sqrt(MSE(S2, S1) + 3 SE + (1/255)^2)
+    RMSE(P1, S1) <= sqrt(MSE(P1, P2)/2 + MSE(S1, S2)/2 + 3 SE + (1/255)^2)
 
-(3 standard errors, and one 8-bit step for the compositing of 8-bit images).
+(three standard errors, one 8-bit step for the compositing of 8-bit images).
 
-A negative control then renders partitions that interpenetrate (cell id modulo
-the number of ranks, kept as they are with UseDataPartitions): no visibility
-order of the ranks exists, the compositor's is wrong, and the same check must
-fail; if it passed, the test could not detect a wrong parallel image.
+A negative control then renders partitions that are not separable in depth
+(rank 0: the front and back thirds along the view direction, rank 1: the
+middle third; kept as they are with UseDataPartitions): no visibility order of
+the ranks exists, the compositor's is wrong, and the same check must fail; if
+it passed, the test could not detect a wrong parallel image.
 """
 import os
 import sys
@@ -41,19 +42,34 @@ from paraview.simple import Hide, ProcessIdScalars, ProgrammableSource, Redistri
 SIZE = (256, 256)
 BLUNTFIN_CELLS = 187395
 
-INTERLEAVED_SCRIPT = """
+# Rank 0 keeps the cells of the front and back thirds along the view
+# direction, the other ranks those of the middle third: rank 0's part encloses
+# the others' in depth, so no order of the ranks is a visibility order.
+SLABS_SCRIPT = """
+import numpy
+from vtkmodules.numpy_interface import dataset_adapter as dsa
 from vtkmodules.vtkCommonCore import vtkIdList
-from vtkmodules.vtkFiltersExtraction import vtkExtractCells
 from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridReader
 from vtkmodules.vtkParallelCore import vtkMultiProcessController
+try:
+    from vtkmodules.vtkFiltersCore import vtkCellCenters, vtkExtractCells  # VTK 9.2
+except ImportError:
+    from vtkmodules.vtkFiltersCore import vtkCellCenters
+    from vtkmodules.vtkFiltersExtraction import vtkExtractCells
 controller = vtkMultiProcessController.GetGlobalController()
-rank, ranks = controller.GetLocalProcessId(), controller.GetNumberOfProcesses()
+rank = controller.GetLocalProcessId()
 reader = vtkXMLUnstructuredGridReader()
-reader.SetFileName(%r)
+reader.SetFileName(%(file)r)
 reader.Update()
+centers = vtkCellCenters()
+centers.SetInputData(reader.GetOutput())
+centers.Update()
+depth = numpy.asarray(dsa.WrapDataObject(centers.GetOutput()).Points) @ numpy.array(%(direction)r)
+third = (depth.max() - depth.min()) / 3.0
+outer = (depth < depth.min() + third) | (depth > depth.max() - third)
 ids = vtkIdList()
-for cell in range(rank, reader.GetOutput().GetNumberOfCells(), ranks):
-    ids.InsertNextId(cell)
+for cell in numpy.nonzero(outer if rank == 0 else ~outer)[0]:
+    ids.InsertNextId(int(cell))
 extract = vtkExtractCells()
 extract.SetInputData(reader.GetOutput())
 extract.SetCellList(ids)
@@ -61,7 +77,7 @@ extract.Update()
 self.GetOutput().ShallowCopy(extract.GetOutput())
 """
 # Every rank produces its own part (a source makes piece 0 only, otherwise).
-INTERLEAVED_INFO = """
+PIECES_INFO = """
 from vtkmodules.vtkCommonExecutionModel import vtkAlgorithm
 self.GetOutputInformation(0).Set(vtkAlgorithm.CAN_HANDLE_PIECE_REQUEST(), 1)
 """
@@ -103,26 +119,33 @@ def main():
     t.place_camera(view, scene["camera"])
     parallel = t.read_png(t.screenshot(view, os.path.join(args.output_dir, "parallel.png")))
     t.check(t.coverage_fraction(parallel) > 0.15, "the parallel image shows the volume")
-    t.check(t.agreement(parallel, serial1, serial2, "spatial partitions"),
+    display.Seed = 2
+    parallel2 = t.read_png(t.screenshot(view, os.path.join(args.output_dir, "parallel-seed2.png")))
+    t.check(t.agreement(parallel, serial1, (parallel, parallel2), (serial1, serial2),
+                        "spatial partitions"),
             "the parallel image agrees with the serial one within the noise")
     Hide(spread, view)
 
-    # Negative control: interpenetrating partitions, no visibility order.
-    interleaved = ProgrammableSource(
+    # Negative control: partitions that are not separable in depth.
+    direction = [f - p for f, p in zip(view.CameraFocalPoint, view.CameraPosition)]
+    slabs = ProgrammableSource(
         OutputDataSetType="vtkUnstructuredGrid",
-        Script=INTERLEAVED_SCRIPT % os.path.join(args.data_dir, "bluntfin.vtu"),
-        ScriptRequestInformation=INTERLEAVED_INFO)
-    owners = ProcessIdScalars(Input=interleaved)
+        Script=SLABS_SCRIPT % {"file": os.path.join(args.data_dir, "bluntfin.vtu"),
+                               "direction": direction},
+        ScriptRequestInformation=PIECES_INFO)
+    owners = ProcessIdScalars(Input=slabs)
     owners.UpdatePipeline()
     t.check(tuple(owners.PointData["ProcessId"].GetRange()) == (0.0, ranks - 1.0)
-            and interleaved.GetDataInformation().GetNumberOfCells() == BLUNTFIN_CELLS,
-            "interleaved partitions: cell id modulo %d on every rank" % ranks)
-    wrong = t.show_stochastic(interleaved, view, volume, args.repetitions, seed=1)
+            and slabs.GetDataInformation().GetNumberOfCells() == BLUNTFIN_CELLS,
+            "slab partitions: rank 0 the front and back thirds, rank 1 the middle")
+    wrong = t.show_stochastic(slabs, view, volume, args.repetitions, seed=1)
     wrong.UseDataPartitions = 1  # keep the partitions: ParaView would otherwise redistribute
-    t.place_camera(view, scene["camera"])
-    bad = t.read_png(t.screenshot(view, os.path.join(args.output_dir, "parallel-interleaved.png")))
-    t.check(not t.agreement(bad, serial1, serial2, "interleaved partitions"),
-            "the check fails for interpenetrating partitions (it can fail)")
+    bad = t.read_png(t.screenshot(view, os.path.join(args.output_dir, "parallel-slabs.png")))
+    wrong.Seed = 2
+    bad2 = t.read_png(t.screenshot(view, os.path.join(args.output_dir, "parallel-slabs-seed2.png")))
+    t.check(not t.agreement(bad, serial1, (bad, bad2), (serial1, serial2),
+                            "front+back / middle slabs"),
+            "the check fails for partitions not separable in depth (it can fail)")
     print("TestStochasticParallel: all checks passed")
 
 

@@ -45,7 +45,7 @@ def baseline_check(args, png, name, noise, expect_match=True):
         compared = False
         print("      " + str(e).strip())
     agrees = os.path.isfile(baseline) and t.agreement(
-        t.read_png(png), t.read_png(baseline), noise, "vs " + name)
+        t.read_png(png), t.read_png(baseline), noise, label="vs " + name)
     if expect_match:
         t.check(compared and agrees, "%s matches %s (test image in %s)"
                 % (os.path.basename(png), name, args.output_dir))

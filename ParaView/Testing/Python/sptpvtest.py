@@ -72,6 +72,9 @@ def make_view(size):
     view = CreateRenderView()
     view.ViewSize = list(size)
     view.OrientationAxesVisibility = 0
+    # FXAA (on by default) smooths the stochastic noise; in parallel runs it is
+    # applied to the composited image, which correlates neighbouring pixels.
+    view.UseFXAA = 0
     if hasattr(view, "UseColorPaletteForBackground"):
         view.UseColorPaletteForBackground = 0
     view.Background = [0.0, 0.0, 0.0]
@@ -184,36 +187,48 @@ def coverage_fraction(image):
 QUANTUM = 1.0 / 255.0
 
 
-def agreement(test, reference, noise, label):
+def agreement(test, reference, test_noise, reference_noise=None, label=""):
     """Whether test and reference are estimates of the same expected image.
 
-    noise is a pair of independent estimates (two seeds) of one scene with the
-    noise of reference and test. Per channel, over the pixels any image covers,
-    D = MSE(test, reference) - MSE(noise[1], noise[0]): without bias E[D] <= 0
-    (test is not noisier than a serial image), and a bias b adds mean b^2. The
-    noise of the pixels is independent, so D has the standard error
-    SE = std((test - reference)^2 - (noise[1] - noise[0])^2) / sqrt(N), and the
-    check is
+    test_noise and reference_noise are pairs of independent estimates (seeds 1
+    and 2) with the noise of test and of reference (reference_noise defaults to
+    test_noise). Per channel, over the pixels any image covers,
 
-        RMSE(test, reference) <= sqrt(MSE(noise[1], noise[0]) + 3 SE + (1/255)^2).
+        D = MSE(test, ref) - MSE(test_noise)/2 - MSE(reference_noise)/2
+
+    estimates the squared bias: E[MSE(test, ref)] = Var(test) + Var(ref) + b^2
+    and E[MSE(a pair)] = 2 Var. The noise of the pixels is independent, so D
+    has the standard error SE = std(d) / sqrt(N) of its per-pixel terms d, and
+    the check is D <= 3 SE + (1/255)^2, i.e.
+
+        RMSE(test, ref) <= bound = sqrt(MSE(test_noise)/2 + MSE(reference_noise)/2
+                                        + 3 SE + (1/255)^2)
+
+    (three standard errors; one 8-bit step for rounding and compositing 8-bit
+    images). The bias estimate printed is sqrt(max(D, 0)).
     """
     import numpy
-    images = (test, reference) + tuple(noise)
+    reference_noise = test_noise if reference_noise is None else reference_noise
+    images = (test, reference) + tuple(test_noise) + tuple(reference_noise)
     mask = numpy.maximum.reduce(images).max(axis=2) > 0.0
     n = int(mask.sum())
     d_test = (test[mask] - reference[mask]) ** 2
-    d_noise = (noise[1][mask] - noise[0][mask]) ** 2
+    noise_test = (test_noise[1][mask] - test_noise[0][mask]) ** 2
+    noise_ref = (reference_noise[1][mask] - reference_noise[0][mask]) ** 2
+    d = d_test - 0.5 * noise_test - 0.5 * noise_ref
     ok = True
     print("      %s, %d pixels:" % (label, n))
-    print("        channel  RMSE(test,ref)  RMSE(noise)  bound    bias estimate  D/SE")
+    print("        channel  RMSE(test,ref)  noise RMSE test/ref  bound    bias estimate  D/SE")
     for c, name in enumerate("RGB"):
-        mse_test, mse_noise = d_test[:, c].mean(), d_noise[:, c].mean()
-        se = (d_test[:, c] - d_noise[:, c]).std(ddof=1) / numpy.sqrt(n)
-        bound = numpy.sqrt(mse_noise + 3.0 * se + QUANTUM ** 2)
-        rmse = numpy.sqrt(mse_test)
-        passed = bool(rmse <= bound)
+        mean_d = d[:, c].mean()
+        se = d[:, c].std(ddof=1) / numpy.sqrt(n)
+        rmse = numpy.sqrt(d_test[:, c].mean())
+        bound = numpy.sqrt(max(0.0, 0.5 * noise_test[:, c].mean() + 0.5 * noise_ref[:, c].mean()
+                               + 3.0 * se + QUANTUM ** 2))
+        passed = bool(mean_d <= 3.0 * se + QUANTUM ** 2)
         ok &= passed
-        print("        %s        %.5f         %.5f      %.5f  %.5f        %+7.1f  %s"
-              % (name, rmse, numpy.sqrt(mse_noise), bound, numpy.sqrt(max(0.0, mse_test - mse_noise)),
-                 (mse_test - mse_noise) / se if se > 0 else 0.0, "ok" if passed else "OUT OF BOUND"))
+        print("        %s        %.5f         %.5f / %.5f    %.5f  %.5f        %+7.1f  %s"
+              % (name, rmse, numpy.sqrt(0.5 * noise_test[:, c].mean()),
+                 numpy.sqrt(0.5 * noise_ref[:, c].mean()), bound, numpy.sqrt(max(0.0, mean_d)),
+                 mean_d / se if se > 0 else 0.0, "ok" if passed else "OUT OF BOUND"))
     return ok

@@ -1,1 +1,76 @@
+# The plugin's tests: Python scripts run by pvpython, pvbatch and
+# `mpiexec -np 2 pvbatch --mpi`. They need an X server (Debian's ParaView has
+# no OSMesa): scripts/test-paraview runs ctest under one xvfb-run.
+find_program(SPT_PVBATCH NAMES pvbatch REQUIRED)
 
+# pvbatch's Python modules: installed (python3-paraview), or unpacked in
+# SPT_PARAVIEW_PYTHON_ROOT where python3-paraview cannot be installed next to
+# python3-vtk9 (cmake/SPTParaViewWithoutPvpython.cmake).
+set(_spt_pv_python "${ParaView_PREFIX_PATH}/${PARAVIEW_PYTHONPATH}")
+set(_spt_pythonpath "")
+set(SPT_PVPYTHON "")
+if (NOT EXISTS "${_spt_pv_python}/paraview/simple.py")
+  if (EXISTS "${SPT_PARAVIEW_PYTHON_ROOT}${_spt_pv_python}/paraview/simple.py")
+    set(_spt_pythonpath "PYTHONPATH=${SPT_PARAVIEW_PYTHON_ROOT}${_spt_pv_python}")
+    set(SPT_PVPYTHON "${SPT_PARAVIEW_PYTHON_ROOT}/usr/bin/pvpython")
+  else ()
+    message(FATAL_ERROR "ParaView's Python modules are neither in ${_spt_pv_python} nor in "
+      "${SPT_PARAVIEW_PYTHON_ROOT}${_spt_pv_python}: install python3-paraview or unpack it "
+      "there (scripts/test-paraview does), or configure with -DBUILD_TESTING=OFF.")
+  endif ()
+else ()
+  find_program(SPT_PVPYTHON NAMES pvpython)
+endif ()
+
+set(_spt_scripts "${CMAKE_CURRENT_SOURCE_DIR}/Python")
+set(_spt_plugin "$<TARGET_FILE:StochasticTetra>")
+set(_spt_out "${CMAKE_CURRENT_BINARY_DIR}/Temporary")
+set(_spt_env ${_spt_pythonpath} "SPT_DATA_DIR=${SPT_DATA_DIR}")
+
+# LoadPlugin in pvpython.
+if (SPT_PVPYTHON)
+  add_test(NAME ParaView.LoadPlugin.pvpython
+    COMMAND "${SPT_PVPYTHON}" "${_spt_scripts}/TestLoadPlugin.py"
+      --plugin "${_spt_plugin}" --data-dir "${SPT_DATA_DIR}" --output-dir "${_spt_out}/load")
+  set_tests_properties(ParaView.LoadPlugin.pvpython PROPERTIES
+    ENVIRONMENT "${_spt_env}" LABELS paraview TIMEOUT 300)
+endif ()
+
+# LoadPlugin in pvbatch; the baselines; its seed-1 and seed-2 images are the
+# serial reference of the parallel test.
+add_test(NAME ParaView.StochasticVolume
+  COMMAND "${SPT_PVBATCH}" "${_spt_scripts}/TestStochasticVolume.py"
+    --plugin "${_spt_plugin}" --data-dir "${SPT_DATA_DIR}" --output-dir "${_spt_out}/serial")
+set_tests_properties(ParaView.StochasticVolume PROPERTIES
+  ENVIRONMENT "${_spt_env}" LABELS paraview TIMEOUT 600
+  FIXTURES_SETUP SPTParaViewSerialImages)
+
+# Two MPI ranks on this machine (shared memory, the launcher on the loopback
+# interface only); the plugin loaded from PV_PLUGIN_PATH on every rank.
+if (NOT MPIEXEC_EXECUTABLE)
+  find_program(MPIEXEC_EXECUTABLE NAMES mpiexec mpirun REQUIRED)
+endif ()
+if (NOT MPIEXEC_NUMPROC_FLAG)
+  set(MPIEXEC_NUMPROC_FLAG -np)
+endif ()
+execute_process(COMMAND "${MPIEXEC_EXECUTABLE}" --version
+  OUTPUT_VARIABLE _spt_mpi_version ERROR_QUIET)
+set(_spt_mpi_flags)
+set(_spt_mpi_env)
+if (_spt_mpi_version MATCHES "Open MPI|OpenRTE")
+  # As root (containers, CI) Open MPI needs --allow-run-as-root; 2 ranks may
+  # exceed the cores it counts.
+  set(_spt_mpi_flags --allow-run-as-root --oversubscribe)
+  set(_spt_mpi_env OMPI_MCA_btl=self,vader OMPI_MCA_btl_vader_single_copy_mechanism=none
+    OMPI_MCA_oob_tcp_if_include=lo)
+endif ()
+get_filename_component(_spt_plugin_dir "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/${PARAVIEW_PLUGIN_SUBDIR}/StochasticTetra" ABSOLUTE)
+add_test(NAME ParaView.StochasticParallel
+  COMMAND "${MPIEXEC_EXECUTABLE}" ${MPIEXEC_NUMPROC_FLAG} 2 ${_spt_mpi_flags}
+    "${SPT_PVBATCH}" --mpi "${_spt_scripts}/TestStochasticParallel.py"
+    --data-dir "${SPT_DATA_DIR}" --reference-dir "${_spt_out}/serial"
+    --output-dir "${_spt_out}/parallel")
+set_tests_properties(ParaView.StochasticParallel PROPERTIES
+  ENVIRONMENT "${_spt_env};PV_PLUGIN_PATH=${_spt_plugin_dir};${_spt_mpi_env}"
+  LABELS paraview TIMEOUT 600
+  FIXTURES_REQUIRED SPTParaViewSerialImages)

@@ -9,11 +9,21 @@ import json
 import os
 import sys
 
-import paraview.simple
-from paraview import servermanager
-from paraview.simple import (ColorBy, CreateRenderView, GetActiveCamera, GetColorTransferFunction,
-                             GetOpacityTransferFunction, GroupDatasets, LoadPlugin,
-                             SaveScreenshot, Show, Transform, XMLUnstructuredGridReader)
+# pvpython of a python3-paraview unpacked outside /usr (scripts/test-paraview
+# does that: it conflicts with python3-vtk9) puts the system's dist-packages,
+# where Debian's VTK 9.1 Python lives, ahead of PYTHONPATH; importing those
+# modules into ParaView's VTK 9.2 crashes. Keep PYTHONPATH first. (pvbatch, and
+# pvpython of an installed python3-paraview, need nothing.)
+for _entry in reversed([p for p in os.environ.get("PYTHONPATH", "").split(os.pathsep) if p]):
+    _entry = os.path.abspath(_entry)
+    sys.path[:] = [_entry] + [p for p in sys.path if os.path.abspath(p) != _entry]
+
+import paraview.simple  # noqa: E402
+from paraview import servermanager  # noqa: E402
+from paraview.simple import (ColorBy, CreateRenderView, GetActiveCamera,  # noqa: E402
+                             GetColorTransferFunction, GetOpacityTransferFunction, GroupDatasets,
+                             LoadPlugin, SaveScreenshot, Show, Transform,
+                             XMLUnstructuredGridReader)
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 REPO = os.path.normpath(os.path.join(HERE, "..", "..", ".."))

@@ -26,6 +26,9 @@ set(_spt_scripts "${CMAKE_CURRENT_SOURCE_DIR}/Python")
 set(_spt_plugin "$<TARGET_FILE:StochasticTetra>")
 set(_spt_out "${CMAKE_CURRENT_BINARY_DIR}/Temporary")
 set(_spt_env ${_spt_pythonpath} "SPT_DATA_DIR=${SPT_DATA_DIR}")
+# An OpenGL error or a VTK error fails a test even where the image survives it
+# (a failed depth blit, for one, leaves a plausible image).
+set(_spt_fail_output "OpenGL errors detected" "ERR\\|" "Nothing is drawn")
 
 # LoadPlugin in pvpython.
 if (SPT_PVPYTHON)
@@ -33,7 +36,8 @@ if (SPT_PVPYTHON)
     COMMAND "${SPT_PVPYTHON}" "${_spt_scripts}/TestLoadPlugin.py"
       --plugin "${_spt_plugin}" --data-dir "${SPT_DATA_DIR}" --output-dir "${_spt_out}/load")
   set_tests_properties(ParaView.LoadPlugin.pvpython PROPERTIES
-    ENVIRONMENT "${_spt_env}" LABELS paraview TIMEOUT 300)
+    ENVIRONMENT "${_spt_env}" LABELS paraview TIMEOUT 300
+    FAIL_REGULAR_EXPRESSION "${_spt_fail_output}")
 endif ()
 
 # LoadPlugin in pvbatch; the baselines; its seed-1 and seed-2 images are the
@@ -43,6 +47,7 @@ add_test(NAME ParaView.StochasticVolume
     --plugin "${_spt_plugin}" --data-dir "${SPT_DATA_DIR}" --output-dir "${_spt_out}/serial")
 set_tests_properties(ParaView.StochasticVolume PROPERTIES
   ENVIRONMENT "${_spt_env}" LABELS paraview TIMEOUT 600
+  FAIL_REGULAR_EXPRESSION "${_spt_fail_output}"
   FIXTURES_SETUP SPTParaViewSerialImages)
 
 # Two MPI ranks on this machine (shared memory, the launcher on the loopback
@@ -73,4 +78,5 @@ add_test(NAME ParaView.StochasticParallel
 set_tests_properties(ParaView.StochasticParallel PROPERTIES
   ENVIRONMENT "${_spt_env};PV_PLUGIN_PATH=${_spt_plugin_dir};${_spt_mpi_env}"
   LABELS paraview TIMEOUT 600
+  FAIL_REGULAR_EXPRESSION "${_spt_fail_output}"
   FIXTURES_REQUIRED SPTParaViewSerialImages)

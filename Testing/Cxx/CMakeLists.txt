@@ -99,7 +99,8 @@ foreach (case IN ITEMS
     "disk_out_ref|disk_out_ref.json|64|256|"
     "bluntfin-4-partitions|bluntfin.json|64|256|partitions;4"
     "bluntfin-density-pressure|bluntfin-density-pressure.json|64|128|"
-    "bluntfin-post|bluntfin-post.json|64|128|")
+    "bluntfin-post|bluntfin-post.json|64|128|"
+    "coarse-blobs-inside|coarse-blobs-inside.json|64|256|")
   string(REPLACE "|" ";" parts "${case}")
   list(GET parts 0 name)
   list(GET parts 1 scene)

@@ -34,6 +34,7 @@
 #include "sptBenchPlot.h"
 #include "sptImageFiles.h"
 #include "sptImageMetrics.h"
+#include "sptSceneRendering.h"
 
 #include "vtkOffscreenRenderWindowFactory.h"
 #include "vtkStochasticMultiVolume.h"
@@ -177,28 +178,7 @@ bool Reference(vtkStochasticScene* scene, const Options& options, int only,
     return true;
   }
   vtkNew<vtkStochasticReferenceRenderer> reference;
-  for (int v = 0; v < scene->GetNumberOfVolumes(); ++v)
-  {
-    if (only < 0 || only == v)
-    {
-      reference->AddVolume(scene->GetVolumeGrid(v), scene->GetVolumeArrayName(v),
-        scene->GetVolumeAssociation(v), scene->GetVolumeComponent(v),
-        scene->GetVolumeProperty(v), scene->GetVolumeMatrix(v));
-    }
-  }
-  for (int s = 0; s < scene->GetNumberOfSurfaces(); ++s)
-  {
-    double color[3];
-    scene->GetSurfaceColor(s, color);
-    reference->AddSurface(scene->GetSurface(s), color[0], color[1], color[2]);
-  }
-  vtkNew<vtkCamera> camera;
-  scene->ConfigureCamera(camera);
-  reference->SetCamera(camera);
-  reference->SetSize(scene->GetWidth(), scene->GetHeight());
-  double background[3];
-  scene->GetBackground(background);
-  reference->SetBackground(background);
+  spt::ConfigureReference(scene, reference, only);
   vtkNew<vtkTimerLog> timer;
   timer->StartTimer();
   reference->Update();

@@ -72,25 +72,7 @@ bool RenderReference(vtkStochasticScene* scene, const RenderOptions& options,
   RenderedImage& image, std::string& error)
 {
   vtkNew<vtkStochasticReferenceRenderer> reference;
-  for (int v = 0; v < scene->GetNumberOfVolumes(); ++v)
-  {
-    reference->AddVolume(scene->GetVolumeGrid(v), scene->GetVolumeArrayName(v),
-      scene->GetVolumeAssociation(v), scene->GetVolumeComponent(v),
-      scene->GetVolumeProperty(v), scene->GetVolumeMatrix(v));
-  }
-  for (int s = 0; s < scene->GetNumberOfSurfaces(); ++s)
-  {
-    double color[3];
-    scene->GetSurfaceColor(s, color);
-    reference->AddSurface(scene->GetSurface(s), color[0], color[1], color[2]);
-  }
-  vtkNew<vtkCamera> camera;
-  scene->ConfigureCamera(camera);
-  reference->SetCamera(camera);
-  reference->SetSize(scene->GetWidth(), scene->GetHeight());
-  double background[3];
-  scene->GetBackground(background);
-  reference->SetBackground(background);
+  ConfigureReference(scene, reference);
   reference->SetTolerance(options.Tolerance);
   vtkNew<vtkCallbackCommand> progress;
   progress->SetCallback(PrintProgress);
@@ -268,6 +250,34 @@ bool RenderOnGPU(vtkStochasticScene* scene, const RenderOptions& options, Render
   }
   return true;
 }
+}
+
+//------------------------------------------------------------------------------
+void ConfigureReference(vtkStochasticScene* scene, vtkStochasticReferenceRenderer* reference,
+  int only)
+{
+  for (int v = 0; v < scene->GetNumberOfVolumes(); ++v)
+  {
+    if (only < 0 || only == v)
+    {
+      reference->AddVolume(scene->GetVolumeGrid(v), scene->GetVolumeArrayName(v),
+        scene->GetVolumeAssociation(v), scene->GetVolumeComponent(v),
+        scene->GetVolumeProperty(v), scene->GetVolumeMatrix(v));
+    }
+  }
+  for (int s = 0; s < scene->GetNumberOfSurfaces(); ++s)
+  {
+    double color[3];
+    scene->GetSurfaceColor(s, color);
+    reference->AddSurface(scene->GetSurface(s), color[0], color[1], color[2]);
+  }
+  vtkNew<vtkCamera> camera;
+  scene->ConfigureCamera(camera);
+  reference->SetCamera(camera);
+  reference->SetSize(scene->GetWidth(), scene->GetHeight());
+  double background[3];
+  scene->GetBackground(background);
+  reference->SetBackground(background);
 }
 
 //------------------------------------------------------------------------------

@@ -19,6 +19,7 @@
 
 #include <string>
 
+class vtkStochasticReferenceRenderer;
 class vtkStochasticScene;
 
 namespace spt
@@ -50,6 +51,11 @@ struct RenderedImage
 bool ParseMethod(const std::string& name, Method& method);
 bool ParseDepthMode(const std::string& name, int& mode);
 const char* MethodName(Method method);
+
+/// Gives reference the scene's volumes (all, or only volume `only`), surfaces,
+/// camera, size and background.
+void ConfigureReference(vtkStochasticScene* scene, vtkStochasticReferenceRenderer* reference,
+  int only = -1);
 
 /// Renders the scene at its size; false with error on failure.
 bool RenderScene(vtkStochasticScene* scene, const RenderOptions& options, RenderedImage& image,

@@ -16,6 +16,11 @@ checks = {
 }
 mapper.SetRepetitionCount(0)
 checks["RepetitionCount clamps to 1"] = mapper.GetRepetitionCount() == 1
+checks["the mapper has one input port per volume"] = (
+    mapper.GetNumberOfInputPorts() == vtkspt.vtkStochasticTetrahedraMapper.MaximumNumberOfInputs)
+multi = vtkspt.vtkStochasticMultiVolume()
+checks["vtkStochasticMultiVolume is a vtkMultiVolume"] = multi.IsA("vtkMultiVolume") == 1
+checks["a port without a volume is None, silently"] = multi.FindVolumeOfPort(3) is None
 
 # The exact reference renders from Python: one tetrahedron of constant
 # opacity seen head-on; the centre pixel's coverage is 1 - (1 - a)^(L / u).

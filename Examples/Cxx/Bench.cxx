@@ -74,6 +74,7 @@ namespace
 struct Options
 {
   std::string ScenePath, CsvPath, PlotPath, DataDirectory, CacheDirectory = "spt-bench-cache";
+  std::string SceneText; // the file's text: part of the cached reference's name
   bool Progressive = false;
   std::vector<std::string> Methods = { "spt", "vtk-pt" };
   std::vector<int> Repetitions = { 1, 4, 16, 64 };
@@ -162,10 +163,7 @@ std::vector<vtkSmartPointer<vtkUnstructuredGrid>> Interleave(vtkUnstructuredGrid
 bool Reference(vtkStochasticScene* scene, const Options& options, int only,
   std::vector<float>& rgba, std::string& error)
 {
-  std::ifstream file(options.ScenePath);
-  std::stringstream text;
-  text << file.rdbuf();
-  const std::string key = text.str() + "|" + scene->GetEffectiveDataDirectory() + "|" +
+  const std::string key = options.SceneText + "|" + scene->GetEffectiveDataDirectory() + "|" +
     std::to_string(scene->GetWidth()) + "x" + std::to_string(scene->GetHeight()) + "|" +
     std::to_string(only);
   const std::string path = options.CacheDirectory + "/reference-" + Hash(key) + ".vti";
@@ -561,6 +559,12 @@ int main(int argc, char* argv[])
     }
   }
 
+  {
+    std::ifstream file(options.ScenePath);
+    std::stringstream text;
+    text << file.rdbuf();
+    options.SceneText = text.str();
+  }
   vtkNew<vtkStochasticScene> scene;
   if (!options.DataDirectory.empty())
   {

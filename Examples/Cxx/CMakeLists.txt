@@ -53,7 +53,7 @@ vtk_module_autoinit(
   TARGETS sptSceneTools ${_spt_tools}
   MODULES SPT::RenderingStochasticOpenGL2 VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2)
 # The plot's 2-D context and fonts.
-vtk_module_autoinit(TARGETS spt-bench sptBenchPlot
+vtk_module_autoinit(TARGETS sptBenchPlot
   MODULES VTK::RenderingContextOpenGL2 VTK::RenderingFreeType)
 if (NOT _spt_examples_standalone)
   install(TARGETS ${_spt_tools} RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")

@@ -278,12 +278,6 @@ void GPUVolume::Draw(vtkOpenGLState* state, vtkShaderProgram* program, vtkMatrix
 }
 
 //------------------------------------------------------------------------------
-std::size_t GPUVolume::GetGPUBytes() const
-{
-  return this->Cells.GetGPUBytes() + 2 * std::size_t(TableSize) * 4 * sizeof(float);
-}
-
-//------------------------------------------------------------------------------
 void GPUVolume::ReleaseGraphicsResources(vtkWindow* window)
 {
   this->Cells.ReleaseGraphicsResources(window);

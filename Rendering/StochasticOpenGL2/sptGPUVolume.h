@@ -78,8 +78,6 @@ public:
     vtkMatrix4x4* modelToWorld, int cellOffset);
 
   vtkIdType GetNumberOfDrawnCells() const { return this->Cells.GetNumberOfCells(); }
-  std::size_t GetGPUBytes() const;
-  const TetrahedralMesh& GetMesh() const { return this->Mesh; }
   const std::string& GetSelectionKey() const { return this->SelectionKey; }
 
   void ReleaseGraphicsResources(vtkWindow* window);

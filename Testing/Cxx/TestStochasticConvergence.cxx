@@ -25,20 +25,14 @@
 #include "sptTestSupport.h"
 
 #include "vtkCamera.h"
-#include "vtkExtractCells.h"
 #include "vtkFloatArray.h"
-#include "vtkIdList.h"
-#include "vtkPartitionedDataSet.h"
 #include "vtkImageData.h"
-#include "vtkMatrix4x4.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkRenderer.h"
-#include "vtkStochasticReferenceRenderer.h"
 #include "vtkStochasticScene.h"
 #include "vtkStochasticTetrahedraMapper.h"
 #include "vtkVolume.h"
-#include "vtkVolumeProperty.h"
 
 #include <cmath>
 #include <cstdio>
@@ -115,19 +109,13 @@ int TestStochasticConvergence(int argc, char* argv[])
   std::vector<unsigned char> mask(pixels, 1);
   if (scene->GetNumberOfSurfaces() > 0)
   {
-    vtkNew<vtkStochasticReferenceRenderer> surfacesOnly;
-    for (int i = 0; i < scene->GetNumberOfSurfaces(); ++i)
+    const std::vector<float> behindImage =
+      spt::test::RenderReference(scene, camera, size, spt::test::SurfacesOnly);
+    if (behindImage.empty())
     {
-      double color[3];
-      scene->GetSurfaceColor(i, color);
-      surfacesOnly->AddSurface(scene->GetSurface(i), color[0], color[1], color[2]);
+      return EXIT_FAILURE;
     }
-    surfacesOnly->SetCamera(camera);
-    surfacesOnly->SetSize(size, size);
-    surfacesOnly->SetBackground(background);
-    surfacesOnly->Update();
-    const float* exactBehind = vtkFloatArray::SafeDownCast(
-      surfacesOnly->GetOutput()->GetPointData()->GetArray("RGBA"))->GetPointer(0);
+    const float* exactBehind = behindImage.data();
     std::size_t excluded = 0;
     for (std::size_t p = 0; p < pixels; ++p)
     {

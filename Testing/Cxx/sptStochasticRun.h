@@ -72,9 +72,12 @@ inline vtkSmartPointer<vtkPartitionedDataSet> SplitInterleaved(vtkUnstructuredGr
   return split;
 }
 
+/// For RenderReference: no volume at all, the surfaces alone.
+const std::vector<int> SurfacesOnly = { -1 };
+
 /**
  * The reference image (float RGBA) of the scene's volumes listed in only
- * (all when empty) and all its surfaces, at size x size.
+ * (all when empty; none with SurfacesOnly) and all its surfaces, at size x size.
  */
 inline std::vector<float> RenderReference(vtkStochasticScene* scene, vtkCamera* camera, int size,
   const std::vector<int>& only = std::vector<int>())

@@ -54,7 +54,7 @@ inline Real transmittance(Real tau)
  * linearly from sFront to sBack (SPT-MODEL section 3). cumulativeFront/Back are
  * the cumulative extinction S at the two scalars, sigmaMiddle the extinction
  * at the middle scalar (sFront + sBack) / 2. When |ds| is below switchWidth
- * (a scalar width: the mapper uses a fraction of its table's span) the
+ * (a scalar width: the mapper uses one table entry, LimitSwitchWidth) the
  * difference quotient has lost its digits and the limit L * sigma takes over;
  * taken at the middle, the limit agrees with the quotient to O(ds^2), so the
  * switch is continuous to that order.

@@ -15,6 +15,8 @@
 #include "sptStochasticModelModule.h" // For export macro
 #include "vtkType.h"
 
+#include <algorithm>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -50,6 +52,27 @@ struct TetrahedralMesh
     return static_cast<vtkIdType>(this->Tetrahedra.size() / 4);
   }
 };
+
+/**
+ * Whether a tetrahedron with edges e1, e2, e3 from its first vertex holds
+ * any medium: its volume must exceed 1e-12 of the cube of its longest of
+ * those edges. Repeated nodes and coplanar vertices (spx and bluntfin have
+ * such cells) give zero, and their face planes would be undefined; slivers
+ * of relative thickness 1e-6 still count. The reference and the mapper
+ * apply the same rule, so they draw the same cells.
+ */
+inline bool TetrahedronHasVolume(const double e1[3], const double e2[3], const double e3[3])
+{
+  const double det = e1[0] * (e2[1] * e3[2] - e2[2] * e3[1]) -
+    e1[1] * (e2[0] * e3[2] - e2[2] * e3[0]) + e1[2] * (e2[0] * e3[1] - e2[1] * e3[0]);
+  double longest = 0.0;
+  for (const double* e : { e1, e2, e3 })
+  {
+    longest = std::max(longest, e[0] * e[0] + e[1] * e[1] + e[2] * e[2]);
+  }
+  longest = std::sqrt(longest);
+  return std::abs(det) > 1e-12 * longest * longest * longest;
+}
 
 /**
  * Fills mesh from grid. Returns false with a sentence in error for: no grid,

@@ -43,6 +43,7 @@ bool TransferFunction::Build(
     return false;
   }
   bool nonLinear = false;
+  double lowest = 1.0, highest = 0.0;
   std::vector<std::array<double, 2>> opacityNodes(opacity->GetSize());
   for (int i = 0; i < opacity->GetSize(); ++i)
   {
@@ -50,6 +51,23 @@ bool TransferFunction::Build(
     opacity->GetNodeValue(i, node);
     opacityNodes[i] = { node[0], node[1] };
     nonLinear |= node[2] != 0.5 || node[3] != 0.0;
+    lowest = std::min(lowest, node[1]);
+    highest = std::max(highest, node[1]);
+  }
+  // vtkVolumeProperty makes this function itself when none was set: opacity
+  // 1 over [0, 1024], an opaque volume nobody asked for.
+  if (opacityNodes.size() == 2 && opacityNodes[0][0] == 0.0 && opacityNodes[0][1] == 1.0 &&
+    opacityNodes[1][0] == 1024.0 && opacityNodes[1][1] == 1.0)
+  {
+    warning += "the volume property has no scalar opacity function of its own; VTK's default "
+               "(opacity 1 over [0, 1024]) is used and the volume renders opaque. ";
+  }
+  if (lowest < 0.0 || highest > 1.0)
+  {
+    std::ostringstream message;
+    message << "scalar opacity values outside [0, 1] (from " << lowest << " to " << highest
+            << ") are clamped to [0, 1]. ";
+    warning += message.str();
   }
 
   std::vector<std::array<double, 4>> colorNodes;

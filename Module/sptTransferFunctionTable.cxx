@@ -28,7 +28,13 @@ TransferFunctionTable BuildTransferFunctionTable(
   {
     const double s = table.ScalarAt(i);
     table.Extinction[4 * i + 0] = static_cast<float>(tf.CumulativeExtinction(s) - origin);
-    table.Extinction[4 * i + 1] = static_cast<float>(tf.Extinction(s));
+    // sigma as the mean over the entry's own width, not its value at s: the
+    // limit L * sigma of short segments then keeps the optical depth of a
+    // peak narrower than an entry (smeared over it) instead of missing it,
+    // and it is the S table's slope, so the limit and the quotient agree.
+    const double half = 0.5 * (high - low) / (table.Size - 1);
+    table.Extinction[4 * i + 1] =
+      static_cast<float>((tf.CumulativeExtinction(s + half) - tf.CumulativeExtinction(s - half)) / (2.0 * half));
     const TransferFunction::Color color = tf.ColorAt(s);
     for (int c = 0; c < 3; ++c)
     {
@@ -140,7 +146,14 @@ double TableInverseCumulative(const TransferFunctionTable& table, double target,
 //------------------------------------------------------------------------------
 double LimitSwitchWidth(const TransferFunctionTable& table)
 {
-  return 1e-3 * (table.ScalarMax - table.ScalarMin) / (table.Size - 1);
+  // One entry. The shader forms S(s_b) - S(s_f) in float: its rounding is
+  // about 6e-8 * S_max, so the quotient's relative error is
+  // 6e-8 * S_max / (sigma * ds). At one entry, ds = span / (Size - 1), that is
+  // 2.5e-4 * sigma_mean / sigma for 4096 entries; at the former 1e-3 of an
+  // entry it reached 25 % (the stability suite's near-constant sweep saw the
+  // jump). Below one entry the limit L * sigma(middle), sigma interpolated
+  // between entries, is as accurate as the table's resolution allows anyway.
+  return (table.ScalarMax - table.ScalarMin) / (table.Size - 1);
 }
 
 //------------------------------------------------------------------------------

@@ -24,7 +24,7 @@ struct TransferFunctionTable
 {
   double ScalarMin = 0.0, ScalarMax = 1.0;
   int Size = 0;
-  std::vector<float> Extinction; ///< Size x 4: S(s_i) - S(min), sigma(s_i), 0, 0
+  std::vector<float> Extinction; ///< Size x 4: S(s_i) - S(min), sigma averaged over entry i, 0, 0
   std::vector<float> Color;      ///< Size x 4: r, g, b, 1
 
   /// Scalar of entry i.
@@ -52,7 +52,8 @@ SPTSTOCHASTICMODEL_EXPORT double TableExtinction(const TransferFunctionTable& ta
 SPTSTOCHASTICMODEL_EXPORT double TableInverseCumulative(
   const TransferFunctionTable& table, double target, bool increasing);
 
-/// Scalar width below which a segment uses the small-ds limit (SPT-MODEL section 5).
+/// Scalar width below which a segment uses the small-ds limit (SPT-MODEL section 5):
+/// one table entry, where float differences of S still keep their digits.
 SPTSTOCHASTICMODEL_EXPORT double LimitSwitchWidth(const TransferFunctionTable& table);
 
 /**

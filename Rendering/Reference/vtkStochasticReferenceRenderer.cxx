@@ -137,17 +137,12 @@ bool PrepareVolume(const VolumeInput& input, const Vec3& origin, PreparedVolume&
       s[v] = mesh.CellScalars ? mesh.Scalars[t] : mesh.Scalars[id];
     }
     const Vec3 e1 = Subtract(p[1], p[0]), e2 = Subtract(p[2], p[0]), e3 = Subtract(p[3], p[0]);
-    const double det = Dot(e1, Cross(e2, e3));
-    double scale = 0.0;
-    for (const Vec3& e : { e1, e2, e3 })
-    {
-      scale = std::max(scale, std::sqrt(Dot(e, e)));
-    }
     // Zero-volume cells (repeated or coplanar nodes) hold no medium.
-    if (!(std::abs(det) > 1e-12 * scale * scale * scale))
+    if (!spt::TetrahedronHasVolume(e1.data(), e2.data(), e3.data()))
     {
       continue;
     }
+    const double det = Dot(e1, Cross(e2, e3));
     // Each face's plane is computed from its vertices in global-id order, so
     // the two cells sharing it get bitwise opposite planes; a ray lying in the
     // face then belongs to exactly one of them (the one the canonical normal

@@ -26,7 +26,17 @@ bool CellBuffers::Upload(vtkOpenGLRenderWindow* window, const TetrahedralMesh& m
   std::vector<vtkIdType> kept;
   for (vtkIdType c = 0; c < mesh.GetNumberOfTetrahedra(); ++c)
   {
-    if (keep.empty() || keep[c])
+    // Zero-volume cells hold no medium and have no face planes to intersect.
+    const vtkIdType* ids = &mesh.Tetrahedra[4 * c];
+    double e[3][3];
+    for (int k = 0; k < 3; ++k)
+    {
+      for (int i = 0; i < 3; ++i)
+      {
+        e[k][i] = mesh.Points[3 * ids[k + 1] + i] - mesh.Points[3 * ids[0] + i];
+      }
+    }
+    if ((keep.empty() || keep[c]) && TetrahedronHasVolume(e[0], e[1], e[2]))
     {
       kept.push_back(c);
     }
@@ -88,14 +98,22 @@ bool CellBuffers::Upload(vtkOpenGLRenderWindow* window, const TetrahedralMesh& m
         indices[12 * c + 3 * f + v] = renumbered[ids[corner]];
       }
     }
+    // Vertex 0 (shifted), then the three edges from it, taken in double: a
+    // cell far thinner than the mesh (1e-6 of it) keeps its shape, which
+    // float vertex positions at the mesh's scale would round away; the
+    // shader intersects the ray in this cell-local frame.
     for (int v = 0; v < 4; ++v)
     {
       for (int i = 0; i < 3; ++i)
       {
-        cellData[16 * c + 4 * v + i] = vertices[3 * renumbered[ids[v]] + i];
+        cellData[16 * c + 4 * v + i] = v == 0
+          ? vertices[3 * renumbered[ids[0]] + i]
+          : static_cast<float>(e[v - 1][i]);
       }
-      cellData[16 * c + 4 * v + 3] =
-        static_cast<float>(mesh.CellScalars ? mesh.Scalars[cell] : mesh.Scalars[ids[v]]);
+      // Relative to the range's low end, taken in double: a field like
+      // 1e12 + [0, 10] (64-bit ids, absolute temperatures) keeps its digits.
+      cellData[16 * c + 4 * v + 3] = static_cast<float>(
+        (mesh.CellScalars ? mesh.Scalars[cell] : mesh.Scalars[ids[v]]) - mesh.ScalarRange[0]);
     }
   }
   if (cells == 0)

@@ -36,7 +36,10 @@ public:
 
   /**
    * Uploads the mesh's cells for which keep is nonzero (all when keep is
-   * empty); shift is subtracted from every point first.
+   * empty) and that have a volume (TetrahedronHasVolume); shift is
+   * subtracted from every point first, and mesh.ScalarRange[0] from every
+   * scalar. Per cell, the texture buffer holds vertex 0 and the edges to
+   * vertices 1-3 (each computed in double), with each vertex's scalar.
    */
   bool Upload(vtkOpenGLRenderWindow* window, const TetrahedralMesh& mesh, const double shift[3],
     const std::vector<unsigned char>& keep);

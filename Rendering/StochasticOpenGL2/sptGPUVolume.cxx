@@ -254,7 +254,9 @@ void GPUVolume::Draw(vtkOpenGLState* state, vtkShaderProgram* program, vtkMatrix
   vtkMatrix4x4::Multiply4x4(modelToWorld, shift, modelToEye);
   vtkMatrix4x4::Multiply4x4(worldToEye, modelToEye, modelToEye);
   UploadMatrix(program, "modelToEye", modelToEye);
-  program->SetUniformf("tableMin", static_cast<float>(this->Table.ScalarMin));
+  // The cells' scalars are uploaded relative to the mesh's lowest (CellBuffers).
+  program->SetUniformf(
+    "tableMin", static_cast<float>(this->Table.ScalarMin - this->Mesh.ScalarRange[0]));
   program->SetUniformf(
     "tableSpan", static_cast<float>(this->Table.ScalarMax - this->Table.ScalarMin));
   program->SetUniformi("tableSize", this->Table.Size);

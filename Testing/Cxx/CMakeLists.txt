@@ -32,12 +32,13 @@ set(TestStochasticInterpenetrating_ARGS "${_scenes}/bluntfin-post.json" 200 16)
 set(spt_api_tests
   TestStochasticMapperAPI.cxx,NO_VALID,NO_OUTPUT
   TestStochasticMapperBehaviour.cxx,NO_VALID,NO_OUTPUT
-  TestStochasticMultiVolumeAPI.cxx,NO_VALID,NO_OUTPUT)
+  TestStochasticMultiVolumeAPI.cxx,NO_VALID,NO_OUTPUT
+  TestStochasticBadInput.cxx,NO_VALID,NO_OUTPUT)
 
 vtk_add_test_cxx(sptRenderingCxxTests spt_tests ${spt_image_tests} ${spt_api_tests})
 # Registered by hand below, but compiled into the same driver.
 list(APPEND spt_tests TestOffscreenBackendsAgree.cxx TestStochasticConvergence.cxx
-  TestStochasticOverlap.cxx)
+  TestStochasticOverlap.cxx TestStochasticStability.cxx TestStochasticExtremes.cxx)
 list(REMOVE_DUPLICATES spt_tests)
 vtk_test_cxx_executable(sptRenderingCxxTests spt_tests RENDERING_FACTORY)
 
@@ -137,6 +138,29 @@ foreach (case IN ITEMS
     COMMAND "$<TARGET_FILE:sptRenderingCxxTests>" TestStochasticOverlap
             "${_scenes}/${scene}" ${size} ${repetitions} ${modes} ${extra})
   set_tests_properties("${_spt_test_prefix}Overlap-${name}" PROPERTIES
+    ENVIRONMENT "SPT_RENDER_WINDOW=osmesa;SPT_DATA_DIR=${SPT_DATA_DIR}"
+    ENVIRONMENT_MODIFICATION "DISPLAY=unset:"
+    FAIL_REGULAR_EXPRESSION "(\n|^)ERROR: ;ERR\\|"
+    TIMEOUT 600)
+endforeach ()
+
+# Numerical stability on stiff and extreme cases, against the reference or a
+# closed form (see each test's header for what its cases assert).
+foreach (case IN ITEMS
+    "Stability-stiff|TestStochasticStability|stiff"
+    "Stability-thin-thick|TestStochasticStability|thin-thick"
+    "Stability-near-constant|TestStochasticStability|near-constant"
+    "Stability-transfer-functions|TestStochasticStability|transfer-functions"
+    "Extremes-geometry|TestStochasticExtremes|geometry"
+    "Extremes-camera|TestStochasticExtremes|camera"
+    "Extremes-scale|TestStochasticExtremes|scale")
+  string(REPLACE "|" ";" parts "${case}")
+  list(GET parts 0 name)
+  list(GET parts 1 test)
+  list(GET parts 2 argument)
+  add_test(NAME "${_spt_test_prefix}${name}"
+    COMMAND "$<TARGET_FILE:sptRenderingCxxTests>" ${test} ${argument})
+  set_tests_properties("${_spt_test_prefix}${name}" PROPERTIES
     ENVIRONMENT "SPT_RENDER_WINDOW=osmesa;SPT_DATA_DIR=${SPT_DATA_DIR}"
     ENVIRONMENT_MODIFICATION "DISPLAY=unset:"
     FAIL_REGULAR_EXPRESSION "(\n|^)ERROR: ;ERR\\|"

@@ -1,5 +1,6 @@
 // spt::TransferFunction reads piecewise-linear functions as VTK does and
 // integrates the extinction exactly.
+#include "sptOpticalModel.h"
 #include "sptTransferFunction.h"
 #include "sptTransferFunctionTable.h"
 
@@ -191,4 +192,52 @@ TEST(TransferFunction, GrayColourAndNonLinearNodesAreRead)
   EXPECT_NEAR(c[0], 0.5, 1e-12);
   EXPECT_NEAR(c[1], 0.5, 1e-12);
   EXPECT_NEAR(c[2], 0.5, 1e-12);
+}
+
+TEST(TransferFunctionTable, FloatOpticalDepthHasNoJumpThroughTheLimitSwitch)
+{
+  // The shader's arithmetic: S and sigma read from the float table, the
+  // segment's scalars in float, s_b - s_f = 10^-k down to 1e-12 and 0 around
+  // s = 0.5. The optical depth must stay within 1e-3 (relative) of the exact
+  // one from the transfer function on both sides of LimitSwitchWidth: S's
+  // float rounding (~6e-8 S) would cost 2.5 % at ds = 1e-6 if the quotient
+  // were used there (it was, with the switch at 1e-3 of an entry).
+  spt::TransferFunction tf;
+  std::string error;
+  ASSERT_TRUE(tf.Build({ { 0.0, 0.0 }, { 1.0, 0.9 } }, { { 0.0, 1.0, 1.0, 1.0 } }, 0.5, true, error));
+  const spt::TransferFunctionTable table = spt::BuildTransferFunctionTable(tf, 0.0, 1.0, 4096);
+  const float width = static_cast<float>(spt::LimitSwitchWidth(table));
+  for (int k = 1; k <= 13; ++k)
+  {
+    const double step = k == 13 ? 0.0 : std::pow(10.0, -k);
+    const float sFront = 0.5f, sBack = static_cast<float>(0.5 + step);
+    const float tau = spt::segmentOpticalDepth<float>(1.0f, sFront, sBack,
+      static_cast<float>(spt::TableCumulative(table, sFront)),
+      static_cast<float>(spt::TableCumulative(table, sBack)),
+      static_cast<float>(spt::TableExtinction(table, 0.5 * (double(sFront) + double(sBack)))), width);
+    const double ds = double(sBack) - double(sFront);
+    const double exact = ds > 0.0
+      ? (tf.CumulativeExtinction(sBack) - tf.CumulativeExtinction(sFront)) / ds
+      : tf.Extinction(sFront);
+    EXPECT_NEAR(tau / exact, 1.0, 1e-3) << "s_b - s_f = " << step;
+  }
+}
+
+TEST(TransferFunctionTable, ParticleDepthIsContinuousThroughTheLimitSwitch)
+{
+  // w* on both sides of the switch (ds just above and just below one entry)
+  // for the same u: the two rules (inverse of S, tau* / tau) must agree to
+  // within the table's resolution.
+  spt::TransferFunction tf;
+  std::string error;
+  ASSERT_TRUE(tf.Build({ { 0.0, 0.0 }, { 1.0, 0.9 } }, { { 0.0, 1.0, 1.0, 1.0 } }, 0.5, true, error));
+  const spt::TransferFunctionTable table = spt::BuildTransferFunctionTable(tf, 0.0, 1.0, 4096);
+  const double width = spt::LimitSwitchWidth(table);
+  for (double u : { 0.05, 0.3, 0.6 })
+  {
+    double above = -1.0, below = -1.0;
+    ASSERT_TRUE(spt::SampleParticleFraction(table, 1.0, 0.5, 0.5 + 1.001 * width, u, above));
+    ASSERT_TRUE(spt::SampleParticleFraction(table, 1.0, 0.5, 0.5 + 0.999 * width, u, below));
+    EXPECT_NEAR(above, below, 2e-3) << "u = " << u;
+  }
 }

@@ -9,7 +9,8 @@
 // line for line, with the same names.
 //SPT::Defines
 
-uniform samplerBuffer cells;        // 4 texels per cell: vertex xyz (model, shifted), scalar
+uniform samplerBuffer cells;        // 4 texels per cell: vertex 0 xyz (model, shifted), then
+                                    // the edges to vertices 1-3; w: each vertex's scalar
 uniform sampler2D opaqueDepth;      // the scene's depth under this viewport
 uniform sampler1D extinctionTable;  // per entry: S(s) - S(min), sigma(s)
 uniform sampler1D colorTable;       // per entry: r, g, b
@@ -169,32 +170,45 @@ vec3 tableColor(float s)
 void main()
 {
   int cell = gl_PrimitiveID / 4; // in this volume's cell buffer
+  // The cell in a frame at its vertex 0 (eye axes): p[k] are vertices
+  // relative to it, exact to float's relative precision however thin the
+  // cell is next to its distance from the camera.
+  vec4 first = texelFetch(cells, 4 * cell);
+  vec4 corner = modelToEye * vec4(first.xyz, 1.0);
+  vec3 cornerEye = corner.xyz / corner.w;
   vec3 p[4];
   float s[4];
-  for (int k = 0; k < 4; ++k)
+  p[0] = vec3(0.0);
+  s[0] = first.w;
+  for (int k = 1; k < 4; ++k)
   {
     vec4 texel = texelFetch(cells, 4 * cell + k);
-    vec4 eye = modelToEye * vec4(texel.xyz, 1.0);
-    p[k] = eye.xyz / eye.w;
+    p[k] = mat3(modelToEye) * texel.xyz;
     s[k] = texel.w;
   }
 
 #ifdef SPT_PARALLEL_PROJECTION
-  vec3 origin = vec3(eyePosition.xy, 0.0);
+  vec3 rayStart = vec3(eyePosition.xy, 0.0);
   vec3 direction = vec3(0.0, 0.0, -1.0);
   float tNear = nearDistance;
 #else
-  vec3 origin = vec3(0.0);
+  vec3 rayStart = vec3(0.0);
   vec3 direction = normalize(eyePosition);
   float tNear = nearDistance / max(-direction.z, 1e-20);
 #endif
+  // Ray parameters are measured from the ray's point nearest the cell
+  // (tBase from the camera), so that the segment's length is a difference
+  // of small numbers: a cell 1e-6 thick at distance 1e3 keeps its length.
+  float tBase = dot(cornerEye - rayStart, direction);
+  vec3 origin = rayStart + tBase * direction - cornerEye; // in the cell's frame
 
   // The segment: clip the ray by the four inward face planes; the
   // barycentric coordinate of vertex k is its face plane's distance, scaled.
-  float tIn = tNear;
+  float tIn = tNear - tBase;
   float tOut = 3.0e38;
   vec4 weightAtOrigin;
   vec4 weightRate;
+  float extent = length(p[1]) + length(p[2]) + length(p[3]);
   for (int k = 0; k < 4; ++k)
   {
     vec3 a = p[(k + 1) % 4];
@@ -205,17 +219,25 @@ void main()
     float rate = dot(n, direction);
     weightAtOrigin[k] = inside;
     weightRate[k] = rate;
-    if (rate > 0.0)
+    // A ray in (or within rounding of) a face's plane: the rasterizer gave
+    // this pixel to this cell or its neighbour across that face, not both,
+    // so the face must not clip it away on a rounding error's sign.
+    const float parallel = 1e-6;
+    if (abs(rate) * extent <= parallel)
+    {
+      if (inside < -parallel)
+      {
+        discard;
+      }
+      weightRate[k] = 0.0;
+    }
+    else if (rate > 0.0)
     {
       tIn = max(tIn, -inside / rate);
     }
-    else if (rate < 0.0)
+    else
     {
       tOut = min(tOut, -inside / rate);
-    }
-    else if (inside < 0.0)
-    {
-      discard;
     }
   }
 
@@ -225,9 +247,9 @@ void main()
   vec4 opaqueEye = clipToEye * vec4(2.0 * pixel / viewportSize - 1.0, 2.0 * depth - 1.0, 1.0);
   float opaqueZ = opaqueEye.z / opaqueEye.w;
 #ifdef SPT_PARALLEL_PROJECTION
-  tOut = min(tOut, -opaqueZ);
+  tOut = min(tOut, -opaqueZ - tBase);
 #else
-  tOut = min(tOut, opaqueZ / direction.z);
+  tOut = min(tOut, opaqueZ / direction.z - tBase);
 #endif
   if (!(tOut > tIn))
   {
@@ -285,7 +307,7 @@ void main()
 #elif SPT_DEPTH_MODE == 3
   w = 1.0;
 #endif
-  vec4 clip = eyeToClip * vec4(origin + (tIn + w * len) * direction, 1.0);
+  vec4 clip = eyeToClip * vec4(rayStart + (tBase + tIn + w * len) * direction, 1.0);
   gl_FragDepth = clamp(0.5 * clip.z / clip.w + 0.5, 0.0, 1.0);
   gl_FragData[0] = vec4(tableColor(sParticle), 1.0);
 }

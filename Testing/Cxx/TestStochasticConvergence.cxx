@@ -150,7 +150,8 @@ int TestStochasticConvergence(int argc, char* argv[])
   }
   const double slope = FitSlope(counts, errors);
   std::printf("slope of log RMSE over log LR: %.3f (accepted: -0.6 .. -0.4)\n", slope);
-  if (slope < -0.6 || slope > -0.4)
+  // Written so that NaN fails (a NaN pixel makes every error NaN).
+  if (!(slope >= -0.6 && slope <= -0.4))
   {
     std::cerr << "ERROR: RMSE does not fall like 1/sqrt(LR)\n";
     ++failures;
@@ -169,7 +170,7 @@ int TestStochasticConvergence(int argc, char* argv[])
                 "limit %.5f)\n",
       channels[c], maximum, errors.back().Masked[c].RMSE, bias.Noise[c], bias.Floor[c],
       bias.Upper[c], 1.0 / 255.0);
-    if (bias.Floor[c] > 1.0 / 255.0)
+    if (!(bias.Floor[c] <= 1.0 / 255.0))
     {
       std::cerr << "ERROR: bias floor above 1/255 in channel " << channels[c] << "\n";
       ++failures;
@@ -194,7 +195,7 @@ int TestStochasticConvergence(int argc, char* argv[])
         spt::CompareImages(fixed.Image.data(), exactMode.Image.data(), pixels, mask).ColorRMSE(true);
       std::printf("%s vs Exact at LR=64: RMSE %.6f\n",
         vtkStochasticTetrahedraMapper::GetDepthModeName(mode), difference);
-      if (difference > 1e-3)
+      if (!(difference <= 1e-3))
       {
         std::cerr << "ERROR: depth mode " << vtkStochasticTetrahedraMapper::GetDepthModeName(mode)
                   << " differs from Exact on a single volume\n";

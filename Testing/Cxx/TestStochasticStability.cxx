@@ -109,14 +109,17 @@ void ThinThick()
 }
 
 // 2. Near-constant scalars: the cube with s = 0.5 + d z, seen along -z, for
-//    d = 10^-k down to 1e-12 and exactly 0. With one seed the random numbers
-//    are the same for every d, so neighbouring images may differ only by the
-//    model's own change, O(d): no jump at the switch between the difference
-//    quotient and its limit (SPT-MODEL section 5).
+//    d = 10^-k down to 1e-12 and exactly 0, with a second volume in its back
+//    half (so the particle's depth shows in the image, not only tau). With
+//    one seed the random numbers are the same for every d, so neighbouring
+//    images may differ only by the model's own change, O(d): no jump at the
+//    switch between the difference quotient and its limit (SPT-MODEL
+//    section 5).
 void NearConstant()
 {
   PrintHeader();
   auto property = Property({ { 0.0, 0.0 }, { 1.0, 0.9 } }, Ramp, 0.5);
+  auto white = Property({ { 0.0, 0.6 }, { 1.0, 0.6 } }, { { 0.0, 1.0, 1.0, 1.0 } }, 0.2);
   std::vector<double> steps;
   for (int k = 0; k <= 12; ++k)
   {
@@ -133,6 +136,10 @@ void NearConstant()
                                     [d](double, double, double z) { return 0.5 + d * (z - 0.5); }),
                 Box({ 5, 6, 5, 6, 0, 1 }, [](double x, double, double) { return x - 5.0; }) }),
       property);
+    // A second volume in the back half: which particle is nearer depends on
+    // where the first volume's particle lies (w*), so the sweep tests the
+    // particle depth's continuity too.
+    scene.Add(Box({ 0, 1, 0, 1, 0, 0.5 }, [](double, double, double) { return 0.5; }), white);
     scene.Camera = spt::test::Camera({ 0.5, 0.5, 4.0 }, { 0.5, 0.5, 0.5 }, 20.0);
     scene.Size = 32;
     const spt::test::Measurement m = spt::test::Measure(scene, 512);
@@ -141,7 +148,7 @@ void NearConstant()
     Check(name, m, 2.0 / 255);
     if (!previous.empty() && d < 1e-3)
     {
-      // Same seed, same fragments: what changes is tau only, by O(d).
+      // Same seed, same fragments: what changes is tau and w*, by O(d).
       const double jump = spt::test::ColourRMSE(previous, m.First);
       std::printf("  RMSE to the previous d (same seed): %.3g\n", jump);
       largestJump = std::max(largestJump, jump);

@@ -20,7 +20,7 @@ CellBuffers::~CellBuffers() = default;
 
 //------------------------------------------------------------------------------
 bool CellBuffers::Upload(vtkOpenGLRenderWindow* window, const TetrahedralMesh& mesh,
-  const double shift[3], const std::vector<unsigned char>& keep)
+  const double shift[3], const std::vector<unsigned char>& keep, vtkIdType cellsPerBatch)
 {
   const vtkIdType points = static_cast<vtkIdType>(mesh.Points.size() / 3);
   std::vector<vtkIdType> kept;
@@ -116,6 +116,12 @@ bool CellBuffers::Upload(vtkOpenGLRenderWindow* window, const TetrahedralMesh& m
         (mesh.CellScalars ? mesh.Scalars[cell] : mesh.Scalars[ids[v]]) - mesh.ScalarRange[0]);
     }
   }
+  for (const auto& batch : this->Batches)
+  {
+    batch->Data->ReleaseGraphicsResources();
+    batch->Texture->ReleaseGraphicsResources(window);
+  }
+  this->Batches.clear();
   if (cells == 0)
   {
     this->NumberOfCells = 0;
@@ -123,17 +129,35 @@ bool CellBuffers::Upload(vtkOpenGLRenderWindow* window, const TetrahedralMesh& m
     return true; // nothing visible: nothing to draw
   }
   if (!this->Vertices->Upload(vertices, vtkOpenGLBufferObject::ArrayBuffer) ||
-    !this->Indices->Upload(indices, vtkOpenGLBufferObject::ElementArrayBuffer) ||
-    !this->CellData->Upload(cellData, vtkOpenGLBufferObject::TextureBuffer))
+    !this->Indices->Upload(indices, vtkOpenGLBufferObject::ElementArrayBuffer))
   {
     return false;
   }
-  this->CellTexture->SetContext(window);
-  this->CellTexture->ReleaseGraphicsResources(window);
-  if (!this->CellTexture->CreateTextureBuffer(
-        static_cast<unsigned int>(4 * cells), 4, VTK_FLOAT, this->CellData))
+  // One texture buffer holds at most GL_MAX_TEXTURE_BUFFER_SIZE texels, 4 per cell.
+  GLint texels = 0;
+  glGetIntegerv(GL_MAX_TEXTURE_BUFFER_SIZE, &texels);
+  vtkIdType perBatch = std::max<vtkIdType>(1, static_cast<vtkIdType>(texels) / 4);
+  if (cellsPerBatch > 0)
   {
-    return false;
+    perBatch = std::min(perBatch, cellsPerBatch);
+  }
+  for (vtkIdType first = 0; first < cells; first += perBatch)
+  {
+    std::unique_ptr<Batch> batch(new Batch);
+    batch->First = first;
+    batch->Count = std::min(perBatch, cells - first);
+    if (!batch->Data->Upload(&cellData[16 * first], static_cast<std::size_t>(16 * batch->Count),
+          vtkOpenGLBufferObject::TextureBuffer))
+    {
+      return false;
+    }
+    batch->Texture->SetContext(window);
+    if (!batch->Texture->CreateTextureBuffer(
+          static_cast<unsigned int>(4 * batch->Count), 4, VTK_FLOAT, batch->Data))
+    {
+      return false;
+    }
+    this->Batches.push_back(std::move(batch));
   }
   this->BoundProgram = nullptr;
   this->NumberOfCells = cells;
@@ -143,7 +167,7 @@ bool CellBuffers::Upload(vtkOpenGLRenderWindow* window, const TetrahedralMesh& m
 }
 
 //------------------------------------------------------------------------------
-int CellBuffers::Bind(vtkShaderProgram* program)
+void CellBuffers::Bind(vtkShaderProgram* program)
 {
   this->VertexArray->Bind();
   if (this->BoundProgram != program)
@@ -155,21 +179,32 @@ int CellBuffers::Bind(vtkShaderProgram* program)
     this->BoundProgram = program;
   }
   this->Indices->Bind();
-  this->CellTexture->Activate();
-  return this->CellTexture->GetTextureUnit();
 }
 
 //------------------------------------------------------------------------------
-void CellBuffers::Draw()
+void CellBuffers::Draw(vtkShaderProgram* program, int firstCell)
 {
-  glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(12 * this->NumberOfCells), GL_UNSIGNED_INT,
-    nullptr);
+  const bool numbered = program->IsUniformUsed("cellOffset");
+  for (const auto& batch : this->Batches)
+  {
+    batch->Texture->Activate();
+    program->SetUniformi("cells", batch->Texture->GetTextureUnit());
+    if (numbered)
+    {
+      program->SetUniformi("cellOffset", firstCell + static_cast<int>(batch->First));
+    }
+    // gl_PrimitiveID restarts at 0 in each draw: the shader's cell index is
+    // the batch's own, as its texture buffer is.
+    const std::size_t offset = sizeof(unsigned int) * 12 * static_cast<std::size_t>(batch->First);
+    glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(12 * batch->Count), GL_UNSIGNED_INT,
+      reinterpret_cast<const void*>(offset));
+    batch->Texture->Deactivate();
+  }
 }
 
 //------------------------------------------------------------------------------
 void CellBuffers::Release()
 {
-  this->CellTexture->Deactivate();
   this->Indices->Release();
   this->VertexArray->Release();
 }
@@ -179,8 +214,12 @@ void CellBuffers::ReleaseGraphicsResources(vtkWindow* window)
 {
   this->Vertices->ReleaseGraphicsResources();
   this->Indices->ReleaseGraphicsResources();
-  this->CellData->ReleaseGraphicsResources();
-  this->CellTexture->ReleaseGraphicsResources(window);
+  for (const auto& batch : this->Batches)
+  {
+    batch->Data->ReleaseGraphicsResources();
+    batch->Texture->ReleaseGraphicsResources(window);
+  }
+  this->Batches.clear();
   this->VertexArray->ReleaseGraphicsResources();
   this->BoundProgram = nullptr;
   this->NumberOfCells = 0;

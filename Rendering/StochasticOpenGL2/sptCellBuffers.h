@@ -15,6 +15,7 @@
 #include "vtkType.h"
 
 #include <array>
+#include <memory>
 #include <vector>
 
 class vtkOpenGLBufferObject;
@@ -40,26 +41,44 @@ public:
    * subtracted from every point first, and mesh.ScalarRange[0] from every
    * scalar. Per cell, the texture buffer holds vertex 0 and the edges to
    * vertices 1-3 (each computed in double), with each vertex's scalar.
+   *
+   * The cells go up in batches of at most cellsPerBatch (0: as many as one
+   * texture buffer holds, GL_MAX_TEXTURE_BUFFER_SIZE / 4), one texture
+   * buffer and one draw call each: a mesh larger than the context's texture
+   * buffer limit still renders.
    */
   bool Upload(vtkOpenGLRenderWindow* window, const TetrahedralMesh& mesh, const double shift[3],
-    const std::vector<unsigned char>& keep);
+    const std::vector<unsigned char>& keep, vtkIdType cellsPerBatch = 0);
 
-  /// Binds the vertex array for program and the cell texture; returns the texture unit.
-  int Bind(vtkShaderProgram* program);
+  /// Binds the vertex array (for program) and the index buffer.
+  void Bind(vtkShaderProgram* program);
   void Release();
 
-  /// Draws every cell's four faces.
-  void Draw();
+  /**
+   * Draws every cell's four faces, batch by batch: each batch's texture
+   * buffer is bound to the sampler "cells", and, when program uses it, the
+   * uniform "cellOffset" is firstCell plus the batch's first cell, so cells
+   * keep one numbering (the random numbers) however they are batched.
+   */
+  void Draw(vtkShaderProgram* program, int firstCell);
 
   vtkIdType GetNumberOfCells() const { return this->NumberOfCells; }
+  int GetNumberOfBatches() const { return static_cast<int>(this->Batches.size()); }
   std::size_t GetGPUBytes() const { return this->Bytes; }
   void ReleaseGraphicsResources(vtkWindow* window);
 
 private:
   vtkNew<vtkOpenGLBufferObject> Vertices;
   vtkNew<vtkOpenGLBufferObject> Indices;
-  vtkNew<vtkOpenGLBufferObject> CellData;
-  vtkNew<vtkTextureObject> CellTexture;
+  /// Cells [First, First + Count) in their own texture buffer.
+  struct Batch
+  {
+    vtkNew<vtkOpenGLBufferObject> Data;
+    vtkNew<vtkTextureObject> Texture;
+    vtkIdType First = 0;
+    vtkIdType Count = 0;
+  };
+  std::vector<std::unique_ptr<Batch>> Batches;
   vtkNew<vtkOpenGLVertexArrayObject> VertexArray;
   vtkShaderProgram* BoundProgram = nullptr;
   vtkIdType NumberOfCells = 0;

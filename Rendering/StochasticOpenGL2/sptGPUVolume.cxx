@@ -213,13 +213,15 @@ bool GPUVolume::PrepareTables(vtkVolumeProperty* property, vtkOpenGLRenderWindow
 }
 
 //------------------------------------------------------------------------------
-bool GPUVolume::UploadCells(vtkOpenGLRenderWindow* window, std::string& error)
+bool GPUVolume::UploadCells(
+  vtkOpenGLRenderWindow* window, vtkIdType cellsPerBatch, std::string& error)
 {
-  if (this->CellsUploaded)
+  if (this->CellsUploaded && this->CellsPerBatch == cellsPerBatch)
   {
     return true;
   }
-  if (!this->Cells.Upload(window, this->Mesh, this->Shift, this->Visible))
+  this->CellsPerBatch = cellsPerBatch;
+  if (!this->Cells.Upload(window, this->Mesh, this->Shift, this->Visible, cellsPerBatch))
   {
     error = "could not upload " + std::to_string(this->Mesh.GetNumberOfTetrahedra()) +
       " cells to the GPU";
@@ -261,8 +263,7 @@ void GPUVolume::Draw(vtkOpenGLState* state, vtkShaderProgram* program, vtkMatrix
     "tableSpan", static_cast<float>(this->Table.ScalarMax - this->Table.ScalarMin));
   program->SetUniformi("tableSize", this->Table.Size);
   program->SetUniformf("switchWidth", static_cast<float>(LimitSwitchWidth(this->Table)));
-  program->SetUniformi("cellOffset", cellOffset);
-  program->SetUniformi("cells", this->Cells.Bind(program));
+  this->Cells.Bind(program);
   this->ExtinctionTexture->Activate();
   program->SetUniformi("extinctionTable", this->ExtinctionTexture->GetTextureUnit());
   this->ColorTexture->Activate();
@@ -272,7 +273,7 @@ void GPUVolume::Draw(vtkOpenGLState* state, vtkShaderProgram* program, vtkMatrix
   // the exit face anyway (one fragment per cell).
   state->vtkglEnable(GL_CULL_FACE);
   state->vtkglCullFace(modelToWorld->Determinant() < 0.0 ? GL_BACK : GL_FRONT);
-  this->Cells.Draw();
+  this->Cells.Draw(program, cellOffset);
   state->vtkglDisable(GL_CULL_FACE);
   this->ColorTexture->Deactivate();
   this->ExtinctionTexture->Deactivate();

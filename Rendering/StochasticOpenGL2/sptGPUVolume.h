@@ -62,8 +62,11 @@ public:
   bool PrepareTables(vtkVolumeProperty* property, vtkOpenGLRenderWindow* window,
     std::string& error, std::string& warning);
 
-  /// Uploads the cells that can hold a particle, if not done since the last change.
-  bool UploadCells(vtkOpenGLRenderWindow* window, std::string& error);
+  /**
+   * Uploads the cells that can hold a particle, if not done since the last
+   * change, in batches of at most cellsPerBatch (0: the context's limit).
+   */
+  bool UploadCells(vtkOpenGLRenderWindow* window, vtkIdType cellsPerBatch, std::string& error);
 
   /// True when the last Prepare/Upload call rebuilt something (the image must restart).
   bool TakeChanged();
@@ -78,6 +81,7 @@ public:
     vtkMatrix4x4* modelToWorld, int cellOffset);
 
   vtkIdType GetNumberOfDrawnCells() const { return this->Cells.GetNumberOfCells(); }
+  int GetNumberOfCellBatches() const { return this->Cells.GetNumberOfBatches(); }
   const std::string& GetSelectionKey() const { return this->SelectionKey; }
 
   void ReleaseGraphicsResources(vtkWindow* window);
@@ -97,6 +101,7 @@ private:
   vtkNew<vtkTextureObject> ColorTexture;
 
   CellBuffers Cells;
+  vtkIdType CellsPerBatch = 0;
   bool CellsUploaded = false;
   bool Changed = true;
 };

@@ -248,7 +248,7 @@ bool vtkOpenGLStochasticTetrahedraMapper::UploadVolumes(vtkOpenGLRenderWindow* w
     spt::GPUVolume& gpu = internal.Volume(input.Port);
     std::string error, warning;
     const bool ready = gpu.PrepareTables(input.Volume->GetProperty(), window, error, warning) &&
-      gpu.UploadCells(window, error);
+      gpu.UploadCells(window, this->MaximumCellsPerBatch, error);
     const bool multi = internal.Inputs.size() > 1 || input.Port > 0;
     if (!warning.empty())
     {
@@ -295,10 +295,12 @@ void vtkOpenGLStochasticTetrahedraMapper::Render(vtkRenderer* renderer, vtkVolum
   }
   bool rebuilt = false;
   this->NumberOfDrawnCells = 0;
+  this->NumberOfCellBatches = 0;
   for (const Internals::DrawnInput& input : internal.Inputs)
   {
     rebuilt = internal.Volume(input.Port).TakeChanged() || rebuilt;
     this->NumberOfDrawnCells += internal.Volume(input.Port).GetNumberOfDrawnCells();
+    this->NumberOfCellBatches += internal.Volume(input.Port).GetNumberOfCellBatches();
   }
 
   int width, height, x, y;
@@ -466,6 +468,8 @@ void vtkOpenGLStochasticTetrahedraMapper::ReleaseGraphicsResources(vtkWindow* wi
 void vtkOpenGLStochasticTetrahedraMapper::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
+  os << indent << "MaximumCellsPerBatch: " << this->MaximumCellsPerBatch << "\n";
+  os << indent << "NumberOfCellBatches: " << this->NumberOfCellBatches << "\n";
   for (int port = 0; port < MaximumNumberOfInputs; ++port)
   {
     if (this->Internal->Volumes[port])

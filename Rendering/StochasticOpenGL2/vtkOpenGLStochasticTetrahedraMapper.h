@@ -48,9 +48,27 @@ public:
   void ReleaseGraphicsResources(vtkWindow* window) override;
   bool GetEnsembleImage(vtkImageData* image) override;
 
+  ///@{
+  /**
+   * The most cells uploaded in one texture buffer and drawn in one call; 0
+   * (the default) means as many as the context's texture buffers hold
+   * (GL_MAX_TEXTURE_BUFFER_SIZE / 4 cells: 33.5 M on Mesa llvmpipe). Larger
+   * meshes are uploaded and drawn in several batches with the same image.
+   * Set lower to bound the size of single GPU allocations.
+   */
+  vtkSetClampMacro(MaximumCellsPerBatch, vtkIdType, 0, VTK_ID_MAX);
+  vtkGetMacro(MaximumCellsPerBatch, vtkIdType);
+  ///@}
+
+  /// Batches the last render drew, over all inputs (see MaximumCellsPerBatch).
+  vtkGetMacro(NumberOfCellBatches, int);
+
 protected:
   vtkOpenGLStochasticTetrahedraMapper();
   ~vtkOpenGLStochasticTetrahedraMapper() override;
+
+  vtkIdType MaximumCellsPerBatch = 0;
+  int NumberOfCellBatches = 0;
 
 private:
   vtkOpenGLStochasticTetrahedraMapper(const vtkOpenGLStochasticTetrahedraMapper&) = delete;

@@ -8,6 +8,8 @@
 #include "sptStabilityScenes.h"
 
 #include "vtkCellArray.h"
+#include "vtkOpenGLStochasticTetrahedraMapper.h"
+#include "vtk_glew.h"
 #include "vtkTransform.h"
 #include "vtkTransformFilter.h"
 
@@ -235,7 +237,8 @@ void Cameras()
     spt::test::Measure(MovedScene(parallel, 1e6, 0.0), 256), 2.0 / 255);
 }
 
-// 6. Scale: eight overlapping volumes; LR = 1 and 4096; a 4096 x 4096 image.
+// 6. Scale: eight overlapping volumes; LR = 1 and 4096; a mesh in several
+//    upload batches; a 4096 x 4096 image.
 void Scale()
 {
   spt::test::PrintMeasurementHeader();
@@ -281,6 +284,34 @@ void Scale()
     Check("LR = 4096 (16 x 16)", m, 1.0 / 255);
     Expect(m.Noise < 0.5 / std::sqrt(4096.0),
       "LR = 4096: noise at most that of a Bernoulli of p = 1/2 (nothing stalls)");
+  }
+  {
+    // A mesh in several upload batches (MaximumCellsPerBatch = 50 for 384
+    // cells: 8 texture buffers, 8 draws) is the same image, same seed, as in
+    // one: the cells keep one numbering.
+    StabilityScene fine = cube;
+    fine.Grids[0] = Box({ 0, 1, 0, 1, 0, 1 }, AlongX, 4);
+    int batches = 0;
+    GLint texels = 0;
+    auto inspect = [&](vtkStochasticTetrahedraMapper* mapper) {
+      batches = vtkOpenGLStochasticTetrahedraMapper::SafeDownCast(mapper)->GetNumberOfCellBatches();
+      glGetIntegerv(GL_MAX_TEXTURE_BUFFER_SIZE, &texels);
+    };
+    const std::vector<float> whole = spt::test::StochasticImage(fine, 16, 4, 0, nullptr, inspect);
+    std::printf("one batch: %d (this context's texture buffers hold %d cells)\n", batches,
+      int(texels / 4));
+    Expect(batches == 1, "one batch by default");
+    const std::vector<float> split = spt::test::StochasticImage(fine, 16, 4, 0,
+      [](vtkStochasticTetrahedraMapper* mapper) {
+        vtkOpenGLStochasticTetrahedraMapper::SafeDownCast(mapper)->SetMaximumCellsPerBatch(50);
+      },
+      inspect);
+    const double rmse = spt::test::ColourRMSE(whole, split);
+    std::printf("| %-48s | %d batches, RMSE to one batch %.3g (tol 1e-6) |\n",
+      "384 cells in batches of at most 50", batches, rmse);
+    Expect(batches == 8, "384 cells in 8 batches of at most 50");
+    Expect(rmse <= 1e-6 && spt::test::MaximumAlpha(split) > 0.05,
+      "the batched mesh to render the same image");
   }
   {
     // 4096 x 4096, LR 2, the cube filling the view: the mean of each 64 x 64

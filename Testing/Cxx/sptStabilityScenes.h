@@ -219,9 +219,12 @@ inline std::vector<float> ReferenceImage(const StabilityScene& scene)
   return std::vector<float>(rgba->GetPointer(0), rgba->GetPointer(0) + rgba->GetNumberOfValues());
 }
 
-/// The mapper's mean image (float RGBA over black) after LR repetitions.
+/// The mapper's mean image (float RGBA over black) after LR repetitions;
+/// configure, if given, sees the mapper before the render, inspect after it.
 inline std::vector<float> StochasticImage(const StabilityScene& scene, int repetitions,
-  unsigned int seed, int depthMode = vtkStochasticTetrahedraMapper::Exact)
+  unsigned int seed, int depthMode = vtkStochasticTetrahedraMapper::Exact,
+  const std::function<void(vtkStochasticTetrahedraMapper*)>& configure = nullptr,
+  const std::function<void(vtkStochasticTetrahedraMapper*)>& inspect = nullptr)
 {
   ApplyClippingRange(scene);
   vtkSmartPointer<vtkRenderWindow> window = NewRenderWindow();
@@ -256,7 +259,15 @@ inline std::vector<float> StochasticImage(const StabilityScene& scene, int repet
   }
   volume->SetMapper(mapper);
   renderer->AddVolume(volume);
+  if (configure)
+  {
+    configure(mapper);
+  }
   window->Render();
+  if (inspect)
+  {
+    inspect(mapper); // while the context is current
+  }
   vtkNew<vtkImageData> mean;
   if (!mapper->GetEnsembleImage(mean))
   {

@@ -14,7 +14,6 @@
 #include "vtkTransformFilter.h"
 
 #include <cstdlib>
-#include <map>
 
 namespace
 {
@@ -344,19 +343,6 @@ void Scale()
 
 int TestStochasticExtremes(int argc, char* argv[])
 {
-  if (argc < 2)
-  {
-    std::cerr << "ERROR: usage: TestStochasticExtremes CASE\n";
-    return EXIT_FAILURE;
-  }
-  const std::map<std::string, void (*)()> cases = { { "geometry", Geometry },
-    { "camera", Cameras }, { "scale", Scale } };
-  const auto found = cases.find(argv[1]);
-  if (found == cases.end())
-  {
-    std::cerr << "ERROR: unknown case " << argv[1] << "\n";
-    return EXIT_FAILURE;
-  }
-  found->second();
-  return Expect.Failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+  return spt::test::RunNamedCase(argc, argv, "TestStochasticExtremes",
+    { { "geometry", Geometry }, { "camera", Cameras }, { "scale", Scale } }, Expect);
 }

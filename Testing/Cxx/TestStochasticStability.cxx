@@ -18,7 +18,6 @@
 #include "vtkMath.h"
 
 #include <cstdlib>
-#include <map>
 
 namespace
 {
@@ -194,20 +193,8 @@ void TransferFunctions()
 
 int TestStochasticStability(int argc, char* argv[])
 {
-  if (argc < 2)
-  {
-    std::cerr << "ERROR: usage: TestStochasticStability CASE\n";
-    return EXIT_FAILURE;
-  }
-  const std::map<std::string, void (*)()> cases = { { "stiff", Stiff },
-    { "thin-thick", ThinThick }, { "near-constant", NearConstant },
-    { "transfer-functions", TransferFunctions } };
-  const auto found = cases.find(argv[1]);
-  if (found == cases.end())
-  {
-    std::cerr << "ERROR: unknown case " << argv[1] << "\n";
-    return EXIT_FAILURE;
-  }
-  found->second();
-  return Expect.Failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+  return spt::test::RunNamedCase(argc, argv, "TestStochasticStability",
+    { { "stiff", Stiff }, { "thin-thick", ThinThick }, { "near-constant", NearConstant },
+      { "transfer-functions", TransferFunctions } },
+    Expect);
 }

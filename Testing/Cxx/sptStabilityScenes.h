@@ -35,6 +35,7 @@
 #include <cstdlib>
 #include <cstdio>
 #include <functional>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -399,6 +400,25 @@ inline void CheckMeasurement(
   expect(m.Finite, (name + ": a finite float ensemble in [0, 1]").c_str());
   expect(m.ReferenceAlpha > 0.05, (name + ": a reference that shows something").c_str());
   expect(m.Bias <= tolerance, (name + ": bias floor within tolerance").c_str());
+}
+
+/// A test's main: runs the case argv[1] names, or fails naming the cases there are.
+inline int RunNamedCase(int argc, char* argv[], const char* test,
+  const std::map<std::string, void (*)()>& cases, const Expectations& expect)
+{
+  const auto found = argc >= 2 ? cases.find(argv[1]) : cases.end();
+  if (found == cases.end())
+  {
+    std::cerr << "ERROR: usage: " << test << " CASE, CASE one of:";
+    for (const auto& entry : cases)
+    {
+      std::cerr << " " << entry.first;
+    }
+    std::cerr << "\n";
+    return EXIT_FAILURE;
+  }
+  found->second();
+  return expect.Failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
 }
 }
 }

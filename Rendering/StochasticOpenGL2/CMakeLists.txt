@@ -12,6 +12,7 @@ vtk_object_factory_configure(
 set(shader_files
   glsl/sptEnsembleAccumulateFS.glsl
   glsl/sptEnsembleCompositeFS.glsl
+  glsl/sptRasterLimitFS.glsl
   glsl/sptStochasticTetrahedraFS.glsl
   glsl/sptStochasticTetrahedraVS.glsl)
 set(shader_sources)

@@ -278,6 +278,26 @@ void GPUVolume::Draw(vtkOpenGLState* state, vtkShaderProgram* program, vtkMatrix
 }
 
 //------------------------------------------------------------------------------
+std::size_t GPUVolume::GetGPUBytes() const
+{
+  // Two RGBA32F 1-D tables while they are on the GPU.
+  const std::size_t tables =
+    this->TablesValid ? 2 * std::size_t(this->Table.Size) * 4 * sizeof(float) : 0;
+  return this->Cells.GetGPUBytes() + tables;
+}
+
+//------------------------------------------------------------------------------
+std::size_t GPUVolume::GetHostBytes() const
+{
+  // What the vectors hold (capacity: what is allocated, not just used).
+  const TetrahedralMesh& mesh = this->Mesh;
+  return sizeof(double) * (mesh.Points.capacity() + mesh.Scalars.capacity()) +
+    sizeof(vtkIdType) * mesh.Tetrahedra.capacity() +
+    sizeof(float) * (this->Table.Extinction.capacity() + this->Table.Color.capacity()) +
+    this->Visible.capacity();
+}
+
+//------------------------------------------------------------------------------
 void GPUVolume::ReleaseGraphicsResources(vtkWindow* window)
 {
   this->Cells.ReleaseGraphicsResources(window);

@@ -80,6 +80,11 @@ public:
   vtkIdType GetNumberOfDrawnCells() const { return this->Cells.GetNumberOfCells(); }
   const std::string& GetSelectionKey() const { return this->SelectionKey; }
 
+  /// Bytes of this volume's GPU buffers and textures (cells and tables), from their sizes.
+  std::size_t GetGPUBytes() const;
+  /// Bytes of what it keeps on the CPU: the mesh, the tables, the visibility mask.
+  std::size_t GetHostBytes() const;
+
   void ReleaseGraphicsResources(vtkWindow* window);
 
 private:

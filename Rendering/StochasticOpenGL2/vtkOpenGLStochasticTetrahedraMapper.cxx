@@ -29,6 +29,7 @@
 #include "vtkSmartPointer.h"
 #include "vtk_glew.h"
 
+#include "sptRasterLimitFS.h"
 #include "sptStochasticTetrahedraFS.h"
 #include "sptStochasticTetrahedraVS.h"
 
@@ -312,7 +313,8 @@ void vtkOpenGLStochasticTetrahedraMapper::Render(vtkRenderer* renderer, vtkVolum
   // Restart the ensemble when anything it depends on changed.
   vtkCamera* camera = renderer->GetActiveCamera();
   EnsembleKey key;
-  key.Settings = std::to_string(this->DepthMode) + "/" + std::to_string(this->Seed);
+  key.Settings = std::to_string(this->DepthMode) + "/" + std::to_string(this->Seed) + "/" +
+    std::to_string(this->RasterLimitMode);
   key.Times = { camera->GetMTime() };
   for (const Internals::DrawnInput& input : internal.Inputs)
   {
@@ -426,9 +428,14 @@ vtkShaderProgram* vtkOpenGLStochasticTetrahedraMapper::ReadyProgram(
   {
     defines += "#define SPT_PARALLEL_PROJECTION\n";
   }
-  std::string fragment = sptStochasticTetrahedraFS;
+  // The benchmark's raster limit: the same vertex stage, no fragment work.
+  std::string fragment = this->RasterLimitMode ? sptRasterLimitFS : sptStochasticTetrahedraFS;
   const std::string marker = "//SPT::Defines";
-  fragment.replace(fragment.find(marker), marker.size(), defines);
+  const std::size_t at = fragment.find(marker);
+  if (at != std::string::npos)
+  {
+    fragment.replace(at, marker.size(), defines);
+  }
   return window->GetShaderCache()->ReadyShaderProgram(
     sptStochasticTetrahedraVS, fragment.c_str(), "");
 }
@@ -463,9 +470,34 @@ void vtkOpenGLStochasticTetrahedraMapper::ReleaseGraphicsResources(vtkWindow* wi
 }
 
 //------------------------------------------------------------------------------
+vtkIdType vtkOpenGLStochasticTetrahedraMapper::GetGPUMemoryInBytes()
+{
+  std::size_t bytes = this->Internal->Ensemble.GetGPUBytes();
+  for (const auto& gpu : this->Internal->Volumes)
+  {
+    bytes += gpu ? gpu->GetGPUBytes() : 0;
+  }
+  return static_cast<vtkIdType>(bytes);
+}
+
+//------------------------------------------------------------------------------
+vtkIdType vtkOpenGLStochasticTetrahedraMapper::GetHostMemoryInBytes()
+{
+  std::size_t bytes = 0;
+  for (const auto& gpu : this->Internal->Volumes)
+  {
+    bytes += gpu ? gpu->GetHostBytes() : 0;
+  }
+  return static_cast<vtkIdType>(bytes);
+}
+
+//------------------------------------------------------------------------------
 void vtkOpenGLStochasticTetrahedraMapper::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
+  os << indent << "RasterLimitMode: " << (this->RasterLimitMode ? "On" : "Off") << "\n";
+  os << indent << "GPUMemoryInBytes: " << this->GetGPUMemoryInBytes() << "\n";
+  os << indent << "HostMemoryInBytes: " << this->GetHostMemoryInBytes() << "\n";
   for (int port = 0; port < MaximumNumberOfInputs; ++port)
   {
     if (this->Internal->Volumes[port])

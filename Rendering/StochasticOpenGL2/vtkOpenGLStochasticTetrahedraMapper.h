@@ -48,6 +48,35 @@ public:
   void ReleaseGraphicsResources(vtkWindow* window) override;
   bool GetEnsembleImage(vtkImageData* image) override;
 
+  ///@{
+  /**
+   * Benchmark aid, off by default: draws the same proxy geometry (the same
+   * vertex shader, draw calls, depth test and repetitions) with a trivial
+   * fragment shader (a constant colour at gl_FragCoord's depth), so a frame
+   * costs what rasterizing the cells alone costs: the lower bound a
+   * repetition can reach. The image is meaningless while it is on.
+   */
+  vtkSetMacro(RasterLimitMode, bool);
+  vtkGetMacro(RasterLimitMode, bool);
+  vtkBooleanMacro(RasterLimitMode, bool);
+  ///@}
+
+  /**
+   * Bytes of GPU memory this mapper holds, computed from the sizes it
+   * allocated: every input's cell buffers (vertices, indices, the cell
+   * texture) and transfer-function tables, and the ensemble buffers (opaque
+   * depth, particle colour and depth, float sum) of the last viewport.
+   * Shader programs and driver overhead are not counted. 0 before a render.
+   */
+  vtkIdType GetGPUMemoryInBytes();
+
+  /**
+   * Bytes of host memory the mapper keeps between renders: every input's
+   * cached tetrahedral mesh (points, cell ids, scalars), its tables and its
+   * per-cell visibility mask. 0 before a render.
+   */
+  vtkIdType GetHostMemoryInBytes();
+
 protected:
   vtkOpenGLStochasticTetrahedraMapper();
   ~vtkOpenGLStochasticTetrahedraMapper() override;
@@ -71,6 +100,8 @@ private:
 
   /// The shader variant for this mapper's settings and camera.
   vtkShaderProgram* ReadyProgram(vtkOpenGLRenderWindow* window, vtkCamera* camera);
+
+  bool RasterLimitMode = false;
 
   struct Internals;
   std::unique_ptr<Internals> Internal;

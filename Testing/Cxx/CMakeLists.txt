@@ -32,6 +32,7 @@ set(TestStochasticInterpenetrating_ARGS "${_scenes}/bluntfin-post.json" 200 16)
 set(spt_api_tests
   TestStochasticMapperAPI.cxx,NO_VALID,NO_OUTPUT
   TestStochasticMapperBehaviour.cxx,NO_VALID,NO_OUTPUT
+  TestStochasticMapperSpecialization.cxx,NO_VALID,NO_OUTPUT
   TestStochasticMultiVolumeAPI.cxx,NO_VALID,NO_OUTPUT)
 
 vtk_add_test_cxx(sptRenderingCxxTests spt_tests ${spt_image_tests} ${spt_api_tests})

@@ -3,7 +3,7 @@
 // accumulates while nothing changes and restarts when the camera moves, up to
 // MaximumRepetitionCount, two viewports of one window render what one would,
 // and ReleaseGraphicsResources leaves the mapper ready to render again.
-#include "sptTestSupport.h"
+#include "sptMapperView.h"
 
 #include "sptImageMetrics.h"
 
@@ -27,50 +27,13 @@ spt::test::Expectations Expect;
 
 vtkSmartPointer<vtkRenderer> Scene(vtkUnstructuredGrid* grid, vtkStochasticTetrahedraMapper* mapper)
 {
-  // The same scene as the harness's first test, with the stochastic mapper.
-  vtkSmartPointer<vtkRenderer> renderer = spt::test::NewProjectedTetrahedraScene(grid, "density");
-  vtkVolumeCollection* volumes = renderer->GetVolumes();
-  volumes->InitTraversal();
-  vtkVolume* volume = volumes->GetNextVolume();
-  mapper->SetInputData(grid);
-  volume->SetMapper(mapper);
-  return renderer;
+  return spt::test::NewStochasticScene(grid, mapper);
 }
-
-/// A stochastic mapper showing grid in its own 64 x 64 window.
-struct View
-{
-  vtkSmartPointer<vtkStochasticTetrahedraMapper> Mapper =
-    vtkSmartPointer<vtkStochasticTetrahedraMapper>::Take(vtkStochasticTetrahedraMapper::New());
-  vtkSmartPointer<vtkRenderWindow> Window = spt::test::NewRenderWindow();
-  vtkSmartPointer<vtkRenderer> Renderer;
-
-  View(vtkUnstructuredGrid* grid, int repetitions, unsigned int seed = 0)
-  {
-    this->Mapper->SetRepetitionCount(repetitions);
-    this->Mapper->SetSeed(seed);
-    this->Window->SetSize(64, 64);
-    this->Renderer = Scene(grid, this->Mapper);
-    this->Window->AddRenderer(this->Renderer);
-  }
-
-  vtkVolumeProperty* Property()
-  {
-    vtkVolumeCollection* volumes = this->Renderer->GetVolumes();
-    volumes->InitTraversal();
-    return volumes->GetNextVolume()->GetProperty();
-  }
-};
+using View = spt::test::MapperView;
 
 std::vector<float> Ensemble(vtkStochasticTetrahedraMapper* mapper)
 {
-  vtkNew<vtkImageData> image;
-  if (!mapper->GetEnsembleImage(image))
-  {
-    return {};
-  }
-  auto* rgba = vtkFloatArray::SafeDownCast(image->GetPointData()->GetScalars());
-  return std::vector<float>(rgba->GetPointer(0), rgba->GetPointer(0) + rgba->GetNumberOfValues());
+  return spt::test::EnsembleOf(mapper);
 }
 
 std::vector<float> RenderOnce(vtkUnstructuredGrid* grid, unsigned int seed)

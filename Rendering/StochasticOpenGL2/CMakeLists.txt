@@ -37,9 +37,11 @@ vtk_module_add_module(SPT::RenderingStochasticOpenGL2
     sptCellBuffers.cxx
     sptEnsembleBuffers.cxx
     sptGPUVolume.cxx
+    sptShaderVariant.cxx
   PRIVATE_HEADERS
     ${factory_header}
     ${shader_headers}
     sptCellBuffers.h
     sptEnsembleBuffers.h
-    sptGPUVolume.h)
+    sptGPUVolume.h
+    sptShaderVariant.h)

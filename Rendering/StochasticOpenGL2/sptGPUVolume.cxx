@@ -239,8 +239,9 @@ bool GPUVolume::TakeChanged()
 }
 
 //------------------------------------------------------------------------------
-void GPUVolume::Draw(vtkOpenGLState* state, vtkShaderProgram* program, vtkMatrix4x4* worldToEye,
-  vtkMatrix4x4* modelToWorld, int cellOffset)
+void GPUVolume::Draw(vtkOpenGLState* state, vtkShaderProgram* program,
+  const ShaderVariant& variant, vtkMatrix4x4* worldToEye, vtkMatrix4x4* modelToWorld,
+  int cellOffset)
 {
   if (this->Cells.GetNumberOfCells() == 0)
   {
@@ -258,8 +259,14 @@ void GPUVolume::Draw(vtkOpenGLState* state, vtkShaderProgram* program, vtkMatrix
   program->SetUniformf(
     "tableSpan", static_cast<float>(this->Table.ScalarMax - this->Table.ScalarMin));
   program->SetUniformi("tableSize", this->Table.Size);
-  program->SetUniformf("switchWidth", static_cast<float>(LimitSwitchWidth(this->Table)));
-  program->SetUniformi("cellOffset", cellOffset);
+  if (!variant.CellScalars)
+  {
+    program->SetUniformf("switchWidth", static_cast<float>(LimitSwitchWidth(this->Table)));
+  }
+  if (variant.MultiVolume)
+  {
+    program->SetUniformi("cellOffset", cellOffset);
+  }
   program->SetUniformi("cells", this->Cells.Bind(program));
   this->ExtinctionTexture->Activate();
   program->SetUniformi("extinctionTable", this->ExtinctionTexture->GetTextureUnit());

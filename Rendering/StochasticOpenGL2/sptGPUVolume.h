@@ -17,6 +17,7 @@
 #define sptGPUVolume_h
 
 #include "sptCellBuffers.h"
+#include "sptShaderVariant.h"
 #include "sptTetrahedralMesh.h"
 #include "sptTransferFunctionTable.h"
 
@@ -72,10 +73,14 @@ public:
    * Sets this volume's uniforms and draws its cells into the bound buffer.
    * worldToEye: the camera's view matrix; modelToWorld: the volume's matrix;
    * cellOffset: this volume's first cell number for the random numbers, so
-   * that no two volumes share a stream.
+   * that no two volumes share a stream (set only in the variant for several
+   * volumes, as the ds-limit width is only in the point-scalar one).
    */
-  void Draw(vtkOpenGLState* state, vtkShaderProgram* program, vtkMatrix4x4* worldToEye,
-    vtkMatrix4x4* modelToWorld, int cellOffset);
+  void Draw(vtkOpenGLState* state, vtkShaderProgram* program, const ShaderVariant& variant,
+    vtkMatrix4x4* worldToEye, vtkMatrix4x4* modelToWorld, int cellOffset);
+
+  /// One scalar per cell (the cell-scalar shader variant applies).
+  bool HasCellScalars() const { return this->Mesh.CellScalars; }
 
   vtkIdType GetNumberOfDrawnCells() const { return this->Cells.GetNumberOfCells(); }
   const std::string& GetSelectionKey() const { return this->SelectionKey; }

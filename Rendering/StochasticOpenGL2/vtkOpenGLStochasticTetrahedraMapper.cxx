@@ -2,6 +2,7 @@
 
 #include "sptEnsembleBuffers.h"
 #include "sptGPUVolume.h"
+#include "sptShaderVariant.h"
 
 #include "vtkAbstractArray.h"
 #include "vtkCamera.h"
@@ -107,6 +108,7 @@ struct vtkOpenGLStochasticTetrahedraMapper::Internals
   vtkOpenGLRenderWindow* Window = nullptr;
   double SecondsPerRepetition = 0.0;
   bool WarnedPlainVolume = false;
+  spt::ShaderVariant Variant; // of the last program readied
 
   /// An input that is drawn this frame.
   struct DrawnInput
@@ -310,11 +312,24 @@ void vtkOpenGLStochasticTetrahedraMapper::Render(vtkRenderer* renderer, vtkVolum
     return;
   }
 
-  // Restart the ensemble when anything it depends on changed.
+  // The shader variant: only what this scene uses (sptShaderVariant.h).
   vtkCamera* camera = renderer->GetActiveCamera();
+  spt::ShaderVariant variant;
+  variant.DepthMode = this->DepthMode;
+  variant.ParallelProjection = camera->GetParallelProjection() != 0;
+  variant.OpaqueDepth = spt::HasOpaqueGeometry(renderer);
+  variant.CellScalars = true;
+  for (const Internals::DrawnInput& input : internal.Inputs)
+  {
+    // One program draws every volume: the cell variant only when all are.
+    variant.CellScalars = variant.CellScalars && internal.Volume(input.Port).HasCellScalars();
+  }
+  variant.MultiVolume = internal.Inputs.size() > 1;
+  variant.RasterLimit = this->RasterLimitMode;
+
+  // Restart the ensemble when anything it depends on changed.
   EnsembleKey key;
-  key.Settings = std::to_string(this->DepthMode) + "/" + std::to_string(this->Seed) + "/" +
-    std::to_string(this->RasterLimitMode);
+  key.Settings = variant.Defines() + "/" + std::to_string(this->Seed);
   key.Times = { camera->GetMTime() };
   for (const Internals::DrawnInput& input : internal.Inputs)
   {
@@ -361,12 +376,15 @@ void vtkOpenGLStochasticTetrahedraMapper::Render(vtkRenderer* renderer, vtkVolum
   vtkOpenGLState::ScopedglEnableDisable savedBlending(state, GL_BLEND);
   vtkOpenGLState::ScopedglEnableDisable savedCulling(state, GL_CULL_FACE);
 
-  // 3. The opaque scene's depth, under this viewport.
-  internal.Ensemble.CaptureOpaqueDepth(x, y);
+  // 3. The opaque scene's depth, under this viewport, if it has any.
+  if (variant.OpaqueDepth)
+  {
+    internal.Ensemble.CaptureOpaqueDepth(x, y);
+  }
 
   if (repetitions > 0 && this->NumberOfDrawnCells > 0)
   {
-    vtkShaderProgram* program = this->ReadyProgram(window, camera);
+    vtkShaderProgram* program = this->ReadyProgram(window, variant);
     if (!program)
     {
       vtkErrorMacro("The stochastic tetrahedra shader did not compile; nothing is drawn.");
@@ -378,9 +396,12 @@ void vtkOpenGLStochasticTetrahedraMapper::Render(vtkRenderer* renderer, vtkVolum
       camera->GetProjectionTransformMatrix(renderer->GetTiledAspectRatio(), -1.0, 1.0));
     vtkMatrix4x4::Invert(eyeToClip, clipToEye);
     UploadMatrix(program, "eyeToClip", eyeToClip);
-    UploadMatrix(program, "clipToEye", clipToEye);
-    const float size[2] = { float(width), float(height) };
-    program->SetUniform2f("viewportSize", size);
+    if (variant.OpaqueDepth)
+    {
+      UploadMatrix(program, "clipToEye", clipToEye);
+      const float size[2] = { float(width), float(height) };
+      program->SetUniform2f("viewportSize", size);
+    }
     program->SetUniformf("nearDistance", static_cast<float>(camera->GetClippingRange()[0]));
     program->SetUniformi("seed", static_cast<int>(this->Seed));
     vtkMatrix4x4* worldToEye = camera->GetViewTransformMatrix();
@@ -394,16 +415,24 @@ void vtkOpenGLStochasticTetrahedraMapper::Render(vtkRenderer* renderer, vtkVolum
       internal.Ensemble.BeginRepetition();
       window->GetShaderCache()->ReadyShaderProgram(program);
       program->SetUniformi("repetition", this->AccumulatedRepetitionCount + r);
-      internal.Ensemble.GetOpaqueDepth()->Activate();
-      program->SetUniformi("opaqueDepth", internal.Ensemble.GetOpaqueDepth()->GetTextureUnit());
+      vtkTextureObject* opaqueDepth =
+        variant.OpaqueDepth ? internal.Ensemble.GetOpaqueDepth() : nullptr;
+      if (opaqueDepth)
+      {
+        opaqueDepth->Activate();
+        program->SetUniformi("opaqueDepth", opaqueDepth->GetTextureUnit());
+      }
       int cellOffset = 0; // no two volumes share random numbers
       for (const Internals::DrawnInput& input : internal.Inputs)
       {
         spt::GPUVolume& gpu = internal.Volume(input.Port);
-        gpu.Draw(state, program, worldToEye, input.Volume->GetMatrix(), cellOffset);
+        gpu.Draw(state, program, variant, worldToEye, input.Volume->GetMatrix(), cellOffset);
         cellOffset += static_cast<int>(gpu.GetNumberOfDrawnCells());
       }
-      internal.Ensemble.GetOpaqueDepth()->Deactivate();
+      if (opaqueDepth)
+      {
+        opaqueDepth->Deactivate();
+      }
       internal.Ensemble.EndRepetition();
     }
     // Wait for the GPU so the time per repetition is real: it budgets the
@@ -420,21 +449,18 @@ void vtkOpenGLStochasticTetrahedraMapper::Render(vtkRenderer* renderer, vtkVolum
 
 //------------------------------------------------------------------------------
 vtkShaderProgram* vtkOpenGLStochasticTetrahedraMapper::ReadyProgram(
-  vtkOpenGLRenderWindow* window, vtkCamera* camera)
+  vtkOpenGLRenderWindow* window, const spt::ShaderVariant& variant)
 {
-  // Only the variant this scene needs is compiled (depth mode, projection).
-  std::string defines = "#define SPT_DEPTH_MODE " + std::to_string(this->DepthMode) + "\n";
-  if (camera->GetParallelProjection())
-  {
-    defines += "#define SPT_PARALLEL_PROJECTION\n";
-  }
+  // Only the variant this scene needs is compiled; the shader cache keeps
+  // one program per variant.
+  this->Internal->Variant = variant;
   // The benchmark's raster limit: the same vertex stage, no fragment work.
-  std::string fragment = this->RasterLimitMode ? sptRasterLimitFS : sptStochasticTetrahedraFS;
+  std::string fragment = variant.RasterLimit ? sptRasterLimitFS : sptStochasticTetrahedraFS;
   const std::string marker = "//SPT::Defines";
   const std::size_t at = fragment.find(marker);
   if (at != std::string::npos)
   {
-    fragment.replace(at, marker.size(), defines);
+    fragment.replace(at, marker.size(), variant.Defines());
   }
   return window->GetShaderCache()->ReadyShaderProgram(
     sptStochasticTetrahedraVS, fragment.c_str(), "");
@@ -470,6 +496,12 @@ void vtkOpenGLStochasticTetrahedraMapper::ReleaseGraphicsResources(vtkWindow* wi
 }
 
 //------------------------------------------------------------------------------
+std::string vtkOpenGLStochasticTetrahedraMapper::GetShaderDefines()
+{
+  return this->Internal->Variant.Defines();
+}
+
+//------------------------------------------------------------------------------
 vtkIdType vtkOpenGLStochasticTetrahedraMapper::GetGPUMemoryInBytes()
 {
   std::size_t bytes = this->Internal->Ensemble.GetGPUBytes();
@@ -496,6 +528,7 @@ void vtkOpenGLStochasticTetrahedraMapper::PrintSelf(ostream& os, vtkIndent inden
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "RasterLimitMode: " << (this->RasterLimitMode ? "On" : "Off") << "\n";
+  os << indent << "ShaderDefines (last render): " << this->GetShaderDefines() << "\n";
   os << indent << "GPUMemoryInBytes: " << this->GetGPUMemoryInBytes() << "\n";
   os << indent << "HostMemoryInBytes: " << this->GetHostMemoryInBytes() << "\n";
   for (int port = 0; port < MaximumNumberOfInputs; ++port)

@@ -27,6 +27,7 @@
 #include "vtkStochasticTetrahedraMapper.h"
 
 #include <memory> // For the internals
+#include <string> // For GetShaderDefines
 
 class vtkCamera;
 class vtkOpenGLRenderWindow;
@@ -34,6 +35,7 @@ class vtkShaderProgram;
 namespace spt
 {
 struct ScalarSelection;
+struct ShaderVariant;
 }
 
 class SPTRENDERINGSTOCHASTICOPENGL2_EXPORT vtkOpenGLStochasticTetrahedraMapper
@@ -77,6 +79,17 @@ public:
    */
   vtkIdType GetHostMemoryInBytes();
 
+  /**
+   * The #define lines of the shader variant the last render compiled (or
+   * found compiled): SPT_DEPTH_MODE, and SPT_PARALLEL_PROJECTION,
+   * SPT_OPAQUE_DEPTH (the renderer has visible opaque geometry besides
+   * volumes), SPT_CELL_SCALARS (every drawn input has cell scalars),
+   * SPT_MULTI_VOLUME (several inputs drawn), SPT_RASTER_LIMIT where they
+   * apply. Each feature costs only the scenes that use it; this tells a test
+   * or a user which one ran.
+   */
+  std::string GetShaderDefines();
+
 protected:
   vtkOpenGLStochasticTetrahedraMapper();
   ~vtkOpenGLStochasticTetrahedraMapper() override;
@@ -98,8 +111,8 @@ private:
   /// Tables and cells of the prepared inputs on the GPU (cached); false when none is left.
   bool UploadVolumes(vtkOpenGLRenderWindow* window);
 
-  /// The shader variant for this mapper's settings and camera.
-  vtkShaderProgram* ReadyProgram(vtkOpenGLRenderWindow* window, vtkCamera* camera);
+  /// The program of variant (compiled once per variant by the shader cache).
+  vtkShaderProgram* ReadyProgram(vtkOpenGLRenderWindow* window, const spt::ShaderVariant& variant);
 
   bool RasterLimitMode = false;
 

@@ -1,12 +1,28 @@
 // What the mapper leaves out of a scene that does not need it, and what it
-// tells a benchmark: the GPU and host memory it holds (more for a larger
-// mesh), and the raster-limit mode (the same geometry with a trivial fragment
-// shader: constant colour wherever a cell covers the pixel).
+// tells a benchmark.
+// - Shader variants: the opaque-depth test only with visible opaque geometry,
+//   the cell-scalar path for cell data, the per-volume offset only for several
+//   volumes; each switches with the scene and none changes the image (an
+//   opaque actor that covers nothing, cell data against the same cells as
+//   point data).
+// - The GPU and host memory it holds (more for a larger mesh), and the
+//   raster-limit mode (the same geometry with a trivial fragment shader:
+//   constant colour wherever a cell covers the pixel).
 #include "sptMapperView.h"
 
+#include "sptImageMetrics.h"
+
+#include "vtkActor.h"
+#include "vtkCubeSource.h"
 #include "vtkExtractCells.h"
 #include "vtkIdList.h"
 #include "vtkOpenGLStochasticTetrahedraMapper.h"
+#include "vtkPointDataToCellData.h"
+#include "vtkPolyDataMapper.h"
+#include "vtkShrinkFilter.h"
+#include "vtkStochasticMultiVolume.h"
+
+#include "vtkDoubleArray.h"
 
 #include <cmath>
 #include <sstream>
@@ -18,6 +34,159 @@ spt::test::Expectations Expect;
 vtkOpenGLStochasticTetrahedraMapper* OpenGL(vtkStochasticTetrahedraMapper* mapper)
 {
   return vtkOpenGLStochasticTetrahedraMapper::SafeDownCast(mapper);
+}
+
+bool Has(vtkStochasticTetrahedraMapper* mapper, const char* define)
+{
+  auto* gl = vtkOpenGLStochasticTetrahedraMapper::SafeDownCast(mapper);
+  return gl && gl->GetShaderDefines().find(define) != std::string::npos;
+}
+
+double ColorRMSE(const std::vector<float>& a, const std::vector<float>& b)
+{
+  if (a.empty() || a.size() != b.size())
+  {
+    return 1e30;
+  }
+  return spt::CompareImages(a.data(), b.data(), static_cast<vtkIdType>(a.size() / 4)).ColorRMSE();
+}
+
+/// An opaque cube of the given edge centred at centre.
+vtkSmartPointer<vtkActor> Cube(const double centre[3], double edge)
+{
+  vtkNew<vtkCubeSource> cube;
+  cube->SetCenter(centre[0], centre[1], centre[2]);
+  cube->SetXLength(edge);
+  cube->SetYLength(edge);
+  cube->SetZLength(edge);
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputConnection(cube->GetOutputPort());
+  auto actor = vtkSmartPointer<vtkActor>::New();
+  actor->SetMapper(mapper);
+  return actor;
+}
+
+void TestOpaqueDepthVariant(vtkUnstructuredGrid* grid)
+{
+  spt::test::MapperView view(grid, 8, 3);
+  view.Mapper->ProgressiveRefinementOff();
+  view.Window->Render();
+  const std::vector<float> without = spt::test::EnsembleOf(view.Mapper);
+  Expect(!Has(view.Mapper, "SPT_OPAQUE_DEPTH") && Has(view.Mapper, "SPT_DEPTH_MODE 0"),
+    "no opaque-depth variant for volumes alone");
+  // A cube far behind the far plane: opaque geometry that covers nothing.
+  vtkCamera* camera = view.Renderer->GetActiveCamera();
+  double behind[3];
+  for (int i = 0; i < 3; ++i)
+  {
+    behind[i] = camera->GetFocalPoint()[i] +
+      10.0 * (camera->GetFocalPoint()[i] - camera->GetPosition()[i]);
+  }
+  vtkSmartPointer<vtkActor> far = Cube(behind, 0.1 * grid->GetLength());
+  view.Renderer->AddActor(far);
+  view.Window->Render();
+  Expect(Has(view.Mapper, "SPT_OPAQUE_DEPTH"), "the opaque-depth variant once an actor is added");
+  const double rmse = ColorRMSE(spt::test::EnsembleOf(view.Mapper), without);
+  std::cout << "opaque-depth variant, nothing covered: colour RMSE against without " << rmse
+            << "\n";
+  Expect(rmse < 1e-6, "the same image with and without the opaque-depth variant (RMSE < 1e-6)");
+  far->VisibilityOff();
+  view.Window->Render();
+  Expect(!Has(view.Mapper, "SPT_OPAQUE_DEPTH"), "no opaque-depth variant once it is hidden");
+  // A cube in the middle of the volume is seen: the variant follows it.
+  far->VisibilityOn();
+  view.Window->Render();
+  const std::vector<float> farImage = spt::test::EnsembleOf(view.Mapper);
+  view.Renderer->RemoveActor(far);
+  view.Renderer->AddActor(Cube(grid->GetCenter(), 0.3 * grid->GetLength()));
+  view.Window->Render();
+  Expect(Has(view.Mapper, "SPT_OPAQUE_DEPTH") &&
+      ColorRMSE(spt::test::EnsembleOf(view.Mapper), farImage) > 1e-3,
+    "a cube inside the volume to cut it");
+}
+
+void TestCellScalarVariant(vtkUnstructuredGrid* grid)
+{
+  // spx's density per cell, and the same cells with their own points
+  // carrying their cell's value: the same field, as point data.
+  vtkNew<vtkPointDataToCellData> toCells;
+  toCells->SetInputData(grid);
+  toCells->Update();
+  auto cellGrid = vtkSmartPointer<vtkUnstructuredGrid>::New();
+  cellGrid->ShallowCopy(toCells->GetOutput());
+  cellGrid->GetPointData()->Initialize();
+  cellGrid->GetCellData()->SetActiveScalars("density");
+  vtkNew<vtkShrinkFilter> explode; // one set of points per cell, cells in order
+  explode->SetShrinkFactor(1.0);
+  explode->SetInputData(cellGrid);
+  explode->Update();
+  auto pointGrid = vtkSmartPointer<vtkUnstructuredGrid>::New();
+  pointGrid->DeepCopy(explode->GetOutput());
+  vtkDataArray* cellDensity = pointGrid->GetCellData()->GetArray("density");
+  vtkNew<vtkDoubleArray> pointDensity;
+  pointDensity->SetName("density");
+  pointDensity->SetNumberOfTuples(pointGrid->GetNumberOfPoints());
+  // (A degenerate cell leaves a point unused: give it a value in range.)
+  pointDensity->Fill(cellDensity->GetRange()[0]);
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType c = 0; c < pointGrid->GetNumberOfCells(); ++c)
+  {
+    pointGrid->GetCellPoints(c, ids);
+    for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
+    {
+      pointDensity->SetValue(ids->GetId(k), cellDensity->GetTuple1(c));
+    }
+  }
+  pointGrid->GetCellData()->Initialize();
+  pointGrid->GetPointData()->Initialize();
+  pointGrid->GetPointData()->SetScalars(pointDensity);
+
+  // Same seed: the same cells draw the same random numbers, so the images
+  // differ only where the point path's rounding moves a particle: its
+  // interpolated scalar is constant only up to float error, so ds is not
+  // exactly 0 and, above the limit's switch width (1e-3 of a table entry),
+  // takes the difference quotient. Another seed gives the noise level. (At
+  // LR = 256 the cell variant is the closer to the reference: see
+  // TestStochasticMapperBehaviour, "cell data".)
+  std::vector<float> images[3];
+  for (int g = 0; g < 3; ++g)
+  {
+    spt::test::MapperView view(
+      g == 1 ? pointGrid.GetPointer() : cellGrid.GetPointer(), 8, g < 2 ? 4 : 5);
+    view.Window->Render();
+    images[g] = spt::test::EnsembleOf(view.Mapper);
+    Expect(Has(view.Mapper, "SPT_CELL_SCALARS") == (g != 1),
+      g == 1 ? "the point variant for point scalars" : "the cell variant for cell scalars");
+  }
+  const double rmse = ColorRMSE(images[0], images[1]), noise = ColorRMSE(images[0], images[2]);
+  std::cout << "cell variant: colour RMSE against the same cells as point data " << rmse
+            << ", against another seed " << noise << " (LR = 8)\n";
+  Expect(rmse < 0.2 * noise,
+    "the cell variant to render the point variant's image (RMSE < 1/5 of the noise)");
+}
+
+void TestMultiVolumeVariant(vtkUnstructuredGrid* grid)
+{
+  spt::test::MapperView view(grid, 2);
+  view.Window->Render();
+  Expect(!Has(view.Mapper, "SPT_MULTI_VOLUME"), "the one-volume variant for one volume");
+  // The same mapper, two ports, through a vtkStochasticMultiVolume.
+  vtkVolume* volume = view.Volume();
+  vtkNew<vtkVolume> second;
+  second->SetProperty(volume->GetProperty());
+  second->SetPosition(0.2 * grid->GetLength(), 0.0, 0.0);
+  vtkNew<vtkStochasticMultiVolume> both;
+  both->SetMapper(view.Mapper);
+  both->SetVolume(volume, 0);
+  both->SetVolume(second, 1);
+  view.Mapper->SetInputDataObject(1, grid);
+  view.Renderer->RemoveVolume(volume);
+  view.Renderer->AddVolume(both);
+  view.Window->Render();
+  Expect(Has(view.Mapper, "SPT_MULTI_VOLUME"), "the several-volume variant for two ports");
+  view.Mapper->RemoveAllInputConnections(1);
+  view.Window->Render();
+  Expect(!Has(view.Mapper, "SPT_MULTI_VOLUME"), "the one-volume variant once port 1 is gone");
 }
 
 /// The first half of grid's cells.
@@ -107,6 +276,9 @@ int TestStochasticMapperSpecialization(int argc, char* argv[])
   {
     return EXIT_FAILURE;
   }
+  TestOpaqueDepthVariant(grid);
+  TestCellScalarVariant(grid);
+  TestMultiVolumeVariant(grid);
   TestMemory(grid);
   TestRasterLimit(grid);
   return Expect.Failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;

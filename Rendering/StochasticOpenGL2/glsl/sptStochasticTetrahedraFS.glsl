@@ -7,22 +7,35 @@
 // and lies at the depth selected by SPT_DEPTH_MODE. The functions mirror
 // Module/sptOpticalModel.h, sptRandom.h and sptTransferFunctionTable.cxx
 // line for line, with the same names.
+//
+// Variants (sptShaderVariant.h), so a scene pays only for what it uses:
+// SPT_DEPTH_MODE, SPT_PARALLEL_PROJECTION; SPT_OPAQUE_DEPTH when the renderer
+// has opaque geometry (else nothing can end a segment before its exit face);
+// SPT_CELL_SCALARS when the scalar is constant per cell (ds = 0: no
+// interpolation, no table inversion); SPT_MULTI_VOLUME when several volumes
+// share the repetition (each numbers its cells from cellOffset).
 //SPT::Defines
 
 uniform samplerBuffer cells;        // 4 texels per cell: vertex xyz (model, shifted), scalar
+#ifdef SPT_OPAQUE_DEPTH
 uniform sampler2D opaqueDepth;      // the scene's depth under this viewport
+uniform mat4 clipToEye;
+uniform vec2 viewportSize;
+#endif
 uniform sampler1D extinctionTable;  // per entry: S(s) - S(min), sigma(s)
 uniform sampler1D colorTable;       // per entry: r, g, b
 uniform mat4 modelToEye;
 uniform mat4 eyeToClip;
-uniform mat4 clipToEye;
-uniform vec2 viewportSize;
 uniform float nearDistance;
 uniform float tableMin;
 uniform float tableSpan;
 uniform int tableSize;
+#ifndef SPT_CELL_SCALARS
 uniform float switchWidth;
+#endif
+#ifdef SPT_MULTI_VOLUME
 uniform int cellOffset;             // this volume's first cell number in the random numbers
+#endif
 uniform int repetition;
 uniform int seed;
 
@@ -176,7 +189,7 @@ void main()
     vec4 texel = texelFetch(cells, 4 * cell + k);
     vec4 eye = modelToEye * vec4(texel.xyz, 1.0);
     p[k] = eye.xyz / eye.w;
-    s[k] = texel.w;
+    s[k] = texel.w; // the same four times for cell scalars
   }
 
 #ifdef SPT_PARALLEL_PROJECTION
@@ -219,8 +232,9 @@ void main()
     }
   }
 
-  // The opaque scene ends the segment.
   vec2 pixel = gl_FragCoord.xy;
+#ifdef SPT_OPAQUE_DEPTH
+  // The opaque scene ends the segment.
   float depth = texelFetch(opaqueDepth, ivec2(pixel), 0).r;
   vec4 opaqueEye = clipToEye * vec4(2.0 * pixel / viewportSize - 1.0, 2.0 * depth - 1.0, 1.0);
   float opaqueZ = opaqueEye.z / opaqueEye.w;
@@ -228,6 +242,7 @@ void main()
   tOut = min(tOut, -opaqueZ);
 #else
   tOut = min(tOut, opaqueZ / direction.z);
+#endif
 #endif
   if (!(tOut > tIn))
   {
@@ -242,19 +257,36 @@ void main()
     discard;
   }
 
+  float len = tOut - tIn;
+#ifdef SPT_MULTI_VOLUME
+  uint randomCell = uint(cell + cellOffset);
+#else
+  uint randomCell = uint(cell);
+#endif
+  float u = fragmentUniform(uint(pixel.x), uint(pixel.y), randomCell, uint(repetition), uint(seed));
+  float tauStar = exponentialSample(u);
+
+#ifdef SPT_CELL_SCALARS
+  // One scalar per cell: ds = 0, so tau_seg and the particle take the
+  // limits of segmentOpticalDepth and of the inversion (SPT-MODEL section 3).
+  float sParticle = s[0];
+  float tauSegment = len * tableExtinction(sParticle);
+  if (!(tauStar < tauSegment))
+  {
+    discard;
+  }
+  float w = clamp(tauStar / tauSegment, 0.0, 1.0);
+#else
   vec4 weightIn = weightAtOrigin + tIn * weightRate;
   vec4 weightOut = weightAtOrigin + tOut * weightRate;
   float sFront = dot(weightIn, vec4(s[0], s[1], s[2], s[3]));
   float sBack = dot(weightOut, vec4(s[0], s[1], s[2], s[3]));
-  float len = tOut - tIn;
 
   float cumulativeFront = tableCumulative(sFront);
   float cumulativeBack = tableCumulative(sBack);
   float sigmaMiddle = tableExtinction(0.5 * (sFront + sBack));
   float tauSegment = segmentOpticalDepth(
     len, sFront, sBack, cumulativeFront, cumulativeBack, sigmaMiddle, switchWidth);
-  float u = fragmentUniform(uint(pixel.x), uint(pixel.y), uint(cell + cellOffset), uint(repetition), uint(seed));
-  float tauStar = exponentialSample(u);
   if (!(tauStar < tauSegment))
   {
     discard;
@@ -275,6 +307,7 @@ void main()
   }
   w = clamp(w, 0.0, 1.0);
   float sParticle = mix(sFront, sBack, w);
+#endif
 
   // The depth it is written at: there (Exact), or at a fixed point of the
   // segment as the original SPT does (Front, Middle, Back).

@@ -1,0 +1,56 @@
+#include "sptShaderVariant.h"
+
+#include "vtkProp.h"
+#include "vtkPropCollection.h"
+#include "vtkRenderer.h"
+#include "vtkVolume.h"
+
+namespace spt
+{
+//------------------------------------------------------------------------------
+std::string ShaderVariant::Defines() const
+{
+  std::string defines = "#define SPT_DEPTH_MODE " + std::to_string(this->DepthMode) + "\n";
+  if (this->ParallelProjection)
+  {
+    defines += "#define SPT_PARALLEL_PROJECTION\n";
+  }
+  if (this->OpaqueDepth)
+  {
+    defines += "#define SPT_OPAQUE_DEPTH\n";
+  }
+  if (this->CellScalars)
+  {
+    defines += "#define SPT_CELL_SCALARS\n";
+  }
+  if (this->MultiVolume)
+  {
+    defines += "#define SPT_MULTI_VOLUME\n";
+  }
+  if (this->RasterLimit)
+  {
+    defines += "#define SPT_RASTER_LIMIT\n";
+  }
+  return defines;
+}
+
+//------------------------------------------------------------------------------
+bool HasOpaqueGeometry(vtkRenderer* renderer)
+{
+  if (renderer->GetPreserveDepthBuffer() || !renderer->GetErase())
+  {
+    return true; // depth we did not see drawn
+  }
+  vtkPropCollection* props = renderer->GetViewProps();
+  vtkCollectionSimpleIterator it;
+  props->InitTraversal(it);
+  while (vtkProp* prop = props->GetNextProp(it))
+  {
+    if (prop->GetVisibility() && !vtkVolume::SafeDownCast(prop) && prop->HasOpaqueGeometry())
+    {
+      return true;
+    }
+  }
+  return false;
+}
+}

@@ -1,0 +1,47 @@
+/**
+ * @file sptShaderVariant.h
+ * @brief Which features of the stochastic tetrahedra shader a scene needs,
+ *        and the #defines that compile only those.
+ *
+ * The mapper compiles one variant of sptStochasticTetrahedraFS.glsl per
+ * combination in use, so a scene pays for no uniform, texture or branch it
+ * does not need (issue 6): the depth rule and the projection; the opaque
+ * scene's depth only when the renderer has opaque geometry; the per-vertex
+ * interpolation and table inversion only for point scalars; the per-volume
+ * random-number offset only for several volumes.
+ */
+#ifndef sptShaderVariant_h
+#define sptShaderVariant_h
+
+#include <string>
+
+class vtkRenderer;
+
+namespace spt
+{
+struct ShaderVariant
+{
+  int DepthMode = 0;               ///< vtkStochasticTetrahedraMapper::DepthModes
+  bool ParallelProjection = false; ///< the camera's projection
+  bool OpaqueDepth = true;         ///< segments end at the opaque scene's depth
+  bool CellScalars = false;        ///< every drawn input has one scalar per cell
+  bool MultiVolume = false;        ///< several inputs: each has its own cell numbers
+  bool RasterLimit = false;        ///< the benchmark's trivial fragment shader
+
+  /// The #define lines this variant injects at the shader's //SPT::Defines.
+  std::string Defines() const;
+};
+
+/**
+ * Whether renderer can hold opaque depth that ends a volume's segments when
+ * its volumes are drawn: true when it keeps an earlier layer's depth
+ * (PreserveDepthBuffer) or is not erased, or when any visible view prop other
+ * than a vtkVolume reports opaque geometry (vtkProp::HasOpaqueGeometry, which
+ * VTK's own opaque pass asks every frame anyway). Volumes write no depth,
+ * and translucent geometry is drawn without depth writes, so neither can
+ * end a segment. The check is one pass over the renderer's props.
+ */
+bool HasOpaqueGeometry(vtkRenderer* renderer);
+}
+
+#endif

@@ -186,8 +186,15 @@ void EnsembleBuffers::BindWholly(vtkOpenGLFramebufferObject* framebuffer)
 }
 
 //------------------------------------------------------------------------------
+vtkTextureObject* EnsembleBuffers::Mean()
+{
+  return this->MeanInParticles ? this->ParticleColor.GetPointer() : this->Sum.GetPointer();
+}
+
+//------------------------------------------------------------------------------
 void EnsembleBuffers::ClearSum()
 {
+  this->MeanInParticles = false;
   vtkOpenGLState* state = this->Window->GetState();
   state->PushFramebufferBindings();
   this->BindWholly(this->SumFramebuffer);
@@ -212,9 +219,16 @@ void EnsembleBuffers::BeginRepetition()
 }
 
 //------------------------------------------------------------------------------
-void EnsembleBuffers::EndRepetition()
+void EnsembleBuffers::EndRepetition(bool accumulate)
 {
   vtkOpenGLState* state = this->Window->GetState();
+  this->MeanInParticles = !accumulate;
+  if (!accumulate)
+  {
+    state->PopFramebufferBindings();
+    return;
+  }
+  ++this->AccumulationPasses;
   this->SumFramebuffer->Bind();
   this->SumFramebuffer->ActivateDrawBuffers(1);
   state->vtkglDisable(GL_DEPTH_TEST);
@@ -256,11 +270,12 @@ void EnsembleBuffers::Composite(int x, int y, float inverseCount)
   {
     this->Window->GetShaderCache()->ReadyShaderProgram(this->Over->Program);
   }
-  this->Sum->Activate();
-  this->Over->Program->SetUniformi("ensembleSum", this->Sum->GetTextureUnit());
+  vtkTextureObject* mean = this->Mean();
+  mean->Activate();
+  this->Over->Program->SetUniformi("ensembleSum", mean->GetTextureUnit());
   this->Over->Program->SetUniformf("inverseCount", inverseCount);
   this->Over->Render();
-  this->Sum->Deactivate();
+  mean->Deactivate();
   state->vtkglDepthMask(GL_TRUE);
 }
 
@@ -271,7 +286,7 @@ bool EnsembleBuffers::DownloadMean(vtkImageData* image, float inverseCount)
   {
     return false;
   }
-  vtkPixelBufferObject* pixels = this->Sum->Download();
+  vtkPixelBufferObject* pixels = this->Mean()->Download();
   if (!pixels)
   {
     return false;
@@ -324,5 +339,6 @@ void EnsembleBuffers::ReleaseGraphicsResources(vtkWindow* window)
   this->Over.reset();
   this->Window = nullptr;
   this->Size[0] = this->Size[1] = 0;
+  this->MeanInParticles = false;
 }
 }

@@ -7,6 +7,12 @@
  * Per repetition: BeginRepetition() clears the particle buffer, the caller
  * draws every cell, EndRepetition() adds the particles to the sum (float,
  * never 8-bit). Composite() blends sum / count over the scene.
+ *
+ * When one repetition is the whole image (LR = 1, no progressive
+ * refinement), EndRepetition(false) leaves the particles where they are:
+ * they are the mean (colour, and alpha 1 where a particle won), so the sum
+ * is neither cleared nor accumulated and Composite() and DownloadMean() read
+ * the particle buffer instead.
  */
 #ifndef sptEnsembleBuffers_h
 #define sptEnsembleBuffers_h
@@ -39,7 +45,11 @@ public:
 
   void ClearSum();
   void BeginRepetition();
-  void EndRepetition();
+  /// Adds the particles to the sum, or (accumulate false) keeps them as the mean.
+  void EndRepetition(bool accumulate = true);
+
+  /// Accumulation passes run since construction (a test's evidence of what was skipped).
+  long long GetNumberOfAccumulationPasses() const { return this->AccumulationPasses; }
 
   /// Blends sum * inverseCount over the framebuffer bound before BeginRepetition.
   void Composite(int x, int y, float inverseCount);
@@ -54,8 +64,13 @@ private:
   /// Binds framebuffer for drawing over all of it, clear colour transparent.
   void BindWholly(vtkOpenGLFramebufferObject* framebuffer);
 
+  /// Where the mean is: the sum (over count), or the one repetition's particles.
+  vtkTextureObject* Mean();
+
   vtkOpenGLRenderWindow* Window = nullptr;
   int Size[2] = { 0, 0 };
+  bool MeanInParticles = false;
+  long long AccumulationPasses = 0;
   vtkNew<vtkTextureObject> OpaqueDepth;
   vtkNew<vtkTextureObject> ParticleColor;
   vtkNew<vtkTextureObject> ParticleDepth;

@@ -349,7 +349,6 @@ void vtkOpenGLStochasticTetrahedraMapper::Render(vtkRenderer* renderer, vtkVolum
   if (!keep)
   {
     this->AccumulatedRepetitionCount = 0;
-    internal.Ensemble.ClearSum();
   }
   internal.LastKey = key;
 
@@ -365,7 +364,12 @@ void vtkOpenGLStochasticTetrahedraMapper::Render(vtkRenderer* renderer, vtkVolum
     repetitions = std::min(repetitions,
       this->MaximumRepetitionCount - this->AccumulatedRepetitionCount);
   }
+  // One repetition that nothing will add to is the mean itself: no sum to
+  // clear, no accumulation pass (EnsembleBuffers, "When one repetition...").
+  const bool direct =
+    !this->ProgressiveRefinement && repetitions == 1 && this->NumberOfDrawnCells > 0;
 
+  // The ensemble's passes set these; VTK's state comes back afterwards.
   vtkOpenGLState* state = window->GetState();
   vtkOpenGLState::ScopedglViewport savedViewport(state);
   vtkOpenGLState::ScopedglScissor savedScissor(state);
@@ -375,6 +379,10 @@ void vtkOpenGLStochasticTetrahedraMapper::Render(vtkRenderer* renderer, vtkVolum
   vtkOpenGLState::ScopedglEnableDisable savedDepthTest(state, GL_DEPTH_TEST);
   vtkOpenGLState::ScopedglEnableDisable savedBlending(state, GL_BLEND);
   vtkOpenGLState::ScopedglEnableDisable savedCulling(state, GL_CULL_FACE);
+  if (!keep && !direct)
+  {
+    internal.Ensemble.ClearSum();
+  }
 
   // 3. The opaque scene's depth, under this viewport, if it has any.
   if (variant.OpaqueDepth)
@@ -433,7 +441,7 @@ void vtkOpenGLStochasticTetrahedraMapper::Render(vtkRenderer* renderer, vtkVolum
       {
         opaqueDepth->Deactivate();
       }
-      internal.Ensemble.EndRepetition();
+      internal.Ensemble.EndRepetition(!direct);
     }
     // Wait for the GPU so the time per repetition is real: it budgets the
     // repetitions of interactive renders.
@@ -499,6 +507,12 @@ void vtkOpenGLStochasticTetrahedraMapper::ReleaseGraphicsResources(vtkWindow* wi
 std::string vtkOpenGLStochasticTetrahedraMapper::GetShaderDefines()
 {
   return this->Internal->Variant.Defines();
+}
+
+//------------------------------------------------------------------------------
+vtkIdType vtkOpenGLStochasticTetrahedraMapper::GetNumberOfAccumulationPasses()
+{
+  return static_cast<vtkIdType>(this->Internal->Ensemble.GetNumberOfAccumulationPasses());
 }
 
 //------------------------------------------------------------------------------

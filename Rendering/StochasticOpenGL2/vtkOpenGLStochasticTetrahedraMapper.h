@@ -90,6 +90,13 @@ public:
    */
   std::string GetShaderDefines();
 
+  /**
+   * Passes that added a repetition to the float sum, since construction.
+   * With RepetitionCount 1 and ProgressiveRefinement off the one repetition
+   * is the image, and goes to the composite with no sum and no such pass.
+   */
+  vtkIdType GetNumberOfAccumulationPasses();
+
 protected:
   vtkOpenGLStochasticTetrahedraMapper();
   ~vtkOpenGLStochasticTetrahedraMapper() override;

@@ -5,6 +5,8 @@
 //   volumes; each switches with the scene and none changes the image (an
 //   opaque actor that covers nothing, cell data against the same cells as
 //   point data).
+// - No accumulation pass for LR = 1 without progressive refinement: the same
+//   image (ensemble and window pixels) as through the sum, with no pass run.
 // - The GPU and host memory it holds (more for a larger mesh), and the
 //   raster-limit mode (the same geometry with a trivial fragment shader:
 //   constant colour wherever a cell covers the pixel).
@@ -21,9 +23,12 @@
 #include "vtkPolyDataMapper.h"
 #include "vtkShrinkFilter.h"
 #include "vtkStochasticMultiVolume.h"
+#include "vtkUnsignedCharArray.h"
+#include "vtkWindowToImageFilter.h"
 
 #include "vtkDoubleArray.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -189,6 +194,55 @@ void TestMultiVolumeVariant(vtkUnstructuredGrid* grid)
   Expect(!Has(view.Mapper, "SPT_MULTI_VOLUME"), "the one-volume variant once port 1 is gone");
 }
 
+/// The window's pixels, from its back buffer, as the last render left them.
+std::vector<unsigned char> Pixels(vtkRenderWindow* window)
+{
+  vtkNew<vtkWindowToImageFilter> capture;
+  capture->SetInput(window);
+  capture->ReadFrontBufferOff();
+  capture->ShouldRerenderOff(); // what the last render left
+  capture->Update();
+  auto* pixels =
+    vtkUnsignedCharArray::SafeDownCast(capture->GetOutput()->GetPointData()->GetScalars());
+  return std::vector<unsigned char>(
+    pixels->GetPointer(0), pixels->GetPointer(0) + pixels->GetNumberOfValues());
+}
+
+void TestSingleRepetition(vtkUnstructuredGrid* grid)
+{
+  std::vector<float> ensembles[2];
+  std::vector<unsigned char> pixels[2];
+  vtkIdType passes[2] = { -1, -1 };
+  for (int accumulated = 0; accumulated < 2; ++accumulated)
+  {
+    // Progressive refinement on keeps a sum to add to: the accumulated path.
+    spt::test::MapperView view(grid, 1, 21);
+    view.Mapper->SetProgressiveRefinement(accumulated == 1);
+    view.Window->Render();
+    ensembles[accumulated] = spt::test::EnsembleOf(view.Mapper);
+    pixels[accumulated] = Pixels(view.Window);
+    passes[accumulated] = OpenGL(view.Mapper)->GetNumberOfAccumulationPasses();
+    if (accumulated == 0)
+    {
+      view.Mapper->SetRepetitionCount(2); // two repetitions need the sum again
+      view.Window->Render();
+      Expect(OpenGL(view.Mapper)->GetNumberOfAccumulationPasses() == 2,
+        "two accumulation passes for LR = 2");
+    }
+  }
+  std::cout << "LR = 1: accumulation passes " << passes[0] << " direct, " << passes[1]
+            << " through the sum; ensemble RMSE "
+            << ColorRMSE(ensembles[0], ensembles[1]) << "\n";
+  Expect(passes[0] == 0 && passes[1] == 1,
+    "no accumulation pass for LR = 1 without progressive refinement (one with it)");
+  Expect(!ensembles[0].empty() && ensembles[0] == ensembles[1],
+    "the same ensemble with and without the accumulation pass");
+  const bool lit =
+    std::any_of(pixels[0].begin(), pixels[0].end(), [](unsigned char v) { return v > 0; });
+  Expect(lit && pixels[0] == pixels[1],
+    "the same (non-black) window pixels with and without the accumulation pass");
+}
+
 /// The first half of grid's cells.
 vtkSmartPointer<vtkUnstructuredGrid> HalfOf(vtkUnstructuredGrid* grid)
 {
@@ -279,6 +333,7 @@ int TestStochasticMapperSpecialization(int argc, char* argv[])
   TestOpaqueDepthVariant(grid);
   TestCellScalarVariant(grid);
   TestMultiVolumeVariant(grid);
+  TestSingleRepetition(grid);
   TestMemory(grid);
   TestRasterLimit(grid);
   return Expect.Failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;

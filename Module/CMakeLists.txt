@@ -4,6 +4,7 @@
 vtk_module_add_module(SPT::StochasticModel
   SOURCES
     sptImageMetrics.cxx
+    sptScreenBounds.cxx
     sptTetrahedralMesh.cxx
     sptTransferFunction.cxx
     sptTransferFunctionTable.cxx
@@ -11,6 +12,7 @@ vtk_module_add_module(SPT::StochasticModel
     sptImageMetrics.h
     sptOpticalModel.h
     sptRandom.h
+    sptScreenBounds.h
     sptTetrahedralMesh.h
     sptTransferFunction.h
     sptTransferFunctionTable.h)

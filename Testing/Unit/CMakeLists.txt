@@ -5,6 +5,7 @@ add_executable(sptUnitTests
   TestRayIntegral.cxx
   TestSceneDescription.cxx
   TestSceneParserFuzz.cxx
+  TestScreenBounds.cxx
   TestTransferFunction.cxx)
 target_link_libraries(sptUnitTests
   PRIVATE

@@ -43,5 +43,6 @@ vtk_module_add_module(SPT::RenderingStochasticOpenGL2
     ${shader_headers}
     sptCellBuffers.h
     sptEnsembleBuffers.h
+    sptEnsembleKey.h
     sptGPUVolume.h
     sptShaderVariant.h)

@@ -16,6 +16,8 @@
 #include "sptEnsembleAccumulateFS.h"
 #include "sptEnsembleCompositeFS.h"
 
+#include <algorithm>
+
 namespace spt
 {
 EnsembleBuffers::EnsembleBuffers() = default;
@@ -115,6 +117,8 @@ bool EnsembleBuffers::Resize(vtkOpenGLRenderWindow* window, int width, int heigh
   this->Window = window;
   this->Size[0] = width;
   this->Size[1] = height;
+  const int whole[4] = { 0, 0, width, height };
+  this->SetRegion(whole);
   for (vtkTextureObject* texture : { this->OpaqueDepth.GetPointer(), this->ParticleColor.GetPointer(),
          this->ParticleDepth.GetPointer(), this->Sum.GetPointer() })
   {
@@ -149,6 +153,28 @@ bool EnsembleBuffers::Resize(vtkOpenGLRenderWindow* window, int width, int heigh
 }
 
 //------------------------------------------------------------------------------
+void EnsembleBuffers::SetRegion(const int region[4])
+{
+  for (int i = 0; i < 4; ++i)
+  {
+    this->Region[i] = std::max(0, std::min(region[i], this->Size[i % 2]));
+  }
+  if (this->Region[2] <= this->Region[0] || this->Region[3] <= this->Region[1])
+  {
+    std::fill(this->Region, this->Region + 4, 0); // empty
+  }
+}
+
+//------------------------------------------------------------------------------
+void EnsembleBuffers::ScissorRegion(int x, int y)
+{
+  vtkOpenGLState* state = this->Window->GetState();
+  state->vtkglEnable(GL_SCISSOR_TEST);
+  state->vtkglScissor(x + this->Region[0], y + this->Region[1],
+    this->Region[2] - this->Region[0], this->Region[3] - this->Region[1]);
+}
+
+//------------------------------------------------------------------------------
 void EnsembleBuffers::CaptureOpaqueDepth(int x, int y)
 {
   // A blit, not glCopyTexSubImage2D: VTK's framebuffer may be multisampled,
@@ -168,20 +194,23 @@ void EnsembleBuffers::CaptureOpaqueDepth(int x, int y)
   }
   state->PushDrawFramebufferBinding();
   this->OpaqueFramebuffer->Bind(GL_DRAW_FRAMEBUFFER);
-  const int source[4] = { x, x + this->Size[0], y, y + this->Size[1] };
-  const int target[4] = { 0, this->Size[0], 0, this->Size[1] };
+  // The blit is scissored like a draw: by the region, in the target's pixels.
+  this->ScissorRegion(0, 0);
+  const int* r = this->Region;
+  const int source[4] = { x + r[0], x + r[2], y + r[1], y + r[3] };
+  const int target[4] = { r[0], r[2], r[1], r[3] };
   vtkOpenGLFramebufferObject::Blit(source, target, GL_DEPTH_BUFFER_BIT, GL_NEAREST);
   state->PopDrawFramebufferBinding();
 }
 
 //------------------------------------------------------------------------------
-void EnsembleBuffers::BindWholly(vtkOpenGLFramebufferObject* framebuffer)
+void EnsembleBuffers::BindRegion(vtkOpenGLFramebufferObject* framebuffer)
 {
   vtkOpenGLState* state = this->Window->GetState();
   framebuffer->Bind();
   framebuffer->ActivateDrawBuffers(1);
-  state->vtkglViewport(0, 0, this->Size[0], this->Size[1]);
-  state->vtkglScissor(0, 0, this->Size[0], this->Size[1]);
+  state->vtkglViewport(0, 0, this->Size[0], this->Size[1]); // gl_FragCoord is the pixel
+  this->ScissorRegion(0, 0);
   state->vtkglClearColor(0.0, 0.0, 0.0, 0.0);
 }
 
@@ -197,7 +226,7 @@ void EnsembleBuffers::ClearSum()
   this->MeanInParticles = false;
   vtkOpenGLState* state = this->Window->GetState();
   state->PushFramebufferBindings();
-  this->BindWholly(this->SumFramebuffer);
+  this->BindRegion(this->SumFramebuffer);
   state->vtkglClear(GL_COLOR_BUFFER_BIT);
   state->PopFramebufferBindings();
 }
@@ -207,7 +236,7 @@ void EnsembleBuffers::BeginRepetition()
 {
   vtkOpenGLState* state = this->Window->GetState();
   state->PushFramebufferBindings();
-  this->BindWholly(this->ParticleFramebuffer);
+  this->BindRegion(this->ParticleFramebuffer);
   state->vtkglClearDepth(1.0);
   state->vtkglDepthMask(GL_TRUE);
   state->vtkglColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
@@ -255,8 +284,12 @@ void EnsembleBuffers::EndRepetition(bool accumulate)
 void EnsembleBuffers::Composite(int x, int y, float inverseCount)
 {
   vtkOpenGLState* state = this->Window->GetState();
+  if (this->Region[2] == 0)
+  {
+    return; // the volumes cover no pixel
+  }
   state->vtkglViewport(x, y, this->Size[0], this->Size[1]);
-  state->vtkglScissor(x, y, this->Size[0], this->Size[1]);
+  this->ScissorRegion(x, y);
   state->vtkglDisable(GL_DEPTH_TEST);
   state->vtkglDepthMask(GL_FALSE);
   state->vtkglEnable(GL_BLEND);
@@ -301,9 +334,20 @@ bool EnsembleBuffers::DownloadMean(vtkImageData* image, float inverseCount)
   vtkIdType increments[2] = { 0, 0 };
   pixels->Download2D(VTK_FLOAT, rgba->GetPointer(0), dims, 4, increments);
   pixels->Delete();
-  for (vtkIdType i = 0; i < 4 * count; ++i)
+  // Outside the region the passes never ran: the ensemble is zero there.
+  float* values = rgba->GetPointer(0);
+  const int* r = this->Region;
+  for (int y = 0; y < this->Size[1]; ++y)
   {
-    rgba->GetPointer(0)[i] *= inverseCount;
+    for (int x = 0; x < this->Size[0]; ++x)
+    {
+      const bool inside = x >= r[0] && x < r[2] && y >= r[1] && y < r[3];
+      float* pixel = values + 4 * (vtkIdType(y) * this->Size[0] + x);
+      for (int c = 0; c < 4; ++c)
+      {
+        pixel[c] = inside ? pixel[c] * inverseCount : 0.0f;
+      }
+    }
   }
   image->SetExtent(0, this->Size[0] - 1, 0, this->Size[1] - 1, 0, 0);
   image->GetPointData()->SetScalars(rgba);

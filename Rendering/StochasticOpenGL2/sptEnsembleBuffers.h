@@ -13,6 +13,11 @@
  * they are the mean (colour, and alpha 1 where a particle won), so the sum
  * is neither cleared nor accumulated and Composite() and DownloadMean() read
  * the particle buffer instead.
+ *
+ * Every pass (clears, accumulation, composite, the opaque-depth copy) is
+ * scissored to SetRegion()'s rectangle: the pixels the volumes can cover
+ * (sptScreenBounds.h). Outside it the ensemble is zero, which DownloadMean()
+ * writes there.
  */
 #ifndef sptEnsembleBuffers_h
 #define sptEnsembleBuffers_h
@@ -39,7 +44,13 @@ public:
   /// (Re)allocates everything for a width x height viewport.
   bool Resize(vtkOpenGLRenderWindow* window, int width, int height);
 
-  /// Copies the depth of the framebuffer bound for reading at (x, y).
+  /**
+   * The pixels [x0, x1) x [y0, y1) of the viewport the passes run on, the
+   * rest being known empty; the whole viewport after Resize().
+   */
+  void SetRegion(const int region[4]);
+
+  /// Copies the depth of the framebuffer bound for reading at (x, y), in the region.
   void CaptureOpaqueDepth(int x, int y);
   vtkTextureObject* GetOpaqueDepth() { return this->OpaqueDepth; }
 
@@ -61,14 +72,17 @@ public:
   void ReleaseGraphicsResources(vtkWindow* window);
 
 private:
-  /// Binds framebuffer for drawing over all of it, clear colour transparent.
-  void BindWholly(vtkOpenGLFramebufferObject* framebuffer);
+  /// Binds framebuffer for drawing over the region (viewport whole), clear colour transparent.
+  void BindRegion(vtkOpenGLFramebufferObject* framebuffer);
+  /// Scissors to the region moved by (x, y).
+  void ScissorRegion(int x, int y);
 
   /// Where the mean is: the sum (over count), or the one repetition's particles.
   vtkTextureObject* Mean();
 
   vtkOpenGLRenderWindow* Window = nullptr;
   int Size[2] = { 0, 0 };
+  int Region[4] = { 0, 0, 0, 0 };
   bool MeanInParticles = false;
   long long AccumulationPasses = 0;
   vtkNew<vtkTextureObject> OpaqueDepth;

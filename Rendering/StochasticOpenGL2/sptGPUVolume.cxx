@@ -157,6 +157,7 @@ bool GPUVolume::PrepareMesh(vtkDataObject* input, const ScalarSelection& selecti
   {
     this->Shift[i] = 0.5 * (bounds[2 * i] + bounds[2 * i + 1]);
   }
+  std::copy(bounds, bounds + 6, this->Bounds);
   return true;
 }
 
@@ -175,13 +176,13 @@ bool GPUVolume::PrepareTables(vtkVolumeProperty* property, vtkOpenGLRenderWindow
     this->TablesValid = false;
     return false;
   }
-  this->Table =
+  TransferFunctionTable table =
     BuildTransferFunctionTable(tf, this->Mesh.ScalarRange[0], this->Mesh.ScalarRange[1], TableSize);
   // Leave out cells whose whole scalar range maps to zero opacity: they can
   // never hold a particle. The scalar is linear in a cell, so its range is
   // that of its vertices.
   const TetrahedralMesh& mesh = this->Mesh;
-  this->Visible.assign(mesh.GetNumberOfTetrahedra(), 1);
+  std::vector<unsigned char> visible(mesh.GetNumberOfTetrahedra(), 1);
   for (vtkIdType c = 0; c < mesh.GetNumberOfTetrahedra(); ++c)
   {
     double low = VTK_DOUBLE_MAX, high = -VTK_DOUBLE_MAX;
@@ -192,8 +193,25 @@ bool GPUVolume::PrepareTables(vtkVolumeProperty* property, vtkOpenGLRenderWindow
       low = std::min(low, s);
       high = std::max(high, s);
     }
-    this->Visible[c] = tf.IsTransparentOn(low, high) ? 0 : 1;
+    visible[c] = tf.IsTransparentOn(low, high) ? 0 : 1;
   }
+  this->TableTime = time;
+  this->TablesValid = true;
+  // Upload only what changed: a new colour map keeps the cells (the same
+  // ones are visible), a property modified without a new table (ParaView
+  // touches its properties) keeps both.
+  if (visible != this->Visible)
+  {
+    this->Visible.swap(visible);
+    this->CellsUploaded = false;
+  }
+  if (this->TexturesUploaded && table.ScalarMin == this->Table.ScalarMin &&
+    table.ScalarMax == this->Table.ScalarMax && table.Extinction == this->Table.Extinction &&
+    table.Color == this->Table.Color)
+  {
+    return true;
+  }
+  this->Table = std::move(table);
   for (vtkTextureObject* texture :
     { this->ExtinctionTexture.GetPointer(), this->ColorTexture.GetPointer() })
   {
@@ -205,9 +223,8 @@ bool GPUVolume::PrepareTables(vtkVolumeProperty* property, vtkOpenGLRenderWindow
   }
   this->ExtinctionTexture->Create1DFromRaw(TableSize, 4, VTK_FLOAT, this->Table.Extinction.data());
   this->ColorTexture->Create1DFromRaw(TableSize, 4, VTK_FLOAT, this->Table.Color.data());
-  this->TableTime = time;
-  this->TablesValid = true;
-  this->CellsUploaded = false;
+  this->TexturesUploaded = true;
+  ++this->TableUploads;
   this->Changed = true;
   return true;
 }
@@ -226,6 +243,7 @@ bool GPUVolume::UploadCells(vtkOpenGLRenderWindow* window, std::string& error)
     return false;
   }
   this->CellsUploaded = true;
+  ++this->CellUploads;
   this->Changed = true;
   return true;
 }
@@ -289,7 +307,7 @@ std::size_t GPUVolume::GetGPUBytes() const
 {
   // Two RGBA32F 1-D tables while they are on the GPU.
   const std::size_t tables =
-    this->TablesValid ? 2 * std::size_t(this->Table.Size) * 4 * sizeof(float) : 0;
+    this->TexturesUploaded ? 2 * std::size_t(this->Table.Size) * 4 * sizeof(float) : 0;
   return this->Cells.GetGPUBytes() + tables;
 }
 
@@ -312,6 +330,7 @@ void GPUVolume::ReleaseGraphicsResources(vtkWindow* window)
   this->ColorTexture->ReleaseGraphicsResources(window);
   this->CellsUploaded = false;
   this->TablesValid = false;
+  this->TexturesUploaded = false;
   this->Changed = true;
 }
 }

@@ -11,7 +11,9 @@
  *
  * Each step is cached: the mesh until the input or the array selection
  * changes, the tables until the property changes, the GPU cells until either
- * does. Moving the camera or the volume re-uploads nothing.
+ * does. Moving the camera or the volume re-uploads nothing; a new transfer
+ * function re-uploads the tables, and the cells only when it changes which
+ * cells can hold a particle. The upload counters let tests check that.
  */
 #ifndef sptGPUVolume_h
 #define sptGPUVolume_h
@@ -79,6 +81,13 @@ public:
   void Draw(vtkOpenGLState* state, vtkShaderProgram* program, const ShaderVariant& variant,
     vtkMatrix4x4* worldToEye, vtkMatrix4x4* modelToWorld, int cellOffset);
 
+  /// Bounds of the mesh's points (model coordinates): every cell is inside.
+  const double* GetBounds() const { return this->Bounds; }
+
+  /// Uploads of the cells and of the tables since construction.
+  long long GetNumberOfCellUploads() const { return this->CellUploads; }
+  long long GetNumberOfTableUploads() const { return this->TableUploads; }
+
   /// One scalar per cell (the cell-scalar shader variant applies).
   bool HasCellScalars() const { return this->Mesh.CellScalars; }
 
@@ -98,11 +107,15 @@ private:
   std::string SelectionKey;
   bool MeshValid = false;
   double Shift[3] = { 0.0, 0.0, 0.0 }; // the mesh's centre, folded into the matrix in double
+  double Bounds[6] = { 0.0, 0.0, 0.0, 0.0, 0.0, 0.0 };
 
   TransferFunctionTable Table;
   std::vector<unsigned char> Visible; // per cell: can its scalars give any opacity?
   vtkMTimeType TableTime = 0;
-  bool TablesValid = false;
+  bool TablesValid = false;      // built for the current property and mesh
+  bool TexturesUploaded = false; // Table is on the GPU
+  long long TableUploads = 0;
+  long long CellUploads = 0;
   vtkNew<vtkTextureObject> ExtinctionTexture;
   vtkNew<vtkTextureObject> ColorTexture;
 

@@ -1,7 +1,9 @@
 #include "vtkOpenGLStochasticTetrahedraMapper.h"
 
 #include "sptEnsembleBuffers.h"
+#include "sptEnsembleKey.h"
 #include "sptGPUVolume.h"
+#include "sptScreenBounds.h"
 #include "sptShaderVariant.h"
 
 #include "vtkAbstractArray.h"
@@ -42,34 +44,6 @@ vtkStandardNewMacro(vtkOpenGLStochasticTetrahedraMapper);
 
 namespace
 {
-/// What the accumulated ensemble depends on; any change restarts it.
-/// (The repetition counts are not in it: changing them keeps accumulating.)
-struct EnsembleKey
-{
-  std::string Settings;             // what of the mapper and the inputs changes the image
-  std::vector<vtkMTimeType> Times;  // camera, and per volume its property
-  std::vector<double> Matrices;     // per volume its matrix, by value
-  int Viewport[4] = { 0, 0, 0, 0 };
-  vtkWindow* Window = nullptr;
-
-  bool operator==(const EnsembleKey& other) const
-  {
-    return this->Settings == other.Settings && this->Times == other.Times &&
-      this->Matrices == other.Matrices &&
-      std::equal(this->Viewport, this->Viewport + 4, other.Viewport) &&
-      this->Window == other.Window;
-  }
-};
-
-/// One drawn input: its port, its data, and the vtkVolume that gives its
-/// property and matrix.
-struct VolumeInput
-{
-  int Port;
-  vtkDataObject* Data;
-  vtkVolume* Volume;
-};
-
 /// Row-major VTK matrix -> the column-major floats GLSL expects.
 void UploadMatrix(vtkShaderProgram* program, const char* name, vtkMatrix4x4* matrix)
 {
@@ -104,7 +78,7 @@ struct vtkOpenGLStochasticTetrahedraMapper::Internals
 {
   std::unique_ptr<spt::GPUVolume> Volumes[MaximumNumberOfInputs]; // by input port
   spt::EnsembleBuffers Ensemble;
-  EnsembleKey LastKey;
+  spt::EnsembleKey LastKey;
   vtkOpenGLRenderWindow* Window = nullptr;
   double SecondsPerRepetition = 0.0;
   bool WarnedPlainVolume = false;
@@ -117,6 +91,18 @@ struct vtkOpenGLStochasticTetrahedraMapper::Internals
     vtkVolume* Volume; // gives the property and the matrix
   };
   std::vector<DrawnInput> Inputs;
+
+  /// of(volume) summed over every input's volume (the counters and sizes).
+  template <typename Of>
+  vtkIdType Sum(Of of) const
+  {
+    vtkIdType total = 0;
+    for (const auto& gpu : this->Volumes)
+    {
+      total += gpu ? static_cast<vtkIdType>(of(*gpu)) : 0;
+    }
+    return total;
+  }
 
   spt::GPUVolume& Volume(int port)
   {
@@ -328,7 +314,7 @@ void vtkOpenGLStochasticTetrahedraMapper::Render(vtkRenderer* renderer, vtkVolum
   variant.RasterLimit = this->RasterLimitMode;
 
   // Restart the ensemble when anything it depends on changed.
-  EnsembleKey key;
+  spt::EnsembleKey key;
   key.Settings = variant.Defines() + "/" + std::to_string(this->Seed);
   key.Times = { camera->GetMTime() };
   for (const Internals::DrawnInput& input : internal.Inputs)
@@ -343,6 +329,9 @@ void vtkOpenGLStochasticTetrahedraMapper::Render(vtkRenderer* renderer, vtkVolum
   }
   const int viewport[4] = { x, y, width, height };
   std::copy(viewport, viewport + 4, key.Viewport);
+  // Where the volumes can show: every pass is scissored to it.
+  this->ComputeScreenRegion(renderer, width, height, key.Region);
+  internal.Ensemble.SetRegion(key.Region);
   key.Window = window;
   const bool keep = this->ProgressiveRefinement && !rebuilt && key == internal.LastKey &&
     this->AccumulatedRepetitionCount > 0;
@@ -379,6 +368,7 @@ void vtkOpenGLStochasticTetrahedraMapper::Render(vtkRenderer* renderer, vtkVolum
   vtkOpenGLState::ScopedglEnableDisable savedDepthTest(state, GL_DEPTH_TEST);
   vtkOpenGLState::ScopedglEnableDisable savedBlending(state, GL_BLEND);
   vtkOpenGLState::ScopedglEnableDisable savedCulling(state, GL_CULL_FACE);
+  vtkOpenGLState::ScopedglEnableDisable savedScissorTest(state, GL_SCISSOR_TEST);
   if (!keep && !direct)
   {
     internal.Ensemble.ClearSum();
@@ -456,6 +446,39 @@ void vtkOpenGLStochasticTetrahedraMapper::Render(vtkRenderer* renderer, vtkVolum
 }
 
 //------------------------------------------------------------------------------
+void vtkOpenGLStochasticTetrahedraMapper::ComputeScreenRegion(
+  vtkRenderer* renderer, int width, int height, int region[4])
+{
+  Internals& internal = *this->Internal;
+  vtkCamera* camera = renderer->GetActiveCamera();
+  vtkNew<vtkMatrix4x4> worldToClip, modelToClip;
+  worldToClip->DeepCopy(
+    camera->GetProjectionTransformMatrix(renderer->GetTiledAspectRatio(), -1.0, 1.0));
+  vtkMatrix4x4::Multiply4x4(worldToClip, camera->GetViewTransformMatrix(), worldToClip);
+  spt::PixelRectangle covered;
+  for (const Internals::DrawnInput& input : internal.Inputs)
+  {
+    const spt::GPUVolume& gpu = internal.Volume(input.Port);
+    if (gpu.GetNumberOfDrawnCells() > 0)
+    {
+      vtkMatrix4x4::Multiply4x4(worldToClip, input.Volume->GetMatrix(), modelToClip);
+      covered = spt::Union(
+        covered, spt::ScreenRectangle(gpu.GetBounds(), modelToClip->GetData(), width, height));
+    }
+  }
+  region[0] = covered.X0;
+  region[1] = covered.Y0;
+  region[2] = covered.X1;
+  region[3] = covered.Y1;
+}
+
+//------------------------------------------------------------------------------
+void vtkOpenGLStochasticTetrahedraMapper::GetScreenRegion(int region[4])
+{
+  std::copy(this->Internal->LastKey.Region, this->Internal->LastKey.Region + 4, region);
+}
+
+//------------------------------------------------------------------------------
 vtkShaderProgram* vtkOpenGLStochasticTetrahedraMapper::ReadyProgram(
   vtkOpenGLRenderWindow* window, const spt::ShaderVariant& variant)
 {
@@ -498,7 +521,7 @@ void vtkOpenGLStochasticTetrahedraMapper::ReleaseGraphicsResources(vtkWindow* wi
     }
   }
   internal.Ensemble.ReleaseGraphicsResources(window);
-  internal.LastKey = EnsembleKey();
+  internal.LastKey = spt::EnsembleKey();
   internal.Window = nullptr;
   this->AccumulatedRepetitionCount = 0;
 }
@@ -516,25 +539,28 @@ vtkIdType vtkOpenGLStochasticTetrahedraMapper::GetNumberOfAccumulationPasses()
 }
 
 //------------------------------------------------------------------------------
+vtkIdType vtkOpenGLStochasticTetrahedraMapper::GetNumberOfCellUploads()
+{
+  return this->Internal->Sum([](const spt::GPUVolume& v) { return v.GetNumberOfCellUploads(); });
+}
+
+//------------------------------------------------------------------------------
+vtkIdType vtkOpenGLStochasticTetrahedraMapper::GetNumberOfTableUploads()
+{
+  return this->Internal->Sum([](const spt::GPUVolume& v) { return v.GetNumberOfTableUploads(); });
+}
+
+//------------------------------------------------------------------------------
 vtkIdType vtkOpenGLStochasticTetrahedraMapper::GetGPUMemoryInBytes()
 {
-  std::size_t bytes = this->Internal->Ensemble.GetGPUBytes();
-  for (const auto& gpu : this->Internal->Volumes)
-  {
-    bytes += gpu ? gpu->GetGPUBytes() : 0;
-  }
-  return static_cast<vtkIdType>(bytes);
+  return static_cast<vtkIdType>(this->Internal->Ensemble.GetGPUBytes()) +
+    this->Internal->Sum([](const spt::GPUVolume& v) { return v.GetGPUBytes(); });
 }
 
 //------------------------------------------------------------------------------
 vtkIdType vtkOpenGLStochasticTetrahedraMapper::GetHostMemoryInBytes()
 {
-  std::size_t bytes = 0;
-  for (const auto& gpu : this->Internal->Volumes)
-  {
-    bytes += gpu ? gpu->GetHostBytes() : 0;
-  }
-  return static_cast<vtkIdType>(bytes);
+  return this->Internal->Sum([](const spt::GPUVolume& v) { return v.GetHostBytes(); });
 }
 
 //------------------------------------------------------------------------------
@@ -543,6 +569,13 @@ void vtkOpenGLStochasticTetrahedraMapper::PrintSelf(ostream& os, vtkIndent inden
   this->Superclass::PrintSelf(os, indent);
   os << indent << "RasterLimitMode: " << (this->RasterLimitMode ? "On" : "Off") << "\n";
   os << indent << "ShaderDefines (last render): " << this->GetShaderDefines() << "\n";
+  int region[4];
+  this->GetScreenRegion(region);
+  os << indent << "ScreenRegion (last render): [" << region[0] << ", " << region[2] << ") x ["
+     << region[1] << ", " << region[3] << ")\n";
+  os << indent << "NumberOfAccumulationPasses: " << this->GetNumberOfAccumulationPasses() << "\n";
+  os << indent << "NumberOfCellUploads: " << this->GetNumberOfCellUploads() << "\n";
+  os << indent << "NumberOfTableUploads: " << this->GetNumberOfTableUploads() << "\n";
   os << indent << "GPUMemoryInBytes: " << this->GetGPUMemoryInBytes() << "\n";
   os << indent << "HostMemoryInBytes: " << this->GetHostMemoryInBytes() << "\n";
   for (int port = 0; port < MaximumNumberOfInputs; ++port)

@@ -97,9 +97,37 @@ public:
    */
   vtkIdType GetNumberOfAccumulationPasses();
 
+  /**
+   * The pixels [x0, x1) x [y0, y1) of the renderer's viewport (lower left
+   * origin) the last render's ensemble passes ran on: the projection of the
+   * drawn inputs' bounding boxes, after their matrices, grown by a pixel; the
+   * whole viewport when a box crosses the near plane. Clears, accumulation
+   * and the composite are scissored to it: outside it no volume can show.
+   */
+  void GetScreenRegion(int region[4]);
+
+  ///@{
+  /**
+   * Uploads to the GPU since construction, over all inputs: of the cells
+   * (after a new input, array or scalar range, or a transfer function that
+   * changes which cells can hold a particle) and of the transfer-function
+   * tables (after the property changes what they hold). Moving the camera or
+   * a volume uploads nothing.
+   */
+  vtkIdType GetNumberOfCellUploads();
+  vtkIdType GetNumberOfTableUploads();
+  ///@}
+
 protected:
   vtkOpenGLStochasticTetrahedraMapper();
   ~vtkOpenGLStochasticTetrahedraMapper() override;
+
+  /**
+   * Computes GetScreenRegion()'s rectangle for a width x height viewport of
+   * renderer (sptScreenBounds.h). Virtual so that a test can widen it to the
+   * whole viewport and check that the image does not change.
+   */
+  virtual void ComputeScreenRegion(vtkRenderer* renderer, int width, int height, int region[4]);
 
 private:
   vtkOpenGLStochasticTetrahedraMapper(const vtkOpenGLStochasticTetrahedraMapper&) = delete;

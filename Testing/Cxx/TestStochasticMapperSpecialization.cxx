@@ -7,6 +7,14 @@
 //   point data).
 // - No accumulation pass for LR = 1 without progressive refinement: the same
 //   image (ensemble and window pixels) as through the sum, with no pass run.
+// - The ensemble passes scissored to the volume's screen rectangle: smaller
+//   than the viewport for a distant volume, the whole viewport with the
+//   camera inside, and the same image as a mapper that runs them over the
+//   whole viewport (which shows nothing outside the rectangle); the opaque
+//   depth is copied right for a viewport away from the window's origin.
+// - Nothing re-uploaded when only the camera or the volume moves; a new colour
+//   map re-uploads the tables only, a new zero-opacity range the cells too, a
+//   property modified without change nothing, new scalars both.
 // - The GPU and host memory it holds (more for a larger mesh), and the
 //   raster-limit mode (the same geometry with a trivial fragment shader:
 //   constant colour wherever a cell covers the pixel).
@@ -26,7 +34,10 @@
 #include "vtkUnsignedCharArray.h"
 #include "vtkWindowToImageFilter.h"
 
+#include "vtkColorTransferFunction.h"
 #include "vtkDoubleArray.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkObjectFactory.h"
 
 #include <algorithm>
 #include <cmath>
@@ -243,6 +254,153 @@ void TestSingleRepetition(vtkUnstructuredGrid* grid)
     "the same (non-black) window pixels with and without the accumulation pass");
 }
 
+/// The OpenGL mapper with its passes over the whole viewport, as before
+/// they were scissored: what the scissored image must equal.
+class WholeViewportMapper : public vtkOpenGLStochasticTetrahedraMapper
+{
+public:
+  static WholeViewportMapper* New();
+  vtkTypeMacro(WholeViewportMapper, vtkOpenGLStochasticTetrahedraMapper);
+
+protected:
+  void ComputeScreenRegion(vtkRenderer*, int width, int height, int region[4]) override
+  {
+    region[0] = region[1] = 0;
+    region[2] = width;
+    region[3] = height;
+  }
+};
+vtkStandardNewMacro(WholeViewportMapper);
+
+void TestScreenRegion(vtkUnstructuredGrid* grid)
+{
+  std::vector<float> ensembles[2];
+  std::vector<unsigned char> pixels[2];
+  int region[2][4];
+  for (int whole = 0; whole < 2; ++whole)
+  {
+    spt::test::MapperView view(grid, 4, 8);
+    if (whole)
+    {
+      vtkNew<WholeViewportMapper> mapper;
+      mapper->SetRepetitionCount(4);
+      mapper->SetSeed(8);
+      mapper->SetInputData(grid);
+      view.Volume()->SetMapper(mapper);
+      view.Mapper = mapper.GetPointer();
+    }
+    view.Renderer->GetActiveCamera()->Dolly(0.5); // spx at half its size
+    view.Renderer->ResetCameraClippingRange();
+    view.Window->Render();
+    ensembles[whole] = spt::test::EnsembleOf(view.Mapper);
+    pixels[whole] = Pixels(view.Window);
+    OpenGL(view.Mapper)->GetScreenRegion(region[whole]);
+    if (!whole)
+    {
+      // The camera inside the volume: its box crosses the near plane.
+      vtkSmartPointer<vtkRenderer> inside = view.Renderer;
+      double centre[3];
+      grid->GetCenter(centre);
+      inside->GetActiveCamera()->SetPosition(centre);
+      inside->GetActiveCamera()->SetFocalPoint(centre[0] + 1.0, centre[1], centre[2]);
+      inside->ResetCameraClippingRange();
+      view.Window->Render();
+      int around[4];
+      OpenGL(view.Mapper)->GetScreenRegion(around);
+      Expect(around[0] == 0 && around[1] == 0 && around[2] == 64 && around[3] == 64,
+        "the whole viewport as region with the camera inside the volume");
+    }
+  }
+  const int* r = region[0];
+  std::cout << "screen region of spx at half size: [" << r[0] << ", " << r[2] << ") x [" << r[1]
+            << ", " << r[3] << ") of 64 x 64\n";
+  Expect(r[0] > 0 && r[1] > 0 && r[2] < 64 && r[3] < 64 && r[2] - r[0] > 10,
+    "a screen region inside the viewport for a distant volume");
+  bool outsideDark = !ensembles[1].empty();
+  for (int y = 0; y < 64; ++y)
+  {
+    for (int x = 0; x < 64; ++x)
+    {
+      const bool inside = x >= r[0] && x < r[2] && y >= r[1] && y < r[3];
+      outsideDark &= inside || ensembles[1][4 * (64 * y + x) + 3] == 0.0f;
+    }
+  }
+  Expect(outsideDark, "no particle outside the region over the whole viewport");
+  Expect(!ensembles[0].empty() && ensembles[0] == ensembles[1] && pixels[0] == pixels[1],
+    "the same ensemble and pixels scissored to the region as over the whole viewport");
+}
+
+void TestOpaqueDepthInSecondViewport(vtkUnstructuredGrid* grid)
+{
+  // Two viewports side by side, each with a cube inside the volume: the
+  // right one's depth is copied from x = 64 on, under VTK's scissor.
+  vtkSmartPointer<vtkRenderWindow> wide = spt::test::NewRenderWindow();
+  wide->SetSize(128, 64);
+  vtkSmartPointer<vtkStochasticTetrahedraMapper> halves[2];
+  for (int h = 0; h < 2; ++h)
+  {
+    halves[h] =
+      vtkSmartPointer<vtkStochasticTetrahedraMapper>::Take(vtkStochasticTetrahedraMapper::New());
+    halves[h]->SetSeed(5);
+    halves[h]->SetRepetitionCount(4);
+    vtkSmartPointer<vtkRenderer> half = spt::test::NewStochasticScene(grid, halves[h]);
+    half->AddActor(Cube(grid->GetCenter(), 0.3 * grid->GetLength()));
+    half->SetViewport(0.5 * h, 0.0, 0.5 * (h + 1), 1.0);
+    wide->AddRenderer(half);
+  }
+  wide->Render();
+  const std::vector<float> left = spt::test::EnsembleOf(halves[0]),
+                           right = spt::test::EnsembleOf(halves[1]);
+  // (A few cube-edge pixels may round differently at another window x.)
+  const double rmse = ColorRMSE(left, right);
+  std::cout << "two viewports with a cube each: colour RMSE between them " << rmse << "\n";
+  Expect(Has(halves[1], "SPT_OPAQUE_DEPTH") && rmse < 1e-3,
+    "the same ensemble in both viewports, each cut by its cube (RMSE < 1e-3)");
+}
+
+void TestUploads(vtkUnstructuredGrid* source)
+{
+  auto grid = vtkSmartPointer<vtkUnstructuredGrid>::New();
+  grid->DeepCopy(source); // its scalars change below
+  spt::test::MapperView view(grid, 1);
+  vtkOpenGLStochasticTetrahedraMapper* mapper = OpenGL(view.Mapper);
+  vtkIdType cells = 0, tables = 0;
+  // Renders, then checks the uploads since the last check.
+  auto expectUploads = [&](int cellUploads, int tableUploads, const char* what) {
+    view.Window->Render();
+    const vtkIdType c = mapper->GetNumberOfCellUploads(), t = mapper->GetNumberOfTableUploads();
+    std::cout << what << ": " << c - cells << " cell and " << t - tables << " table uploads\n";
+    Expect(c - cells == cellUploads && t - tables == tableUploads, what);
+    cells = c;
+    tables = t;
+  };
+  expectUploads(1, 1, "cells and tables uploaded by the first render");
+  view.Renderer->GetActiveCamera()->Azimuth(20.0);
+  expectUploads(0, 0, "no upload when the camera moves");
+  view.Renderer->GetActiveCamera()->Zoom(1.2);
+  view.Volume()->SetPosition(0.01, 0.0, 0.0);
+  expectUploads(0, 0, "no upload when the camera zooms and the volume moves");
+  vtkVolumeProperty* property = view.Property();
+  property->Modified();
+  expectUploads(0, 0, "no upload for a property modified without change");
+  property->GetRGBTransferFunction()->AddRGBPoint(0.5, 1.0, 1.0, 0.0);
+  expectUploads(0, 1, "the tables only for a new colour map");
+  vtkNew<vtkPiecewiseFunction> gap; // density < 0.6 transparent: fewer cells
+  gap->AddPoint(0.2, 0.0);
+  gap->AddPoint(0.6, 0.0);
+  gap->AddPoint(1.0, 0.8);
+  property->SetScalarOpacity(gap);
+  expectUploads(1, 1, "cells and tables for a new zero-opacity range");
+  vtkDataArray* density = grid->GetPointData()->GetArray("density");
+  for (vtkIdType p = 0; p < density->GetNumberOfTuples(); ++p)
+  {
+    density->SetTuple1(p, 1.5 * density->GetTuple1(p)); // a new scalar range
+  }
+  density->Modified();
+  grid->Modified();
+  expectUploads(1, 1, "cells and tables for new scalars");
+}
+
 /// The first half of grid's cells.
 vtkSmartPointer<vtkUnstructuredGrid> HalfOf(vtkUnstructuredGrid* grid)
 {
@@ -334,6 +492,9 @@ int TestStochasticMapperSpecialization(int argc, char* argv[])
   TestCellScalarVariant(grid);
   TestMultiVolumeVariant(grid);
   TestSingleRepetition(grid);
+  TestScreenRegion(grid);
+  TestOpaqueDepthInSecondViewport(grid);
+  TestUploads(grid);
   TestMemory(grid);
   TestRasterLimit(grid);
   return Expect.Failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;

@@ -9,11 +9,18 @@
  * 1. the input becomes tetrahedra and scalars (spt::BuildTetrahedralMesh,
  *    cached until the input or the array selection changes);
  * 2. the property becomes tables of S(s), sigma(s), c(s) (cached per property);
- * 3. the scene's opaque depth is captured;
+ * 3. the scene's opaque depth is captured, if the renderer has opaque geometry;
  * 4. per repetition: every cell's back faces are rasterized, each fragment
  *    intersects its own ray with its cell and becomes a particle or not
  *    (sptStochasticTetrahedraFS.glsl), and the particles are added to a float sum;
  * 5. the mean is blended over the scene.
+ *
+ * It specializes to the scene (issue 6): one shader variant per set of
+ * features in use (sptShaderVariant.h; GetShaderDefines()), no float sum for
+ * a single repetition without progressive refinement, every full-viewport
+ * pass scissored to the inputs' screen rectangle (GetScreenRegion()), and no
+ * upload unless the data or the tables' contents changed (the upload
+ * counters).
  *
  * GL objects live in spt::CellBuffers and spt::EnsembleBuffers and are freed
  * by ReleaseGraphicsResources().

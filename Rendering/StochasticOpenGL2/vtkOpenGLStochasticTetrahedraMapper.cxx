@@ -82,7 +82,7 @@ struct vtkOpenGLStochasticTetrahedraMapper::Internals
   vtkOpenGLRenderWindow* Window = nullptr;
   double SecondsPerRepetition = 0.0;
   bool WarnedPlainVolume = false;
-  spt::ShaderVariant Variant; // of the last program readied
+  std::string ShaderDefines; // of the last program readied
 
   /// An input that is drawn this frame.
   struct DrawnInput
@@ -484,14 +484,14 @@ vtkShaderProgram* vtkOpenGLStochasticTetrahedraMapper::ReadyProgram(
 {
   // Only the variant this scene needs is compiled; the shader cache keeps
   // one program per variant.
-  this->Internal->Variant = variant;
+  this->Internal->ShaderDefines = variant.Defines();
   // The benchmark's raster limit: the same vertex stage, no fragment work.
   std::string fragment = variant.RasterLimit ? sptRasterLimitFS : sptStochasticTetrahedraFS;
   const std::string marker = "//SPT::Defines";
   const std::size_t at = fragment.find(marker);
   if (at != std::string::npos)
   {
-    fragment.replace(at, marker.size(), variant.Defines());
+    fragment.replace(at, marker.size(), this->Internal->ShaderDefines);
   }
   return window->GetShaderCache()->ReadyShaderProgram(
     sptStochasticTetrahedraVS, fragment.c_str(), "");
@@ -529,7 +529,7 @@ void vtkOpenGLStochasticTetrahedraMapper::ReleaseGraphicsResources(vtkWindow* wi
 //------------------------------------------------------------------------------
 std::string vtkOpenGLStochasticTetrahedraMapper::GetShaderDefines()
 {
-  return this->Internal->Variant.Defines();
+  return this->Internal->ShaderDefines;
 }
 
 //------------------------------------------------------------------------------

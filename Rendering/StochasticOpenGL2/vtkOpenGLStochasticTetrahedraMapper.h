@@ -93,7 +93,7 @@ public:
    * volumes), SPT_CELL_SCALARS (every drawn input has cell scalars),
    * SPT_MULTI_VOLUME (several inputs drawn), SPT_RASTER_LIMIT where they
    * apply. Each feature costs only the scenes that use it; this tells a test
-   * or a user which one ran.
+   * or a user which one ran. Empty before the first drawn repetition.
    */
   std::string GetShaderDefines();
 

@@ -86,6 +86,7 @@ void TestOpaqueDepthVariant(vtkUnstructuredGrid* grid)
 {
   spt::test::MapperView view(grid, 8, 3);
   view.Mapper->ProgressiveRefinementOff();
+  Expect(OpenGL(view.Mapper)->GetShaderDefines().empty(), "no shader variant before a render");
   view.Window->Render();
   const std::vector<float> without = spt::test::EnsembleOf(view.Mapper);
   Expect(!Has(view.Mapper, "SPT_OPAQUE_DEPTH") && Has(view.Mapper, "SPT_DEPTH_MODE 0"),

@@ -59,6 +59,9 @@ public:
   /// Adds the particles to the sum, or (accumulate false) keeps them as the mean.
   void EndRepetition(bool accumulate = true);
 
+  /// True while the mean is a single repetition's particles (there is no sum to add to).
+  bool IsMeanInParticles() const { return this->MeanInParticles; }
+
   /// Accumulation passes run since construction (a test's evidence of what was skipped).
   long long GetNumberOfAccumulationPasses() const { return this->AccumulationPasses; }
 

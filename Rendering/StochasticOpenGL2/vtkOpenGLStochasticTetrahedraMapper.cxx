@@ -333,8 +333,9 @@ void vtkOpenGLStochasticTetrahedraMapper::Render(vtkRenderer* renderer, vtkVolum
   this->ComputeScreenRegion(renderer, width, height, key.Region);
   internal.Ensemble.SetRegion(key.Region);
   key.Window = window;
+  // (A single repetition kept without a sum, below, cannot be added to.)
   const bool keep = this->ProgressiveRefinement && !rebuilt && key == internal.LastKey &&
-    this->AccumulatedRepetitionCount > 0;
+    this->AccumulatedRepetitionCount > 0 && !internal.Ensemble.IsMeanInParticles();
   if (!keep)
   {
     this->AccumulatedRepetitionCount = 0;

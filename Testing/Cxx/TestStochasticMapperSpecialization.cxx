@@ -236,10 +236,17 @@ void TestSingleRepetition(vtkUnstructuredGrid* grid)
     passes[accumulated] = OpenGL(view.Mapper)->GetNumberOfAccumulationPasses();
     if (accumulated == 0)
     {
+      // Switched on, progressive refinement starts a sum: nothing to add to.
+      view.Mapper->ProgressiveRefinementOn();
+      view.Window->Render();
+      Expect(view.Mapper->GetAccumulatedRepetitionCount() == 1 &&
+          spt::test::EnsembleOf(view.Mapper) == ensembles[0],
+        "a restart, to the same image, when progressive refinement follows a direct frame");
+      view.Mapper->ProgressiveRefinementOff();
       view.Mapper->SetRepetitionCount(2); // two repetitions need the sum again
       view.Window->Render();
-      Expect(OpenGL(view.Mapper)->GetNumberOfAccumulationPasses() == 2,
-        "two accumulation passes for LR = 2");
+      Expect(OpenGL(view.Mapper)->GetNumberOfAccumulationPasses() == 3,
+        "two accumulation passes for LR = 2 (after one for the restart)");
     }
   }
   std::cout << "LR = 1: accumulation passes " << passes[0] << " direct, " << passes[1]

@@ -12,6 +12,7 @@ vtk_object_factory_configure(
 set(shader_files
   glsl/sptEnsembleAccumulateFS.glsl
   glsl/sptEnsembleCompositeFS.glsl
+  glsl/sptRasterLimitFS.glsl
   glsl/sptStochasticTetrahedraFS.glsl
   glsl/sptStochasticTetrahedraVS.glsl)
 set(shader_sources)
@@ -36,9 +37,12 @@ vtk_module_add_module(SPT::RenderingStochasticOpenGL2
     sptCellBuffers.cxx
     sptEnsembleBuffers.cxx
     sptGPUVolume.cxx
+    sptShaderVariant.cxx
   PRIVATE_HEADERS
     ${factory_header}
     ${shader_headers}
     sptCellBuffers.h
     sptEnsembleBuffers.h
-    sptGPUVolume.h)
+    sptEnsembleKey.h
+    sptGPUVolume.h
+    sptShaderVariant.h)

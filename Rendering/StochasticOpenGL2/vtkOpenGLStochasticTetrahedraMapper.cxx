@@ -1,7 +1,10 @@
 #include "vtkOpenGLStochasticTetrahedraMapper.h"
 
 #include "sptEnsembleBuffers.h"
+#include "sptEnsembleKey.h"
 #include "sptGPUVolume.h"
+#include "sptScreenBounds.h"
+#include "sptShaderVariant.h"
 
 #include "vtkAbstractArray.h"
 #include "vtkCamera.h"
@@ -29,6 +32,7 @@
 #include "vtkSmartPointer.h"
 #include "vtk_glew.h"
 
+#include "sptRasterLimitFS.h"
 #include "sptStochasticTetrahedraFS.h"
 #include "sptStochasticTetrahedraVS.h"
 
@@ -40,34 +44,6 @@ vtkStandardNewMacro(vtkOpenGLStochasticTetrahedraMapper);
 
 namespace
 {
-/// What the accumulated ensemble depends on; any change restarts it.
-/// (The repetition counts are not in it: changing them keeps accumulating.)
-struct EnsembleKey
-{
-  std::string Settings;             // what of the mapper and the inputs changes the image
-  std::vector<vtkMTimeType> Times;  // camera, and per volume its property
-  std::vector<double> Matrices;     // per volume its matrix, by value
-  int Viewport[4] = { 0, 0, 0, 0 };
-  vtkWindow* Window = nullptr;
-
-  bool operator==(const EnsembleKey& other) const
-  {
-    return this->Settings == other.Settings && this->Times == other.Times &&
-      this->Matrices == other.Matrices &&
-      std::equal(this->Viewport, this->Viewport + 4, other.Viewport) &&
-      this->Window == other.Window;
-  }
-};
-
-/// One drawn input: its port, its data, and the vtkVolume that gives its
-/// property and matrix.
-struct VolumeInput
-{
-  int Port;
-  vtkDataObject* Data;
-  vtkVolume* Volume;
-};
-
 /// Row-major VTK matrix -> the column-major floats GLSL expects.
 void UploadMatrix(vtkShaderProgram* program, const char* name, vtkMatrix4x4* matrix)
 {
@@ -102,10 +78,11 @@ struct vtkOpenGLStochasticTetrahedraMapper::Internals
 {
   std::unique_ptr<spt::GPUVolume> Volumes[MaximumNumberOfInputs]; // by input port
   spt::EnsembleBuffers Ensemble;
-  EnsembleKey LastKey;
+  spt::EnsembleKey LastKey;
   vtkOpenGLRenderWindow* Window = nullptr;
   double SecondsPerRepetition = 0.0;
   bool WarnedPlainVolume = false;
+  std::string ShaderDefines; // of the last program readied
 
   /// An input that is drawn this frame.
   struct DrawnInput
@@ -114,6 +91,18 @@ struct vtkOpenGLStochasticTetrahedraMapper::Internals
     vtkVolume* Volume; // gives the property and the matrix
   };
   std::vector<DrawnInput> Inputs;
+
+  /// of(volume) summed over every input's volume (the counters and sizes).
+  template <typename Of>
+  vtkIdType Sum(Of of) const
+  {
+    vtkIdType total = 0;
+    for (const auto& gpu : this->Volumes)
+    {
+      total += gpu ? static_cast<vtkIdType>(of(*gpu)) : 0;
+    }
+    return total;
+  }
 
   spt::GPUVolume& Volume(int port)
   {
@@ -311,10 +300,25 @@ void vtkOpenGLStochasticTetrahedraMapper::Render(vtkRenderer* renderer, vtkVolum
     return;
   }
 
-  // Restart the ensemble when anything it depends on changed.
+  // The shader variant: only what this scene uses (sptShaderVariant.h).
   vtkCamera* camera = renderer->GetActiveCamera();
-  EnsembleKey key;
-  key.Settings = std::to_string(this->DepthMode) + "/" + std::to_string(this->Seed);
+  spt::ShaderVariant variant;
+  variant.DepthMode = this->DepthMode;
+  variant.ParallelProjection = camera->GetParallelProjection() != 0;
+  variant.OpaqueDepth = spt::HasOpaqueGeometry(renderer);
+  variant.CellScalars = true;
+  for (const Internals::DrawnInput& input : internal.Inputs)
+  {
+    // One program draws every volume: the cell variant only when all are.
+    variant.CellScalars = variant.CellScalars && internal.Volume(input.Port).HasCellScalars();
+  }
+  // Cells numbered from an offset: several volumes, or one in several batches.
+  variant.MultiVolume = internal.Inputs.size() > 1 || this->NumberOfCellBatches > 1;
+  variant.RasterLimit = this->RasterLimitMode;
+
+  // Restart the ensemble when anything it depends on changed.
+  spt::EnsembleKey key;
+  key.Settings = variant.Defines() + "/" + std::to_string(this->Seed);
   key.Times = { camera->GetMTime() };
   for (const Internals::DrawnInput& input : internal.Inputs)
   {
@@ -328,13 +332,16 @@ void vtkOpenGLStochasticTetrahedraMapper::Render(vtkRenderer* renderer, vtkVolum
   }
   const int viewport[4] = { x, y, width, height };
   std::copy(viewport, viewport + 4, key.Viewport);
+  // Where the volumes can show: every pass is scissored to it.
+  this->ComputeScreenRegion(renderer, width, height, key.Region);
+  internal.Ensemble.SetRegion(key.Region);
   key.Window = window;
+  // (A single repetition kept without a sum, below, cannot be added to.)
   const bool keep = this->ProgressiveRefinement && !rebuilt && key == internal.LastKey &&
-    this->AccumulatedRepetitionCount > 0;
+    this->AccumulatedRepetitionCount > 0 && !internal.Ensemble.IsMeanInParticles();
   if (!keep)
   {
     this->AccumulatedRepetitionCount = 0;
-    internal.Ensemble.ClearSum();
   }
   internal.LastKey = key;
 
@@ -350,7 +357,12 @@ void vtkOpenGLStochasticTetrahedraMapper::Render(vtkRenderer* renderer, vtkVolum
     repetitions = std::min(repetitions,
       this->MaximumRepetitionCount - this->AccumulatedRepetitionCount);
   }
+  // One repetition that nothing will add to is the mean itself: no sum to
+  // clear, no accumulation pass (EnsembleBuffers, "When one repetition...").
+  const bool direct =
+    !this->ProgressiveRefinement && repetitions == 1 && this->NumberOfDrawnCells > 0;
 
+  // The ensemble's passes set these; VTK's state comes back afterwards.
   vtkOpenGLState* state = window->GetState();
   vtkOpenGLState::ScopedglViewport savedViewport(state);
   vtkOpenGLState::ScopedglScissor savedScissor(state);
@@ -360,13 +372,21 @@ void vtkOpenGLStochasticTetrahedraMapper::Render(vtkRenderer* renderer, vtkVolum
   vtkOpenGLState::ScopedglEnableDisable savedDepthTest(state, GL_DEPTH_TEST);
   vtkOpenGLState::ScopedglEnableDisable savedBlending(state, GL_BLEND);
   vtkOpenGLState::ScopedglEnableDisable savedCulling(state, GL_CULL_FACE);
+  vtkOpenGLState::ScopedglEnableDisable savedScissorTest(state, GL_SCISSOR_TEST);
+  if (!keep && !direct)
+  {
+    internal.Ensemble.ClearSum();
+  }
 
-  // 3. The opaque scene's depth, under this viewport.
-  internal.Ensemble.CaptureOpaqueDepth(x, y);
+  // 3. The opaque scene's depth, under this viewport, if it has any.
+  if (variant.OpaqueDepth)
+  {
+    internal.Ensemble.CaptureOpaqueDepth(x, y);
+  }
 
   if (repetitions > 0 && this->NumberOfDrawnCells > 0)
   {
-    vtkShaderProgram* program = this->ReadyProgram(window, camera);
+    vtkShaderProgram* program = this->ReadyProgram(window, variant);
     if (!program)
     {
       vtkErrorMacro("The stochastic tetrahedra shader did not compile; nothing is drawn.");
@@ -378,9 +398,12 @@ void vtkOpenGLStochasticTetrahedraMapper::Render(vtkRenderer* renderer, vtkVolum
       camera->GetProjectionTransformMatrix(renderer->GetTiledAspectRatio(), -1.0, 1.0));
     vtkMatrix4x4::Invert(eyeToClip, clipToEye);
     UploadMatrix(program, "eyeToClip", eyeToClip);
-    UploadMatrix(program, "clipToEye", clipToEye);
-    const float size[2] = { float(width), float(height) };
-    program->SetUniform2f("viewportSize", size);
+    if (variant.OpaqueDepth)
+    {
+      UploadMatrix(program, "clipToEye", clipToEye);
+      const float size[2] = { float(width), float(height) };
+      program->SetUniform2f("viewportSize", size);
+    }
     program->SetUniformf("nearDistance", static_cast<float>(camera->GetClippingRange()[0]));
     program->SetUniformi("seed", static_cast<int>(this->Seed));
     vtkMatrix4x4* worldToEye = camera->GetViewTransformMatrix();
@@ -394,17 +417,25 @@ void vtkOpenGLStochasticTetrahedraMapper::Render(vtkRenderer* renderer, vtkVolum
       internal.Ensemble.BeginRepetition();
       window->GetShaderCache()->ReadyShaderProgram(program);
       program->SetUniformi("repetition", this->AccumulatedRepetitionCount + r);
-      internal.Ensemble.GetOpaqueDepth()->Activate();
-      program->SetUniformi("opaqueDepth", internal.Ensemble.GetOpaqueDepth()->GetTextureUnit());
+      vtkTextureObject* opaqueDepth =
+        variant.OpaqueDepth ? internal.Ensemble.GetOpaqueDepth() : nullptr;
+      if (opaqueDepth)
+      {
+        opaqueDepth->Activate();
+        program->SetUniformi("opaqueDepth", opaqueDepth->GetTextureUnit());
+      }
       int cellOffset = 0; // no two volumes share random numbers
       for (const Internals::DrawnInput& input : internal.Inputs)
       {
         spt::GPUVolume& gpu = internal.Volume(input.Port);
-        gpu.Draw(state, program, worldToEye, input.Volume->GetMatrix(), cellOffset);
+        gpu.Draw(state, program, variant, worldToEye, input.Volume->GetMatrix(), cellOffset);
         cellOffset += static_cast<int>(gpu.GetNumberOfDrawnCells());
       }
-      internal.Ensemble.GetOpaqueDepth()->Deactivate();
-      internal.Ensemble.EndRepetition();
+      if (opaqueDepth)
+      {
+        opaqueDepth->Deactivate();
+      }
+      internal.Ensemble.EndRepetition(!direct);
     }
     // Wait for the GPU so the time per repetition is real: it budgets the
     // repetitions of interactive renders.
@@ -419,18 +450,53 @@ void vtkOpenGLStochasticTetrahedraMapper::Render(vtkRenderer* renderer, vtkVolum
 }
 
 //------------------------------------------------------------------------------
-vtkShaderProgram* vtkOpenGLStochasticTetrahedraMapper::ReadyProgram(
-  vtkOpenGLRenderWindow* window, vtkCamera* camera)
+void vtkOpenGLStochasticTetrahedraMapper::ComputeScreenRegion(
+  vtkRenderer* renderer, int width, int height, int region[4])
 {
-  // Only the variant this scene needs is compiled (depth mode, projection).
-  std::string defines = "#define SPT_DEPTH_MODE " + std::to_string(this->DepthMode) + "\n";
-  if (camera->GetParallelProjection())
+  Internals& internal = *this->Internal;
+  vtkCamera* camera = renderer->GetActiveCamera();
+  vtkNew<vtkMatrix4x4> worldToClip, modelToClip;
+  worldToClip->DeepCopy(
+    camera->GetProjectionTransformMatrix(renderer->GetTiledAspectRatio(), -1.0, 1.0));
+  vtkMatrix4x4::Multiply4x4(worldToClip, camera->GetViewTransformMatrix(), worldToClip);
+  spt::PixelRectangle covered;
+  for (const Internals::DrawnInput& input : internal.Inputs)
   {
-    defines += "#define SPT_PARALLEL_PROJECTION\n";
+    const spt::GPUVolume& gpu = internal.Volume(input.Port);
+    if (gpu.GetNumberOfDrawnCells() > 0)
+    {
+      vtkMatrix4x4::Multiply4x4(worldToClip, input.Volume->GetMatrix(), modelToClip);
+      covered = spt::Union(
+        covered, spt::ScreenRectangle(gpu.GetBounds(), modelToClip->GetData(), width, height));
+    }
   }
-  std::string fragment = sptStochasticTetrahedraFS;
+  region[0] = covered.X0;
+  region[1] = covered.Y0;
+  region[2] = covered.X1;
+  region[3] = covered.Y1;
+}
+
+//------------------------------------------------------------------------------
+void vtkOpenGLStochasticTetrahedraMapper::GetScreenRegion(int region[4])
+{
+  std::copy(this->Internal->LastKey.Region, this->Internal->LastKey.Region + 4, region);
+}
+
+//------------------------------------------------------------------------------
+vtkShaderProgram* vtkOpenGLStochasticTetrahedraMapper::ReadyProgram(
+  vtkOpenGLRenderWindow* window, const spt::ShaderVariant& variant)
+{
+  // Only the variant this scene needs is compiled; the shader cache keeps
+  // one program per variant.
+  this->Internal->ShaderDefines = variant.Defines();
+  // The benchmark's raster limit: the same vertex stage, no fragment work.
+  std::string fragment = variant.RasterLimit ? sptRasterLimitFS : sptStochasticTetrahedraFS;
   const std::string marker = "//SPT::Defines";
-  fragment.replace(fragment.find(marker), marker.size(), defines);
+  const std::size_t at = fragment.find(marker);
+  if (at != std::string::npos)
+  {
+    fragment.replace(at, marker.size(), this->Internal->ShaderDefines);
+  }
   return window->GetShaderCache()->ReadyShaderProgram(
     sptStochasticTetrahedraVS, fragment.c_str(), "");
 }
@@ -459,9 +525,46 @@ void vtkOpenGLStochasticTetrahedraMapper::ReleaseGraphicsResources(vtkWindow* wi
     }
   }
   internal.Ensemble.ReleaseGraphicsResources(window);
-  internal.LastKey = EnsembleKey();
+  internal.LastKey = spt::EnsembleKey();
   internal.Window = nullptr;
   this->AccumulatedRepetitionCount = 0;
+}
+
+//------------------------------------------------------------------------------
+std::string vtkOpenGLStochasticTetrahedraMapper::GetShaderDefines()
+{
+  return this->Internal->ShaderDefines;
+}
+
+//------------------------------------------------------------------------------
+vtkIdType vtkOpenGLStochasticTetrahedraMapper::GetNumberOfAccumulationPasses()
+{
+  return static_cast<vtkIdType>(this->Internal->Ensemble.GetNumberOfAccumulationPasses());
+}
+
+//------------------------------------------------------------------------------
+vtkIdType vtkOpenGLStochasticTetrahedraMapper::GetNumberOfCellUploads()
+{
+  return this->Internal->Sum([](const spt::GPUVolume& v) { return v.GetNumberOfCellUploads(); });
+}
+
+//------------------------------------------------------------------------------
+vtkIdType vtkOpenGLStochasticTetrahedraMapper::GetNumberOfTableUploads()
+{
+  return this->Internal->Sum([](const spt::GPUVolume& v) { return v.GetNumberOfTableUploads(); });
+}
+
+//------------------------------------------------------------------------------
+vtkIdType vtkOpenGLStochasticTetrahedraMapper::GetGPUMemoryInBytes()
+{
+  return static_cast<vtkIdType>(this->Internal->Ensemble.GetGPUBytes()) +
+    this->Internal->Sum([](const spt::GPUVolume& v) { return v.GetGPUBytes(); });
+}
+
+//------------------------------------------------------------------------------
+vtkIdType vtkOpenGLStochasticTetrahedraMapper::GetHostMemoryInBytes()
+{
+  return this->Internal->Sum([](const spt::GPUVolume& v) { return v.GetHostBytes(); });
 }
 
 //------------------------------------------------------------------------------
@@ -470,6 +573,17 @@ void vtkOpenGLStochasticTetrahedraMapper::PrintSelf(ostream& os, vtkIndent inden
   this->Superclass::PrintSelf(os, indent);
   os << indent << "MaximumCellsPerBatch: " << this->MaximumCellsPerBatch << "\n";
   os << indent << "NumberOfCellBatches: " << this->NumberOfCellBatches << "\n";
+  os << indent << "RasterLimitMode: " << (this->RasterLimitMode ? "On" : "Off") << "\n";
+  os << indent << "ShaderDefines (last render): " << this->GetShaderDefines() << "\n";
+  int region[4];
+  this->GetScreenRegion(region);
+  os << indent << "ScreenRegion (last render): [" << region[0] << ", " << region[2] << ") x ["
+     << region[1] << ", " << region[3] << ")\n";
+  os << indent << "NumberOfAccumulationPasses: " << this->GetNumberOfAccumulationPasses() << "\n";
+  os << indent << "NumberOfCellUploads: " << this->GetNumberOfCellUploads() << "\n";
+  os << indent << "NumberOfTableUploads: " << this->GetNumberOfTableUploads() << "\n";
+  os << indent << "GPUMemoryInBytes: " << this->GetGPUMemoryInBytes() << "\n";
+  os << indent << "HostMemoryInBytes: " << this->GetHostMemoryInBytes() << "\n";
   for (int port = 0; port < MaximumNumberOfInputs; ++port)
   {
     if (this->Internal->Volumes[port])

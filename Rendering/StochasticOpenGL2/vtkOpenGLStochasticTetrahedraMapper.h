@@ -9,11 +9,18 @@
  * 1. the input becomes tetrahedra and scalars (spt::BuildTetrahedralMesh,
  *    cached until the input or the array selection changes);
  * 2. the property becomes tables of S(s), sigma(s), c(s) (cached per property);
- * 3. the scene's opaque depth is captured;
+ * 3. the scene's opaque depth is captured, if the renderer has opaque geometry;
  * 4. per repetition: every cell's back faces are rasterized, each fragment
  *    intersects its own ray with its cell and becomes a particle or not
  *    (sptStochasticTetrahedraFS.glsl), and the particles are added to a float sum;
  * 5. the mean is blended over the scene.
+ *
+ * It specializes to the scene (issue 6): one shader variant per set of
+ * features in use (sptShaderVariant.h; GetShaderDefines()), no float sum for
+ * a single repetition without progressive refinement, every full-viewport
+ * pass scissored to the inputs' screen rectangle (GetScreenRegion()), and no
+ * upload unless the data or the tables' contents changed (the upload
+ * counters).
  *
  * GL objects live in spt::CellBuffers and spt::EnsembleBuffers and are freed
  * by ReleaseGraphicsResources().
@@ -27,6 +34,7 @@
 #include "vtkStochasticTetrahedraMapper.h"
 
 #include <memory> // For the internals
+#include <string> // For GetShaderDefines
 
 class vtkCamera;
 class vtkOpenGLRenderWindow;
@@ -34,6 +42,7 @@ class vtkShaderProgram;
 namespace spt
 {
 struct ScalarSelection;
+struct ShaderVariant;
 }
 
 class SPTRENDERINGSTOCHASTICOPENGL2_EXPORT vtkOpenGLStochasticTetrahedraMapper
@@ -63,12 +72,87 @@ public:
   /// Batches the last render drew, over all inputs (see MaximumCellsPerBatch).
   vtkGetMacro(NumberOfCellBatches, int);
 
+  ///@{
+  /**
+   * Benchmark aid, off by default: draws the same proxy geometry (the same
+   * vertex shader, draw calls, depth test and repetitions) with a trivial
+   * fragment shader (a constant colour at gl_FragCoord's depth), so a frame
+   * costs what rasterizing the cells alone costs: the lower bound a
+   * repetition can reach. The image is meaningless while it is on.
+   */
+  vtkSetMacro(RasterLimitMode, bool);
+  vtkGetMacro(RasterLimitMode, bool);
+  vtkBooleanMacro(RasterLimitMode, bool);
+  ///@}
+
+  /**
+   * Bytes of GPU memory this mapper holds, computed from the sizes it
+   * allocated: every input's cell buffers (vertices, indices, the cell
+   * texture) and transfer-function tables, and the ensemble buffers (opaque
+   * depth, particle colour and depth, float sum) of the last viewport.
+   * Shader programs and driver overhead are not counted. 0 before a render.
+   */
+  vtkIdType GetGPUMemoryInBytes();
+
+  /**
+   * Bytes of host memory the mapper keeps between renders: every input's
+   * cached tetrahedral mesh (points, cell ids, scalars), its tables and its
+   * per-cell visibility mask. 0 before a render.
+   */
+  vtkIdType GetHostMemoryInBytes();
+
+  /**
+   * The #define lines of the shader variant the last render compiled (or
+   * found compiled): SPT_DEPTH_MODE, and SPT_PARALLEL_PROJECTION,
+   * SPT_OPAQUE_DEPTH (the renderer has visible opaque geometry besides
+   * volumes), SPT_CELL_SCALARS (every drawn input has cell scalars),
+   * SPT_MULTI_VOLUME (several inputs drawn), SPT_RASTER_LIMIT where they
+   * apply. Each feature costs only the scenes that use it; this tells a test
+   * or a user which one ran. Empty before the first drawn repetition.
+   */
+  std::string GetShaderDefines();
+
+  /**
+   * Passes that added a repetition to the float sum, since construction.
+   * With RepetitionCount 1 and ProgressiveRefinement off the one repetition
+   * is the image, and goes to the composite with no sum and no such pass.
+   */
+  vtkIdType GetNumberOfAccumulationPasses();
+
+  /**
+   * The pixels [x0, x1) x [y0, y1) of the renderer's viewport (lower left
+   * origin) the last render's ensemble passes ran on: the projection of the
+   * drawn inputs' bounding boxes, after their matrices, grown by a pixel; the
+   * whole viewport when a box crosses the near plane. Clears, accumulation
+   * and the composite are scissored to it: outside it no volume can show.
+   */
+  void GetScreenRegion(int region[4]);
+
+  ///@{
+  /**
+   * Uploads to the GPU since construction, over all inputs: of the cells
+   * (after a new input, array or scalar range, or a transfer function that
+   * changes which cells can hold a particle) and of the transfer-function
+   * tables (after the property changes what they hold). Moving the camera or
+   * a volume uploads nothing.
+   */
+  vtkIdType GetNumberOfCellUploads();
+  vtkIdType GetNumberOfTableUploads();
+  ///@}
+
 protected:
   vtkOpenGLStochasticTetrahedraMapper();
   ~vtkOpenGLStochasticTetrahedraMapper() override;
 
   vtkIdType MaximumCellsPerBatch = 0;
   int NumberOfCellBatches = 0;
+
+  /**
+   * Computes GetScreenRegion()'s rectangle for a width x height viewport of
+   * renderer (sptScreenBounds.h). Virtual so that a test can widen it to the
+   * whole viewport and check that the image does not change.
+   */
+  virtual void ComputeScreenRegion(vtkRenderer* renderer, int width, int height, int region[4]);
 
 private:
   vtkOpenGLStochasticTetrahedraMapper(const vtkOpenGLStochasticTetrahedraMapper&) = delete;
@@ -87,8 +171,10 @@ private:
   /// Tables and cells of the prepared inputs on the GPU (cached); false when none is left.
   bool UploadVolumes(vtkOpenGLRenderWindow* window);
 
-  /// The shader variant for this mapper's settings and camera.
-  vtkShaderProgram* ReadyProgram(vtkOpenGLRenderWindow* window, vtkCamera* camera);
+  /// The program of variant (compiled once per variant by the shader cache).
+  vtkShaderProgram* ReadyProgram(vtkOpenGLRenderWindow* window, const spt::ShaderVariant& variant);
+
+  bool RasterLimitMode = false;
 
   struct Internals;
   std::unique_ptr<Internals> Internal;

@@ -1,0 +1,509 @@
+// What the mapper leaves out of a scene that does not need it, and what it
+// tells a benchmark.
+// - Shader variants: the opaque-depth test only with visible opaque geometry,
+//   the cell-scalar path for cell data, the per-volume offset only for several
+//   volumes; each switches with the scene and none changes the image (an
+//   opaque actor that covers nothing, cell data against the same cells as
+//   point data).
+// - No accumulation pass for LR = 1 without progressive refinement: the same
+//   image (ensemble and window pixels) as through the sum, with no pass run.
+// - The ensemble passes scissored to the volume's screen rectangle: smaller
+//   than the viewport for a distant volume, the whole viewport with the
+//   camera inside, and the same image as a mapper that runs them over the
+//   whole viewport (which shows nothing outside the rectangle); the opaque
+//   depth is copied right for a viewport away from the window's origin.
+// - Nothing re-uploaded when only the camera or the volume moves; a new colour
+//   map re-uploads the tables only, a new zero-opacity range the cells too, a
+//   property modified without change nothing, new scalars both.
+// - The GPU and host memory it holds (more for a larger mesh), and the
+//   raster-limit mode (the same geometry with a trivial fragment shader:
+//   constant colour wherever a cell covers the pixel).
+#include "sptMapperView.h"
+
+#include "sptImageMetrics.h"
+
+#include "vtkActor.h"
+#include "vtkCubeSource.h"
+#include "vtkExtractCells.h"
+#include "vtkIdList.h"
+#include "vtkOpenGLStochasticTetrahedraMapper.h"
+#include "vtkPointDataToCellData.h"
+#include "vtkPolyDataMapper.h"
+#include "vtkShrinkFilter.h"
+#include "vtkStochasticMultiVolume.h"
+#include "vtkUnsignedCharArray.h"
+#include "vtkWindowToImageFilter.h"
+
+#include "vtkColorTransferFunction.h"
+#include "vtkDoubleArray.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkObjectFactory.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace
+{
+spt::test::Expectations Expect;
+
+vtkOpenGLStochasticTetrahedraMapper* OpenGL(vtkStochasticTetrahedraMapper* mapper)
+{
+  return vtkOpenGLStochasticTetrahedraMapper::SafeDownCast(mapper);
+}
+
+bool Has(vtkStochasticTetrahedraMapper* mapper, const char* define)
+{
+  auto* gl = vtkOpenGLStochasticTetrahedraMapper::SafeDownCast(mapper);
+  return gl && gl->GetShaderDefines().find(define) != std::string::npos;
+}
+
+double ColorRMSE(const std::vector<float>& a, const std::vector<float>& b)
+{
+  if (a.empty() || a.size() != b.size())
+  {
+    return 1e30;
+  }
+  return spt::CompareImages(a.data(), b.data(), static_cast<vtkIdType>(a.size() / 4)).ColorRMSE();
+}
+
+/// An opaque cube of the given edge centred at centre.
+vtkSmartPointer<vtkActor> Cube(const double centre[3], double edge)
+{
+  vtkNew<vtkCubeSource> cube;
+  cube->SetCenter(centre[0], centre[1], centre[2]);
+  cube->SetXLength(edge);
+  cube->SetYLength(edge);
+  cube->SetZLength(edge);
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputConnection(cube->GetOutputPort());
+  auto actor = vtkSmartPointer<vtkActor>::New();
+  actor->SetMapper(mapper);
+  return actor;
+}
+
+void TestOpaqueDepthVariant(vtkUnstructuredGrid* grid)
+{
+  spt::test::MapperView view(grid, 8, 3);
+  view.Mapper->ProgressiveRefinementOff();
+  Expect(OpenGL(view.Mapper)->GetShaderDefines().empty(), "no shader variant before a render");
+  view.Window->Render();
+  const std::vector<float> without = spt::test::EnsembleOf(view.Mapper);
+  Expect(!Has(view.Mapper, "SPT_OPAQUE_DEPTH") && Has(view.Mapper, "SPT_DEPTH_MODE 0"),
+    "no opaque-depth variant for volumes alone");
+  // A cube far behind the far plane: opaque geometry that covers nothing.
+  vtkCamera* camera = view.Renderer->GetActiveCamera();
+  double behind[3];
+  for (int i = 0; i < 3; ++i)
+  {
+    behind[i] = camera->GetFocalPoint()[i] +
+      10.0 * (camera->GetFocalPoint()[i] - camera->GetPosition()[i]);
+  }
+  vtkSmartPointer<vtkActor> far = Cube(behind, 0.1 * grid->GetLength());
+  view.Renderer->AddActor(far);
+  view.Window->Render();
+  Expect(Has(view.Mapper, "SPT_OPAQUE_DEPTH"), "the opaque-depth variant once an actor is added");
+  const double rmse = ColorRMSE(spt::test::EnsembleOf(view.Mapper), without);
+  std::cout << "opaque-depth variant, nothing covered: colour RMSE against without " << rmse
+            << "\n";
+  Expect(rmse < 1e-6, "the same image with and without the opaque-depth variant (RMSE < 1e-6)");
+  far->VisibilityOff();
+  view.Window->Render();
+  Expect(!Has(view.Mapper, "SPT_OPAQUE_DEPTH"), "no opaque-depth variant once it is hidden");
+  // A cube in the middle of the volume is seen: the variant follows it.
+  far->VisibilityOn();
+  view.Window->Render();
+  const std::vector<float> farImage = spt::test::EnsembleOf(view.Mapper);
+  view.Renderer->RemoveActor(far);
+  view.Renderer->AddActor(Cube(grid->GetCenter(), 0.3 * grid->GetLength()));
+  view.Window->Render();
+  Expect(Has(view.Mapper, "SPT_OPAQUE_DEPTH") &&
+      ColorRMSE(spt::test::EnsembleOf(view.Mapper), farImage) > 1e-3,
+    "a cube inside the volume to cut it");
+}
+
+void TestCellScalarVariant(vtkUnstructuredGrid* grid)
+{
+  // spx's density per cell, and the same cells with their own points
+  // carrying their cell's value: the same field, as point data.
+  vtkNew<vtkPointDataToCellData> toCells;
+  toCells->SetInputData(grid);
+  toCells->Update();
+  auto cellGrid = vtkSmartPointer<vtkUnstructuredGrid>::New();
+  cellGrid->ShallowCopy(toCells->GetOutput());
+  cellGrid->GetPointData()->Initialize();
+  cellGrid->GetCellData()->SetActiveScalars("density");
+  vtkNew<vtkShrinkFilter> explode; // one set of points per cell, cells in order
+  explode->SetShrinkFactor(1.0);
+  explode->SetInputData(cellGrid);
+  explode->Update();
+  auto pointGrid = vtkSmartPointer<vtkUnstructuredGrid>::New();
+  pointGrid->DeepCopy(explode->GetOutput());
+  vtkDataArray* cellDensity = pointGrid->GetCellData()->GetArray("density");
+  vtkNew<vtkDoubleArray> pointDensity;
+  pointDensity->SetName("density");
+  pointDensity->SetNumberOfTuples(pointGrid->GetNumberOfPoints());
+  // (A degenerate cell leaves a point unused: give it a value in range.)
+  pointDensity->Fill(cellDensity->GetRange()[0]);
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType c = 0; c < pointGrid->GetNumberOfCells(); ++c)
+  {
+    pointGrid->GetCellPoints(c, ids);
+    for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
+    {
+      pointDensity->SetValue(ids->GetId(k), cellDensity->GetTuple1(c));
+    }
+  }
+  pointGrid->GetCellData()->Initialize();
+  pointGrid->GetPointData()->Initialize();
+  pointGrid->GetPointData()->SetScalars(pointDensity);
+
+  // Same seed: the same cells draw the same random numbers, so the images
+  // differ only where the point path's rounding moves a particle: its
+  // interpolated scalar is constant only up to float error, so ds is not
+  // exactly 0 and, above the limit's switch width (1e-3 of a table entry),
+  // takes the difference quotient. Another seed gives the noise level. (At
+  // LR = 256 the cell variant is the closer to the reference: see
+  // TestStochasticMapperBehaviour, "cell data".)
+  std::vector<float> images[3];
+  for (int g = 0; g < 3; ++g)
+  {
+    spt::test::MapperView view(
+      g == 1 ? pointGrid.GetPointer() : cellGrid.GetPointer(), 8, g < 2 ? 4 : 5);
+    view.Window->Render();
+    images[g] = spt::test::EnsembleOf(view.Mapper);
+    Expect(Has(view.Mapper, "SPT_CELL_SCALARS") == (g != 1),
+      g == 1 ? "the point variant for point scalars" : "the cell variant for cell scalars");
+  }
+  const double rmse = ColorRMSE(images[0], images[1]), noise = ColorRMSE(images[0], images[2]);
+  std::cout << "cell variant: colour RMSE against the same cells as point data " << rmse
+            << ", against another seed " << noise << " (LR = 8)\n";
+  Expect(rmse < 0.2 * noise,
+    "the cell variant to render the point variant's image (RMSE < 1/5 of the noise)");
+}
+
+void TestMultiVolumeVariant(vtkUnstructuredGrid* grid)
+{
+  spt::test::MapperView view(grid, 2);
+  view.Window->Render();
+  Expect(!Has(view.Mapper, "SPT_MULTI_VOLUME"), "the one-volume variant for one volume");
+  // The same mapper, two ports, through a vtkStochasticMultiVolume.
+  vtkVolume* volume = view.Volume();
+  vtkNew<vtkVolume> second;
+  second->SetProperty(volume->GetProperty());
+  second->SetPosition(0.2 * grid->GetLength(), 0.0, 0.0);
+  vtkNew<vtkStochasticMultiVolume> both;
+  both->SetMapper(view.Mapper);
+  both->SetVolume(volume, 0);
+  both->SetVolume(second, 1);
+  view.Mapper->SetInputDataObject(1, grid);
+  view.Renderer->RemoveVolume(volume);
+  view.Renderer->AddVolume(both);
+  view.Window->Render();
+  Expect(Has(view.Mapper, "SPT_MULTI_VOLUME"), "the several-volume variant for two ports");
+  view.Mapper->RemoveAllInputConnections(1);
+  view.Window->Render();
+  Expect(!Has(view.Mapper, "SPT_MULTI_VOLUME"), "the one-volume variant once port 1 is gone");
+}
+
+/// The window's pixels, from its back buffer, as the last render left them.
+std::vector<unsigned char> Pixels(vtkRenderWindow* window)
+{
+  vtkNew<vtkWindowToImageFilter> capture;
+  capture->SetInput(window);
+  capture->ReadFrontBufferOff();
+  capture->ShouldRerenderOff(); // what the last render left
+  capture->Update();
+  auto* pixels =
+    vtkUnsignedCharArray::SafeDownCast(capture->GetOutput()->GetPointData()->GetScalars());
+  return std::vector<unsigned char>(
+    pixels->GetPointer(0), pixels->GetPointer(0) + pixels->GetNumberOfValues());
+}
+
+void TestSingleRepetition(vtkUnstructuredGrid* grid)
+{
+  std::vector<float> ensembles[2];
+  std::vector<unsigned char> pixels[2];
+  vtkIdType passes[2] = { -1, -1 };
+  for (int accumulated = 0; accumulated < 2; ++accumulated)
+  {
+    // Progressive refinement on keeps a sum to add to: the accumulated path.
+    spt::test::MapperView view(grid, 1, 21);
+    view.Mapper->SetProgressiveRefinement(accumulated == 1);
+    view.Window->Render();
+    ensembles[accumulated] = spt::test::EnsembleOf(view.Mapper);
+    pixels[accumulated] = Pixels(view.Window);
+    passes[accumulated] = OpenGL(view.Mapper)->GetNumberOfAccumulationPasses();
+    if (accumulated == 0)
+    {
+      // Switched on, progressive refinement starts a sum: nothing to add to.
+      view.Mapper->ProgressiveRefinementOn();
+      view.Window->Render();
+      Expect(view.Mapper->GetAccumulatedRepetitionCount() == 1 &&
+          spt::test::EnsembleOf(view.Mapper) == ensembles[0],
+        "a restart, to the same image, when progressive refinement follows a direct frame");
+      view.Mapper->ProgressiveRefinementOff();
+      view.Mapper->SetRepetitionCount(2); // two repetitions need the sum again
+      view.Window->Render();
+      Expect(OpenGL(view.Mapper)->GetNumberOfAccumulationPasses() == 3,
+        "two accumulation passes for LR = 2 (after one for the restart)");
+    }
+  }
+  std::cout << "LR = 1: accumulation passes " << passes[0] << " direct, " << passes[1]
+            << " through the sum; ensemble RMSE "
+            << ColorRMSE(ensembles[0], ensembles[1]) << "\n";
+  Expect(passes[0] == 0 && passes[1] == 1,
+    "no accumulation pass for LR = 1 without progressive refinement (one with it)");
+  Expect(!ensembles[0].empty() && ensembles[0] == ensembles[1],
+    "the same ensemble with and without the accumulation pass");
+  const bool lit =
+    std::any_of(pixels[0].begin(), pixels[0].end(), [](unsigned char v) { return v > 0; });
+  Expect(lit && pixels[0] == pixels[1],
+    "the same (non-black) window pixels with and without the accumulation pass");
+}
+
+/// The OpenGL mapper with its passes over the whole viewport, as before
+/// they were scissored: what the scissored image must equal.
+class WholeViewportMapper : public vtkOpenGLStochasticTetrahedraMapper
+{
+public:
+  static WholeViewportMapper* New();
+  vtkTypeMacro(WholeViewportMapper, vtkOpenGLStochasticTetrahedraMapper);
+
+protected:
+  void ComputeScreenRegion(vtkRenderer*, int width, int height, int region[4]) override
+  {
+    region[0] = region[1] = 0;
+    region[2] = width;
+    region[3] = height;
+  }
+};
+vtkStandardNewMacro(WholeViewportMapper);
+
+void TestScreenRegion(vtkUnstructuredGrid* grid)
+{
+  std::vector<float> ensembles[2];
+  std::vector<unsigned char> pixels[2];
+  int region[2][4];
+  for (int whole = 0; whole < 2; ++whole)
+  {
+    spt::test::MapperView view(grid, 4, 8);
+    if (whole)
+    {
+      vtkNew<WholeViewportMapper> mapper;
+      mapper->SetRepetitionCount(4);
+      mapper->SetSeed(8);
+      mapper->SetInputData(grid);
+      view.Volume()->SetMapper(mapper);
+      view.Mapper = mapper.GetPointer();
+    }
+    view.Renderer->GetActiveCamera()->Dolly(0.5); // spx at half its size
+    view.Renderer->ResetCameraClippingRange();
+    view.Window->Render();
+    ensembles[whole] = spt::test::EnsembleOf(view.Mapper);
+    pixels[whole] = Pixels(view.Window);
+    OpenGL(view.Mapper)->GetScreenRegion(region[whole]);
+    if (!whole)
+    {
+      // The camera inside the volume: its box crosses the near plane.
+      vtkSmartPointer<vtkRenderer> inside = view.Renderer;
+      double centre[3];
+      grid->GetCenter(centre);
+      inside->GetActiveCamera()->SetPosition(centre);
+      inside->GetActiveCamera()->SetFocalPoint(centre[0] + 1.0, centre[1], centre[2]);
+      inside->ResetCameraClippingRange();
+      view.Window->Render();
+      int around[4];
+      OpenGL(view.Mapper)->GetScreenRegion(around);
+      Expect(around[0] == 0 && around[1] == 0 && around[2] == 64 && around[3] == 64,
+        "the whole viewport as region with the camera inside the volume");
+    }
+  }
+  const int* r = region[0];
+  std::cout << "screen region of spx at half size: [" << r[0] << ", " << r[2] << ") x [" << r[1]
+            << ", " << r[3] << ") of 64 x 64\n";
+  Expect(r[0] > 0 && r[1] > 0 && r[2] < 64 && r[3] < 64 && r[2] - r[0] > 10,
+    "a screen region inside the viewport for a distant volume");
+  bool outsideDark = !ensembles[1].empty();
+  for (int y = 0; y < 64; ++y)
+  {
+    for (int x = 0; x < 64; ++x)
+    {
+      const bool inside = x >= r[0] && x < r[2] && y >= r[1] && y < r[3];
+      outsideDark &= inside || ensembles[1][4 * (64 * y + x) + 3] == 0.0f;
+    }
+  }
+  Expect(outsideDark, "no particle outside the region over the whole viewport");
+  Expect(!ensembles[0].empty() && ensembles[0] == ensembles[1] && pixels[0] == pixels[1],
+    "the same ensemble and pixels scissored to the region as over the whole viewport");
+}
+
+void TestOpaqueDepthInSecondViewport(vtkUnstructuredGrid* grid)
+{
+  // Two viewports side by side, each with a cube inside the volume: the
+  // right one's depth is copied from x = 64 on, under VTK's scissor.
+  vtkSmartPointer<vtkRenderWindow> wide = spt::test::NewRenderWindow();
+  wide->SetSize(128, 64);
+  vtkSmartPointer<vtkStochasticTetrahedraMapper> halves[2];
+  for (int h = 0; h < 2; ++h)
+  {
+    halves[h] =
+      vtkSmartPointer<vtkStochasticTetrahedraMapper>::Take(vtkStochasticTetrahedraMapper::New());
+    halves[h]->SetSeed(5);
+    halves[h]->SetRepetitionCount(4);
+    vtkSmartPointer<vtkRenderer> half = spt::test::NewStochasticScene(grid, halves[h]);
+    half->AddActor(Cube(grid->GetCenter(), 0.3 * grid->GetLength()));
+    half->SetViewport(0.5 * h, 0.0, 0.5 * (h + 1), 1.0);
+    wide->AddRenderer(half);
+  }
+  wide->Render();
+  const std::vector<float> left = spt::test::EnsembleOf(halves[0]),
+                           right = spt::test::EnsembleOf(halves[1]);
+  // (A few cube-edge pixels may round differently at another window x.)
+  const double rmse = ColorRMSE(left, right);
+  std::cout << "two viewports with a cube each: colour RMSE between them " << rmse << "\n";
+  Expect(Has(halves[1], "SPT_OPAQUE_DEPTH") && rmse < 1e-3,
+    "the same ensemble in both viewports, each cut by its cube (RMSE < 1e-3)");
+}
+
+void TestUploads(vtkUnstructuredGrid* source)
+{
+  auto grid = vtkSmartPointer<vtkUnstructuredGrid>::New();
+  grid->DeepCopy(source); // its scalars change below
+  spt::test::MapperView view(grid, 1);
+  vtkOpenGLStochasticTetrahedraMapper* mapper = OpenGL(view.Mapper);
+  vtkIdType cells = 0, tables = 0;
+  // Renders, then checks the uploads since the last check.
+  auto expectUploads = [&](int cellUploads, int tableUploads, const char* what) {
+    view.Window->Render();
+    const vtkIdType c = mapper->GetNumberOfCellUploads(), t = mapper->GetNumberOfTableUploads();
+    std::cout << what << ": " << c - cells << " cell and " << t - tables << " table uploads\n";
+    Expect(c - cells == cellUploads && t - tables == tableUploads, what);
+    cells = c;
+    tables = t;
+  };
+  expectUploads(1, 1, "cells and tables uploaded by the first render");
+  view.Renderer->GetActiveCamera()->Azimuth(20.0);
+  expectUploads(0, 0, "no upload when the camera moves");
+  view.Renderer->GetActiveCamera()->Zoom(1.2);
+  view.Volume()->SetPosition(0.01, 0.0, 0.0);
+  expectUploads(0, 0, "no upload when the camera zooms and the volume moves");
+  vtkVolumeProperty* property = view.Property();
+  property->Modified();
+  expectUploads(0, 0, "no upload for a property modified without change");
+  property->GetRGBTransferFunction()->AddRGBPoint(0.5, 1.0, 1.0, 0.0);
+  expectUploads(0, 1, "the tables only for a new colour map");
+  vtkNew<vtkPiecewiseFunction> gap; // density < 0.6 transparent: fewer cells
+  gap->AddPoint(0.2, 0.0);
+  gap->AddPoint(0.6, 0.0);
+  gap->AddPoint(1.0, 0.8);
+  property->SetScalarOpacity(gap);
+  expectUploads(1, 1, "cells and tables for a new zero-opacity range");
+  vtkDataArray* density = grid->GetPointData()->GetArray("density");
+  for (vtkIdType p = 0; p < density->GetNumberOfTuples(); ++p)
+  {
+    density->SetTuple1(p, 1.5 * density->GetTuple1(p)); // a new scalar range
+  }
+  density->Modified();
+  grid->Modified();
+  expectUploads(1, 1, "cells and tables for new scalars");
+}
+
+/// The first half of grid's cells.
+vtkSmartPointer<vtkUnstructuredGrid> HalfOf(vtkUnstructuredGrid* grid)
+{
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType c = 0; c < grid->GetNumberOfCells() / 2; ++c)
+  {
+    ids->InsertNextId(c);
+  }
+  vtkNew<vtkExtractCells> extract;
+  extract->SetInputData(grid);
+  extract->SetCellList(ids);
+  extract->Update();
+  auto half = vtkSmartPointer<vtkUnstructuredGrid>::New();
+  half->ShallowCopy(extract->GetOutput());
+  return half;
+}
+
+void TestMemory(vtkUnstructuredGrid* grid)
+{
+  vtkIdType gpu[2] = { 0, 0 }, host[2] = { 0, 0 };
+  vtkSmartPointer<vtkUnstructuredGrid> half = HalfOf(grid);
+  for (int g = 0; g < 2; ++g)
+  {
+    spt::test::MapperView view(g ? grid : half.GetPointer(), 1);
+    vtkOpenGLStochasticTetrahedraMapper* mapper = OpenGL(view.Mapper);
+    Expect(mapper != nullptr, "the OpenGL mapper from the factory");
+    if (!mapper)
+    {
+      return;
+    }
+    Expect(mapper->GetGPUMemoryInBytes() == 0 && mapper->GetHostMemoryInBytes() == 0,
+      "no memory held before the first render");
+    view.Window->Render();
+    gpu[g] = mapper->GetGPUMemoryInBytes();
+    host[g] = mapper->GetHostMemoryInBytes();
+    std::ostringstream printed;
+    mapper->PrintSelf(printed, vtkIndent());
+    Expect(printed.str().find("GPUMemoryInBytes: " + std::to_string(gpu[g])) != std::string::npos,
+      "PrintSelf to list the GPU memory");
+    // At least a float vertex per point and 64 bytes of cell texture per cell.
+    Expect(gpu[g] > 64 * view.Mapper->GetNumberOfDrawnCells(), "the cells' GPU bytes counted");
+  }
+  std::cout << "memory: half of spx " << gpu[0] << " B GPU, " << host[0] << " B host; spx "
+            << gpu[1] << " B GPU, " << host[1] << " B host\n";
+  Expect(gpu[0] > 0 && host[0] > 0, "GPU and host memory > 0 after a render");
+  Expect(gpu[1] > gpu[0] && host[1] > host[0], "more memory for the larger mesh");
+}
+
+void TestRasterLimit(vtkUnstructuredGrid* grid)
+{
+  spt::test::MapperView view(grid, 2);
+  vtkOpenGLStochasticTetrahedraMapper* mapper = OpenGL(view.Mapper);
+  if (!mapper)
+  {
+    return;
+  }
+  mapper->RasterLimitModeOn();
+  view.Window->Render();
+  const std::vector<float> image = spt::test::EnsembleOf(mapper);
+  Expect(mapper->GetAccumulatedRepetitionCount() == 2, "the raster limit to run the repetitions");
+  int covered = 0;
+  bool constant = !image.empty();
+  for (std::size_t p = 0; p + 3 < image.size(); p += 4)
+  {
+    if (image[p + 3] > 0.0f)
+    {
+      ++covered;
+      constant &= image[p] == 1.0f && image[p + 1] == 0.0f && image[p + 2] == 1.0f &&
+        image[p + 3] == 1.0f;
+    }
+  }
+  std::cout << "raster limit: " << covered << " pixels covered\n";
+  Expect(covered > 100 && constant, "the raster limit to cover the cells in one constant colour");
+  mapper->RasterLimitModeOff();
+  view.Window->Render();
+  const std::vector<float> real = spt::test::EnsembleOf(mapper);
+  Expect(real != image, "a real image again once the raster limit is off");
+}
+}
+
+int TestStochasticMapperSpecialization(int argc, char* argv[])
+{
+  vtkSmartPointer<vtkUnstructuredGrid> grid = spt::test::ReadDataset(argc, argv, "spx.vtu");
+  if (!grid)
+  {
+    return EXIT_FAILURE;
+  }
+  TestOpaqueDepthVariant(grid);
+  TestCellScalarVariant(grid);
+  TestMultiVolumeVariant(grid);
+  TestSingleRepetition(grid);
+  TestScreenRegion(grid);
+  TestOpaqueDepthInSecondViewport(grid);
+  TestUploads(grid);
+  TestMemory(grid);
+  TestRasterLimit(grid);
+  return Expect.Failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+}

@@ -27,6 +27,14 @@ target_link_libraries(sptSceneTools
     VTK::RenderingVolume
     VTK::RenderingVolumeOpenGL2)
 
+# spt-bench's mesh refinement (--subdivide): pure, no GL; its unit test in
+# Testing/Unit links it too.
+add_library(sptBenchMesh STATIC sptTetrahedraSubdivision.cxx)
+target_include_directories(sptBenchMesh PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(sptBenchMesh
+  PUBLIC VTK::CommonCore VTK::CommonDataModel
+  PRIVATE VTK::FiltersGeneral)
+
 # spt-bench's plot (VTK's charts, offscreen).
 add_library(sptBenchPlot STATIC sptBenchPlot.cxx)
 target_link_libraries(sptBenchPlot
@@ -38,14 +46,23 @@ set(_spt_tools spt-volume spt-render spt-compare spt-bench)
 add_executable(spt-volume RenderUnstructuredVolume.cxx)
 add_executable(spt-render SceneRender.cxx)
 add_executable(spt-compare ImageCompare.cxx)
-add_executable(spt-bench Bench.cxx)
+add_executable(spt-bench
+  Bench.cxx
+  sptBenchMethods.cxx
+  sptBenchOptions.cxx
+  sptBenchReference.cxx
+  sptBenchReport.cxx
+  sptBenchResample.cxx)
 foreach (tool IN LISTS _spt_tools)
   target_link_libraries(${tool} PRIVATE sptSceneTools)
 endforeach ()
 # After sptSceneTools, whose headless module must load libOSMesa before the
 # libOpenGL the charts bring (check: ldd bin/spt-bench); so sptBenchPlot does
 # not depend on the headless module itself: spt-bench hands it the window.
-target_link_libraries(spt-bench PRIVATE sptBenchPlot)
+# vtk-resample's vtkResampleToImage (VTK::FiltersCore) and
+# vtkGPUVolumeRayCastMapper come through sptSceneTools' VTK::RenderingVolume
+# and VTK::RenderingVolumeOpenGL2, already after the headless module.
+target_link_libraries(spt-bench PRIVATE sptBenchMesh VTK::FiltersCore sptBenchPlot)
 
 # The factories register where the headers are included: the tools and the
 # library that creates the mappers.

@@ -116,20 +116,36 @@ spt_add_cli_test(BadInput.Usage FAIL NONGL
   OUTPUT "--method must be reference, spt or vtk-pt")
 
 # The benchmark, small: every method, a table and a CSV; the reference
-# (cached) and --split on a one-volume scene.
+# (cached) and --split on a one-volume scene. vtk-resample on two volumes goes
+# through the GPU ray caster's vtkMultiVolume (its row must say so); --images
+# writes each row's frame (the method refuses a frame that drew nothing).
 spt_add_cli_test(Bench
   COMMAND $<TARGET_FILE:spt-bench> "${CMAKE_SOURCE_DIR}/Examples/Scenes/coarse-blobs.json"
-          --size 32x32 --methods spt,vtk-pt,vtk-zsweep,vtk-raycast --repetitions 1,4
-          --depth-modes exact,front --frames 1 --cache "${_work}/bench-cache"
-          --csv "${_work}/bench.csv" --plot "${_work}/bench.png" --progressive
-  OUTPUT "\\| spt \\| Front \\| 4 \\| 2 \\|.*\\| vtk-raycast \\| - \\| - \\| 2 \\|.*\\| 0.005 \\| "
-  FILES "${_work}/bench.csv" "${_work}/bench.png")
+          --size 32x32 --methods spt,vtk-pt,vtk-zsweep,vtk-raycast,vtk-resample
+          --repetitions 1,4 --resample-dims 24 --depth-modes exact,front --frames 1
+          --cache "${_work}/bench-cache" --csv "${_work}/bench.csv" --plot "${_work}/bench.png"
+          --images "${_work}/bench-images" --progressive
+  OUTPUT "\\| spt \\| Front \\| 4 \\| 2 \\| 640 \\|.*\\| vtk-raycast \\| - \\| - \\| 2 \\|.*\\| vtk-resample \\| - \\| - \\| 2 \\| 640 \\| [0-9.]+ \\|.*24x24x24 images, vtkMultiVolume.*\\| 0.005 \\| "
+  FILES "${_work}/bench.csv" "${_work}/bench.png" "${_work}/bench-images/vtk-resample-v2-640.png")
 set_tests_properties(Tools.Bench PROPERTIES FIXTURES_SETUP bench-cache)
 spt_add_cli_test(BenchSplit
   COMMAND $<TARGET_FILE:spt-bench> "${CMAKE_SOURCE_DIR}/Examples/Scenes/spx.json"
-          --size 32x32 --methods spt,vtk-pt --repetitions 2 --split 1,3 --frames 1
-          --cache "${_work}/bench-cache"
-  OUTPUT "\\| spt \\| Exact \\| 2 \\| 3 \\|.*\\| vtk-pt \\| - \\| - \\| 3 \\|")
+          --size 32x32 --methods spt,vtk-pt,vtk-resample --resample-dims 16 --repetitions 2
+          --split 1,3 --frames 1 --cache "${_work}/bench-cache"
+  OUTPUT "\\| spt \\| Exact \\| 2 \\| 3 \\|.*\\| vtk-pt \\| - \\| - \\| 3 \\|.*vtk-resample is not split \\(--split 3\\)")
+# Cell-count growth: spx's tetrahedra refined once (x 8), the exponent per method.
+spt_add_cli_test(BenchSubdivide
+  COMMAND $<TARGET_FILE:spt-bench> "${CMAKE_SOURCE_DIR}/Examples/Scenes/spx.json"
+          --size 32x32 --methods spt,vtk-pt,vtk-resample --resample-dims 16 --repetitions 2
+          --subdivide 0,1 --frames 1 --cache "${_work}/bench-cache"
+  OUTPUT "\\| spt \\| Exact \\| 2 \\| 1 \\| 103488 \\|.*fitted exponent.*\\| spt \\| Exact \\| 2 \\| 12936 / 103488 \\| [0-9.]+ / [0-9.]+ \\| [0-9.-]+ \\|.*\\| vtk-resample \\| - \\| - \\| 12936 / 103488 \\|")
+spt_add_cli_test(BenchBadResampleDimensions FAIL
+  COMMAND $<TARGET_FILE:spt-bench> "${CMAKE_SOURCE_DIR}/Examples/Scenes/spx.json"
+          --methods vtk-resample --resample-dims 1x2
+  OUTPUT "--resample-dims expects N or NxNxN")
+spt_add_cli_test(BenchBadSubdivide FAIL
+  COMMAND $<TARGET_FILE:spt-bench> "${CMAKE_SOURCE_DIR}/Examples/Scenes/spx.json" --subdivide 3
+  OUTPUT "--subdivide takes levels 0, 1 or 2")
 spt_add_cli_test(BenchUsage FAIL
   COMMAND $<TARGET_FILE:spt-bench> "${CMAKE_SOURCE_DIR}/Examples/Scenes/spx.json" --methods magic
   OUTPUT "unknown method magic")

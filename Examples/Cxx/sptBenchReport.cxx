@@ -1,0 +1,183 @@
+#include "sptBenchReport.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <limits>
+
+namespace spt
+{
+namespace
+{
+std::string Format(const char* format, double value)
+{
+  char text[64];
+  std::snprintf(text, sizeof(text), format, value);
+  return text;
+}
+
+/// "-" for values a row does not have (negative).
+std::string Optional(const char* format, double value)
+{
+  return value >= 0.0 ? Format(format, value) : std::string("-");
+}
+
+std::string RepetitionText(const BenchRow& row)
+{
+  return row.Repetitions > 0 ? std::to_string(row.Repetitions) : "-";
+}
+
+/// Rows measured at several cell counts belong to one curve when this matches.
+std::string CurveKey(const BenchRow& row)
+{
+  return row.Method + "|" + row.Depth + "|" + RepetitionText(row) + "|" +
+    std::to_string(row.Volumes);
+}
+}
+
+//------------------------------------------------------------------------------
+void PrintBenchTable(const std::vector<BenchRow>& rows)
+{
+  std::printf("| method | depth | LR | volumes | cells | median ms | min ms | max ms | RMSE | "
+              "PSNR dB | RMSE overlap | resample ms | note |\n"
+              "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+  for (const BenchRow& row : rows)
+  {
+    std::printf("| %s | %s | %s | %d | %lld | %.1f | %.1f | %.1f | %s | %s | %s | %s | %s |\n",
+      row.Method.c_str(), row.Depth.c_str(), RepetitionText(row).c_str(), row.Volumes,
+      static_cast<long long>(row.Cells), row.Median, row.Min, row.Max,
+      Optional("%.5f", row.RMSE).c_str(), Optional("%.2f", row.PSNR).c_str(),
+      Optional("%.5f", row.OverlapRMSE).c_str(), Optional("%.1f", row.PrepareMilliseconds).c_str(),
+      row.Note.empty() ? "" : row.Note.c_str());
+  }
+}
+
+//------------------------------------------------------------------------------
+bool WriteBenchCsv(const std::vector<BenchRow>& rows, const std::string& path)
+{
+  std::ofstream csv(path);
+  csv << "method,depth,lr,volumes,level,cells,median_ms,min_ms,max_ms,rmse,psnr_db,rmse_overlap,"
+         "resample_ms,note\n";
+  auto optional = [](double value) { return value >= 0.0 ? std::to_string(value) : ""; };
+  for (const BenchRow& row : rows)
+  {
+    csv << row.Method << "," << row.Depth << "," << RepetitionText(row) << "," << row.Volumes
+        << "," << row.Level << "," << row.Cells << "," << row.Median << "," << row.Min << ","
+        << row.Max << "," << optional(row.RMSE) << "," << optional(row.PSNR) << ","
+        << optional(row.OverlapRMSE) << "," << optional(row.PrepareMilliseconds) << ",\""
+        << row.Note << "\"\n";
+  }
+  return static_cast<bool>(csv);
+}
+
+//------------------------------------------------------------------------------
+double FitCostExponent(const std::vector<double>& cells, const std::vector<double>& milliseconds)
+{
+  const std::size_t n = std::min(cells.size(), milliseconds.size());
+  double mx = 0.0, my = 0.0;
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    mx += std::log(cells[i]) / n;
+    my += std::log(milliseconds[i]) / n;
+  }
+  double sxx = 0.0, sxy = 0.0;
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    const double dx = std::log(cells[i]) - mx;
+    sxx += dx * dx;
+    sxy += dx * (std::log(milliseconds[i]) - my);
+  }
+  // Two points: exactly log(t2 / t1) / log(c2 / c1).
+  return sxx > 1e-12 ? sxy / sxx : std::numeric_limits<double>::quiet_NaN();
+}
+
+//------------------------------------------------------------------------------
+void PrintCostExponents(const std::vector<BenchRow>& rows)
+{
+  std::vector<std::string> keys;
+  for (const BenchRow& row : rows)
+  {
+    if (std::find(keys.begin(), keys.end(), CurveKey(row)) == keys.end())
+    {
+      keys.push_back(CurveKey(row));
+    }
+  }
+  bool header = false;
+  for (const std::string& key : keys)
+  {
+    std::vector<double> cells, milliseconds;
+    const BenchRow* first = nullptr;
+    std::string cellText, timeText;
+    for (const BenchRow& row : rows)
+    {
+      if (CurveKey(row) == key && row.Cells > 0 && row.Median > 0.0)
+      {
+        first = first ? first : &row;
+        cells.push_back(static_cast<double>(row.Cells));
+        milliseconds.push_back(row.Median);
+        cellText += (cellText.empty() ? "" : " / ") + std::to_string(row.Cells);
+        timeText += (timeText.empty() ? "" : " / ") + Format("%.1f", row.Median);
+      }
+    }
+    const double exponent = FitCostExponent(cells, milliseconds);
+    if (!first || std::isnan(exponent))
+    {
+      continue;
+    }
+    if (!header)
+    {
+      std::printf("\nframe time against cell count, fitted exponent (t ~ cells^e, least "
+                  "squares in log-log; for two counts log(t2/t1) / log(c2/c1)):\n\n"
+                  "| method | depth | LR | cells | median ms | exponent |\n"
+                  "|---|---|---|---|---|---|\n");
+      header = true;
+    }
+    std::printf("| %s | %s | %s | %s | %s | %.3f |\n", first->Method.c_str(),
+      first->Depth.c_str(), RepetitionText(*first).c_str(), cellText.c_str(), timeText.c_str(),
+      exponent);
+  }
+}
+
+//------------------------------------------------------------------------------
+std::vector<PlotSeries> BenchPlotSeries(const std::vector<BenchRow>& rows)
+{
+  bool split = false, refined = false;
+  for (const BenchRow& row : rows)
+  {
+    split = split || row.Volumes != rows.front().Volumes;
+    refined = refined || row.Level != rows.front().Level;
+  }
+  std::vector<PlotSeries> series;
+  for (const BenchRow& row : rows)
+  {
+    if (row.RMSE < 0.0)
+    {
+      continue; // no error to plot
+    }
+    std::string name = row.Method;
+    if (row.Method == "spt")
+    {
+      name += " " + row.Depth;
+    }
+    if (split)
+    {
+      name += " (" + std::to_string(row.Volumes) + " volumes)";
+    }
+    if (refined)
+    {
+      name += " (" + std::to_string(row.Cells) + " cells)";
+    }
+    auto found = std::find_if(series.begin(), series.end(),
+      [&](const PlotSeries& one) { return one.Name == name; });
+    if (found == series.end())
+    {
+      series.push_back({ name, {}, {} });
+      found = series.end() - 1;
+    }
+    found->Milliseconds.push_back(row.Median);
+    found->Errors.push_back(row.RMSE);
+  }
+  return series;
+}
+}

@@ -1,0 +1,37 @@
+/**
+ * @file sptBenchReport.h
+ * @brief What spt-bench prints and writes: the Markdown table, the CSV, the
+ *        cost exponent over cell counts (--subdivide), and the plot's series.
+ */
+#ifndef sptBenchReport_h
+#define sptBenchReport_h
+
+#include "sptBenchMethods.h"
+#include "sptBenchPlot.h"
+
+#include <string>
+#include <vector>
+
+namespace spt
+{
+/// The Markdown table of rows on stdout.
+void PrintBenchTable(const std::vector<BenchRow>& rows);
+
+/// The rows as CSV; false when path cannot be written.
+bool WriteBenchCsv(const std::vector<BenchRow>& rows, const std::string& path);
+
+/**
+ * Least-squares slope of log(median frame time) against log(cell count):
+ * t ~ cells^exponent. NaN with fewer than two distinct cell counts.
+ */
+double FitCostExponent(const std::vector<double>& cells, const std::vector<double>& milliseconds);
+
+/// For each method (depth, LR, volumes) measured at several cell counts, the
+/// cell counts, times and fitted exponent, on stdout; nothing if none.
+void PrintCostExponents(const std::vector<BenchRow>& rows);
+
+/// One series per SPT depth mode (and split, and level) over LR; one point per other row.
+std::vector<PlotSeries> BenchPlotSeries(const std::vector<BenchRow>& rows);
+}
+
+#endif

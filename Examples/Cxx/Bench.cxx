@@ -2,7 +2,7 @@
 // mapper and for what a VTK user would use instead. Prints a table and
 // writes a CSV.
 //
-//   spt-bench SCENE.json [--methods spt,vtk-pt,vtk-zsweep,vtk-raycast,vtk-resample]
+//   spt-bench SCENE.json [--methods spt,spt-raster,vtk-pt,vtk-zsweep,vtk-raycast,vtk-resample]
 //             [--repetitions 1,4,16,64] [--depth-modes exact,front,middle,back]
 //             [--frames N] [--size WxH] [--split 1,2,4,8] [--subdivide 0,1]
 //             [--resample-dims N|NxNxN] [--csv out.csv] [--plot out.png]
@@ -16,6 +16,9 @@
 // where two volumes each cover more than 5 %). The methods and their opacity
 // conventions: sptBenchMethods.h, sptBenchResample.h (vtk-resample, whose
 // resampling time is its own column, not part of the frame time).
+// spt rows also give the mapper's GPU and host memory per cell (the GPU's
+// includes the image-sized ensemble buffers) and, where spt-raster was run at
+// the same LR and cells, their frame time over the raster limit ("x raster").
 //
 // --split N shows a one-volume scene's grid as N volumes (cells interleaved,
 // cell id modulo N; same property): the total cell count stays fixed, so the
@@ -208,8 +211,10 @@ int main(int argc, char* argv[])
           std::fprintf(stderr, "spt-bench: vtk-resample is not split (--split %d)\n", split);
           continue;
         }
-        const bool stochastic = method == "spt";
-        const std::vector<int> modes = stochastic ? options.DepthModes : std::vector<int>{ -1 };
+        const bool stochastic = method == "spt" || method == "spt-raster";
+        // The raster limit has no depth mode: its fragments write no particle.
+        const std::vector<int> modes =
+          method == "spt" ? options.DepthModes : std::vector<int>{ -1 };
         const std::vector<int> counts = stochastic ? options.Repetitions : std::vector<int>{ 0 };
         for (int mode : modes)
         {
@@ -248,6 +253,7 @@ int main(int argc, char* argv[])
 
   std::printf("scene %s, %dx%d, %d frames each (after one warm-up)\n\n", options.ScenePath.c_str(),
     scene->GetWidth(), scene->GetHeight(), options.Frames);
+  spt::SetRasterRatios(rows);
   spt::PrintBenchTable(rows);
   spt::PrintCostExponents(rows);
   if (!options.CsvPath.empty() && !spt::WriteBenchCsv(rows, options.CsvPath))

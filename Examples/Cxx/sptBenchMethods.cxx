@@ -6,6 +6,7 @@
 #include "sptTetrahedraSubdivision.h"
 
 #include "vtkOffscreenRenderWindowFactory.h"
+#include "vtkOpenGLStochasticTetrahedraMapper.h"
 #include "vtkStochasticMultiVolume.h"
 #include "vtkStochasticScene.h"
 #include "vtkStochasticTetrahedraMapper.h"
@@ -179,9 +180,23 @@ bool Build(const BenchInput& input, const std::string& method, int mode, int rep
   {
     parts = InterleaveCells(input.Grids[0], input.Split);
   }
-  if (method == "spt")
+  if (method == "spt" || method == "spt-raster")
   {
-    return BuildStochastic(input, mode, repetitions, parts, setup, error);
+    if (!BuildStochastic(input, mode, repetitions, parts, setup, error))
+    {
+      return false;
+    }
+    if (method == "spt-raster")
+    {
+      auto* opengl = vtkOpenGLStochasticTetrahedraMapper::SafeDownCast(setup.Stochastic);
+      if (!opengl)
+      {
+        error = "spt-raster needs vtkOpenGLStochasticTetrahedraMapper";
+        return false;
+      }
+      opengl->RasterLimitModeOn();
+    }
+    return true;
   }
   if (method == "vtk-resample")
   {
@@ -313,6 +328,16 @@ bool MeasureRow(const BenchInput& input, int depthMode, const std::vector<float>
     row.PrepareMilliseconds = 1000.0 * setup.Resampled.Seconds;
     row.Note = DescribeResampling(setup.Resampled);
   }
+  if (auto* opengl = vtkOpenGLStochasticTetrahedraMapper::SafeDownCast(setup.Stochastic))
+  {
+    // Includes the ensemble buffers, which scale with the image, not the cells.
+    row.GPUBytesPerCell = double(opengl->GetGPUMemoryInBytes()) / row.Cells;
+    row.HostBytesPerCell = double(opengl->GetHostMemoryInBytes()) / row.Cells;
+  }
+  if (row.Method == "spt-raster")
+  {
+    return true; // its image is a constant colour: no error to measure
+  }
   const int width = input.Scene->GetWidth(), height = input.Scene->GetHeight();
   const std::vector<float> image = Capture(setup, width, height);
   const std::size_t pixels = std::size_t(width) * height;
@@ -344,6 +369,26 @@ bool MeasureRow(const BenchInput& input, int depthMode, const std::vector<float>
     row.OverlapRMSE = CompareImages(image.data(), exact.data(), pixels, overlap).ColorRMSE(true);
   }
   return true;
+}
+
+//------------------------------------------------------------------------------
+void SetRasterRatios(std::vector<BenchRow>& rows)
+{
+  for (BenchRow& row : rows)
+  {
+    if (row.Method != "spt")
+    {
+      continue;
+    }
+    for (const BenchRow& limit : rows)
+    {
+      if (limit.Method == "spt-raster" && limit.Repetitions == row.Repetitions &&
+        limit.Volumes == row.Volumes && limit.Cells == row.Cells && limit.Median > 0.0)
+      {
+        row.RasterRatio = row.Median / limit.Median;
+      }
+    }
+  }
 }
 
 //------------------------------------------------------------------------------

@@ -6,7 +6,10 @@
  *
  * Methods: `spt` (vtkStochasticTetrahedraMapper, no progressive refinement:
  * each frame is one independent estimate at that LR; several volumes share
- * one buffer through vtkStochasticMultiVolume), `vtk-pt`
+ * one buffer through vtkStochasticMultiVolume), `spt-raster` (the same with
+ * vtkOpenGLStochasticTetrahedraMapper's RasterLimitMode: the same proxy
+ * geometry and repetitions with a trivial fragment shader, the cost of
+ * rasterizing alone; its image means nothing, so no error), `vtk-pt`
  * (vtkProjectedTetrahedraMapper, opacity converted to its convention,
  * vtkStochasticScene::NewVolume), `vtk-zsweep`, `vtk-raycast` (VTK's
  * unstructured-grid mappers, the property as it is), `vtk-resample`
@@ -51,6 +54,9 @@ struct BenchRow
   double Median = 0, Min = 0, Max = 0; ///< frame time, ms
   double RMSE = -1, PSNR = -1, OverlapRMSE = -1;
   double PrepareMilliseconds = -1; ///< vtk-resample: resampling, not in the frame time
+  double GPUBytesPerCell = -1;     ///< spt, spt-raster: the mapper's GPU memory / cells
+  double HostBytesPerCell = -1;    ///< spt, spt-raster: its host memory / cells
+  double RasterRatio = -1; ///< spt: median over spt-raster's at the same LR (SetRasterRatios)
   std::string Note;
 };
 
@@ -58,6 +64,10 @@ struct BenchRow
 /// errors and note; false with error on failure (a failed render is never a row).
 bool MeasureRow(const BenchInput& input, int depthMode, const std::vector<float>& exact,
   const std::vector<unsigned char>& overlap, BenchRow& row, std::string& error);
+
+/// Fills RasterRatio of each spt row that has an spt-raster row of the same
+/// LR, volumes and cell count.
+void SetRasterRatios(std::vector<BenchRow>& rows);
 
 /**
  * Progressive refinement of spt Exact with the camera still: frames of 4

@@ -16,7 +16,7 @@ int Usage(const std::string& message)
     std::fprintf(stderr, "spt-bench: %s\n", message.c_str());
   }
   std::fprintf(stderr,
-    "usage: spt-bench SCENE.json [--methods spt,vtk-pt,vtk-zsweep,vtk-raycast,"
+    "usage: spt-bench SCENE.json [--methods spt,spt-raster,vtk-pt,vtk-zsweep,vtk-raycast,"
     "vtk-resample]\n"
     "                 [--repetitions 1,4,16,64] [--depth-modes exact,front,middle,back]\n"
     "                 [--frames N] [--size WxH] [--split 1,2,4,8] [--subdivide 0,1]\n"
@@ -62,7 +62,7 @@ std::vector<std::string> SplitList(const std::string& text)
 //------------------------------------------------------------------------------
 bool IsBenchMethod(const std::string& name)
 {
-  return name == "spt" || name == "vtk-pt" || name == "vtk-zsweep" ||
+  return name == "spt" || name == "spt-raster" || name == "vtk-pt" || name == "vtk-zsweep" ||
     name == "vtk-raycast" || name == "vtk-resample";
 }
 

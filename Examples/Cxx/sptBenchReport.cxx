@@ -40,16 +40,19 @@ std::string CurveKey(const BenchRow& row)
 void PrintBenchTable(const std::vector<BenchRow>& rows)
 {
   std::printf("| method | depth | LR | volumes | cells | median ms | min ms | max ms | RMSE | "
-              "PSNR dB | RMSE overlap | resample ms | note |\n"
-              "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+              "PSNR dB | RMSE overlap | x raster | GPU B/cell | host B/cell | resample ms | "
+              "note |\n"
+              "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (const BenchRow& row : rows)
   {
-    std::printf("| %s | %s | %s | %d | %lld | %.1f | %.1f | %.1f | %s | %s | %s | %s | %s |\n",
+    std::printf(
+      "| %s | %s | %s | %d | %lld | %.1f | %.1f | %.1f | %s | %s | %s | %s | %s | %s | %s | %s |\n",
       row.Method.c_str(), row.Depth.c_str(), RepetitionText(row).c_str(), row.Volumes,
       static_cast<long long>(row.Cells), row.Median, row.Min, row.Max,
       Optional("%.5f", row.RMSE).c_str(), Optional("%.2f", row.PSNR).c_str(),
-      Optional("%.5f", row.OverlapRMSE).c_str(), Optional("%.1f", row.PrepareMilliseconds).c_str(),
-      row.Note.empty() ? "" : row.Note.c_str());
+      Optional("%.5f", row.OverlapRMSE).c_str(), Optional("%.2f", row.RasterRatio).c_str(),
+      Optional("%.1f", row.GPUBytesPerCell).c_str(), Optional("%.1f", row.HostBytesPerCell).c_str(),
+      Optional("%.1f", row.PrepareMilliseconds).c_str(), row.Note.c_str());
   }
 }
 
@@ -58,14 +61,16 @@ bool WriteBenchCsv(const std::vector<BenchRow>& rows, const std::string& path)
 {
   std::ofstream csv(path);
   csv << "method,depth,lr,volumes,level,cells,median_ms,min_ms,max_ms,rmse,psnr_db,rmse_overlap,"
-         "resample_ms,note\n";
+         "x_raster,gpu_bytes_per_cell,host_bytes_per_cell,resample_ms,note\n";
   auto optional = [](double value) { return value >= 0.0 ? std::to_string(value) : ""; };
   for (const BenchRow& row : rows)
   {
     csv << row.Method << "," << row.Depth << "," << RepetitionText(row) << "," << row.Volumes
         << "," << row.Level << "," << row.Cells << "," << row.Median << "," << row.Min << ","
         << row.Max << "," << optional(row.RMSE) << "," << optional(row.PSNR) << ","
-        << optional(row.OverlapRMSE) << "," << optional(row.PrepareMilliseconds) << ",\""
+        << optional(row.OverlapRMSE) << "," << optional(row.RasterRatio) << ","
+        << optional(row.GPUBytesPerCell) << "," << optional(row.HostBytesPerCell) << ","
+        << optional(row.PrepareMilliseconds) << ",\""
         << row.Note << "\"\n";
   }
   return static_cast<bool>(csv);

@@ -116,16 +116,20 @@ spt_add_cli_test(BadInput.Usage FAIL NONGL
   OUTPUT "--method must be reference, spt or vtk-pt")
 
 # The benchmark, small: every method, a table and a CSV; the reference
-# (cached) and --split on a one-volume scene. vtk-resample on two volumes goes
+# (cached) and --split on a one-volume scene; spt rows give their ratio to
+# spt-raster (the raster limit) and memory per cell. vtk-resample on two volumes goes
 # through the GPU ray caster's vtkMultiVolume (its row must say so); --images
 # writes each row's frame (the method refuses a frame that drew nothing).
+# Median, min, max, RMSE, PSNR, overlap RMSE, x raster, GPU and host B/cell
+# (CMake's regex has no {n}).
+string(REPEAT " [0-9.]+ \\|" 9 _nine_numbers)
 spt_add_cli_test(Bench
   COMMAND $<TARGET_FILE:spt-bench> "${CMAKE_SOURCE_DIR}/Examples/Scenes/coarse-blobs.json"
-          --size 32x32 --methods spt,vtk-pt,vtk-zsweep,vtk-raycast,vtk-resample
+          --size 32x32 --methods spt,spt-raster,vtk-pt,vtk-zsweep,vtk-raycast,vtk-resample
           --repetitions 1,4 --resample-dims 24 --depth-modes exact,front --frames 1
           --cache "${_work}/bench-cache" --csv "${_work}/bench.csv" --plot "${_work}/bench.png"
           --images "${_work}/bench-images" --progressive
-  OUTPUT "\\| spt \\| Front \\| 4 \\| 2 \\| 640 \\|.*\\| vtk-raycast \\| - \\| - \\| 2 \\|.*\\| vtk-resample \\| - \\| - \\| 2 \\| 640 \\| [0-9.]+ \\|.*24x24x24 images, vtkMultiVolume.*\\| 0.005 \\| "
+  OUTPUT "\\| spt \\| Front \\| 4 \\| 2 \\| 640 \\|${_nine_numbers} - \\|.*\\| spt-raster \\| - \\| 4 \\| 2 \\| 640 \\|.*\\| vtk-raycast \\| - \\| - \\| 2 \\|.*\\| vtk-resample \\| - \\| - \\| 2 \\| 640 \\| [0-9.]+ \\|.*24x24x24 images, vtkMultiVolume.*\\| 0.005 \\| "
   FILES "${_work}/bench.csv" "${_work}/bench.png" "${_work}/bench-images/vtk-resample-v2-640.png")
 set_tests_properties(Tools.Bench PROPERTIES FIXTURES_SETUP bench-cache)
 spt_add_cli_test(BenchSplit

@@ -96,27 +96,54 @@ bool RefineGrids(vtkStochasticScene* scene, int maximumLevel,
   return true;
 }
 
+/// Progressive spt against fixed targets and against the error of each other
+/// method's one frame (on the unrefined grids), with the time as a ratio to it.
 bool RunProgressive(const spt::BenchInput& input, const std::vector<float>& exact,
-  std::string& error)
+  const std::vector<spt::BenchRow>& rows, std::string& error)
 {
-  const std::vector<double> targets = { 0.02, 0.01, 0.005 };
+  std::vector<double> targets;
+  std::vector<const spt::BenchRow*> owners; // nullptr: a fixed target
+  for (const spt::BenchRow& row : rows)
+  {
+    if (row.Method.compare(0, 3, "vtk") == 0 && row.RMSE > 0.0 && row.Level == input.Level &&
+      row.Volumes == input.Scene->GetNumberOfVolumes())
+    {
+      targets.push_back(row.RMSE);
+      owners.push_back(&row);
+    }
+  }
+  for (double fixed : { 0.02, 0.01, 0.005 })
+  {
+    targets.push_back(fixed);
+    owners.push_back(nullptr);
+  }
   std::vector<double> milliseconds;
   std::vector<int> reached;
   if (!spt::MeasureProgressive(input, exact, targets, milliseconds, reached, error))
   {
     return false;
   }
-  std::printf("\nprogressive spt Exact, camera still (4 repetitions per frame):\n\n"
-              "| target RMSE | time to reach it (ms) | LR then |\n|---|---|---|\n");
+  std::printf("\nprogressive spt Exact, camera still (4 repetitions per frame; stops at LR "
+              "4096 or 600 s):\n\n"
+              "| target RMSE | time to reach it (ms) | LR then | x that method's frame time |\n"
+              "|---|---|---|---|\n");
   for (std::size_t t = 0; t < targets.size(); ++t)
   {
+    const std::string name =
+      owners[t] ? " (" + owners[t]->Method + "'s)" : std::string();
     if (milliseconds[t] >= 0.0)
     {
-      std::printf("| %.3f | %.1f | %d |\n", targets[t], milliseconds[t], reached[t]);
+      char ratio[32] = "-";
+      if (owners[t] && owners[t]->Median > 0.0)
+      {
+        std::snprintf(ratio, sizeof(ratio), "%.2f", milliseconds[t] / owners[t]->Median);
+      }
+      std::printf("| %.4f%s | %.1f | %d | %s |\n", targets[t], name.c_str(), milliseconds[t],
+        reached[t], ratio);
     }
     else
     {
-      std::printf("| %.3f | not reached by LR = 4096 | - |\n", targets[t]);
+      std::printf("| %.4f%s | not reached | - | - |\n", targets[t], name.c_str());
     }
   }
   return true;
@@ -256,6 +283,7 @@ int main(int argc, char* argv[])
   spt::SetRasterRatios(rows);
   spt::PrintBenchTable(rows);
   spt::PrintCostExponents(rows);
+  spt::PrintCurveAgainstPoints(rows);
   if (!options.CsvPath.empty() && !spt::WriteBenchCsv(rows, options.CsvPath))
   {
     std::fprintf(stderr, "spt-bench: could not write %s\n", options.CsvPath.c_str());
@@ -270,7 +298,7 @@ int main(int argc, char* argv[])
     {
       input.Grids.push_back(grid);
     }
-    if (!RunProgressive(input, exact, error))
+    if (!RunProgressive(input, exact, rows, error))
     {
       std::fprintf(stderr, "spt-bench: progressive: %s\n", error.c_str());
       return 1;

@@ -145,6 +145,92 @@ void PrintCostExponents(const std::vector<BenchRow>& rows)
 }
 
 //------------------------------------------------------------------------------
+namespace
+{
+/// y at x on the polyline (xs increasing) in log-log; extended past the ends
+/// along the nearest segment (extrapolated set).
+double InterpolateLogLog(
+  const std::vector<double>& xs, const std::vector<double>& ys, double x, bool& extrapolated)
+{
+  const std::size_t n = xs.size();
+  std::size_t i = 0;
+  while (i + 2 < n && x > xs[i + 1])
+  {
+    ++i;
+  }
+  extrapolated = x < xs.front() || x > xs.back();
+  const double u = (std::log(x) - std::log(xs[i])) / (std::log(xs[i + 1]) - std::log(xs[i]));
+  return std::exp(std::log(ys[i]) + u * (std::log(ys[i + 1]) - std::log(ys[i])));
+}
+}
+
+void PrintCurveAgainstPoints(const std::vector<BenchRow>& rows)
+{
+  bool header = false;
+  std::vector<std::string> done;
+  for (const BenchRow& curveRow : rows)
+  {
+    const std::string key = curveRow.Depth + "|" + std::to_string(curveRow.Volumes) + "|" +
+      std::to_string(curveRow.Cells);
+    if (curveRow.Method != "spt" || std::find(done.begin(), done.end(), key) != done.end())
+    {
+      continue;
+    }
+    done.push_back(key);
+    // The curve: this depth mode's rows over LR, by time.
+    std::vector<const BenchRow*> curve;
+    for (const BenchRow& row : rows)
+    {
+      if (row.Method == "spt" && row.Depth == curveRow.Depth && row.Volumes == curveRow.Volumes &&
+        row.Cells == curveRow.Cells && row.RMSE > 0.0)
+      {
+        curve.push_back(&row);
+      }
+    }
+    std::sort(curve.begin(), curve.end(),
+      [](const BenchRow* a, const BenchRow* b) { return a->Median < b->Median; });
+    if (curve.size() < 2)
+    {
+      continue;
+    }
+    std::vector<double> times, errors;
+    for (const BenchRow* row : curve)
+    {
+      times.push_back(row->Median);
+      errors.push_back(row->RMSE);
+    }
+    // Time at an error: the same polyline read the other way (errors fall as time grows).
+    std::vector<double> errorsUp(errors.rbegin(), errors.rend());
+    std::vector<double> timesDown(times.rbegin(), times.rend());
+    for (const BenchRow& point : rows)
+    {
+      if (point.Method.compare(0, 3, "vtk") != 0 || point.RMSE <= 0.0 ||
+        point.Volumes != curveRow.Volumes || point.Cells != curveRow.Cells)
+      {
+        continue;
+      }
+      if (!header)
+      {
+        std::printf("\nspt curve against each other method's point (log-log interpolation over "
+                    "LR; * = beyond the LRs measured):\n\n"
+                    "| spt depth | method | its ms | its RMSE | spt RMSE at its time | "
+                    "error ratio spt / it | spt ms to its RMSE | time ratio spt / it | spt curve "
+                    "below |\n|---|---|---|---|---|---|---|---|---|\n");
+        header = true;
+      }
+      bool outsideTime, outsideError;
+      const double errorAtTime = InterpolateLogLog(times, errors, point.Median, outsideTime);
+      const double timeAtError =
+        InterpolateLogLog(errorsUp, timesDown, point.RMSE, outsideError);
+      std::printf("| %s | %s | %.1f | %.5f | %.5f%s | %.2f | %.1f%s | %.2f | %s |\n",
+        curveRow.Depth.c_str(), point.Method.c_str(), point.Median, point.RMSE, errorAtTime,
+        outsideTime ? "*" : "", errorAtTime / point.RMSE, timeAtError, outsideError ? "*" : "",
+        timeAtError / point.Median, timeAtError <= point.Median ? "yes" : "no");
+    }
+  }
+}
+
+//------------------------------------------------------------------------------
 std::vector<PlotSeries> BenchPlotSeries(const std::vector<BenchRow>& rows)
 {
   bool split = false, refined = false;

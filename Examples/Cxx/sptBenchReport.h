@@ -30,6 +30,16 @@ double FitCostExponent(const std::vector<double>& cells, const std::vector<doubl
 /// cell counts, times and fitted exponent, on stdout; nothing if none.
 void PrintCostExponents(const std::vector<BenchRow>& rows);
 
+/**
+ * For each spt depth-mode curve over LR (same volumes and cells) and each
+ * other method's point: the spt error at that point's time and the spt time
+ * at that point's error (log-log interpolation between LRs; beyond the
+ * measured LRs the last segment is extended and marked), as ratios. The
+ * curve is below the point when it reaches the point's error in at most the
+ * point's time.
+ */
+void PrintCurveAgainstPoints(const std::vector<BenchRow>& rows);
+
 /// One series per SPT depth mode (and split, and level) over LR; one point per other row.
 std::vector<PlotSeries> BenchPlotSeries(const std::vector<BenchRow>& rows);
 }

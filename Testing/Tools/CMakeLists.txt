@@ -129,7 +129,7 @@ spt_add_cli_test(Bench
           --repetitions 1,4 --resample-dims 24 --depth-modes exact,front --frames 1
           --cache "${_work}/bench-cache" --csv "${_work}/bench.csv" --plot "${_work}/bench.png"
           --images "${_work}/bench-images" --progressive
-  OUTPUT "\\| spt \\| Front \\| 4 \\| 2 \\| 640 \\|${_nine_numbers} - \\|.*\\| spt-raster \\| - \\| 4 \\| 2 \\| 640 \\|.*\\| vtk-raycast \\| - \\| - \\| 2 \\|.*\\| vtk-resample \\| - \\| - \\| 2 \\| 640 \\| [0-9.]+ \\|.*24x24x24 images, vtkMultiVolume.*\\| 0.005 \\| "
+  OUTPUT "\\| spt \\| Front \\| 4 \\| 2 \\| 640 \\|${_nine_numbers} - \\|.*\\| spt-raster \\| - \\| 4 \\| 2 \\| 640 \\|.*\\| vtk-raycast \\| - \\| - \\| 2 \\|.*\\| vtk-resample \\| - \\| - \\| 2 \\| 640 \\| [0-9.]+ \\|.*24x24x24 images, vtkMultiVolume.*spt curve against.*\\| Exact \\| vtk-resample \\|.*\\| 0.0050 \\| "
   FILES "${_work}/bench.csv" "${_work}/bench.png" "${_work}/bench-images/vtk-resample-v2-640.png")
 set_tests_properties(Tools.Bench PROPERTIES FIXTURES_SETUP bench-cache)
 spt_add_cli_test(BenchSplit

@@ -30,6 +30,9 @@
 // against cell count. With any level above 0 every grid is first made of
 // tetrahedra only, so the cell counts are tetrahedra at every level.
 //
+// --from-csv FILE reads the rows of an earlier --csv instead of measuring,
+// and prints and plots them (the scene gives the plot's title and size).
+//
 // --images DIR writes each row's last frame there as a PNG (to look at).
 //
 // --plot draws error (log) against median frame time (log): one line per SPT
@@ -200,6 +203,25 @@ int main(int argc, char* argv[])
     return 1;
   }
   std::string error;
+  if (!options.FromCsv.empty())
+  {
+    // Redraw: the table, exponents, comparisons and plot of rows measured before.
+    std::vector<spt::BenchRow> rows;
+    if (!spt::ReadBenchCsv(options.FromCsv, rows))
+    {
+      std::fprintf(stderr, "spt-bench: cannot read rows from %s\n", options.FromCsv.c_str());
+      return 1;
+    }
+    spt::PrintBenchTable(rows);
+    spt::PrintCostExponents(rows);
+    spt::PrintCurveAgainstPoints(rows);
+    if (!options.PlotPath.empty() && !WritePlot(rows, options, scene, error))
+    {
+      std::fprintf(stderr, "spt-bench: %s\n", error.c_str());
+      return 1;
+    }
+    return 0;
+  }
   std::vector<float> exact;
   std::vector<unsigned char> overlap;
   if (!spt::CachedReference(scene, options, -1, exact, error) ||

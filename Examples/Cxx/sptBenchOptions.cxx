@@ -21,7 +21,8 @@ int Usage(const std::string& message)
     "                 [--repetitions 1,4,16,64] [--depth-modes exact,front,middle,back]\n"
     "                 [--frames N] [--size WxH] [--split 1,2,4,8] [--subdivide 0,1]\n"
     "                 [--resample-dims N|NxNxN] [--csv out.csv] [--plot out.png]\n"
-    "                 [--progressive] [--images DIR] [--cache DIR] [--data-dir DIR]\n");
+    "                 [--progressive] [--images DIR] [--cache DIR] [--data-dir DIR]\n"
+    "                 [--from-csv earlier.csv: print and plot those rows, measure nothing]\n");
   return 2;
 }
 
@@ -148,6 +149,10 @@ int ParseBenchOptions(int argc, char* argv[], BenchOptions& options)
     else if (argument == "--plot" && hasValue)
     {
       options.PlotPath = argv[++i];
+    }
+    else if (argument == "--from-csv" && hasValue)
+    {
+      options.FromCsv = argv[++i];
     }
     else if (argument == "--images" && hasValue)
     {

@@ -13,6 +13,7 @@ namespace spt
 struct BenchOptions
 {
   std::string ScenePath, CsvPath, PlotPath, DataDirectory, CacheDirectory = "spt-bench-cache";
+  std::string FromCsv;        ///< --from-csv: no measuring, the rows of an earlier --csv
   std::string ImageDirectory; ///< --images: each row's last frame as a PNG there
   std::string SceneText; ///< the file's text: part of the cached reference's name
   bool Progressive = false;

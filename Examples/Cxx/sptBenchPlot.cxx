@@ -18,6 +18,8 @@
 #include "vtkTextProperty.h"
 #include "vtkWindowToImageFilter.h"
 
+#include <algorithm>
+
 namespace spt
 {
 bool WriteErrorTimePlot(vtkRenderWindow* window, const std::vector<PlotSeries>& series,
@@ -46,9 +48,19 @@ bool WriteErrorTimePlot(vtkRenderWindow* window, const std::vector<PlotSeries>& 
   const unsigned char colours[][3] = { { 31, 119, 180 }, { 255, 127, 14 }, { 44, 160, 44 },
     { 214, 39, 40 }, { 148, 103, 189 }, { 140, 86, 75 }, { 227, 119, 194 }, { 127, 127, 127 } };
   std::vector<vtkSmartPointer<vtkTable>> tables; // kept alive until rendered
+  double lowest[2] = { VTK_DOUBLE_MAX, VTK_DOUBLE_MAX }, highest[2] = { 0.0, 0.0 };
   for (std::size_t s = 0; s < series.size(); ++s)
   {
     const PlotSeries& one = series[s];
+    for (std::size_t i = 0; i < one.Milliseconds.size(); ++i)
+    {
+      const double xy[2] = { one.Milliseconds[i], std::max(one.Errors[i], 1e-6) };
+      for (int k = 0; k < 2; ++k)
+      {
+        lowest[k] = std::min(lowest[k], xy[k]);
+        highest[k] = std::max(highest[k], xy[k]);
+      }
+    }
     auto table = vtkSmartPointer<vtkTable>::New();
     vtkNew<vtkDoubleArray> x, y;
     x->SetName("ms");
@@ -71,6 +83,17 @@ bool WriteErrorTimePlot(vtkRenderWindow* window, const std::vector<PlotSeries>& 
     {
       points->SetMarkerStyle(line ? vtkPlotPoints::CIRCLE : vtkPlotPoints::DIAMOND);
       points->SetMarkerSize(line ? 6.0f : 12.0f);
+    }
+  }
+  if (highest[0] > 0.0)
+  {
+    // Fixed ranges with a margin: the automatic ones end at the extreme
+    // points, which then sit half outside the frame.
+    const int axes[2] = { vtkAxis::BOTTOM, vtkAxis::LEFT };
+    for (int k = 0; k < 2; ++k)
+    {
+      chart->GetAxis(axes[k])->SetBehavior(vtkAxis::FIXED);
+      chart->GetAxis(axes[k])->SetUnscaledRange(lowest[k] / 1.4, highest[k] * 1.4);
     }
   }
   window->Render();

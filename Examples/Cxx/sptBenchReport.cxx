@@ -77,6 +77,60 @@ bool WriteBenchCsv(const std::vector<BenchRow>& rows, const std::string& path)
 }
 
 //------------------------------------------------------------------------------
+bool ReadBenchCsv(const std::string& path, std::vector<BenchRow>& rows)
+{
+  std::ifstream csv(path);
+  std::string line;
+  if (!std::getline(csv, line))
+  {
+    return false;
+  }
+  rows.clear();
+  while (std::getline(csv, line))
+  {
+    std::vector<std::string> fields;
+    std::size_t start = 0;
+    // The note (last, quoted) may hold commas: the first 16 fields do not.
+    while (fields.size() < 16)
+    {
+      const std::size_t comma = line.find(',', start);
+      fields.push_back(line.substr(start, comma == std::string::npos ? comma : comma - start));
+      if (comma == std::string::npos)
+      {
+        break;
+      }
+      start = comma + 1;
+    }
+    if (fields.size() < 16)
+    {
+      return false;
+    }
+    auto number = [](const std::string& text) { return text.empty() ? -1.0 : std::stod(text); };
+    BenchRow row;
+    row.Method = fields[0];
+    row.Depth = fields[1];
+    row.Repetitions = fields[2] == "-" ? 0 : std::stoi(fields[2]);
+    row.Volumes = std::stoi(fields[3]);
+    row.Level = std::stoi(fields[4]);
+    row.Cells = std::stoll(fields[5]);
+    row.Median = number(fields[6]);
+    row.Min = number(fields[7]);
+    row.Max = number(fields[8]);
+    row.RMSE = number(fields[9]);
+    row.PSNR = number(fields[10]);
+    row.OverlapRMSE = number(fields[11]);
+    row.RasterRatio = number(fields[12]);
+    row.GPUBytesPerCell = number(fields[13]);
+    row.HostBytesPerCell = number(fields[14]);
+    row.PrepareMilliseconds = number(fields[15]);
+    const std::string note = line.substr(start);
+    row.Note = note.size() >= 2 ? note.substr(1, note.size() - 2) : "";
+    rows.push_back(row);
+  }
+  return !rows.empty();
+}
+
+//------------------------------------------------------------------------------
 double FitCostExponent(const std::vector<double>& cells, const std::vector<double>& milliseconds)
 {
   const std::size_t n = std::min(cells.size(), milliseconds.size());

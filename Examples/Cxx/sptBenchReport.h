@@ -20,6 +20,10 @@ void PrintBenchTable(const std::vector<BenchRow>& rows);
 /// The rows as CSV; false when path cannot be written.
 bool WriteBenchCsv(const std::vector<BenchRow>& rows, const std::string& path);
 
+/// Rows back from WriteBenchCsv's file (to redraw a plot without measuring
+/// again); false when path cannot be read or has no rows.
+bool ReadBenchCsv(const std::string& path, std::vector<BenchRow>& rows);
+
 /**
  * Least-squares slope of log(median frame time) against log(cell count):
  * t ~ cells^exponent. NaN with fewer than two distinct cell counts.

@@ -132,6 +132,12 @@ spt_add_cli_test(Bench
   OUTPUT "\\| spt \\| Front \\| 4 \\| 2 \\| 640 \\|${_nine_numbers} - \\|.*\\| spt-raster \\| - \\| 4 \\| 2 \\| 640 \\|.*\\| vtk-raycast \\| - \\| - \\| 2 \\|.*\\| vtk-resample \\| - \\| - \\| 2 \\| 640 \\| [0-9.]+ \\|.*24x24x24 images, vtkMultiVolume.*spt curve against.*\\| Exact \\| vtk-resample \\|.*\\| 0.0050 \\| "
   FILES "${_work}/bench.csv" "${_work}/bench.png" "${_work}/bench-images/vtk-resample-v2-640.png")
 set_tests_properties(Tools.Bench PROPERTIES FIXTURES_SETUP bench-cache)
+# The rows read back from that CSV: the same table, and the plot redrawn.
+spt_add_cli_test(BenchFromCsv
+  COMMAND $<TARGET_FILE:spt-bench> "${CMAKE_SOURCE_DIR}/Examples/Scenes/coarse-blobs.json"
+          --size 32x32 --from-csv "${_work}/bench.csv" --plot "${_work}/bench-replot.png"
+  OUTPUT "\\| spt-raster \\| - \\| 4 \\| 2 \\| 640 \\|.*\\| vtk-resample \\| - \\| - \\| 2 \\| 640 \\|.*vtkMultiVolume"
+  FILES "${_work}/bench-replot.png" FIXTURES bench-cache)
 spt_add_cli_test(BenchSplit
   COMMAND $<TARGET_FILE:spt-bench> "${CMAKE_SOURCE_DIR}/Examples/Scenes/spx.json"
           --size 32x32 --methods spt,vtk-pt,vtk-resample --resample-dims 16 --repetitions 2

@@ -34,6 +34,11 @@ target_include_directories(sptBenchMesh PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(sptBenchMesh
   PUBLIC VTK::CommonCore VTK::CommonDataModel
   PRIVATE VTK::FiltersGeneral)
+# spt-bench's table, CSV, cost exponent and curve comparisons: pure, no GL;
+# unit-tested in Testing/Unit too.
+add_library(sptBenchReport STATIC sptBenchReport.cxx)
+target_include_directories(sptBenchReport PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(sptBenchReport PUBLIC VTK::CommonCore)
 
 # spt-bench's plot (VTK's charts, offscreen).
 add_library(sptBenchPlot STATIC sptBenchPlot.cxx)
@@ -51,7 +56,6 @@ add_executable(spt-bench
   sptBenchMethods.cxx
   sptBenchOptions.cxx
   sptBenchReference.cxx
-  sptBenchReport.cxx
   sptBenchResample.cxx)
 foreach (tool IN LISTS _spt_tools)
   target_link_libraries(${tool} PRIVATE sptSceneTools)
@@ -62,7 +66,7 @@ endforeach ()
 # vtk-resample's vtkResampleToImage (VTK::FiltersCore) and
 # vtkGPUVolumeRayCastMapper come through sptSceneTools' VTK::RenderingVolume
 # and VTK::RenderingVolumeOpenGL2, already after the headless module.
-target_link_libraries(spt-bench PRIVATE sptBenchMesh VTK::FiltersCore sptBenchPlot)
+target_link_libraries(spt-bench PRIVATE sptBenchMesh sptBenchReport VTK::FiltersCore sptBenchPlot)
 
 # The factories register where the headers are included: the tools and the
 # library that creates the mappers.

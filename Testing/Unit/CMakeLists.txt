@@ -20,11 +20,11 @@ target_compile_definitions(sptUnitTests PRIVATE "SPT_SOURCE_DIR=\"${CMAKE_SOURCE
 gtest_discover_tests(sptUnitTests TEST_PREFIX "Unit." DISCOVERY_TIMEOUT 30
   PROPERTIES LABELS nongl)
 
-# spt-bench's mesh refinement (Examples/Cxx/sptTetrahedraSubdivision). Its own
-# executable, without the "nongl" label: scripts/sanitize builds a fixed list
-# of targets, and this one lives with the examples.
-if (TARGET sptBenchMesh)
-  add_executable(sptBenchMeshTests TestTetrahedraSubdivision.cxx)
-  target_link_libraries(sptBenchMeshTests PRIVATE sptBenchMesh GTest::gtest_main)
-  gtest_discover_tests(sptBenchMeshTests TEST_PREFIX "Unit." DISCOVERY_TIMEOUT 30)
+# spt-bench's pure parts (Examples/Cxx): the mesh refinement and the report's
+# fits. Their own executable, without the "nongl" label: scripts/sanitize
+# builds a fixed list of targets, and these live with the examples.
+if (TARGET sptBenchMesh AND TARGET sptBenchReport)
+  add_executable(sptBenchTests TestTetrahedraSubdivision.cxx TestBenchReport.cxx)
+  target_link_libraries(sptBenchTests PRIVATE sptBenchMesh sptBenchReport GTest::gtest_main)
+  gtest_discover_tests(sptBenchTests TEST_PREFIX "Unit." DISCOVERY_TIMEOUT 30)
 endif ()

@@ -19,6 +19,10 @@
 // spt rows also give the mapper's GPU and host memory per cell (the GPU's
 // includes the image-sized ensemble buffers) and, where spt-raster was run at
 // the same LR and cells, their frame time over the raster limit ("x raster").
+// spt-no-culling, -no-variants, -no-direct, -no-region, -no-cache and
+// spt-general run spt with one (all) of the mapper's specializations off
+// (vtkOpenGLStochasticTetrahedraMapper::Specializations): their note gives
+// the time as a ratio to spt's, what that specialization saves.
 //
 // --split N shows a one-volume scene's grid as N volumes (cells interleaved,
 // cell id modulo N; same property): the total cell count stays fixed, so the
@@ -260,10 +264,11 @@ int main(int argc, char* argv[])
           std::fprintf(stderr, "spt-bench: vtk-resample is not split (--split %d)\n", split);
           continue;
         }
-        const bool stochastic = method == "spt" || method == "spt-raster";
+        const bool general = spt::SpecializationsOfMethod(method) >= 0;
+        const bool stochastic = method == "spt" || method == "spt-raster" || general;
         // The raster limit has no depth mode: its fragments write no particle.
         const std::vector<int> modes =
-          method == "spt" ? options.DepthModes : std::vector<int>{ -1 };
+          method == "spt" || general ? options.DepthModes : std::vector<int>{ -1 };
         const std::vector<int> counts = stochastic ? options.Repetitions : std::vector<int>{ 0 };
         for (int mode : modes)
         {
@@ -303,6 +308,7 @@ int main(int argc, char* argv[])
   std::printf("scene %s, %dx%d, %d frames each (after one warm-up)\n\n", options.ScenePath.c_str(),
     scene->GetWidth(), scene->GetHeight(), options.Frames);
   spt::SetRasterRatios(rows);
+  spt::SetSpecializationRatios(rows);
   spt::PrintBenchTable(rows);
   spt::PrintCostExponents(rows);
   spt::PrintCurveAgainstPoints(rows);

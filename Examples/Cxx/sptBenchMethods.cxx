@@ -180,11 +180,23 @@ bool Build(const BenchInput& input, const std::string& method, int mode, int rep
   {
     parts = InterleaveCells(input.Grids[0], input.Split);
   }
-  if (method == "spt" || method == "spt-raster")
+  const int specializations = SpecializationsOfMethod(method);
+  if (method == "spt" || method == "spt-raster" || specializations >= 0)
   {
     if (!BuildStochastic(input, mode, repetitions, parts, setup, error))
     {
       return false;
+    }
+    if (specializations >= 0)
+    {
+      auto* opengl = vtkOpenGLStochasticTetrahedraMapper::SafeDownCast(setup.Stochastic);
+      if (!opengl)
+      {
+        error = method + " needs vtkOpenGLStochasticTetrahedraMapper";
+        return false;
+      }
+      opengl->SetSpecializations(specializations);
+      return true;
     }
     if (method == "spt-raster")
     {
@@ -386,6 +398,29 @@ void SetRasterRatios(std::vector<BenchRow>& rows)
         limit.Volumes == row.Volumes && limit.Cells == row.Cells && limit.Median > 0.0)
       {
         row.RasterRatio = row.Median / limit.Median;
+      }
+    }
+  }
+}
+
+//------------------------------------------------------------------------------
+void SetSpecializationRatios(std::vector<BenchRow>& rows)
+{
+  for (BenchRow& row : rows)
+  {
+    if (SpecializationsOfMethod(row.Method) < 0)
+    {
+      continue;
+    }
+    for (const BenchRow& specialized : rows)
+    {
+      if (specialized.Method == "spt" && specialized.Depth == row.Depth &&
+        specialized.Repetitions == row.Repetitions && specialized.Volumes == row.Volumes &&
+        specialized.Cells == row.Cells && specialized.Median > 0.0)
+      {
+        char note[64];
+        std::snprintf(note, sizeof(note), "%.2fx spt's time", row.Median / specialized.Median);
+        row.Note = note;
       }
     }
   }

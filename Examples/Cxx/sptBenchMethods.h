@@ -69,6 +69,10 @@ bool MeasureRow(const BenchInput& input, int depthMode, const std::vector<float>
 /// LR, volumes and cell count.
 void SetRasterRatios(std::vector<BenchRow>& rows);
 
+/// Notes, on each row of spt with specializations off (SpecializationsOfMethod),
+/// its time as a ratio to the spt row of the same depth mode, LR and cells.
+void SetSpecializationRatios(std::vector<BenchRow>& rows);
+
 /**
  * Progressive refinement of spt Exact with the camera still: frames of 4
  * repetitions each accumulate (up to 4096); the time (all frames so far,

@@ -1,5 +1,7 @@
 #include "sptBenchOptions.h"
 
+#include "vtkOpenGLStochasticTetrahedraMapper.h"
+
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -22,7 +24,9 @@ int Usage(const std::string& message)
     "                 [--frames N] [--size WxH] [--split 1,2,4,8] [--subdivide 0,1]\n"
     "                 [--resample-dims N|NxNxN] [--csv out.csv] [--plot out.png]\n"
     "                 [--progressive] [--images DIR] [--cache DIR] [--data-dir DIR]\n"
-    "                 [--from-csv earlier.csv: print and plot those rows, measure nothing]\n");
+    "                 [--from-csv earlier.csv: print and plot those rows, measure nothing]\n"
+    "methods also: spt-no-culling, spt-no-variants, spt-no-direct, spt-no-region,\n"
+    "spt-no-cache (spt with that specialization off) and spt-general (all off)\n");
   return 2;
 }
 
@@ -63,8 +67,31 @@ std::vector<std::string> SplitList(const std::string& text)
 //------------------------------------------------------------------------------
 bool IsBenchMethod(const std::string& name)
 {
-  return name == "spt" || name == "spt-raster" || name == "vtk-pt" || name == "vtk-zsweep" ||
-    name == "vtk-raycast" || name == "vtk-resample";
+  return name == "spt" || name == "spt-raster" || SpecializationsOfMethod(name) >= 0 ||
+    name == "vtk-pt" || name == "vtk-zsweep" || name == "vtk-raycast" || name == "vtk-resample";
+}
+
+//------------------------------------------------------------------------------
+int SpecializationsOfMethod(const std::string& name)
+{
+  using Mapper = vtkOpenGLStochasticTetrahedraMapper;
+  const int all = Mapper::AllSpecializations;
+  const struct
+  {
+    const char* Name;
+    int Bit;
+  } methods[] = { { "spt-no-culling", Mapper::CullTransparentCells },
+    { "spt-no-variants", Mapper::ShaderVariants }, { "spt-no-direct", Mapper::DirectSingleRepetition },
+    { "spt-no-region", Mapper::ScreenRegion }, { "spt-no-cache", Mapper::UploadCache },
+    { "spt-general", all } };
+  for (const auto& method : methods)
+  {
+    if (name == method.Name)
+    {
+      return all & ~method.Bit;
+    }
+  }
+  return -1;
 }
 
 //------------------------------------------------------------------------------

@@ -30,6 +30,14 @@ struct BenchOptions
 bool IsBenchMethod(const std::string& name);
 
 /**
+ * For spt-no-culling, spt-no-variants, spt-no-direct, spt-no-region,
+ * spt-no-cache (spt with that one specialization off) and spt-general (all
+ * off): the vtkOpenGLStochasticTetrahedraMapper::Specializations to set;
+ * -1 for any other method.
+ */
+int SpecializationsOfMethod(const std::string& name);
+
+/**
  * Parses argv into options. Returns -1 to go on, else the exit status
  * (usage printed: 2).
  */

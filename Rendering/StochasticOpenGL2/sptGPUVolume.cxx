@@ -163,13 +163,14 @@ bool GPUVolume::PrepareMesh(vtkDataObject* input, const ScalarSelection& selecti
 
 //------------------------------------------------------------------------------
 bool GPUVolume::PrepareTables(vtkVolumeProperty* property, vtkOpenGLRenderWindow* window,
-  std::string& error, std::string& warning)
+  bool cullTransparent, std::string& error, std::string& warning)
 {
   const vtkMTimeType time = property ? property->GetMTime() : 0;
-  if (this->TablesValid && this->TableTime == time)
+  if (this->TablesValid && this->TableTime == time && this->CullTransparent == cullTransparent)
   {
     return true;
   }
+  this->CullTransparent = cullTransparent;
   TransferFunction tf;
   if (!tf.Build(property, error, warning))
   {
@@ -193,7 +194,7 @@ bool GPUVolume::PrepareTables(vtkVolumeProperty* property, vtkOpenGLRenderWindow
       low = std::min(low, s);
       high = std::max(high, s);
     }
-    visible[c] = tf.IsTransparentOn(low, high) ? 0 : 1;
+    visible[c] = cullTransparent && tf.IsTransparentOn(low, high) ? 0 : 1;
   }
   this->TableTime = time;
   this->TablesValid = true;
@@ -227,6 +228,14 @@ bool GPUVolume::PrepareTables(vtkVolumeProperty* property, vtkOpenGLRenderWindow
   ++this->TableUploads;
   this->Changed = true;
   return true;
+}
+
+//------------------------------------------------------------------------------
+void GPUVolume::Invalidate()
+{
+  this->TablesValid = false;
+  this->TexturesUploaded = false;
+  this->CellsUploaded = false;
 }
 
 //------------------------------------------------------------------------------

@@ -60,10 +60,14 @@ public:
 
   /**
    * Tables of S(s), sigma(s), c(s) over the mesh's scalar range, and which
-   * cells can hold a particle at all. Rebuilt when the property changed.
+   * cells can hold a particle at all (every cell when cullTransparent is
+   * off). Rebuilt when the property or cullTransparent changed.
    */
   bool PrepareTables(vtkVolumeProperty* property, vtkOpenGLRenderWindow* window,
-    std::string& error, std::string& warning);
+    bool cullTransparent, std::string& error, std::string& warning);
+
+  /// Forgets what is on the GPU, so the next Prepare/Upload uploads again (a benchmark aid).
+  void Invalidate();
 
   /**
    * Uploads the cells that can hold a particle, if not done since the last
@@ -125,6 +129,7 @@ private:
 
   CellBuffers Cells;
   vtkIdType CellsPerBatch = 0;
+  bool CullTransparent = true;
   bool CellsUploaded = false;
   bool Changed = true;
 };

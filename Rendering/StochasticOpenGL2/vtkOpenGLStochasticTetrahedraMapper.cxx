@@ -235,8 +235,13 @@ bool vtkOpenGLStochasticTetrahedraMapper::UploadVolumes(vtkOpenGLRenderWindow* w
   for (const Internals::DrawnInput& input : internal.Inputs)
   {
     spt::GPUVolume& gpu = internal.Volume(input.Port);
+    if (!(this->Specializations & UploadCache))
+    {
+      gpu.Invalidate();
+    }
     std::string error, warning;
-    const bool ready = gpu.PrepareTables(input.Volume->GetProperty(), window, error, warning) &&
+    const bool ready = gpu.PrepareTables(input.Volume->GetProperty(), window,
+                         (this->Specializations & CullTransparentCells) != 0, error, warning) &&
       gpu.UploadCells(window, this->MaximumCellsPerBatch, error);
     const bool multi = internal.Inputs.size() > 1 || input.Port > 0;
     if (!warning.empty())
@@ -315,6 +320,12 @@ void vtkOpenGLStochasticTetrahedraMapper::Render(vtkRenderer* renderer, vtkVolum
   // Cells numbered from an offset: several volumes, or one in several batches.
   variant.MultiVolume = internal.Inputs.size() > 1 || this->NumberOfCellBatches > 1;
   variant.RasterLimit = this->RasterLimitMode;
+  if (!(this->Specializations & ShaderVariants))
+  {
+    variant.OpaqueDepth = true; // the most general program
+    variant.CellScalars = false;
+    variant.MultiVolume = true;
+  }
 
   // Restart the ensemble when anything it depends on changed.
   spt::EnsembleKey key;
@@ -333,7 +344,16 @@ void vtkOpenGLStochasticTetrahedraMapper::Render(vtkRenderer* renderer, vtkVolum
   const int viewport[4] = { x, y, width, height };
   std::copy(viewport, viewport + 4, key.Viewport);
   // Where the volumes can show: every pass is scissored to it.
-  this->ComputeScreenRegion(renderer, width, height, key.Region);
+  if (this->Specializations & ScreenRegion)
+  {
+    this->ComputeScreenRegion(renderer, width, height, key.Region);
+  }
+  else
+  {
+    key.Region[0] = key.Region[1] = 0;
+    key.Region[2] = width;
+    key.Region[3] = height;
+  }
   internal.Ensemble.SetRegion(key.Region);
   key.Window = window;
   // (A single repetition kept without a sum, below, cannot be added to.)
@@ -359,7 +379,7 @@ void vtkOpenGLStochasticTetrahedraMapper::Render(vtkRenderer* renderer, vtkVolum
   }
   // One repetition that nothing will add to is the mean itself: no sum to
   // clear, no accumulation pass (EnsembleBuffers, "When one repetition...").
-  const bool direct =
+  const bool direct = (this->Specializations & DirectSingleRepetition) &&
     !this->ProgressiveRefinement && repetitions == 1 && this->NumberOfDrawnCells > 0;
 
   // The ensemble's passes set these; VTK's state comes back afterwards.
@@ -573,6 +593,7 @@ void vtkOpenGLStochasticTetrahedraMapper::PrintSelf(ostream& os, vtkIndent inden
   this->Superclass::PrintSelf(os, indent);
   os << indent << "MaximumCellsPerBatch: " << this->MaximumCellsPerBatch << "\n";
   os << indent << "NumberOfCellBatches: " << this->NumberOfCellBatches << "\n";
+  os << indent << "Specializations: " << this->Specializations << "\n";
   os << indent << "RasterLimitMode: " << (this->RasterLimitMode ? "On" : "Off") << "\n";
   os << indent << "ShaderDefines (last render): " << this->GetShaderDefines() << "\n";
   int region[4];

@@ -72,6 +72,31 @@ public:
   /// Batches the last render drew, over all inputs (see MaximumCellsPerBatch).
   vtkGetMacro(NumberOfCellBatches, int);
 
+  /**
+   * What the mapper leaves out when a scene does not need it (README, "The
+   * mapper"): each bit on (the default: all) lets it specialize, each bit off
+   * makes it run the general path for that part, with the same image.
+   */
+  enum Specialization
+  {
+    CullTransparentCells = 1,   ///< cells whose scalar range has zero opacity: not uploaded
+    ShaderVariants = 2,         ///< no opaque depth, cell-scalar and offset code unless needed
+    DirectSingleRepetition = 4, ///< LR 1 without refinement: no float sum, no accumulation
+    ScreenRegion = 8,           ///< passes scissored to the volumes' screen rectangle
+    UploadCache = 16,           ///< nothing re-uploaded unless its data changed
+    AllSpecializations = 31
+  };
+
+  ///@{
+  /**
+   * Benchmark aid: the specializations in use, a combination of
+   * Specialization bits (default AllSpecializations). spt-bench turns them
+   * off one at a time to show what each saves; there is no other reason to.
+   */
+  vtkSetClampMacro(Specializations, int, 0, AllSpecializations);
+  vtkGetMacro(Specializations, int);
+  ///@}
+
   ///@{
   /**
    * Benchmark aid, off by default: draws the same proxy geometry (the same
@@ -146,6 +171,7 @@ protected:
 
   vtkIdType MaximumCellsPerBatch = 0;
   int NumberOfCellBatches = 0;
+  int Specializations = AllSpecializations;
 
   /**
    * Computes GetScreenRegion()'s rectangle for a width x height viewport of

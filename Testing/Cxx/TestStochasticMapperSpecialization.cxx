@@ -487,6 +487,84 @@ void TestRasterLimit(vtkUnstructuredGrid* grid)
   const std::vector<float> real = spt::test::EnsembleOf(mapper);
   Expect(real != image, "a real image again once the raster limit is off");
 }
+
+/// Specializations off, one at a time (the benchmark's general path): each
+/// does the work it otherwise saves and draws the same image, same seed;
+/// without culling every cell is drawn (so other random numbers: the image
+/// is only checked to be there).
+void TestGeneralPath(vtkUnstructuredGrid* grid)
+{
+  using Mapper = vtkOpenGLStochasticTetrahedraMapper;
+  spt::test::MapperView view(grid, 1, 3);
+  auto* mapper = Mapper::SafeDownCast(view.Mapper);
+  if (!mapper)
+  {
+    Expect(false, "the OpenGL mapper from the factory");
+    return;
+  }
+  mapper->ProgressiveRefinementOff();
+  // Density below the middle transparent (cells to cull), the volume small
+  // on screen (a region to scissor to).
+  double range[2];
+  grid->GetPointData()->GetArray("density")->GetRange(range);
+  vtkPiecewiseFunction* opacity = view.Property()->GetScalarOpacity();
+  opacity->RemoveAllPoints();
+  opacity->AddPoint(range[0], 0.0);
+  opacity->AddPoint(0.5 * (range[0] + range[1]), 0.0);
+  opacity->AddPoint(range[1], 0.8);
+  view.Renderer->GetActiveCamera()->Dolly(0.5);
+  view.Renderer->ResetCameraClippingRange();
+  struct Frame
+  {
+    std::vector<float> Image;
+    vtkIdType Drawn, Passes, Uploads;
+    int Region[4];
+    std::string Defines;
+  };
+  auto render = [&](int specializations) {
+    mapper->SetSpecializations(specializations);
+    view.Window->Render();
+    const vtkIdType passes = mapper->GetNumberOfAccumulationPasses();
+    const vtkIdType uploads = mapper->GetNumberOfCellUploads() + mapper->GetNumberOfTableUploads();
+    view.Window->Render(); // the same frame again: what a still camera costs
+    Frame frame;
+    frame.Image = spt::test::EnsembleOf(mapper);
+    frame.Drawn = mapper->GetNumberOfDrawnCells();
+    frame.Passes = mapper->GetNumberOfAccumulationPasses() - passes;
+    frame.Uploads = mapper->GetNumberOfCellUploads() + mapper->GetNumberOfTableUploads() - uploads;
+    mapper->GetScreenRegion(frame.Region);
+    frame.Defines = mapper->GetShaderDefines();
+    return frame;
+  };
+  auto same = [](const Frame& a, const Frame& b) {
+    return !a.Image.empty() && a.Image.size() == b.Image.size() &&
+      spt::CompareImages(a.Image.data(), b.Image.data(), a.Image.size() / 4).ColorRMSE(false) < 1e-5;
+  };
+  const Frame special = render(Mapper::AllSpecializations);
+  Expect(special.Drawn < grid->GetNumberOfCells() && special.Passes == 0 && special.Uploads == 0 &&
+      special.Region[2] - special.Region[0] < 64 &&
+      special.Defines.find("SPT_OPAQUE_DEPTH") == std::string::npos,
+    "the specialized path: cells culled, no pass, no upload, a region, no opaque depth");
+
+  const Frame unculled = render(Mapper::AllSpecializations & ~Mapper::CullTransparentCells);
+  Expect(unculled.Drawn > special.Drawn &&
+      std::any_of(unculled.Image.begin(), unculled.Image.end(), [](float v) { return v > 0.05f; }),
+    "without culling: every cell drawn");
+  const Frame general = render(Mapper::AllSpecializations & ~Mapper::ShaderVariants);
+  Expect(same(general, special) && general.Defines.find("SPT_OPAQUE_DEPTH") != std::string::npos &&
+      general.Defines.find("SPT_MULTI_VOLUME") != std::string::npos,
+    "without shader variants: the general program, the same image");
+  const Frame summed = render(Mapper::AllSpecializations & ~Mapper::DirectSingleRepetition);
+  Expect(same(summed, special) && summed.Passes == 1,
+    "without the direct single repetition: an accumulation pass, the same image");
+  const Frame whole = render(Mapper::AllSpecializations & ~Mapper::ScreenRegion);
+  Expect(same(whole, special) && whole.Region[0] == 0 && whole.Region[2] == 64 &&
+      whole.Region[1] == 0 && whole.Region[3] == 64,
+    "without the screen region: the whole viewport, the same image");
+  const Frame uncached = render(Mapper::AllSpecializations & ~Mapper::UploadCache);
+  Expect(same(uncached, special) && uncached.Uploads >= 2,
+    "without the upload cache: cells and tables uploaded every frame, the same image");
+}
 }
 
 int TestStochasticMapperSpecialization(int argc, char* argv[])
@@ -505,5 +583,6 @@ int TestStochasticMapperSpecialization(int argc, char* argv[])
   TestUploads(grid);
   TestMemory(grid);
   TestRasterLimit(grid);
+  TestGeneralPath(grid);
   return Expect.Failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
 }

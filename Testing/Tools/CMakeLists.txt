@@ -156,6 +156,15 @@ spt_add_cli_test(BenchBadResampleDimensions FAIL
 spt_add_cli_test(BenchBadSubdivide FAIL
   COMMAND $<TARGET_FILE:spt-bench> "${CMAKE_SOURCE_DIR}/Examples/Scenes/spx.json" --subdivide 3
   OUTPUT "--subdivide takes levels 0, 1 or 2")
+# spt with its specializations off, one at a time and all: a row each, with
+# its time as a ratio to spt's.
+spt_add_cli_test(BenchSpecializations
+  COMMAND $<TARGET_FILE:spt-bench> "${CMAKE_SOURCE_DIR}/Examples/Scenes/coarse-blobs.json"
+          --size 32x32
+          --methods spt,spt-no-culling,spt-no-variants,spt-no-direct,spt-no-region,spt-no-cache,spt-general
+          --repetitions 1 --frames 1 --cache "${_work}/bench-cache"
+  OUTPUT "\\| spt-no-cache \\| Exact \\| 1 \\|.*x spt's time.*\\| spt-general \\| Exact \\| 1 \\|.*x spt's time"
+  FIXTURES bench-cache)
 spt_add_cli_test(BenchUsage FAIL
   COMMAND $<TARGET_FILE:spt-bench> "${CMAKE_SOURCE_DIR}/Examples/Scenes/spx.json" --methods magic
   OUTPUT "unknown method magic")

@@ -1,16 +1,47 @@
 #include "vtkStochasticTetrahedraMapper.h"
 
+#include "sptTetrahedralMesh.h"
+
+#include "vtkAbstractArray.h"
 #include "vtkAlgorithm.h"
+#include "vtkCellData.h"
+#include "vtkCompositeDataIterator.h"
 #include "vtkCompositeDataSet.h"
 #include "vtkDataObject.h"
 #include "vtkDataSet.h"
+#include "vtkFieldData.h"
 #include "vtkInformation.h"
 #include "vtkMath.h"
 #include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkSmartPointer.h"
 
 #include <algorithm>
 
 vtkAbstractObjectFactoryNewMacro(vtkStochasticTetrahedraMapper);
+
+namespace
+{
+/// The first dataset of an input (a composite's first leaf): where an array
+/// chosen by id is looked up.
+vtkDataSet* FirstDataset(vtkDataObject* input)
+{
+  if (auto* composite = vtkCompositeDataSet::SafeDownCast(input))
+  {
+    vtkSmartPointer<vtkCompositeDataIterator> it;
+    it.TakeReference(composite->NewIterator());
+    for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
+    {
+      if (auto* leaf = vtkDataSet::SafeDownCast(it->GetCurrentDataObject()))
+      {
+        return leaf;
+      }
+    }
+    return nullptr;
+  }
+  return vtkDataSet::SafeDownCast(input);
+}
+}
 
 //------------------------------------------------------------------------------
 vtkStochasticTetrahedraMapper::vtkStochasticTetrahedraMapper()
@@ -152,4 +183,51 @@ void vtkStochasticTetrahedraMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ArrayComponent: " << this->ArrayComponent << "\n";
   os << indent << "NumberOfDrawnCells: " << this->NumberOfDrawnCells << "\n";
   os << indent << "AccumulatedRepetitionCount: " << this->AccumulatedRepetitionCount << "\n";
+}
+
+//------------------------------------------------------------------------------
+spt::ScalarSelection vtkStochasticTetrahedraMapper::GetScalarSelection(
+  int port, vtkDataObject* inputObject)
+{
+  spt::ScalarSelection selection;
+  const char* name = nullptr;
+  int association = 0, component = -1;
+  if (this->GetInputScalarArray(port, name, association, component))
+  {
+    selection.ArrayName = name;
+    selection.Association = association == vtkDataObject::FIELD_ASSOCIATION_CELLS
+      ? spt::ScalarSelection::CellData
+      : spt::ScalarSelection::PointData;
+    selection.Component = component;
+    return selection;
+  }
+  // The mapper's own selection, as VTK's mappers read it; an array chosen by
+  // id is looked up on the first dataset, every other one must have it too.
+  vtkDataSet* input = FirstDataset(inputObject);
+  const int mode = this->ScalarMode;
+  const bool byField =
+    mode == VTK_SCALAR_MODE_USE_POINT_FIELD_DATA || mode == VTK_SCALAR_MODE_USE_CELL_FIELD_DATA;
+  bool cells = mode == VTK_SCALAR_MODE_USE_CELL_DATA || mode == VTK_SCALAR_MODE_USE_CELL_FIELD_DATA;
+  if (mode == VTK_SCALAR_MODE_DEFAULT && input && !input->GetPointData()->GetScalars() &&
+    input->GetCellData()->GetScalars())
+  {
+    cells = true; // as VTK's mappers do: point scalars if any, else cell scalars
+  }
+  selection.Association = cells ? spt::ScalarSelection::CellData : spt::ScalarSelection::PointData;
+  if (byField && this->ArrayAccessMode == VTK_GET_ARRAY_BY_NAME && this->ArrayName)
+  {
+    selection.ArrayName = this->ArrayName;
+  }
+  else if (byField)
+  {
+    vtkFieldData* data = input ? (cells ? static_cast<vtkFieldData*>(input->GetCellData())
+                                        : static_cast<vtkFieldData*>(input->GetPointData()))
+                               : nullptr;
+    const char* arrayName = data && data->GetAbstractArray(this->ArrayId)
+      ? data->GetAbstractArray(this->ArrayId)->GetName()
+      : nullptr;
+    selection.ArrayName = arrayName ? arrayName : "";
+  }
+  selection.Component = this->ArrayComponent;
+  return selection;
 }

@@ -45,6 +45,10 @@
 #include "vtkUnstructuredGridVolumeMapper.h"
 
 class vtkImageData;
+namespace spt
+{
+struct ScalarSelection;
+}
 
 class SPTRENDERINGSTOCHASTIC_EXPORT vtkStochasticTetrahedraMapper
   : public vtkUnstructuredGridVolumeMapper
@@ -165,6 +169,14 @@ protected:
    * SetInputArrayToProcess(port, port, ...)): false when there is none.
    */
   bool GetInputScalarArray(int port, const char*& name, int& association, int& component);
+
+  /**
+   * The array port shows: SelectInputScalarArray's, else the mapper's own
+   * selection read as VTK's mappers read it (ScalarMode, ArrayAccessMode,
+   * ArrayName/ArrayId, ArrayComponent; point scalars if any, else cell
+   * scalars). An array chosen by id is looked up on input's first dataset.
+   */
+  spt::ScalarSelection GetScalarSelection(int port, vtkDataObject* input);
 
   /// Components set by SelectInputScalarArray; -1 (magnitude) by default.
   int InputComponents[MaximumNumberOfInputs];

@@ -6,13 +6,9 @@
 #include "sptScreenBounds.h"
 #include "sptShaderVariant.h"
 
-#include "vtkAbstractArray.h"
 #include "vtkCamera.h"
-#include "vtkCellData.h"
-#include "vtkCompositeDataIterator.h"
 #include "vtkCompositeDataSet.h"
 #include "vtkDataSet.h"
-#include "vtkPointData.h"
 #include "vtkImageData.h"
 #include "vtkMatrix4x4.h"
 #include "vtkMultiVolume.h"
@@ -52,25 +48,6 @@ void UploadMatrix(vtkShaderProgram* program, const char* name, vtkMatrix4x4* mat
   program->SetUniformMatrix(name, transposed);
 }
 
-/// The first dataset of an input (a composite's first leaf): where an array
-/// chosen by id is looked up.
-vtkDataSet* FirstDataset(vtkDataObject* input)
-{
-  if (auto* composite = vtkCompositeDataSet::SafeDownCast(input))
-  {
-    vtkSmartPointer<vtkCompositeDataIterator> it;
-    it.TakeReference(composite->NewIterator());
-    for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
-    {
-      if (auto* leaf = vtkDataSet::SafeDownCast(it->GetCurrentDataObject()))
-      {
-        return leaf;
-      }
-    }
-    return nullptr;
-  }
-  return vtkDataSet::SafeDownCast(input);
-}
 }
 
 //------------------------------------------------------------------------------
@@ -124,53 +101,6 @@ vtkOpenGLStochasticTetrahedraMapper::vtkOpenGLStochasticTetrahedraMapper()
 vtkOpenGLStochasticTetrahedraMapper::~vtkOpenGLStochasticTetrahedraMapper() = default;
 
 //------------------------------------------------------------------------------
-spt::ScalarSelection vtkOpenGLStochasticTetrahedraMapper::SelectScalars(
-  int port, vtkDataObject* inputObject)
-{
-  spt::ScalarSelection selection;
-  const char* name = nullptr;
-  int association = 0, component = -1;
-  if (this->GetInputScalarArray(port, name, association, component))
-  {
-    selection.ArrayName = name;
-    selection.Association = association == vtkDataObject::FIELD_ASSOCIATION_CELLS
-      ? spt::ScalarSelection::CellData
-      : spt::ScalarSelection::PointData;
-    selection.Component = component;
-    return selection;
-  }
-  // The mapper's own selection, as VTK's mappers read it; an array chosen by
-  // id is looked up on the first dataset, every other one must have it too.
-  vtkDataSet* input = FirstDataset(inputObject);
-  const int mode = this->ScalarMode;
-  const bool byField =
-    mode == VTK_SCALAR_MODE_USE_POINT_FIELD_DATA || mode == VTK_SCALAR_MODE_USE_CELL_FIELD_DATA;
-  bool cells = mode == VTK_SCALAR_MODE_USE_CELL_DATA || mode == VTK_SCALAR_MODE_USE_CELL_FIELD_DATA;
-  if (mode == VTK_SCALAR_MODE_DEFAULT && input && !input->GetPointData()->GetScalars() &&
-    input->GetCellData()->GetScalars())
-  {
-    cells = true; // as VTK's mappers do: point scalars if any, else cell scalars
-  }
-  selection.Association = cells ? spt::ScalarSelection::CellData : spt::ScalarSelection::PointData;
-  if (byField && this->ArrayAccessMode == VTK_GET_ARRAY_BY_NAME && this->ArrayName)
-  {
-    selection.ArrayName = this->ArrayName;
-  }
-  else if (byField)
-  {
-    vtkFieldData* data = input ? (cells ? static_cast<vtkFieldData*>(input->GetCellData())
-                                        : static_cast<vtkFieldData*>(input->GetPointData()))
-                               : nullptr;
-    const char* arrayName = data && data->GetAbstractArray(this->ArrayId)
-      ? data->GetAbstractArray(this->ArrayId)->GetName()
-      : nullptr;
-    selection.ArrayName = arrayName ? arrayName : "";
-  }
-  selection.Component = this->ArrayComponent;
-  return selection;
-}
-
-//------------------------------------------------------------------------------
 bool vtkOpenGLStochasticTetrahedraMapper::PrepareVolumes(vtkVolume* volume)
 {
   Internals& internal = *this->Internal;
@@ -209,7 +139,7 @@ bool vtkOpenGLStochasticTetrahedraMapper::PrepareVolumes(vtkVolume* volume)
     vtkDataObject* data = this->GetInputDataObject(port, 0);
     std::string error, warning;
     const bool ready =
-      internal.Volume(port).PrepareMesh(data, this->SelectScalars(port, data), error, warning);
+      internal.Volume(port).PrepareMesh(data, this->GetScalarSelection(port, data), error, warning);
     const std::string where = multiVolume ? "port " + std::to_string(port) : "this volume";
     if (!warning.empty())
     {

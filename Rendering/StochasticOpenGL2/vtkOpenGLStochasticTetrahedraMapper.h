@@ -184,9 +184,6 @@ private:
   vtkOpenGLStochasticTetrahedraMapper(const vtkOpenGLStochasticTetrahedraMapper&) = delete;
   void operator=(const vtkOpenGLStochasticTetrahedraMapper&) = delete;
 
-  /// The array port shows: SelectInputScalarArray's, else the mapper's selection.
-  spt::ScalarSelection SelectScalars(int port, vtkDataObject* input);
-
   /**
    * Collects the inputs volume shows (port 0 of a vtkVolume, every registered
    * port of a vtkMultiVolume) and builds their meshes; bad inputs are

@@ -24,17 +24,24 @@ TransferFunctionTable BuildTransferFunctionTable(
   table.Extinction.assign(4 * table.Size, 0.0f);
   table.Color.assign(4 * table.Size, 1.0f);
   const double origin = tf.CumulativeExtinction(low);
+  std::vector<double> cumulative(table.Size);
+  for (int i = 0; i < table.Size; ++i)
+  {
+    cumulative[i] = tf.CumulativeExtinction(table.ScalarAt(i)) - origin;
+  }
   for (int i = 0; i < table.Size; ++i)
   {
     const double s = table.ScalarAt(i);
-    table.Extinction[4 * i + 0] = static_cast<float>(tf.CumulativeExtinction(s) - origin);
-    // sigma as the mean over the entry's own width, not its value at s: the
-    // limit L * sigma of short segments then keeps the optical depth of a
-    // peak narrower than an entry (smeared over it) instead of missing it,
-    // and it is the S table's slope, so the limit and the quotient agree.
-    const double half = 0.5 * (high - low) / (table.Size - 1);
-    table.Extinction[4 * i + 1] =
-      static_cast<float>((tf.CumulativeExtinction(s + half) - tf.CumulativeExtinction(s - half)) / (2.0 * half));
+    // S in two floats (high part, and the rest) and the step to the next
+    // entry: where sigma is small next to S (a faint range after an opaque
+    // one), S's float steps are a few ulps or none, and differences of S
+    // must be formed from these (TableCumulativeDifference).
+    const float high = static_cast<float>(cumulative[i]);
+    table.Extinction[4 * i + 0] = high;
+    table.Extinction[4 * i + 2] = static_cast<float>(cumulative[i] - double(high));
+    table.Extinction[4 * i + 3] =
+      i + 1 < table.Size ? static_cast<float>(cumulative[i + 1] - cumulative[i]) : 0.0f;
+    table.Extinction[4 * i + 1] = static_cast<float>(tf.Extinction(s));
     const TransferFunction::Color color = tf.ColorAt(s);
     for (int c = 0; c < 3; ++c)
     {
@@ -75,7 +82,18 @@ double TableCumulative(const TransferFunctionTable& table, double s)
   int i;
   double f;
   Locate(table, s, i, f);
-  return Entry(table, i, 0) + f * (Entry(table, i + 1, 0) - Entry(table, i, 0));
+  return Entry(table, i, 0) + Entry(table, i, 2) + f * Entry(table, i, 3);
+}
+
+//------------------------------------------------------------------------------
+double TableCumulativeDifference(const TransferFunctionTable& table, double a, double b)
+{
+  int i, j;
+  double fa, fb;
+  Locate(table, a, i, fa);
+  Locate(table, b, j, fb);
+  return ((Entry(table, j, 0) - Entry(table, i, 0)) + (Entry(table, j, 2) - Entry(table, i, 2))) +
+    (fb * Entry(table, j, 3) - fa * Entry(table, i, 3));
 }
 
 //------------------------------------------------------------------------------
@@ -151,9 +169,24 @@ double LimitSwitchWidth(const TransferFunctionTable& table)
   // 6e-8 * S_max / (sigma * ds). At one entry, ds = span / (Size - 1), that is
   // 2.5e-4 * sigma_mean / sigma for 4096 entries; at the former 1e-3 of an
   // entry it reached 25 % (the stability suite's near-constant sweep saw the
-  // jump). Below one entry the limit L * sigma(middle), sigma interpolated
-  // between entries, is as accurate as the table's resolution allows anyway.
+  // jump). Below it, the limit takes the table's S over one entry around the
+  // middle scalar (TableLimitExtinction), which is the quotient itself at
+  // |ds| = one entry: no jump at the switch, even for a transfer-function
+  // feature narrower than an entry.
   return (table.ScalarMax - table.ScalarMin) / (table.Size - 1);
+}
+
+//------------------------------------------------------------------------------
+double TableLimitExtinction(const TransferFunctionTable& table, double s)
+{
+  const double half = 0.5 * LimitSwitchWidth(table);
+  const double low = std::max(s - half, table.ScalarMin);
+  const double high = std::min(s + half, table.ScalarMax);
+  if (!(high > low))
+  {
+    return TableExtinction(table, s);
+  }
+  return TableCumulativeDifference(table, low, high) / (high - low);
 }
 
 //------------------------------------------------------------------------------
@@ -161,11 +194,11 @@ bool SampleParticleFraction(const TransferFunctionTable& table, double length, d
   double sBack, double u, double& w)
 {
   const double cumulativeFront = TableCumulative(table, sFront);
-  const double cumulativeBack = TableCumulative(table, sBack);
-  const double sigmaMiddle = TableExtinction(table, 0.5 * (sFront + sBack));
+  const double sigmaMiddle = TableLimitExtinction(table, 0.5 * (sFront + sBack));
   const double switchWidth = LimitSwitchWidth(table);
-  const double tauSegment = segmentOpticalDepth(
-    length, sFront, sBack, cumulativeFront, cumulativeBack, sigmaMiddle, switchWidth);
+  // The difference of S from its parts, as the shader forms it.
+  const double tauSegment = segmentOpticalDepth(length, sFront, sBack, 0.0,
+    TableCumulativeDifference(table, sFront, sBack), sigmaMiddle, switchWidth);
   const double tauStar = exponentialSample(u);
   if (!(tauStar < tauSegment))
   {

@@ -24,7 +24,9 @@ struct TransferFunctionTable
 {
   double ScalarMin = 0.0, ScalarMax = 1.0;
   int Size = 0;
-  std::vector<float> Extinction; ///< Size x 4: S(s_i) - S(min), sigma averaged over entry i, 0, 0
+  /// Size x 4: S(s_i) - S(min) as a float, sigma(s_i), the rest of S(s_i) - S(min)
+  /// below that float, and S(s_{i+1}) - S(s_i).
+  std::vector<float> Extinction;
   std::vector<float> Color;      ///< Size x 4: r, g, b, 1
 
   /// Scalar of entry i.
@@ -45,6 +47,14 @@ SPTSTOCHASTICMODEL_EXPORT double TableExtinction(const TransferFunctionTable& ta
 ///@}
 
 /**
+ * S(b) - S(a) from the table's parts (high floats, their rests, the steps),
+ * so that it keeps its digits where S is large and sigma small; the shader's
+ * tableCumulativeDifference in the same order of operations.
+ */
+SPTSTOCHASTICMODEL_EXPORT double TableCumulativeDifference(
+  const TransferFunctionTable& table, double a, double b);
+
+/**
  * Inverse of the table's S: the scalar where S reaches target first when
  * walking the scalars upwards (increasing) or downwards; in flat stretches
  * (zero opacity) that is the stretch's near end, seen along the ray.
@@ -55,6 +65,15 @@ SPTSTOCHASTICMODEL_EXPORT double TableInverseCumulative(
 /// Scalar width below which a segment uses the small-ds limit (SPT-MODEL section 5):
 /// one table entry, where float differences of S still keep their digits.
 SPTSTOCHASTICMODEL_EXPORT double LimitSwitchWidth(const TransferFunctionTable& table);
+
+/**
+ * The extinction the small-ds limit uses at scalar s: the table's S over one
+ * switch width centred on s (clamped to the table), (S(s + h/2) - S(s - h/2)) / h.
+ * It is the difference quotient of a segment one switch width long, so the
+ * limit joins the quotient continuously, and it keeps a transfer-function
+ * peak narrower than an entry (sigma sampled at the entries would miss it).
+ */
+SPTSTOCHASTICMODEL_EXPORT double TableLimitExtinction(const TransferFunctionTable& table, double s);
 
 /**
  * The stochastic rule for one fragment (SPT-MODEL section 4): a segment of

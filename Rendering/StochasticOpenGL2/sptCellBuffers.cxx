@@ -122,10 +122,12 @@ bool CellBuffers::Upload(vtkOpenGLRenderWindow* window, const TetrahedralMesh& m
     batch->Texture->ReleaseGraphicsResources(window);
   }
   this->Batches.clear();
+  this->NumberOfCells = 0;
+  this->Bytes = 0;
   if (cells == 0)
   {
-    this->NumberOfCells = 0;
-    this->Bytes = 0;
+    this->Vertices->ReleaseGraphicsResources();
+    this->Indices->ReleaseGraphicsResources();
     return true; // nothing visible: nothing to draw
   }
   if (!this->Vertices->Upload(vertices, vtkOpenGLBufferObject::ArrayBuffer) ||

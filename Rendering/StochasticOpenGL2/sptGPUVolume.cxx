@@ -226,7 +226,7 @@ bool GPUVolume::PrepareTables(vtkVolumeProperty* property, vtkOpenGLRenderWindow
   this->ColorTexture->Create1DFromRaw(TableSize, 4, VTK_FLOAT, this->Table.Color.data());
   this->TexturesUploaded = true;
   ++this->TableUploads;
-  this->Changed = true;
+  this->Changed = this->Changed || !this->Reuploading;
   return true;
 }
 
@@ -236,6 +236,9 @@ void GPUVolume::Invalidate()
   this->TablesValid = false;
   this->TexturesUploaded = false;
   this->CellsUploaded = false;
+  // The same content again: not a change of the image (real changes of the
+  // property restart the ensemble through its modification time anyway).
+  this->Reuploading = true;
 }
 
 //------------------------------------------------------------------------------
@@ -255,7 +258,8 @@ bool GPUVolume::UploadCells(
   }
   this->CellsUploaded = true;
   ++this->CellUploads;
-  this->Changed = true;
+  this->Changed = this->Changed || !this->Reuploading;
+  this->Reuploading = false;
   return true;
 }
 

@@ -66,7 +66,10 @@ public:
   bool PrepareTables(vtkVolumeProperty* property, vtkOpenGLRenderWindow* window,
     bool cullTransparent, std::string& error, std::string& warning);
 
-  /// Forgets what is on the GPU, so the next Prepare/Upload uploads again (a benchmark aid).
+  /**
+   * Forgets what is on the GPU, so the next Prepare/Upload uploads again (a
+   * benchmark aid); those uploads do not count as a change of the image.
+   */
   void Invalidate();
 
   /**
@@ -130,6 +133,7 @@ private:
   CellBuffers Cells;
   vtkIdType CellsPerBatch = 0;
   bool CullTransparent = true;
+  bool Reuploading = false; // Invalidate()d: the next uploads repeat what is there
   bool CellsUploaded = false;
   bool Changed = true;
 };

@@ -161,8 +161,8 @@ void TestCellScalarVariant(vtkUnstructuredGrid* grid)
   // Same seed: the same cells draw the same random numbers, so the images
   // differ only where the point path's rounding moves a particle: its
   // interpolated scalar is constant only up to float error, so ds is not
-  // exactly 0 and, above the limit's switch width (1e-3 of a table entry),
-  // takes the difference quotient. Another seed gives the noise level. (At
+  // exactly 0 and, above the limit's switch width (1e-3 of a table entry
+  // when this was written; one entry now), takes the difference quotient. Another seed gives the noise level. (At
   // LR = 256 the cell variant is the closer to the reference: see
   // TestStochasticMapperBehaviour, "cell data".)
   std::vector<float> images[3];
@@ -564,6 +564,14 @@ void TestGeneralPath(vtkUnstructuredGrid* grid)
   const Frame uncached = render(Mapper::AllSpecializations & ~Mapper::UploadCache);
   Expect(same(uncached, special) && uncached.Uploads >= 2,
     "without the upload cache: cells and tables uploaded every frame, the same image");
+  // Re-uploading the same content is no change: refinement goes on.
+  mapper->ProgressiveRefinementOn();
+  mapper->SetRepetitionCount(2);
+  view.Window->Render();
+  const int before = mapper->GetAccumulatedRepetitionCount();
+  view.Window->Render();
+  Expect(mapper->GetAccumulatedRepetitionCount() == before + 2,
+    "without the upload cache: progressive refinement still accumulates");
 }
 }
 

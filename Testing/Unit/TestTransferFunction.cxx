@@ -211,10 +211,10 @@ TEST(TransferFunctionTable, FloatOpticalDepthHasNoJumpThroughTheLimitSwitch)
   {
     const double step = k == 13 ? 0.0 : std::pow(10.0, -k);
     const float sFront = 0.5f, sBack = static_cast<float>(0.5 + step);
-    const float tau = spt::segmentOpticalDepth<float>(1.0f, sFront, sBack,
-      static_cast<float>(spt::TableCumulative(table, sFront)),
-      static_cast<float>(spt::TableCumulative(table, sBack)),
-      static_cast<float>(spt::TableExtinction(table, 0.5 * (double(sFront) + double(sBack)))), width);
+    const float tau = spt::segmentOpticalDepth<float>(1.0f, sFront, sBack, 0.0f,
+      static_cast<float>(spt::TableCumulativeDifference(table, sFront, sBack)),
+      static_cast<float>(spt::TableLimitExtinction(table, 0.5 * (double(sFront) + double(sBack)))),
+      width);
     const double ds = double(sBack) - double(sFront);
     const double exact = ds > 0.0
       ? (tf.CumulativeExtinction(sBack) - tf.CumulativeExtinction(sFront)) / ds
@@ -239,5 +239,56 @@ TEST(TransferFunctionTable, ParticleDepthIsContinuousThroughTheLimitSwitch)
     ASSERT_TRUE(spt::SampleParticleFraction(table, 1.0, 0.5, 0.5 + 1.001 * width, u, above));
     ASSERT_TRUE(spt::SampleParticleFraction(table, 1.0, 0.5, 0.5 + 0.999 * width, u, below));
     EXPECT_NEAR(above, below, 2e-3) << "u = " << u;
+  }
+}
+
+TEST(TransferFunctionTable, LimitJoinsTheQuotientAtTheSwitchForANarrowPeak)
+{
+  // A peak 2e-5 wide (narrower than an entry, 1/4095), 0.3 of an entry past
+  // entry 2048: on both sides of the switch the optical depth of a segment
+  // around it must agree (the limit's sigma is S's own slope over one
+  // switch width; sigma sampled at the entries missed half the peak: 2x).
+  const double h = 1.0 / 4095.0, centre = 2048.3 * h, w = 1e-5;
+  spt::TransferFunction tf;
+  std::string error;
+  ASSERT_TRUE(tf.Build({ { 0.0, 0.0 }, { centre - w, 0.0 }, { centre, 0.9 }, { centre + w, 0.0 },
+                         { 1.0, 0.0 } },
+    { { 0.0, 1.0, 1.0, 1.0 } }, 1e-3, true, error));
+  const spt::TransferFunctionTable table = spt::BuildTransferFunctionTable(tf, 0.0, 1.0, 4096);
+  const double width = spt::LimitSwitchWidth(table);
+  auto tau = [&](double ds) {
+    const double sFront = centre - 0.5 * ds, sBack = centre + 0.5 * ds;
+    return spt::segmentOpticalDepth(1.0, sFront, sBack, 0.0,
+      spt::TableCumulativeDifference(table, sFront, sBack),
+      spt::TableLimitExtinction(table, 0.5 * (sFront + sBack)), width);
+  };
+  const double below = tau(0.999 * width), above = tau(1.001 * width);
+  EXPECT_GT(above, 0.0);
+  EXPECT_NEAR(below / above, 1.0, 0.01);
+}
+
+TEST(TransferFunctionTable, FaintRangeAfterAnOpaqueOneKeepsItsOpticalDepth)
+{
+  // Opacity 1 on [0, 0.1], then 1e-3: past 0.1, S is large and its steps
+  // tiny, below a float's resolution of S. Differences formed from S's high
+  // floats alone were off by 2.4 % at s = 0.6 (and the limit by 100 % at the
+  // table's end); formed from the parts, they must hold to 1e-4 for segments
+  // of 0.5 to 10 entries, and the limit too.
+  spt::TransferFunction tf;
+  std::string error;
+  ASSERT_TRUE(tf.Build({ { 0.0, 1.0 }, { 0.1, 1.0 }, { 0.1001, 1e-3 }, { 1.0, 1e-3 } },
+    { { 0.0, 1.0, 1.0, 1.0 } }, 1.0, true, error));
+  const spt::TransferFunctionTable table = spt::BuildTransferFunctionTable(tf, 0.0, 1.0, 4096);
+  const double h = spt::LimitSwitchWidth(table);
+  for (double s : { 0.6, 0.999 })
+  {
+    for (double entries : { 0.5, 1.5, 10.0 })
+    {
+      const double a = s - entries * h, b = s;
+      const double exact = tf.CumulativeExtinction(b) - tf.CumulativeExtinction(a);
+      const float difference = static_cast<float>(spt::TableCumulativeDifference(table, a, b));
+      EXPECT_NEAR(difference / exact, 1.0, 1e-4) << "s = " << s << ", " << entries << " entries";
+    }
+    EXPECT_NEAR(spt::TableLimitExtinction(table, s) / tf.Extinction(s), 1.0, 1e-4) << "s = " << s;
   }
 }

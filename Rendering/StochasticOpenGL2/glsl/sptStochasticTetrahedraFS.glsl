@@ -24,7 +24,7 @@ uniform sampler2D opaqueDepth;      // the scene's depth under this viewport
 uniform mat4 clipToEye;
 uniform vec2 viewportSize;
 #endif
-uniform sampler1D extinctionTable;  // per entry: S(s) - S(min), sigma(s)
+uniform sampler1D extinctionTable;  // per entry: S(s) - S(min) high float, sigma(s), rest of S, step of S
 uniform sampler1D colorTable;       // per entry: r, g, b
 uniform mat4 modelToEye;
 uniform mat4 eyeToClip;
@@ -104,7 +104,21 @@ float tableCumulative(float s)
   int i;
   float f;
   locate(s, i, f);
-  return mix(entryCumulative(i), entryCumulative(i + 1), f);
+  vec4 entry = texelFetch(extinctionTable, i, 0);
+  return entry.r + entry.b + f * entry.a;
+}
+
+float tableCumulativeDifference(float a, float b)
+{
+  int i;
+  int j;
+  float fa;
+  float fb;
+  locate(a, i, fa);
+  locate(b, j, fb);
+  vec4 ea = texelFetch(extinctionTable, i, 0);
+  vec4 eb = texelFetch(extinctionTable, j, 0);
+  return ((eb.r - ea.r) + (eb.b - ea.b)) + (fb * eb.a - fa * ea.a);
 }
 
 float tableExtinction(float s)
@@ -171,6 +185,19 @@ float tableInverseCumulative(float target, bool increasing)
   }
   return tableMin + tableSpan * entryScalar / float(last);
 }
+
+#ifndef SPT_CELL_SCALARS
+float tableLimitExtinction(float s)
+{
+  float low = max(s - 0.5 * switchWidth, tableMin);
+  float high = min(s + 0.5 * switchWidth, tableMin + tableSpan);
+  if (!(high > low))
+  {
+    return tableExtinction(s);
+  }
+  return tableCumulativeDifference(low, high) / (high - low);
+}
+#endif
 
 vec3 tableColor(float s)
 {
@@ -306,10 +333,10 @@ void main()
   float sBack = dot(weightOut, vec4(s[0], s[1], s[2], s[3]));
 
   float cumulativeFront = tableCumulative(sFront);
-  float cumulativeBack = tableCumulative(sBack);
-  float sigmaMiddle = tableExtinction(0.5 * (sFront + sBack));
-  float tauSegment = segmentOpticalDepth(
-    len, sFront, sBack, cumulativeFront, cumulativeBack, sigmaMiddle, switchWidth);
+  float sigmaMiddle = tableLimitExtinction(0.5 * (sFront + sBack));
+  // The difference of S from its parts (tableCumulativeDifference).
+  float tauSegment = segmentOpticalDepth(len, sFront, sBack, 0.0,
+    tableCumulativeDifference(sFront, sBack), sigmaMiddle, switchWidth);
   if (!(tauStar < tauSegment))
   {
     discard;

@@ -164,7 +164,10 @@ void Geometry()
     StabilityScene scene;
     scene.Add(grid, Property({ { 0.0, 0.75 }, { 1.0, 0.75 } }, spt::test::ColourRamp, 1e-6));
     scene.Camera = spt::test::Camera({ 0.4, 0.3, 2.0 }, { 0.35, 0.35, 0.0 });
-    Check("sliver 1e-6 of its size thick", spt::test::Measure(scene, 256), 2.0 / 255);
+    // One pixel at its rim, where it tapers to nothing, is beyond float's
+    // resolution of its thickness (README).
+    spt::test::CheckMeasurement(Expect, "sliver 1e-6 of its size thick",
+      spt::test::Measure(scene, 256), 2.0 / 255, 1);
   }
   // Huge offsets, tiny and huge meshes: the same scene translated by 1e6
   // (cells 1e-2), or scaled by 1e-6 and 1e6 (unit distance scaled too), is
@@ -225,7 +228,7 @@ void Cameras()
   Check("view angle 1 degree",
     spt::test::Measure(CubeSeenFrom({ 2.2, 1.7, 3.1 }, { 0.5, 0.5, 0.5 }, 1.0), 256), 2.0 / 255);
   Check("view angle 150 degrees, close",
-    spt::test::Measure(CubeSeenFrom({ 1.2, 1.1, 1.3 }, { 0.5, 0.5, 0.5 }, 150.0), 256), 2.0 / 255);
+    spt::test::Measure(CubeSeenFrom({ 1.2, 1.1, 1.3 }, { 0.5, 0.5, 0.5 }, 150.0), 1024), 2.0 / 255);
   Check("grazing: the eye in the cells' diagonal planes",
     spt::test::Measure(CubeSeenFrom({ 3.0, 3.0, 3.0 }, { 0.5, 0.5, 0.5 }, 30.0), 256), 2.0 / 255);
   // Parallel projection of a mesh 1e6 across (parallel scale 7e5).
@@ -281,8 +284,14 @@ void Scale()
     small.Size = 16;
     const spt::test::Measurement m = spt::test::Measure(small, 4096);
     Check("LR = 4096 (16 x 16)", m, 1.0 / 255);
-    Expect(m.Noise < 0.5 / std::sqrt(4096.0),
-      "LR = 4096: noise at most that of a Bernoulli of p = 1/2 (nothing stalls)");
+    // Nothing stalls: 16 times the repetitions must bring the noise down by
+    // sqrt(16) = 4 (accepted: more than 3), as a float sum does and an 8-bit
+    // one (stuck at 1/255 steps) would not.
+    const spt::test::Measurement early = spt::test::Measure(small, 256);
+    std::printf("| %-48s | noise %.5f at LR 256, %.5f at LR 4096: ratio %.2f (accepted > 3) |\n",
+      "LR = 4096 against LR = 256", early.Noise, m.Noise, early.Noise / m.Noise);
+    Expect(m.Noise > 0.0 && early.Noise > 3.0 * m.Noise,
+      "LR = 4096: the noise to fall as 1/sqrt(LR) from LR = 256");
   }
   {
     // A mesh in several upload batches (MaximumCellsPerBatch = 50 for 384

@@ -92,8 +92,10 @@ void ThinThick()
     const double h = thickness[i] * size;
     const double x0 = -0.5 * size + 0.25 * size * i;
     const double value = i / 3.0; // its own scalar, its own colour
+    // Two cells across each slab's thickness (n = 2): neighbours with their
+    // own vertex 0 must still add up to the slab.
     slabs.push_back(Box({ x0, x0 + 0.25 * size, -0.5 * size, 0.5 * size, -h, 0.0 },
-      [value](double, double, double) { return value; }));
+      [value](double, double, double) { return value; }, 2));
     // tau = h sigma = 0.7 + 0.3 i: opacity over unit distance 1 - exp(-tau / h).
     const double a = -std::expm1(-(0.7 + 0.3 * i) / h * unit);
     opacity.push_back({ value - 0.01, a });
@@ -186,7 +188,11 @@ void TransferFunctions()
   {
     auto property = Property(shape.Opacity, Ramp, shape.Unit);
     StabilityScene scene = Cube(property, 2);
-    Check(shape.Name, spt::test::Measure(scene, 256), 2.0 / 255);
+    // The peak: one pixel, whose ray enters the mesh inside the peak, gets
+    // S interpolated linearly within the peak's entry (README).
+    const bool peak = shape.Unit < 1e-3;
+    spt::test::CheckMeasurement(Expect, shape.Name, spt::test::Measure(scene, 256), 2.0 / 255,
+      peak ? 1 : 0);
   }
 }
 }

@@ -327,6 +327,7 @@ struct Measurement
   double Bias = 1e300;       // largest channel's bias floor (EstimateBias)
   double Upper = 1e300;      // ... and its 2-sigma upper bound
   double Noise = 0;          // largest channel's RMS noise at this LR
+  int Outliers = -1;         // pixels off by more than 5 sigma + 2/255 (left out of Bias)
   std::vector<float> Reference, First;
 };
 
@@ -366,8 +367,31 @@ inline Measurement Measure(const StabilityScene& scene, int repetitions)
       signedAlpha / (m.Reference.size() / 4), worst, int(worstPixel % scene.Size),
       int(worstPixel / scene.Size), m.Reference[4 * worstPixel + 3]);
   }
-  const std::vector<unsigned char> all(m.Reference.size() / 4, 1);
-  const BiasEstimate estimate = EstimateBias(m.First, second, m.Reference.data(), all);
+  // Where the volume is: pixels the reference or either run covers (the
+  // background, exact in both, would dilute a local defect).
+  const std::size_t pixels = m.Reference.size() / 4;
+  std::vector<unsigned char> drawn(pixels, 0);
+  m.Outliers = 0;
+  for (std::size_t p = 0; p < pixels; ++p)
+  {
+    drawn[p] = m.Reference[4 * p + 3] > 0.0f || m.First[4 * p + 3] > 0.0f || second[4 * p + 3] > 0.0f;
+    // A pixel's colour per repetition lies in [0, 1] with mean ~ the
+    // reference's, so its variance is at most r (1 - r): the mean of 2 LR
+    // repetitions is within 5 sigma of it but for 1 pixel in ~10^6.
+    for (int c = 0; c < 3; ++c)
+    {
+      const double r = m.Reference[4 * p + c];
+      const double sigma = std::sqrt(std::max(r * (1.0 - r), 1e-4) / (2.0 * repetitions));
+      const double mean = 0.5 * (double(m.First[4 * p + c]) + double(second[4 * p + c]));
+      if (std::abs(mean - r) > 5.0 * sigma + 2.0 / 255.0)
+      {
+        ++m.Outliers; // counted (and asserted) on its own, not in the bias
+        drawn[p] = 0;
+        break;
+      }
+    }
+  }
+  const BiasEstimate estimate = EstimateBias(m.First, second, m.Reference.data(), drawn);
   m.Bias = m.Upper = m.Noise = 0.0;
   for (int c = 0; c < 3; ++c)
   {
@@ -385,21 +409,24 @@ const std::vector<std::array<double, 4>> ColourRamp = { { 0.0, 0.1, 0.2, 1.0 },
 /// The table's header row (what CheckMeasurement prints).
 inline void PrintMeasurementHeader()
 {
-  std::printf("| %-48s | %8s | %8s | %8s | %8s | %s |\n", "case", "bias", "2s upper", "noise",
-    "tol", "finite");
+  std::printf("| %-48s | %8s | %8s | %8s | %8s | %8s | %s |\n", "case", "bias", "2s upper",
+    "noise", "tol", "outliers", "finite");
 }
 
 /// Prints a measurement as a row and asserts it: finite, something shown,
-/// bias floor below tolerance.
-inline void CheckMeasurement(
-  Expectations& expect, const std::string& name, const Measurement& m, double tolerance)
+/// bias floor (over the pixels the volume covers) below tolerance, and at
+/// most allowedOutliers pixels beyond 5 sigma + 2/255 of the reference.
+inline void CheckMeasurement(Expectations& expect, const std::string& name, const Measurement& m,
+  double tolerance, int allowedOutliers = 0)
 {
-  std::printf("| %-48s | %8.5f | %8.5f | %8.5f | %8.5f | %s |\n", name.c_str(),
-    std::min(m.Bias, 9.99999), std::min(m.Upper, 9.99999),
-    m.Noise, tolerance, m.Finite ? "yes" : "NO");
+  std::printf("| %-48s | %8.5f | %8.5f | %8.5f | %8.5f | %8d | %s |\n", name.c_str(),
+    std::min(m.Bias, 9.99999), std::min(m.Upper, 9.99999), m.Noise, tolerance, m.Outliers,
+    m.Finite ? "yes" : "NO");
   expect(m.Finite, (name + ": a finite float ensemble in [0, 1]").c_str());
   expect(m.ReferenceAlpha > 0.05, (name + ": a reference that shows something").c_str());
   expect(m.Bias <= tolerance, (name + ": bias floor within tolerance").c_str());
+  expect(m.Outliers >= 0 && m.Outliers <= allowedOutliers,
+    (name + ": no pixel beyond 5 sigma + 2/255 of the reference").c_str());
 }
 
 /// A test's main: runs the case argv[1] names, or fails naming the cases there are.

@@ -131,8 +131,8 @@ public:
    * found compiled): SPT_DEPTH_MODE, and SPT_PARALLEL_PROJECTION,
    * SPT_OPAQUE_DEPTH (the renderer has visible opaque geometry besides
    * volumes), SPT_CELL_SCALARS (every drawn input has cell scalars),
-   * SPT_MULTI_VOLUME (several inputs drawn, or one in several batches), SPT_RASTER_LIMIT where they
-   * apply. Each feature costs only the scenes that use it; this tells a test
+   * SPT_MULTI_VOLUME (several inputs drawn, or one in several batches),
+   * SPT_RASTER_LIMIT where they apply. Each feature costs only the scenes that use it; this tells a test
    * or a user which one ran. Empty before the first drawn repetition.
    */
   std::string GetShaderDefines();

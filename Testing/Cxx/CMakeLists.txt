@@ -87,6 +87,18 @@ set_tests_properties("${_spt_test_prefix}MissingDatasetIsAnError" PROPERTIES
   ENVIRONMENT "SPT_RENDER_WINDOW=osmesa"
   PASS_REGULAR_EXPRESSION "no-such-data-dir/spx.vtu")
 
+# A statistical or stability test of the driver, run through OSMesa with no X
+# server: name, then the driver's test function and its arguments.
+function (spt_add_driver_test name)
+  add_test(NAME "${_spt_test_prefix}${name}"
+    COMMAND "$<TARGET_FILE:sptRenderingCxxTests>" ${ARGN})
+  set_tests_properties("${_spt_test_prefix}${name}" PROPERTIES
+    ENVIRONMENT "SPT_RENDER_WINDOW=osmesa;SPT_DATA_DIR=${SPT_DATA_DIR}"
+    ENVIRONMENT_MODIFICATION "DISPLAY=unset:"
+    FAIL_REGULAR_EXPRESSION "(\n|^)ERROR: ;ERR\\|"
+    TIMEOUT 600)
+endfunction ()
+
 # Convergence to the exact reference: slope and bias floor (statistical, fixed
 # seed; see the test's header). Scene, image size, largest LR.
 set(_scenes "${CMAKE_SOURCE_DIR}/Examples/Scenes")
@@ -109,14 +121,8 @@ foreach (case IN ITEMS
   list(GET parts 2 size)
   list(GET parts 3 repetitions)
   list(SUBLIST parts 4 -1 modes) # extra arguments, if any
-  add_test(NAME "${_spt_test_prefix}Convergence-${name}"
-    COMMAND "$<TARGET_FILE:sptRenderingCxxTests>" TestStochasticConvergence
-            "${_scenes}/${scene}" ${size} ${repetitions} ${modes})
-  set_tests_properties("${_spt_test_prefix}Convergence-${name}" PROPERTIES
-    ENVIRONMENT "SPT_RENDER_WINDOW=osmesa;SPT_DATA_DIR=${SPT_DATA_DIR}"
-    ENVIRONMENT_MODIFICATION "DISPLAY=unset:"
-    FAIL_REGULAR_EXPRESSION "(\n|^)ERROR: ;ERR\\|"
-    TIMEOUT 600)
+  spt_add_driver_test("Convergence-${name}" TestStochasticConvergence
+    "${_scenes}/${scene}" ${size} ${repetitions} ${modes})
 endforeach ()
 
 # Where volumes overlap: Exact's bias floor stays below 1/255 and below VTK's
@@ -135,14 +141,8 @@ foreach (case IN ITEMS
   list(GET parts 3 repetitions)
   list(GET parts 4 modes)
   list(SUBLIST parts 5 -1 extra)
-  add_test(NAME "${_spt_test_prefix}Overlap-${name}"
-    COMMAND "$<TARGET_FILE:sptRenderingCxxTests>" TestStochasticOverlap
-            "${_scenes}/${scene}" ${size} ${repetitions} ${modes} ${extra})
-  set_tests_properties("${_spt_test_prefix}Overlap-${name}" PROPERTIES
-    ENVIRONMENT "SPT_RENDER_WINDOW=osmesa;SPT_DATA_DIR=${SPT_DATA_DIR}"
-    ENVIRONMENT_MODIFICATION "DISPLAY=unset:"
-    FAIL_REGULAR_EXPRESSION "(\n|^)ERROR: ;ERR\\|"
-    TIMEOUT 600)
+  spt_add_driver_test("Overlap-${name}" TestStochasticOverlap
+    "${_scenes}/${scene}" ${size} ${repetitions} ${modes} ${extra})
 endforeach ()
 
 # Numerical stability on stiff and extreme cases, against the reference or a
@@ -159,11 +159,5 @@ foreach (case IN ITEMS
   list(GET parts 0 name)
   list(GET parts 1 test)
   list(GET parts 2 argument)
-  add_test(NAME "${_spt_test_prefix}${name}"
-    COMMAND "$<TARGET_FILE:sptRenderingCxxTests>" ${test} ${argument})
-  set_tests_properties("${_spt_test_prefix}${name}" PROPERTIES
-    ENVIRONMENT "SPT_RENDER_WINDOW=osmesa;SPT_DATA_DIR=${SPT_DATA_DIR}"
-    ENVIRONMENT_MODIFICATION "DISPLAY=unset:"
-    FAIL_REGULAR_EXPRESSION "(\n|^)ERROR: ;ERR\\|"
-    TIMEOUT 600)
+  spt_add_driver_test("${name}" ${test} ${argument})
 endforeach ()

@@ -83,22 +83,10 @@ int TestStochasticMapperBehaviour(int argc, char* argv[])
     "a render after ReleaseGraphicsResources");
 
   // Two viewports side by side show the same picture as each other.
-  vtkSmartPointer<vtkRenderWindow> wide = spt::test::NewRenderWindow();
-  wide->SetSize(128, 64);
-  vtkSmartPointer<vtkStochasticTetrahedraMapper> halves[2];
-  for (int h = 0; h < 2; ++h)
-  {
-    halves[h] =
-      vtkSmartPointer<vtkStochasticTetrahedraMapper>::Take(vtkStochasticTetrahedraMapper::New());
-    halves[h]->SetSeed(5);
-    halves[h]->SetRepetitionCount(4);
-    vtkSmartPointer<vtkRenderer> half = Scene(grid, halves[h]);
-    half->SetViewport(0.5 * h, 0.0, 0.5 * (h + 1), 1.0);
-    wide->AddRenderer(half);
-  }
-  wide->Render();
+  spt::test::SideBySideViews views(grid);
+  views.Window->Render();
   vtkNew<vtkWindowToImageFilter> capture;
-  capture->SetInput(wide);
+  capture->SetInput(views.Window);
   capture->ReadFrontBufferOff();
   capture->Update();
   auto* pixels = vtkUnsignedCharArray::SafeDownCast(capture->GetOutput()->GetPointData()->GetScalars());

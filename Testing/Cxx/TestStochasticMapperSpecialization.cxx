@@ -342,27 +342,18 @@ void TestOpaqueDepthInSecondViewport(vtkUnstructuredGrid* grid)
 {
   // Two viewports side by side, each with a cube inside the volume: the
   // right one's depth is copied from x = 64 on, under VTK's scissor.
-  vtkSmartPointer<vtkRenderWindow> wide = spt::test::NewRenderWindow();
-  wide->SetSize(128, 64);
-  vtkSmartPointer<vtkStochasticTetrahedraMapper> halves[2];
-  for (int h = 0; h < 2; ++h)
+  spt::test::SideBySideViews views(grid);
+  for (const auto& half : views.Renderers)
   {
-    halves[h] =
-      vtkSmartPointer<vtkStochasticTetrahedraMapper>::Take(vtkStochasticTetrahedraMapper::New());
-    halves[h]->SetSeed(5);
-    halves[h]->SetRepetitionCount(4);
-    vtkSmartPointer<vtkRenderer> half = spt::test::NewStochasticScene(grid, halves[h]);
     half->AddActor(Cube(grid->GetCenter(), 0.3 * grid->GetLength()));
-    half->SetViewport(0.5 * h, 0.0, 0.5 * (h + 1), 1.0);
-    wide->AddRenderer(half);
   }
-  wide->Render();
-  const std::vector<float> left = spt::test::EnsembleOf(halves[0]),
-                           right = spt::test::EnsembleOf(halves[1]);
+  views.Window->Render();
+  const std::vector<float> left = spt::test::EnsembleOf(views.Mappers[0]),
+                           right = spt::test::EnsembleOf(views.Mappers[1]);
   // (A few cube-edge pixels may round differently at another window x.)
   const double rmse = ColorRMSE(left, right);
   std::cout << "two viewports with a cube each: colour RMSE between them " << rmse << "\n";
-  Expect(Has(halves[1], "SPT_OPAQUE_DEPTH") && rmse < 1e-3,
+  Expect(Has(views.Mappers[1], "SPT_OPAQUE_DEPTH") && rmse < 1e-3,
     "the same ensemble in both viewports, each cut by its cube (RMSE < 1e-3)");
 }
 

@@ -59,6 +59,33 @@ struct MapperView
   vtkVolumeProperty* Property() { return this->Volume()->GetProperty(); }
 };
 
+/**
+ * Two 64 x 64 viewports side by side in one 128 x 64 window, each with its
+ * own stochastic mapper (same seed, 4 repetitions) showing grid: the two
+ * must draw the same picture wherever their viewport lies.
+ */
+struct SideBySideViews
+{
+  vtkSmartPointer<vtkRenderWindow> Window = NewRenderWindow();
+  vtkSmartPointer<vtkStochasticTetrahedraMapper> Mappers[2];
+  vtkSmartPointer<vtkRenderer> Renderers[2];
+
+  explicit SideBySideViews(vtkUnstructuredGrid* grid)
+  {
+    this->Window->SetSize(128, 64);
+    for (int h = 0; h < 2; ++h)
+    {
+      this->Mappers[h] =
+        vtkSmartPointer<vtkStochasticTetrahedraMapper>::Take(vtkStochasticTetrahedraMapper::New());
+      this->Mappers[h]->SetSeed(5);
+      this->Mappers[h]->SetRepetitionCount(4);
+      this->Renderers[h] = NewStochasticScene(grid, this->Mappers[h]);
+      this->Renderers[h]->SetViewport(0.5 * h, 0.0, 0.5 * (h + 1), 1.0);
+      this->Window->AddRenderer(this->Renderers[h]);
+    }
+  }
+};
+
 /// The mapper's last ensemble mean (premultiplied RGBA floats); empty if none.
 inline std::vector<float> EnsembleOf(vtkStochasticTetrahedraMapper* mapper)
 {

@@ -6,7 +6,8 @@
 // of SPT-MODEL section 4: a particle exists iff tau* = -ln(1 - u) < tau_seg,
 // and lies at the depth selected by SPT_DEPTH_MODE. The functions mirror
 // Module/sptOpticalModel.h, sptRandom.h and sptTransferFunctionTable.cxx
-// line for line, with the same names.
+// line for line, with the same names (segmentOpticalDepth is inlined in
+// main, so that only its taken branch reads the table).
 //
 // Variants (sptShaderVariant.h), so a scene pays only for what it uses:
 // SPT_DEPTH_MODE, SPT_PARALLEL_PROJECTION; SPT_OPAQUE_DEPTH when the renderer
@@ -73,17 +74,6 @@ float fragmentUniform(uint pixelX, uint pixelY, uint cell, uint rep, uint seedVa
 float exponentialSample(float u)
 {
   return -log(1.0 - u);
-}
-
-float segmentOpticalDepth(float len, float sFront, float sBack, float cumulativeFront,
-  float cumulativeBack, float sigmaMiddle, float width)
-{
-  float ds = sBack - sFront;
-  if (abs(ds) <= width)
-  {
-    return len * sigmaMiddle;
-  }
-  return len * max((cumulativeBack - cumulativeFront) / ds, 0.0);
 }
 
 // ---- sptTransferFunctionTable.cxx ---------------------------------------
@@ -332,11 +322,13 @@ void main()
   float sFront = dot(weightIn, vec4(s[0], s[1], s[2], s[3]));
   float sBack = dot(weightOut, vec4(s[0], s[1], s[2], s[3]));
 
-  float cumulativeFront = tableCumulative(sFront);
-  float sigmaMiddle = tableLimitExtinction(0.5 * (sFront + sBack));
-  // The difference of S from its parts (tableCumulativeDifference).
-  float tauSegment = segmentOpticalDepth(len, sFront, sBack, 0.0,
-    tableCumulativeDifference(sFront, sBack), sigmaMiddle, switchWidth);
+  // tau_seg as segmentOpticalDepth (sptOpticalModel.h) forms it, reading
+  // the table for the branch taken only: most fragments end at the test
+  // below, so what only a particle needs (S at the front) waits for it.
+  float ds = sBack - sFront;
+  bool limit = abs(ds) <= switchWidth;
+  float tauSegment = limit ? len * tableLimitExtinction(0.5 * (sFront + sBack))
+                           : len * max(tableCumulativeDifference(sFront, sBack) / ds, 0.0);
   if (!(tauStar < tauSegment))
   {
     discard;
@@ -344,15 +336,14 @@ void main()
 
   // Where the nearest particle lies (SPT-MODEL section 4): its scalar gives
   // the colour in every depth mode.
-  float ds = sBack - sFront;
   float w;
-  if (abs(ds) <= switchWidth)
+  if (limit)
   {
     w = tauStar / tauSegment;
   }
   else
   {
-    float target = cumulativeFront + tauStar * ds / len;
+    float target = tableCumulative(sFront) + tauStar * ds / len;
     w = (tableInverseCumulative(target, ds > 0.0) - sFront) / ds;
   }
   w = clamp(w, 0.0, 1.0);

@@ -9,6 +9,7 @@ vtk_module_add_module(SPT::StochasticModel
     sptTransferFunction.cxx
     sptTransferFunctionTable.cxx
   HEADERS
+    sptEstimator.h
     sptImageMetrics.h
     sptOpticalModel.h
     sptRandom.h

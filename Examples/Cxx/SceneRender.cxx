@@ -4,6 +4,7 @@
 //   spt-render SCENE.json --method reference|spt|vtk-pt [--size WxH]
 //              [-o out.png] [--raw out.vti] [--data-dir DIR]
 //              [--tolerance T] [--repetitions N] [--depth-mode MODE] [--seed S]
+//              [--estimator NAME]
 //              [--quiet]
 //
 // Exit status: 0 on success, 1 on bad input (the message names the problem),
@@ -12,6 +13,7 @@
 #include "sptSceneRendering.h"
 
 #include "vtkStochasticScene.h"
+#include "vtkStochasticTetrahedraMapper.h"
 
 #include <cstdio>
 #include <cstdlib>
@@ -30,7 +32,9 @@ int Usage(const char* message)
     "usage: spt-render SCENE.json --method reference|spt|vtk-pt [--size WxH]\n"
     "                  [-o out.png] [--raw out.vti] [--data-dir DIR] [--tolerance T]\n"
     "                  [--repetitions N] [--depth-mode exact|front|middle|back] [--seed S]\n"
-    "                  [--quiet]\n");
+    "                  [--estimator %s]\n"
+    "                  [--quiet]\n",
+    spt::EstimatorNames().c_str());
   return 2;
 }
 }
@@ -93,6 +97,16 @@ int main(int argc, char* argv[])
       if (!spt::ParseDepthMode(argv[++i], options.DepthMode))
       {
         return Usage("--depth-mode must be exact, front, middle or back");
+      }
+    }
+    else if (argument == "--estimator" && hasValue)
+    {
+      // Without the option the mapper's default estimator is used.
+      options.Estimator = vtkStochasticTetrahedraMapper::GetEstimatorFromName(argv[++i]);
+      if (options.Estimator < 0)
+      {
+        return Usage(("unknown --estimator '" + std::string(argv[i]) +
+          "'; valid: " + spt::EstimatorNames()).c_str());
       }
     }
     else if (argument == "--seed" && hasValue)

@@ -199,6 +199,10 @@ bool RenderOnGPU(vtkStochasticScene* scene, const RenderOptions& options, Render
     }
     mapper->SetRepetitionCount(options.Repetitions);
     mapper->SetDepthMode(options.DepthMode);
+    if (options.Estimator >= 0)
+    {
+      mapper->SetEstimator(options.Estimator);
+    }
     mapper->SetSeed(options.Seed);
     mapper->AddObserver(vtkCommand::ErrorEvent, errorObserver);
     // Several volumes share one mapper and one stochastic buffer.
@@ -300,6 +304,17 @@ bool ParseMethod(const std::string& name, Method& method)
     return false;
   }
   return true;
+}
+
+//------------------------------------------------------------------------------
+std::string EstimatorNames()
+{
+  std::string names;
+  for (int e = 0; e < vtkStochasticTetrahedraMapper::NumberOfEstimators; ++e)
+  {
+    names += std::string(e ? ", " : "") + vtkStochasticTetrahedraMapper::GetEstimatorName(e);
+  }
+  return names;
 }
 
 //------------------------------------------------------------------------------

@@ -38,6 +38,7 @@ struct RenderOptions
   int Repetitions = 32;    ///< spt: LR
   int DepthMode = 0;       ///< spt: vtkStochasticTetrahedraMapper::DepthModes
   unsigned int Seed = 0;   ///< spt
+  int Estimator = -1;      ///< spt: vtkStochasticTetrahedraMapper::Estimators; -1: the mapper's default
   bool Progress = true;    ///< progress line on stderr
 };
 
@@ -50,6 +51,8 @@ struct RenderedImage
 
 bool ParseMethod(const std::string& name, Method& method);
 bool ParseDepthMode(const std::string& name, int& mode);
+/// The valid --estimator names, comma separated (as the mapper spells them).
+std::string EstimatorNames();
 const char* MethodName(Method method);
 
 /// Gives reference the scene's volumes (all, or only volume `only`), surfaces,

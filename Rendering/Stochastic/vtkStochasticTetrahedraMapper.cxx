@@ -17,6 +17,7 @@
 #include "vtkSmartPointer.h"
 
 #include <algorithm>
+#include <string>
 
 vtkAbstractObjectFactoryNewMacro(vtkStochasticTetrahedraMapper);
 
@@ -171,10 +172,54 @@ const char* vtkStochasticTetrahedraMapper::GetDepthModeName(int mode)
 }
 
 //------------------------------------------------------------------------------
+const char* vtkStochasticTetrahedraMapper::GetEstimatorName(int estimator)
+{
+  switch (estimator)
+  {
+    case Plain:
+      return "plain";
+    case Stratified:
+      return "stratified";
+    case Coverage:
+      return "coverage";
+    case StratifiedCoverage:
+      return "stratified-coverage";
+    default:
+      return nullptr;
+  }
+}
+
+//------------------------------------------------------------------------------
+int vtkStochasticTetrahedraMapper::GetEstimatorFromName(const char* name)
+{
+  for (int estimator = 0; name && estimator < NumberOfEstimators; ++estimator)
+  {
+    if (std::string(name) == GetEstimatorName(estimator))
+    {
+      return estimator;
+    }
+  }
+  return -1;
+}
+
+//------------------------------------------------------------------------------
+bool vtkStochasticTetrahedraMapper::IsStratified(int estimator)
+{
+  return estimator == Stratified || estimator == StratifiedCoverage;
+}
+
+//------------------------------------------------------------------------------
+bool vtkStochasticTetrahedraMapper::UsesExactCoverage(int estimator)
+{
+  return estimator == Coverage || estimator == StratifiedCoverage;
+}
+
+//------------------------------------------------------------------------------
 void vtkStochasticTetrahedraMapper::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "DepthMode: " << GetDepthModeName(this->DepthMode) << "\n";
+  os << indent << "Estimator: " << GetEstimatorName(this->Estimator) << "\n";
   os << indent << "RepetitionCount: " << this->RepetitionCount << "\n";
   os << indent << "MaximumRepetitionCount: " << this->MaximumRepetitionCount << "\n";
   os << indent << "ProgressiveRefinement: " << (this->ProgressiveRefinement ? "On" : "Off")

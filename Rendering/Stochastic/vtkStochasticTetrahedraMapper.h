@@ -15,6 +15,16 @@
  * where several volumes overlap; Front, Middle and Back are the fixed depths
  * of the original SPT, kept for comparison.
  *
+ * Estimator selects how the repetitions become the image (SPT-MODEL section
+ * 6); every one converges to the same emission-absorption integral. Plain is
+ * the paper's: independent random numbers, the mean of the nearest
+ * particles' colours, coverage from the particles. Stratified draws each
+ * fragment's numbers over the repetitions from a scrambled low-discrepancy
+ * sequence; Coverage adds one order-free pass per frame that sums the optical
+ * depth along every ray, and multiplies the particles' mean colour by the
+ * exact coverage 1 - exp(-tau); StratifiedCoverage (the default) does both.
+ * The README's benchmark measures them side by side.
+ *
  * The input is one vtkUnstructuredGrid, or a composite dataset of them
  * (vtkMultiBlockDataSet, vtkPartitionedDataSet(Collection): the sub-domains of
  * a parallel simulation, in any order) shown with one property: all blocks go
@@ -78,6 +88,33 @@ public:
   static const char* GetDepthModeName(int mode);
   ///@}
 
+  /// How the repetitions become the image (SPT-MODEL section 6).
+  enum Estimators
+  {
+    Plain = 0,          ///< the paper's: independent numbers, coverage from the particles
+    Stratified,         ///< scrambled radical inverse over the repetitions per (pixel, cell)
+    Coverage,           ///< exact coverage from one additive pass, particle colour over count
+    StratifiedCoverage, ///< both (the default)
+    NumberOfEstimators
+  };
+
+  ///@{
+  /// The estimator; StratifiedCoverage by default (README: "Estimators").
+  vtkSetClampMacro(Estimator, int, Plain, StratifiedCoverage);
+  vtkGetMacro(Estimator, int);
+  void SetEstimatorToPlain() { this->SetEstimator(Plain); }
+  void SetEstimatorToStratified() { this->SetEstimator(Stratified); }
+  void SetEstimatorToCoverage() { this->SetEstimator(Coverage); }
+  void SetEstimatorToStratifiedCoverage() { this->SetEstimator(StratifiedCoverage); }
+  /// "plain", "stratified", "coverage", "stratified-coverage"; nullptr when out of range.
+  static const char* GetEstimatorName(int estimator);
+  /// The estimator of that name (as GetEstimatorName spells it), or -1.
+  static int GetEstimatorFromName(const char* name);
+  /// Whether estimator draws stratified numbers / runs the coverage pass.
+  static bool IsStratified(int estimator);
+  static bool UsesExactCoverage(int estimator);
+  ///@}
+
   ///@{
   /// Repetitions (LR) averaged per still frame; 32 by default.
   vtkSetClampMacro(RepetitionCount, int, 1, 65536);
@@ -107,7 +144,8 @@ public:
   /**
    * The last rendered ensemble mean as a float RGBA image of the renderer's
    * viewport (point array "RGBA"): premultiplied particle colour, and alpha
-   * the coverage 1 - transmittance. Returns false before the first render.
+   * the coverage 1 - transmittance, as the Estimator forms them (the image
+   * that is blended over the scene). Returns false before the first render.
    */
   virtual bool GetEnsembleImage(vtkImageData* image);
 
@@ -156,6 +194,7 @@ protected:
   ~vtkStochasticTetrahedraMapper() override;
 
   int DepthMode = Exact;
+  int Estimator = StratifiedCoverage;
   int RepetitionCount = 32;
   int MaximumRepetitionCount = 1024;
   bool ProgressiveRefinement = true;

@@ -13,10 +13,14 @@
 #include "vtkTextureObject.h"
 #include "vtk_glew.h"
 
+#include "sptEstimator.h"
+
 #include "sptEnsembleAccumulateFS.h"
 #include "sptEnsembleCompositeFS.h"
 
 #include <algorithm>
+#include <string>
+#include <vector>
 
 namespace spt
 {
@@ -82,6 +86,21 @@ unsigned int ReadDepthFormat()
                     : 0;
 }
 
+/// texture's RGBA floats into values (size[0] x size[1] x 4).
+bool DownloadRGBA(vtkTextureObject* texture, const int size[2], float* values)
+{
+  vtkPixelBufferObject* pixels = texture->Download();
+  if (!pixels)
+  {
+    return false;
+  }
+  unsigned int dims[2] = { static_cast<unsigned int>(size[0]), static_cast<unsigned int>(size[1]) };
+  vtkIdType increments[2] = { 0, 0 };
+  pixels->Download2D(VTK_FLOAT, values, dims, 4, increments);
+  pixels->Delete();
+  return true;
+}
+
 /// Allocates texture as a depth (or depth-stencil) texture of GL format format.
 bool AllocateDepthAs(
   vtkTextureObject* texture, vtkOpenGLRenderWindow* window, int w, int h, unsigned int format)
@@ -120,7 +139,7 @@ bool EnsembleBuffers::Resize(vtkOpenGLRenderWindow* window, int width, int heigh
   const int whole[4] = { 0, 0, width, height };
   this->SetRegion(whole);
   for (vtkTextureObject* texture : { this->OpaqueDepth.GetPointer(), this->ParticleColor.GetPointer(),
-         this->ParticleDepth.GetPointer(), this->Sum.GetPointer() })
+         this->ParticleDepth.GetPointer(), this->Sum.GetPointer(), this->CoverageSum.GetPointer() })
   {
     texture->ReleaseGraphicsResources(window);
   }
@@ -281,6 +300,45 @@ void EnsembleBuffers::EndRepetition(bool accumulate)
 }
 
 //------------------------------------------------------------------------------
+bool EnsembleBuffers::BeginCoverage()
+{
+  vtkOpenGLState* state = this->Window->GetState();
+  state->PushFramebufferBindings();
+  if (this->CoverageSum->GetWidth() != static_cast<unsigned int>(this->Size[0]) ||
+    this->CoverageSum->GetHeight() != static_cast<unsigned int>(this->Size[1]) ||
+    !this->CoverageSum->GetHandle())
+  {
+    this->CoverageSum->ReleaseGraphicsResources(this->Window);
+    if (!AllocateFloatRGBA(this->CoverageSum, this->Window, this->Size[0], this->Size[1]))
+    {
+      state->PopFramebufferBindings();
+      return false;
+    }
+    this->CoverageFramebuffer->SetContext(this->Window);
+    this->CoverageFramebuffer->Bind();
+    this->CoverageFramebuffer->AddColorAttachment(0, this->CoverageSum);
+  }
+  ++this->CoveragePasses;
+  this->BindRegion(this->CoverageFramebuffer);
+  state->vtkglClear(GL_COLOR_BUFFER_BIT);
+  // Every segment adds its optical depth: a sum needs no order and no depth.
+  state->vtkglDisable(GL_DEPTH_TEST);
+  state->vtkglDepthMask(GL_FALSE);
+  state->vtkglEnable(GL_BLEND);
+  state->vtkglBlendFuncSeparate(GL_ONE, GL_ONE, GL_ONE, GL_ONE);
+  return true;
+}
+
+//------------------------------------------------------------------------------
+void EnsembleBuffers::EndCoverage()
+{
+  vtkOpenGLState* state = this->Window->GetState();
+  state->vtkglDisable(GL_BLEND);
+  state->vtkglDepthMask(GL_TRUE);
+  state->PopFramebufferBindings();
+}
+
+//------------------------------------------------------------------------------
 void EnsembleBuffers::Composite(int x, int y, float inverseCount)
 {
   vtkOpenGLState* state = this->Window->GetState();
@@ -295,19 +353,37 @@ void EnsembleBuffers::Composite(int x, int y, float inverseCount)
   state->vtkglEnable(GL_BLEND);
   // Premultiplied "over": the mean particle colour already carries its coverage.
   state->vtkglBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
-  if (!this->Over)
+  // One program per estimator family; only the one in use is compiled.
+  std::unique_ptr<vtkOpenGLQuadHelper>& over = this->ExactCoverage ? this->OverCoverage : this->Over;
+  if (!over)
   {
-    this->Over.reset(new vtkOpenGLQuadHelper(this->Window, nullptr, sptEnsembleCompositeFS, ""));
+    std::string source = sptEnsembleCompositeFS;
+    const std::string marker = "//SPT::Defines";
+    source.replace(source.find(marker), marker.size(),
+      this->ExactCoverage ? "#define SPT_EXACT_COVERAGE\n" : "");
+    over.reset(new vtkOpenGLQuadHelper(this->Window, nullptr, source.c_str(), ""));
   }
   else
   {
-    this->Window->GetShaderCache()->ReadyShaderProgram(this->Over->Program);
+    this->Window->GetShaderCache()->ReadyShaderProgram(over->Program);
   }
   vtkTextureObject* mean = this->Mean();
   mean->Activate();
-  this->Over->Program->SetUniformi("ensembleSum", mean->GetTextureUnit());
-  this->Over->Program->SetUniformf("inverseCount", inverseCount);
-  this->Over->Render();
+  over->Program->SetUniformi("ensembleSum", mean->GetTextureUnit());
+  if (this->ExactCoverage)
+  {
+    this->CoverageSum->Activate();
+    over->Program->SetUniformi("coverageSum", this->CoverageSum->GetTextureUnit());
+  }
+  else
+  {
+    over->Program->SetUniformf("inverseCount", inverseCount);
+  }
+  over->Render();
+  if (this->ExactCoverage)
+  {
+    this->CoverageSum->Deactivate();
+  }
   mean->Deactivate();
   state->vtkglDepthMask(GL_TRUE);
 }
@@ -319,30 +395,40 @@ bool EnsembleBuffers::DownloadMean(vtkImageData* image, float inverseCount)
   {
     return false;
   }
-  vtkPixelBufferObject* pixels = this->Mean()->Download();
-  if (!pixels)
-  {
-    return false;
-  }
   const vtkIdType count = vtkIdType(this->Size[0]) * this->Size[1];
   vtkNew<vtkFloatArray> rgba;
   rgba->SetName("RGBA");
   rgba->SetNumberOfComponents(4);
   rgba->SetNumberOfTuples(count);
-  unsigned int dims[2] = { static_cast<unsigned int>(this->Size[0]),
-    static_cast<unsigned int>(this->Size[1]) };
-  vtkIdType increments[2] = { 0, 0 };
-  pixels->Download2D(VTK_FLOAT, rgba->GetPointer(0), dims, 4, increments);
-  pixels->Delete();
-  // Outside the region the passes never ran: the ensemble is zero there.
   float* values = rgba->GetPointer(0);
+  if (!DownloadRGBA(this->Mean(), this->Size, values))
+  {
+    return false;
+  }
+  std::vector<float> coverage;
+  if (this->ExactCoverage)
+  {
+    coverage.resize(4 * count);
+    if (!DownloadRGBA(this->CoverageSum, this->Size, coverage.data()))
+    {
+      return false;
+    }
+  }
+  // Outside the region the passes never ran: the ensemble is zero there.
   const int* r = this->Region;
   for (int y = 0; y < this->Size[1]; ++y)
   {
     for (int x = 0; x < this->Size[0]; ++x)
     {
       const bool inside = x >= r[0] && x < r[2] && y >= r[1] && y < r[3];
-      float* pixel = values + 4 * (vtkIdType(y) * this->Size[0] + x);
+      const vtkIdType index = 4 * (vtkIdType(y) * this->Size[0] + x);
+      float* pixel = values + index;
+      if (inside && this->ExactCoverage)
+      {
+        const float sum[4] = { pixel[0], pixel[1], pixel[2], pixel[3] };
+        coverageRatioEstimate(sum, coverage.data() + index, pixel);
+        continue;
+      }
       for (int c = 0; c < 4; ++c)
       {
         pixel[c] = inside ? pixel[c] * inverseCount : 0.0f;
@@ -357,8 +443,10 @@ bool EnsembleBuffers::DownloadMean(vtkImageData* image, float inverseCount)
 //------------------------------------------------------------------------------
 std::size_t EnsembleBuffers::GetGPUBytes() const
 {
-  // Two depth (4 B) and two RGBA32F (16 B) textures per pixel.
-  return std::size_t(this->Size[0]) * this->Size[1] * (2 * 4 + 2 * 16);
+  // Two depth (4 B) and two RGBA32F (16 B) textures per pixel, and the
+  // coverage sum (16 B) once an exact-coverage estimator has used it.
+  const int floatTextures = this->CoverageSum->GetHandle() ? 3 : 2;
+  return std::size_t(this->Size[0]) * this->Size[1] * (2 * 4 + floatTextures * 16);
 }
 
 //------------------------------------------------------------------------------
@@ -368,6 +456,8 @@ void EnsembleBuffers::ReleaseGraphicsResources(vtkWindow* window)
   this->ParticleColor->ReleaseGraphicsResources(window);
   this->ParticleDepth->ReleaseGraphicsResources(window);
   this->Sum->ReleaseGraphicsResources(window);
+  this->CoverageSum->ReleaseGraphicsResources(window);
+  this->CoverageFramebuffer->ReleaseGraphicsResources(window);
   this->ParticleFramebuffer->ReleaseGraphicsResources(window);
   this->SumFramebuffer->ReleaseGraphicsResources(window);
   this->OpaqueFramebuffer->ReleaseGraphicsResources(window);
@@ -375,12 +465,15 @@ void EnsembleBuffers::ReleaseGraphicsResources(vtkWindow* window)
   {
     this->Accumulate->ReleaseGraphicsResources(window);
   }
-  if (this->Over)
+  for (auto* quad : { &this->Over, &this->OverCoverage })
   {
-    this->Over->ReleaseGraphicsResources(window);
+    if (*quad)
+    {
+      (*quad)->ReleaseGraphicsResources(window);
+    }
+    quad->reset();
   }
   this->Accumulate.reset();
-  this->Over.reset();
   this->Window = nullptr;
   this->Size[0] = this->Size[1] = 0;
   this->MeanInParticles = false;

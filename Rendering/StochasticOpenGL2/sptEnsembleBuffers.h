@@ -14,6 +14,13 @@
  * is neither cleared nor accumulated and Composite() and DownloadMean() read
  * the particle buffer instead.
  *
+ * The exact-coverage estimators add a coverage sum (allocated on first use
+ * only): BeginCoverage() clears it and sets additive blending with no depth
+ * test, the caller draws every cell with the coverage program, and
+ * EndCoverage() keeps it for the frame's composite. With
+ * SetExactCoverage(true), Composite() and DownloadMean() give the ratio
+ * estimator of sptEstimator.h instead of sum / count.
+ *
  * Every pass (clears, accumulation, composite, the opaque-depth copy) is
  * scissored to SetRegion()'s rectangle: the pixels the volumes can cover
  * (sptScreenBounds.h). Outside it the ensemble is zero, which DownloadMean()
@@ -65,10 +72,22 @@ public:
   /// Accumulation passes run since construction (a test's evidence of what was skipped).
   long long GetNumberOfAccumulationPasses() const { return this->AccumulationPasses; }
 
-  /// Blends sum * inverseCount over the framebuffer bound before BeginRepetition.
+  /// Clears the coverage sum and binds it for additive drawing (allocated on first use).
+  bool BeginCoverage();
+  void EndCoverage();
+
+  /// Whether the image is the exact-coverage ratio estimator (else sum / count).
+  void SetExactCoverage(bool exact) { this->ExactCoverage = exact; }
+  bool GetExactCoverage() const { return this->ExactCoverage; }
+
+  /// Coverage passes run since construction (once per restarted ensemble).
+  long long GetNumberOfCoveragePasses() const { return this->CoveragePasses; }
+
+  /// Blends the image (sum * inverseCount, or the ratio estimator) over the
+  /// framebuffer bound before BeginRepetition.
   void Composite(int x, int y, float inverseCount);
 
-  /// The mean of the repetitions as a float RGBA image ("RGBA", premultiplied).
+  /// The image as Composite() blends it, as a float RGBA image ("RGBA", premultiplied).
   bool DownloadMean(vtkImageData* image, float inverseCount);
 
   std::size_t GetGPUBytes() const;
@@ -87,16 +106,21 @@ private:
   int Size[2] = { 0, 0 };
   int Region[4] = { 0, 0, 0, 0 };
   bool MeanInParticles = false;
+  bool ExactCoverage = false;
   long long AccumulationPasses = 0;
+  long long CoveragePasses = 0;
   vtkNew<vtkTextureObject> OpaqueDepth;
   vtkNew<vtkTextureObject> ParticleColor;
   vtkNew<vtkTextureObject> ParticleDepth;
   vtkNew<vtkTextureObject> Sum;
+  vtkNew<vtkTextureObject> CoverageSum; // allocated by the first BeginCoverage()
+  vtkNew<vtkOpenGLFramebufferObject> CoverageFramebuffer;
   vtkNew<vtkOpenGLFramebufferObject> ParticleFramebuffer;
   vtkNew<vtkOpenGLFramebufferObject> SumFramebuffer;
   vtkNew<vtkOpenGLFramebufferObject> OpaqueFramebuffer;
   std::unique_ptr<vtkOpenGLQuadHelper> Accumulate;
   std::unique_ptr<vtkOpenGLQuadHelper> Over;
+  std::unique_ptr<vtkOpenGLQuadHelper> OverCoverage;
 };
 }
 

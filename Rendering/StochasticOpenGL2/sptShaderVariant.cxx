@@ -31,6 +31,14 @@ std::string ShaderVariant::Defines() const
   {
     defines += "#define SPT_RASTER_LIMIT\n";
   }
+  if (this->Stratified && !this->CoveragePass && !this->RasterLimit)
+  {
+    defines += "#define SPT_STRATIFIED\n";
+  }
+  if (this->CoveragePass)
+  {
+    defines += "#define SPT_COVERAGE_PASS\n";
+  }
   return defines;
 }
 

@@ -9,7 +9,9 @@
  * scene's depth only when the renderer has opaque geometry; the per-vertex
  * interpolation and table inversion only for point scalars; the per-volume
  * random-number offset only for several volumes (or one volume uploaded in
- * several batches).
+ * several batches); the stratified numbers only for the estimators that use
+ * them. The exact-coverage pass is a variant of the same shader (the same
+ * segment, no random number, no particle).
  */
 #ifndef sptShaderVariant_h
 #define sptShaderVariant_h
@@ -28,6 +30,8 @@ struct ShaderVariant
   bool CellScalars = false;        ///< every drawn input has one scalar per cell
   bool MultiVolume = false;        ///< several inputs or batches: cells numbered from an offset
   bool RasterLimit = false;        ///< the benchmark's trivial fragment shader
+  bool Stratified = false;         ///< stratified numbers over the repetitions (the estimator)
+  bool CoveragePass = false;       ///< the exact-coverage pass: optical depth sums, no particles
 
   /// The #define lines this variant injects at the shader's //SPT::Defines.
   std::string Defines() const;

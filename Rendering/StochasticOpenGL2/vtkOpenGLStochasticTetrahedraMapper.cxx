@@ -250,6 +250,9 @@ void vtkOpenGLStochasticTetrahedraMapper::Render(vtkRenderer* renderer, vtkVolum
   // Cells numbered from an offset: several volumes, or one in several batches.
   variant.MultiVolume = internal.Inputs.size() > 1 || this->NumberOfCellBatches > 1;
   variant.RasterLimit = this->RasterLimitMode;
+  variant.Stratified = IsStratified(this->Estimator);
+  // The raster limit measures rasterization alone: no coverage pass.
+  const bool exactCoverage = UsesExactCoverage(this->Estimator) && !this->RasterLimitMode;
   if (!(this->Specializations & ShaderVariants))
   {
     variant.OpaqueDepth = true; // the most general program
@@ -259,7 +262,8 @@ void vtkOpenGLStochasticTetrahedraMapper::Render(vtkRenderer* renderer, vtkVolum
 
   // Restart the ensemble when anything it depends on changed.
   spt::EnsembleKey key;
-  key.Settings = variant.Defines() + "/" + std::to_string(this->Seed);
+  key.Settings = variant.Defines() + "/" + std::to_string(this->Seed) + "/" +
+    GetEstimatorName(this->Estimator);
   key.Times = { camera->GetMTime() };
   for (const Internals::DrawnInput& input : internal.Inputs)
   {
@@ -334,6 +338,72 @@ void vtkOpenGLStochasticTetrahedraMapper::Render(vtkRenderer* renderer, vtkVolum
     internal.Ensemble.CaptureOpaqueDepth(x, y);
   }
 
+  // What all volumes share: the camera and the viewport.
+  vtkNew<vtkMatrix4x4> eyeToClip, clipToEye;
+  eyeToClip->DeepCopy(
+    camera->GetProjectionTransformMatrix(renderer->GetTiledAspectRatio(), -1.0, 1.0));
+  vtkMatrix4x4::Invert(eyeToClip, clipToEye);
+  vtkMatrix4x4* worldToEye = camera->GetViewTransformMatrix();
+  auto setViewUniforms = [&](vtkShaderProgram* program, const spt::ShaderVariant& of) {
+    UploadMatrix(program, "eyeToClip", eyeToClip);
+    if (of.OpaqueDepth)
+    {
+      UploadMatrix(program, "clipToEye", clipToEye);
+      const float size[2] = { float(width), float(height) };
+      program->SetUniform2f("viewportSize", size);
+    }
+    program->SetUniformf("nearDistance", static_cast<float>(camera->GetClippingRange()[0]));
+    program->SetUniformi("seed", static_cast<int>(this->Seed));
+  };
+  // Every volume's cells, with program (already bound and set up).
+  auto drawVolumes = [&](vtkShaderProgram* program, const spt::ShaderVariant& of) {
+    vtkTextureObject* opaqueDepth = of.OpaqueDepth ? internal.Ensemble.GetOpaqueDepth() : nullptr;
+    if (opaqueDepth)
+    {
+      opaqueDepth->Activate();
+      program->SetUniformi("opaqueDepth", opaqueDepth->GetTextureUnit());
+    }
+    int cellOffset = 0; // no two volumes share random numbers
+    for (const Internals::DrawnInput& input : internal.Inputs)
+    {
+      spt::GPUVolume& gpu = internal.Volume(input.Port);
+      gpu.Draw(state, program, of, worldToEye, input.Volume->GetMatrix(), cellOffset);
+      cellOffset += static_cast<int>(gpu.GetNumberOfDrawnCells());
+    }
+    if (opaqueDepth)
+    {
+      opaqueDepth->Deactivate();
+    }
+  };
+
+  // 4. The exact-coverage estimators: once per ensemble, the optical depth of
+  // every segment summed along each ray (sptEstimator.h). Kept while
+  // progressive refinement adds repetitions: it does not depend on them.
+  internal.Ensemble.SetExactCoverage(exactCoverage);
+  if (exactCoverage && !keep && repetitions > 0)
+  {
+    spt::ShaderVariant coverageVariant = variant;
+    coverageVariant.CoveragePass = true;
+    vtkShaderProgram* coverage =
+      this->NumberOfDrawnCells > 0 ? this->ReadyProgram(window, coverageVariant) : nullptr;
+    if (this->NumberOfDrawnCells > 0 && !coverage)
+    {
+      vtkErrorMacro("The coverage pass's shader did not compile; nothing is drawn.");
+      return;
+    }
+    if (!internal.Ensemble.BeginCoverage())
+    {
+      vtkErrorMacro("Could not allocate the coverage buffer (" << width << " x " << height << ").");
+      return;
+    }
+    if (coverage)
+    {
+      setViewUniforms(coverage, coverageVariant);
+      drawVolumes(coverage, coverageVariant);
+    }
+    internal.Ensemble.EndCoverage();
+  }
+
   if (repetitions > 0 && this->NumberOfDrawnCells > 0)
   {
     vtkShaderProgram* program = this->ReadyProgram(window, variant);
@@ -342,49 +412,18 @@ void vtkOpenGLStochasticTetrahedraMapper::Render(vtkRenderer* renderer, vtkVolum
       vtkErrorMacro("The stochastic tetrahedra shader did not compile; nothing is drawn.");
       return;
     }
-    // What all volumes share: the camera and the viewport.
-    vtkNew<vtkMatrix4x4> eyeToClip, clipToEye;
-    eyeToClip->DeepCopy(
-      camera->GetProjectionTransformMatrix(renderer->GetTiledAspectRatio(), -1.0, 1.0));
-    vtkMatrix4x4::Invert(eyeToClip, clipToEye);
-    UploadMatrix(program, "eyeToClip", eyeToClip);
-    if (variant.OpaqueDepth)
-    {
-      UploadMatrix(program, "clipToEye", clipToEye);
-      const float size[2] = { float(width), float(height) };
-      program->SetUniform2f("viewportSize", size);
-    }
-    program->SetUniformf("nearDistance", static_cast<float>(camera->GetClippingRange()[0]));
-    program->SetUniformi("seed", static_cast<int>(this->Seed));
-    vtkMatrix4x4* worldToEye = camera->GetViewTransformMatrix();
+    setViewUniforms(program, variant);
 
     vtkNew<vtkTimerLog> timer;
     timer->StartTimer();
-    // 4. The repetitions: one exact sample of the particle model each, all
+    // 5. The repetitions: one exact sample of the particle model each, all
     //    volumes' particles in the same depth test.
     for (int r = 0; r < repetitions; ++r)
     {
       internal.Ensemble.BeginRepetition();
       window->GetShaderCache()->ReadyShaderProgram(program);
       program->SetUniformi("repetition", this->AccumulatedRepetitionCount + r);
-      vtkTextureObject* opaqueDepth =
-        variant.OpaqueDepth ? internal.Ensemble.GetOpaqueDepth() : nullptr;
-      if (opaqueDepth)
-      {
-        opaqueDepth->Activate();
-        program->SetUniformi("opaqueDepth", opaqueDepth->GetTextureUnit());
-      }
-      int cellOffset = 0; // no two volumes share random numbers
-      for (const Internals::DrawnInput& input : internal.Inputs)
-      {
-        spt::GPUVolume& gpu = internal.Volume(input.Port);
-        gpu.Draw(state, program, variant, worldToEye, input.Volume->GetMatrix(), cellOffset);
-        cellOffset += static_cast<int>(gpu.GetNumberOfDrawnCells());
-      }
-      if (opaqueDepth)
-      {
-        opaqueDepth->Deactivate();
-      }
+      drawVolumes(program, variant);
       internal.Ensemble.EndRepetition(!direct);
     }
     // Wait for the GPU so the time per repetition is real: it budgets the
@@ -395,7 +434,7 @@ void vtkOpenGLStochasticTetrahedraMapper::Render(vtkRenderer* renderer, vtkVolum
     this->AccumulatedRepetitionCount += repetitions;
   }
 
-  // 5. The mean over the scene.
+  // 6. The estimator's image over the scene.
   internal.Ensemble.Composite(x, y, 1.0f / std::max(1, this->AccumulatedRepetitionCount));
 }
 
@@ -493,6 +532,12 @@ vtkIdType vtkOpenGLStochasticTetrahedraMapper::GetNumberOfAccumulationPasses()
 }
 
 //------------------------------------------------------------------------------
+vtkIdType vtkOpenGLStochasticTetrahedraMapper::GetNumberOfCoveragePasses()
+{
+  return static_cast<vtkIdType>(this->Internal->Ensemble.GetNumberOfCoveragePasses());
+}
+
+//------------------------------------------------------------------------------
 vtkIdType vtkOpenGLStochasticTetrahedraMapper::GetNumberOfCellUploads()
 {
   return this->Internal->Sum([](const spt::GPUVolume& v) { return v.GetNumberOfCellUploads(); });
@@ -531,6 +576,7 @@ void vtkOpenGLStochasticTetrahedraMapper::PrintSelf(ostream& os, vtkIndent inden
   os << indent << "ScreenRegion (last render): [" << region[0] << ", " << region[2] << ") x ["
      << region[1] << ", " << region[3] << ")\n";
   os << indent << "NumberOfAccumulationPasses: " << this->GetNumberOfAccumulationPasses() << "\n";
+  os << indent << "NumberOfCoveragePasses: " << this->GetNumberOfCoveragePasses() << "\n";
   os << indent << "NumberOfCellUploads: " << this->GetNumberOfCellUploads() << "\n";
   os << indent << "NumberOfTableUploads: " << this->GetNumberOfTableUploads() << "\n";
   os << indent << "GPUMemoryInBytes: " << this->GetGPUMemoryInBytes() << "\n";

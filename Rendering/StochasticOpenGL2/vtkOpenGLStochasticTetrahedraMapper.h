@@ -10,10 +10,13 @@
  *    cached until the input or the array selection changes);
  * 2. the property becomes tables of S(s), sigma(s), c(s) (cached per property);
  * 3. the scene's opaque depth is captured, if the renderer has opaque geometry;
- * 4. per repetition: every cell's back faces are rasterized, each fragment
+ * 4. with an exact-coverage estimator, once per ensemble: every cell's
+ *    optical depth along each ray is summed in one additive pass;
+ * 5. per repetition: every cell's back faces are rasterized, each fragment
  *    intersects its own ray with its cell and becomes a particle or not
  *    (sptStochasticTetrahedraFS.glsl), and the particles are added to a float sum;
- * 5. the mean is blended over the scene.
+ * 6. the estimator's image (the mean, or the particles' colour times the
+ *    exact coverage) is blended over the scene.
  *
  * It specializes to the scene (issue 6): one shader variant per set of
  * features in use (sptShaderVariant.h; GetShaderDefines()), no float sum for
@@ -143,6 +146,14 @@ public:
    * is the image, and goes to the composite with no sum and no such pass.
    */
   vtkIdType GetNumberOfAccumulationPasses();
+
+  /**
+   * Exact-coverage passes (one additive pass over every cell, summing the
+   * optical depth along each ray) since construction: one per restarted
+   * ensemble with a Coverage estimator, none otherwise; progressive
+   * refinement keeps the one it has.
+   */
+  vtkIdType GetNumberOfCoveragePasses();
 
   /**
    * The pixels [x0, x1) x [y0, y1) of the renderer's viewport (lower left

@@ -15,7 +15,11 @@
 // SPT_CELL_SCALARS when the scalar is constant per cell (ds = 0: no
 // interpolation, no table inversion); SPT_MULTI_VOLUME when several volumes
 // share the repetition or one is drawn in several batches (each volume and
-// batch numbers its cells from cellOffset).
+// batch numbers its cells from cellOffset); SPT_STRATIFIED when the
+// estimator stratifies each fragment's numbers over the repetitions;
+// SPT_COVERAGE_PASS for the exact-coverage estimators' one additive pass per
+// frame, which writes (tau_seg * colour at the segment's middle, tau_seg)
+// for every segment, with no random number and no particle (sptEstimator.h).
 //SPT::Defines
 
 uniform samplerBuffer cells;        // 4 texels per cell: vertex 0 xyz (model, shifted), then
@@ -69,6 +73,33 @@ float fragmentUniform(uint pixelX, uint pixelY, uint cell, uint rep, uint seedVa
 {
   return uniformFromHash(hashPCG4D(uvec4(pixelX, pixelY, cell, rep ^ (seedValue * 0x9E3779B9u))).x);
 }
+
+#ifdef SPT_STRATIFIED
+uint reverseBits(uint x)
+{
+  x = ((x >> 1u) & 0x55555555u) | ((x & 0x55555555u) << 1u);
+  x = ((x >> 2u) & 0x33333333u) | ((x & 0x33333333u) << 2u);
+  x = ((x >> 4u) & 0x0F0F0F0Fu) | ((x & 0x0F0F0F0Fu) << 4u);
+  x = ((x >> 8u) & 0x00FF00FFu) | ((x & 0x00FF00FFu) << 8u);
+  return (x >> 16u) | (x << 16u);
+}
+
+uint nestedScramble(uint x, uint key)
+{
+  x ^= x * 0x3d20adeau;
+  x += key;
+  x *= (key >> 16u) | 1u;
+  x ^= x * 0x05526c56u;
+  x ^= x * 0x53a22864u;
+  return x;
+}
+
+float stratifiedUniform(uint pixelX, uint pixelY, uint cell, uint rep, uint seedValue)
+{
+  uvec4 keys = hashPCG4D(uvec4(pixelX, pixelY, cell, (seedValue * 0x9E3779B9u) ^ 0x5bd1e995u));
+  return uniformFromHash(reverseBits(nestedScramble(rep, keys.x)) ^ keys.y);
+}
+#endif
 
 // ---- sptOpticalModel.h --------------------------------------------------
 float exponentialSample(float u)
@@ -303,19 +334,32 @@ void main()
 #else
   uint randomCell = uint(cell);
 #endif
+#if defined(SPT_COVERAGE_PASS)
+  // (No random number: the coverage pass is the same for every repetition.)
+#elif defined(SPT_STRATIFIED)
+  float u = stratifiedUniform(uint(pixel.x), uint(pixel.y), randomCell, uint(repetition), uint(seed));
+#else
   float u = fragmentUniform(uint(pixel.x), uint(pixel.y), randomCell, uint(repetition), uint(seed));
+#endif
+#ifndef SPT_COVERAGE_PASS
   float tauStar = exponentialSample(u);
+#endif
 
 #ifdef SPT_CELL_SCALARS
   // One scalar per cell: ds = 0, so tau_seg and the particle take the
   // limits of segmentOpticalDepth and of the inversion (SPT-MODEL section 3).
   float sParticle = s[0];
   float tauSegment = len * tableExtinction(sParticle);
+#ifdef SPT_COVERAGE_PASS
+  gl_FragData[0] = vec4(tauSegment * tableColor(sParticle), tauSegment);
+  return;
+#else
   if (!(tauStar < tauSegment))
   {
     discard;
   }
   float w = clamp(tauStar / tauSegment, 0.0, 1.0);
+#endif
 #else
   vec4 weightIn = weightAtOrigin + tIn * weightRate;
   vec4 weightOut = weightAtOrigin + tOut * weightRate;
@@ -329,6 +373,10 @@ void main()
   bool limit = abs(ds) <= switchWidth;
   float tauSegment = limit ? len * tableLimitExtinction(0.5 * (sFront + sBack))
                            : len * max(tableCumulativeDifference(sFront, sBack) / ds, 0.0);
+#ifdef SPT_COVERAGE_PASS
+  gl_FragData[0] = vec4(tauSegment * tableColor(0.5 * (sFront + sBack)), tauSegment);
+  return;
+#else
   if (!(tauStar < tauSegment))
   {
     discard;
@@ -349,7 +397,9 @@ void main()
   w = clamp(w, 0.0, 1.0);
   float sParticle = mix(sFront, sBack, w);
 #endif
+#endif
 
+#ifndef SPT_COVERAGE_PASS
   // The depth it is written at: there (Exact), or at a fixed point of the
   // segment as the original SPT does (Front, Middle, Back).
 #if SPT_DEPTH_MODE == 1
@@ -362,4 +412,5 @@ void main()
   vec4 clip = eyeToClip * vec4(rayStart + (tBase + tIn + w * len) * direction, 1.0);
   gl_FragDepth = clamp(0.5 * clip.z / clip.w + 0.5, 0.0, 1.0);
   gl_FragData[0] = vec4(tableColor(sParticle), 1.0);
+#endif
 }

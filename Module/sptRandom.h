@@ -11,16 +11,25 @@
  * The stratified estimators (vtkStochasticTetrahedraMapper::Estimator) draw
  * a fragment's numbers over the repetitions from a scrambled base-2
  * radical inverse instead: repetition r of one (pixel, cell) gets
- * u_r = reverse(nestedScramble(r, k1)) xor k2, with (k1, k2) hashed from the
- * pixel, the cell and the seed (not the repetition). The scramble is
- * Laine & Karras's hash-based approximation of an Owen scramble (in Burley's
- * form, "Practical Hash-based Owen Scrambling", JCGT 2020): bit j of its
- * output depends on bits 0..j of r only, and is a bijection on every such
- * prefix, so the first 2^m repetitions put exactly one u in each interval
- * [i / 2^m, (i + 1) / 2^m). The xor with k2 (a random digital shift) keeps
- * that and makes every single u exactly uniform over the hash's k2, so each
- * repetition stays an exact sample of the particle model. Each cell has its
- * own (k1, k2): the cells along a ray stay independent of each other.
+ * u_r = reverseBits(shuffle(r, k1)) xor k2, with (k1, k2) hashed from the
+ * pixel, the cell and the seed (not the repetition): the base-2 radical
+ * inverse (van der Corput) of a nested random permutation of the
+ * repetition index, under a random digital shift. The first 2^m
+ * repetitions (m <= StratifiedLevels) put exactly one u in each interval
+ * [i / 2^m, (i + 1) / 2^m), so every prefix that progressive refinement
+ * stops at is stratified, and every single u is uniform over the shift, so
+ * each repetition stays an exact sample of the particle model.
+ *
+ * The shuffle is what keeps the cells along a ray independent. Scrambling
+ * the radical inverse's values alone (Owen's scramble, or Laine and
+ * Karras's hash form of it, both tried) leaves the top bit of u equal to
+ * the repetition's parity up to one flip per cell, so two cells' existence
+ * tests stay coupled over all repetitions: on a ray of three cells the
+ * error stopped falling past LR 16 (0.083 at LR 64 and at LR 256, against
+ * 0.055 and 0.028 with independent numbers). The shuffle draws, per cell,
+ * which repetition of every aligned pair, pair of pairs, ... falls in which
+ * half (Burley's index shuffling, "Practical Hash-based Owen Scrambling",
+ * JCGT 2020); Testing/Unit/TestEstimator.cxx checks that the error falls.
  */
 #ifndef sptRandom_h
 #define sptRandom_h
@@ -75,20 +84,51 @@ inline std::uint32_t reverseBits(std::uint32_t x)
   return (x >> 16u) | (x << 16u);
 }
 
-/**
- * Laine-Karras permutation of x keyed by key: every step (multiplying by an
- * even constant and xor, adding, multiplying by an odd number) carries
- * information from low bits to high bits only, so bits 0..j of the result
- * are a bijection of bits 0..j of x.
- */
-inline std::uint32_t nestedScramble(std::uint32_t x, std::uint32_t key)
+/// Wellons's lowbias32: a cheap 32-bit integer hash with good avalanche.
+inline std::uint32_t hashLowBias(std::uint32_t x)
 {
-  x ^= x * 0x3d20adeau;
-  x += key;
-  x *= (key >> 16u) | 1u;
-  x ^= x * 0x05526c56u;
-  x ^= x * 0x53a22864u;
+  x ^= x >> 16u;
+  x *= 0x7feb352du;
+  x ^= x >> 15u;
+  x *= 0x846ca68bu;
+  x ^= x >> 16u;
   return x;
+}
+
+/// Levels of the index scramble: the first 2^12 = 4096 repetitions are stratified.
+constexpr int StratifiedLevels = 12;
+
+/**
+ * A nested random permutation of the repetition index, keyed by key: bit j
+ * (j < StratifiedLevels) is flipped by a hash of key, j and the bits above
+ * it, r >> (j + 1). So the low m bits of the result are a bijection of the
+ * low m bits of r, chosen afresh for every aligned block of 2^(j+1)
+ * repetitions at every level: which repetition of a pair, of a pair of
+ * pairs, ... goes to which half is random and independent of other keys.
+ */
+inline std::uint32_t shuffleRepetition(std::uint32_t repetition, std::uint32_t key)
+{
+  std::uint32_t out = repetition;
+  for (int level = 0; level < StratifiedLevels; ++level)
+  {
+    const std::uint32_t above = repetition >> (level + 1);
+    const std::uint32_t node = (above << 4u) | static_cast<std::uint32_t>(level);
+    out ^= (hashLowBias(node ^ key) >> 31u) << level;
+  }
+  return out;
+}
+
+/**
+ * Repetition r's point of one fragment's stratified sequence, as 32 bits:
+ * the base-2 radical inverse of the shuffled index, xor a random digital
+ * shift. The first 2^m repetitions have distinct low m bits after the
+ * shuffle, hence distinct top m bits here: one point in each interval of
+ * 1/2^m. For a fixed repetition, the shift makes the point uniform.
+ */
+inline std::uint32_t stratifiedPoint(
+  std::uint32_t repetition, std::uint32_t shuffleKey, std::uint32_t shift)
+{
+  return reverseBits(shuffleRepetition(repetition, shuffleKey)) ^ shift;
 }
 
 /// The two keys of one fragment's stratified sequence (no repetition in them).
@@ -105,7 +145,7 @@ inline float stratifiedUniform(std::uint32_t pixelX, std::uint32_t pixelY, std::
   std::uint32_t repetition, std::uint32_t seed)
 {
   const auto keys = stratifiedKeys(pixelX, pixelY, cell, seed);
-  return uniformFromHash(reverseBits(nestedScramble(repetition, keys[0])) ^ keys[1]);
+  return uniformFromHash(stratifiedPoint(repetition, keys[0], keys[1]));
 }
 }
 

@@ -100,8 +100,11 @@ function (spt_add_driver_test name)
 endfunction ()
 
 # Convergence to the exact reference: slope and bias floor (statistical, fixed
-# seed; see the test's header). Scene, image size, largest LR.
+# seed; see the test's header). Scene, image size, largest LR. Every scene
+# runs with each estimator the mapper offers (test name suffix: none for the
+# default, "-plain", ...), so each one is checked for consistency on each.
 set(_scenes "${CMAKE_SOURCE_DIR}/Examples/Scenes")
+set(spt_estimators "stratified-coverage" plain stratified coverage)
 foreach (case IN ITEMS
     "spx|spx.json|96|256|depth-modes"
     "post_small|post_small.json|96|256|"
@@ -121,8 +124,14 @@ foreach (case IN ITEMS
   list(GET parts 2 size)
   list(GET parts 3 repetitions)
   list(SUBLIST parts 4 -1 modes) # extra arguments, if any
-  spt_add_driver_test("Convergence-${name}" TestStochasticConvergence
-    "${_scenes}/${scene}" ${size} ${repetitions} ${modes})
+  foreach (estimator IN LISTS spt_estimators)
+    set(suffix "-${estimator}")
+    if (estimator STREQUAL "stratified-coverage")
+      set(suffix "") # the default
+    endif ()
+    spt_add_driver_test("Convergence-${name}${suffix}" TestStochasticConvergence
+      "${_scenes}/${scene}" ${size} ${repetitions} ${modes} estimator ${estimator})
+  endforeach ()
 endforeach ()
 
 # Where volumes overlap: Exact's bias floor stays below 1/255 and below VTK's

@@ -3,7 +3,15 @@
 //   TestStochasticConvergence SCENE.json SIZE MAX_LR [depth-modes | partitions N]
 // - RMSE(LR) of the ensemble mean against vtkStochasticReferenceRenderer, for
 //   LR = 4, 8, ..., MAX_LR (progressive refinement gives the nested snapshots);
-// - the fitted log-log slope of RMSE over LR must lie in [-0.6, -0.4];
+// - the estimator is the mapper's default unless "estimator NAME" names one
+//   (vtkStochasticTetrahedraMapper::GetEstimatorName);
+// - the fitted log-log slope of RMSE over LR must lie in [-0.6, -0.4] for
+//   independent numbers (plain, coverage). Stratified numbers (stratified,
+//   stratified-coverage) remove the variance of each cell's own existence
+//   test, which then falls like 1/LR^2, and leave the part from the cells'
+//   interplay, which falls like 1/LR: the RMSE falls faster than 1/sqrt(LR)
+//   at first and like it later, so the slope lies in [-1, -0.5]; accepted
+//   [-1.1, -0.4], the same margin of 0.1 for the fit's own noise;
 // - the bias floor must be at most 1/255 per channel. A bright scene's noise
 //   at LR = 1024 is itself above 1/255, so bias and noise are separated: two
 //   runs A, B with independent seeds give the noise variance per pixel,
@@ -69,8 +77,35 @@ int TestStochasticConvergence(int argc, char* argv[])
   const std::string scenePath = argv[1];
   const int size = std::atoi(argv[2]);
   const int maximum = std::atoi(argv[3]);
-  const bool allModes = argc > 4 && std::string(argv[4]) == "depth-modes";
-  const int partitions = argc > 5 && std::string(argv[4]) == "partitions" ? std::atoi(argv[5]) : 1;
+  bool allModes = false;
+  int partitions = 1;
+  int estimator = -1; // the mapper's default
+  for (int i = 4; i < argc; ++i)
+  {
+    const std::string option = argv[i];
+    if (option == "depth-modes")
+    {
+      allModes = true;
+    }
+    else if (option == "partitions" && i + 1 < argc)
+    {
+      partitions = std::atoi(argv[++i]);
+    }
+    else if (option == "estimator" && i + 1 < argc)
+    {
+      estimator = vtkStochasticTetrahedraMapper::GetEstimatorFromName(argv[++i]);
+      if (estimator < 0)
+      {
+        std::cerr << "ERROR: unknown estimator " << argv[i] << "\n";
+        return EXIT_FAILURE;
+      }
+    }
+    else
+    {
+      std::cerr << "ERROR: unknown argument " << option << "\n";
+      return EXIT_FAILURE;
+    }
+  }
 
   vtkNew<vtkStochasticScene> scene;
   if (!scene->ReadFile(scenePath.c_str()))
@@ -101,6 +136,14 @@ int TestStochasticConvergence(int argc, char* argv[])
   int failures = 0;
   spt::test::StochasticRun a(scene, camera, size, background, 0, 2014, maximum, partitions);
   spt::test::StochasticRun b(scene, camera, size, background, 0, 7, maximum, partitions);
+  if (estimator < 0)
+  {
+    estimator = a.Mapper->GetEstimator();
+  }
+  a.Mapper->SetEstimator(estimator);
+  b.Mapper->SetEstimator(estimator);
+  const bool stratified = vtkStochasticTetrahedraMapper::IsStratified(estimator);
+  std::printf("estimator: %s\n", vtkStochasticTetrahedraMapper::GetEstimatorName(estimator));
 
   // Opaque surfaces are rasterized by VTK in float and ray traced by the
   // reference in double: a pixel centre on a surface's edge may fall on
@@ -149,11 +192,13 @@ int TestStochasticConvergence(int argc, char* argv[])
     std::printf("LR=%4d RMSE=%.6f\n", target, errors.back().ColorRMSE(true));
   }
   const double slope = FitSlope(counts, errors);
-  std::printf("slope of log RMSE over log LR: %.3f (accepted: -0.6 .. -0.4)\n", slope);
+  const double steepest = stratified ? -1.1 : -0.6;
+  std::printf(
+    "slope of log RMSE over log LR: %.3f (accepted: %.1f .. -0.4)\n", slope, steepest);
   // Written so that NaN fails (a NaN pixel makes every error NaN).
-  if (!(slope >= -0.6 && slope <= -0.4))
+  if (!(slope >= steepest && slope <= -0.4))
   {
-    std::cerr << "ERROR: RMSE does not fall like 1/sqrt(LR)\n";
+    std::cerr << "ERROR: RMSE does not fall as the estimator's numbers say it must\n";
     ++failures;
   }
 
@@ -180,6 +225,7 @@ int TestStochasticConvergence(int argc, char* argv[])
   if (allModes)
   {
     spt::test::StochasticRun exactMode(scene, camera, size, background, 0, 99, 64);
+    exactMode.Mapper->SetEstimator(estimator);
     if (!exactMode.Render(64))
     {
       return EXIT_FAILURE;
@@ -187,6 +233,7 @@ int TestStochasticConvergence(int argc, char* argv[])
     for (int mode = 1; mode < 4; ++mode)
     {
       spt::test::StochasticRun fixed(scene, camera, size, background, mode, 99, 64);
+      fixed.Mapper->SetEstimator(estimator);
       if (!fixed.Render(64))
       {
         return EXIT_FAILURE;

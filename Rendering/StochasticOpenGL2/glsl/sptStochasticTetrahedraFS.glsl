@@ -84,20 +84,39 @@ uint reverseBits(uint x)
   return (x >> 16u) | (x << 16u);
 }
 
-uint nestedScramble(uint x, uint key)
+uint hashLowBias(uint x)
 {
-  x ^= x * 0x3d20adeau;
-  x += key;
-  x *= (key >> 16u) | 1u;
-  x ^= x * 0x05526c56u;
-  x ^= x * 0x53a22864u;
+  x ^= x >> 16u;
+  x *= 0x7feb352du;
+  x ^= x >> 15u;
+  x *= 0x846ca68bu;
+  x ^= x >> 16u;
   return x;
+}
+
+const int StratifiedLevels = 12;
+
+uint shuffleRepetition(uint rep, uint key)
+{
+  uint result = rep;
+  for (int level = 0; level < StratifiedLevels; ++level)
+  {
+    uint above = rep >> uint(level + 1);
+    uint node = (above << 4u) | uint(level);
+    result ^= (hashLowBias(node ^ key) >> 31u) << uint(level);
+  }
+  return result;
+}
+
+uint stratifiedPoint(uint rep, uint shuffleKey, uint shift)
+{
+  return reverseBits(shuffleRepetition(rep, shuffleKey)) ^ shift;
 }
 
 float stratifiedUniform(uint pixelX, uint pixelY, uint cell, uint rep, uint seedValue)
 {
   uvec4 keys = hashPCG4D(uvec4(pixelX, pixelY, cell, (seedValue * 0x9E3779B9u) ^ 0x5bd1e995u));
-  return uniformFromHash(reverseBits(nestedScramble(rep, keys.x)) ^ keys.y);
+  return uniformFromHash(stratifiedPoint(rep, keys.x, keys.y));
 }
 #endif
 

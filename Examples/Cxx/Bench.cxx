@@ -270,8 +270,14 @@ int main(int argc, char* argv[])
         const std::vector<int> modes =
           method == "spt" || general ? options.DepthModes : std::vector<int>{ -1 };
         const std::vector<int> counts = stochastic ? options.Repetitions : std::vector<int>{ 0 };
-        for (int mode : modes)
+        // Estimators side by side for spt itself (the others keep the default).
+        const std::vector<int> estimators =
+          method == "spt" ? options.Estimators : std::vector<int>{ -1 };
+        for (std::size_t combination = 0; combination < estimators.size() * modes.size();
+             ++combination)
         {
+          input.Estimator = estimators[combination / modes.size()];
+          const int mode = modes[combination % modes.size()];
           for (int count : counts)
           {
             spt::BenchRow row;
@@ -296,8 +302,8 @@ int main(int argc, char* argv[])
               row.Note = "not drawn: " + error;
             }
             rows.push_back(row);
-            std::fprintf(stderr, "spt-bench: %s %s LR=%d volumes=%d cells=%lld: %.1f ms\n",
-              method.c_str(), row.Depth.c_str(), count, row.Volumes,
+            std::fprintf(stderr, "spt-bench: %s %s %s LR=%d volumes=%d cells=%lld: %.1f ms\n",
+              method.c_str(), row.Depth.c_str(), row.Estimator.c_str(), count, row.Volumes,
               static_cast<long long>(row.Cells), row.Median);
           }
         }
@@ -311,6 +317,7 @@ int main(int argc, char* argv[])
   spt::SetSpecializationRatios(rows);
   spt::PrintBenchTable(rows);
   spt::PrintCostExponents(rows);
+  spt::PrintEstimatorComparison(rows);
   spt::PrintCurveAgainstPoints(rows);
   if (!options.CsvPath.empty() && !spt::WriteBenchCsv(rows, options.CsvPath))
   {

@@ -123,6 +123,10 @@ bool BuildStochastic(const BenchInput& input, int mode, int repetitions,
   setup.Stochastic->AddObserver(vtkCommand::ErrorEvent, setup.ErrorObserver);
   setup.Stochastic->SetRepetitionCount(repetitions);
   setup.Stochastic->SetDepthMode(mode);
+  if (input.Estimator >= 0)
+  {
+    setup.Stochastic->SetEstimator(input.Estimator);
+  }
   setup.Stochastic->ProgressiveRefinementOff();
   vtkSmartPointer<vtkVolume> volume;
   if (input.Split > 1)
@@ -248,6 +252,10 @@ bool WriteRowImage(const std::vector<float>& image, int width, int height, const
   {
     name += "-" + row.Depth + "-" + std::to_string(row.Repetitions);
   }
+  if (row.Estimator != "-")
+  {
+    name += "-" + row.Estimator;
+  }
   name += "-v" + std::to_string(row.Volumes) + "-" + std::to_string(row.Cells) + ".png";
   vtkNew<vtkFloatArray> rgba;
   rgba->SetName("RGBA");
@@ -309,6 +317,11 @@ bool MeasureRow(const BenchInput& input, int depthMode, const std::vector<float>
   if (!Build(input, row.Method, depthMode, row.Repetitions, setup, error))
   {
     return false;
+  }
+  if (setup.Stochastic && row.Method != "spt-raster")
+  {
+    row.Estimator =
+      vtkStochasticTetrahedraMapper::GetEstimatorName(setup.Stochastic->GetEstimator());
   }
   // Warm-up: uploads, shader compilation, and VTK 9.1's projected tetrahedra
   // draw nothing in the first frame of a fresh window.
@@ -415,6 +428,7 @@ void SetSpecializationRatios(std::vector<BenchRow>& rows)
     for (const BenchRow& specialized : rows)
     {
       if (specialized.Method == "spt" && specialized.Depth == row.Depth &&
+        specialized.Estimator == row.Estimator &&
         specialized.Repetitions == row.Repetitions && specialized.Volumes == row.Volumes &&
         specialized.Cells == row.Cells && specialized.Median > 0.0)
       {

@@ -38,6 +38,7 @@ struct BenchInput
   std::vector<vtkUnstructuredGrid*> Grids; ///< per scene volume (refined, or the scene's own)
   int Split = 1;                           ///< > 1: Grids[0] shown as Split interleaved volumes
   int Level = 0;                           ///< --subdivide level of Grids
+  int Estimator = -1;                      ///< spt: the estimator; -1: the mapper's default
   const BenchOptions* Options = nullptr;
   vtkIdType CellCount() const;
 };
@@ -47,6 +48,7 @@ struct BenchRow
 {
   std::string Method;
   std::string Depth = "-";
+  std::string Estimator = "-"; ///< spt: GetEstimatorName of the mapper's estimator
   int Repetitions = 0; ///< spt: LR; others 0
   int Volumes = 1;
   int Level = 0;

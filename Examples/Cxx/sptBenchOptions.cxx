@@ -21,6 +21,7 @@ int Usage(const std::string& message)
     "usage: spt-bench SCENE.json [--methods spt,spt-raster,vtk-pt,vtk-zsweep,vtk-raycast,"
     "vtk-resample]\n"
     "                 [--repetitions 1,4,16,64] [--depth-modes exact,front,middle,back]\n"
+    "                 [--estimators plain,stratified,coverage,stratified-coverage]\n"
     "                 [--frames N] [--size WxH] [--split 1,2,4,8] [--subdivide 0,1]\n"
     "                 [--resample-dims N|NxNxN] [--csv out.csv] [--plot out.png]\n"
     "                 [--progressive] [--images DIR] [--cache DIR] [--data-dir DIR]\n"
@@ -124,6 +125,28 @@ int ParseBenchOptions(int argc, char* argv[], BenchOptions& options)
           return Usage("--depth-modes takes exact, front, middle, back");
         }
         options.DepthModes.push_back(static_cast<int>(found - names));
+      }
+    }
+    else if (argument == "--estimators" && hasValue)
+    {
+      options.Estimators.clear();
+      for (const std::string& item : SplitList(argv[++i]))
+      {
+        const int estimator = vtkStochasticTetrahedraMapper::GetEstimatorFromName(item.c_str());
+        if (estimator < 0)
+        {
+          std::string valid;
+          for (int e = 0; e < vtkStochasticTetrahedraMapper::NumberOfEstimators; ++e)
+          {
+            valid += std::string(e ? ", " : "") + vtkStochasticTetrahedraMapper::GetEstimatorName(e);
+          }
+          return Usage(("--estimators: unknown '" + item + "'; valid: " + valid).c_str());
+        }
+        options.Estimators.push_back(estimator);
+      }
+      if (options.Estimators.empty())
+      {
+        return Usage("--estimators takes a list of estimator names");
       }
     }
     else if (argument == "--split" && hasValue)

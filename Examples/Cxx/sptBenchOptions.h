@@ -20,6 +20,8 @@ struct BenchOptions
   std::vector<std::string> Methods = { "spt", "vtk-pt" };
   std::vector<int> Repetitions = { 1, 4, 16, 64 };
   std::vector<int> DepthModes = { 0 };
+  /// spt's estimators (vtkStochasticTetrahedraMapper::Estimators); -1: the mapper's default
+  std::vector<int> Estimators = { -1 };
   std::vector<int> Splits = { 1 };
   std::vector<int> Subdivisions = { 0 }; ///< refinement levels (8^level cells per tetrahedron)
   int ResampleDimensions[3] = { 128, 128, 128 }; ///< vtk-resample's image

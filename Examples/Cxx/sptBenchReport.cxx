@@ -31,7 +31,7 @@ std::string RepetitionText(const BenchRow& row)
 /// Rows measured at several cell counts belong to one curve when this matches.
 std::string CurveKey(const BenchRow& row)
 {
-  return row.Method + "|" + row.Depth + "|" + RepetitionText(row) + "|" +
+  return row.Method + "|" + row.Depth + "|" + row.Estimator + "|" + RepetitionText(row) + "|" +
     std::to_string(row.Volumes);
 }
 }
@@ -39,15 +39,16 @@ std::string CurveKey(const BenchRow& row)
 //------------------------------------------------------------------------------
 void PrintBenchTable(const std::vector<BenchRow>& rows)
 {
-  std::printf("| method | depth | LR | volumes | cells | median ms | min ms | max ms | RMSE | "
-              "PSNR dB | RMSE overlap | x raster | GPU B/cell | host B/cell | resample ms | "
-              "note |\n"
-              "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+  std::printf("| method | depth | estimator | LR | volumes | cells | median ms | min ms | max ms | "
+              "RMSE | PSNR dB | RMSE overlap | x raster | GPU B/cell | host B/cell | "
+              "resample ms | note |\n"
+              "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (const BenchRow& row : rows)
   {
-    std::printf(
-      "| %s | %s | %s | %d | %lld | %.1f | %.1f | %.1f | %s | %s | %s | %s | %s | %s | %s | %s |\n",
-      row.Method.c_str(), row.Depth.c_str(), RepetitionText(row).c_str(), row.Volumes,
+    std::printf("| %s | %s | %s | %s | %d | %lld | %.1f | %.1f | %.1f | %s | %s | %s | %s | %s | "
+                "%s | %s | %s |\n",
+      row.Method.c_str(), row.Depth.c_str(), row.Estimator.c_str(), RepetitionText(row).c_str(),
+      row.Volumes,
       static_cast<long long>(row.Cells), row.Median, row.Min, row.Max,
       Optional("%.5f", row.RMSE).c_str(), Optional("%.2f", row.PSNR).c_str(),
       Optional("%.5f", row.OverlapRMSE).c_str(), Optional("%.2f", row.RasterRatio).c_str(),
@@ -60,12 +61,13 @@ void PrintBenchTable(const std::vector<BenchRow>& rows)
 bool WriteBenchCsv(const std::vector<BenchRow>& rows, const std::string& path)
 {
   std::ofstream csv(path);
-  csv << "method,depth,lr,volumes,level,cells,median_ms,min_ms,max_ms,rmse,psnr_db,rmse_overlap,"
+  csv << "method,depth,estimator,lr,volumes,level,cells,median_ms,min_ms,max_ms,rmse,psnr_db,rmse_overlap,"
          "x_raster,gpu_bytes_per_cell,host_bytes_per_cell,resample_ms,note\n";
   auto optional = [](double value) { return value >= 0.0 ? std::to_string(value) : ""; };
   for (const BenchRow& row : rows)
   {
-    csv << row.Method << "," << row.Depth << "," << RepetitionText(row) << "," << row.Volumes
+    csv << row.Method << "," << row.Depth << "," << row.Estimator << "," << RepetitionText(row)
+        << "," << row.Volumes
         << "," << row.Level << "," << row.Cells << "," << row.Median << "," << row.Min << ","
         << row.Max << "," << optional(row.RMSE) << "," << optional(row.PSNR) << ","
         << optional(row.OverlapRMSE) << "," << optional(row.RasterRatio) << ","
@@ -90,8 +92,8 @@ bool ReadBenchCsv(const std::string& path, std::vector<BenchRow>& rows)
   {
     std::vector<std::string> fields;
     std::size_t start = 0;
-    // The note (last, quoted) may hold commas: the first 16 fields do not.
-    while (fields.size() < 16)
+    // The note (last, quoted) may hold commas: the first 17 fields do not.
+    while (fields.size() < 17)
     {
       const std::size_t comma = line.find(',', start);
       fields.push_back(line.substr(start, comma == std::string::npos ? comma : comma - start));
@@ -101,14 +103,18 @@ bool ReadBenchCsv(const std::string& path, std::vector<BenchRow>& rows)
       }
       start = comma + 1;
     }
-    if (fields.size() < 16)
+    if (fields.size() < 17)
     {
       return false;
     }
+    // Estimator (third) is read here; the fields after it as before it came.
+    const std::string estimator = fields[2];
+    fields.erase(fields.begin() + 2);
     auto number = [](const std::string& text) { return text.empty() ? -1.0 : std::stod(text); };
     BenchRow row;
     row.Method = fields[0];
     row.Depth = fields[1];
+    row.Estimator = estimator;
     row.Repetitions = fields[2] == "-" ? 0 : std::stoi(fields[2]);
     row.Volumes = std::stoi(fields[3]);
     row.Level = std::stoi(fields[4]);
@@ -224,8 +230,8 @@ void PrintCurveAgainstPoints(const std::vector<BenchRow>& rows)
   std::vector<std::string> done;
   for (const BenchRow& curveRow : rows)
   {
-    const std::string key = curveRow.Depth + "|" + std::to_string(curveRow.Volumes) + "|" +
-      std::to_string(curveRow.Cells);
+    const std::string key = curveRow.Depth + "|" + curveRow.Estimator + "|" +
+      std::to_string(curveRow.Volumes) + "|" + std::to_string(curveRow.Cells);
     if (curveRow.Method != "spt" || std::find(done.begin(), done.end(), key) != done.end())
     {
       continue;
@@ -235,7 +241,8 @@ void PrintCurveAgainstPoints(const std::vector<BenchRow>& rows)
     std::vector<const BenchRow*> curve;
     for (const BenchRow& row : rows)
     {
-      if (row.Method == "spt" && row.Depth == curveRow.Depth && row.Volumes == curveRow.Volumes &&
+      if (row.Method == "spt" && row.Depth == curveRow.Depth &&
+        row.Estimator == curveRow.Estimator && row.Volumes == curveRow.Volumes &&
         row.Cells == curveRow.Cells && row.RMSE > 0.0)
       {
         curve.push_back(&row);
@@ -267,17 +274,17 @@ void PrintCurveAgainstPoints(const std::vector<BenchRow>& rows)
       {
         std::printf("\nspt curve against each other method's point (log-log interpolation over "
                     "LR; * = beyond the LRs measured):\n\n"
-                    "| spt depth | method | its ms | its RMSE | spt RMSE at its time | "
-                    "error ratio spt / it | spt ms to its RMSE | time ratio spt / it | spt curve "
-                    "below |\n|---|---|---|---|---|---|---|---|---|\n");
+                    "| spt depth | spt estimator | method | its ms | its RMSE | spt RMSE at its "
+                    "time | error ratio spt / it | spt ms to its RMSE | time ratio spt / it | "
+                    "spt curve below |\n|---|---|---|---|---|---|---|---|---|---|\n");
         header = true;
       }
       bool outsideTime, outsideError;
       const double errorAtTime = InterpolateLogLog(times, errors, point.Median, outsideTime);
       const double timeAtError =
         InterpolateLogLog(errorsUp, timesDown, point.RMSE, outsideError);
-      std::printf("| %s | %s | %.1f | %.5f | %.5f%s | %.2f | %.1f%s | %.2f | %s |\n",
-        curveRow.Depth.c_str(), point.Method.c_str(), point.Median, point.RMSE, errorAtTime,
+      std::printf("| %s | %s | %s | %.1f | %.5f | %.5f%s | %.2f | %.1f%s | %.2f | %s |\n",
+        curveRow.Depth.c_str(), curveRow.Estimator.c_str(), point.Method.c_str(), point.Median, point.RMSE, errorAtTime,
         outsideTime ? "*" : "", errorAtTime / point.RMSE, timeAtError, outsideError ? "*" : "",
         timeAtError / point.Median, timeAtError <= point.Median ? "yes" : "no");
     }
@@ -285,13 +292,80 @@ void PrintCurveAgainstPoints(const std::vector<BenchRow>& rows)
 }
 
 //------------------------------------------------------------------------------
+void PrintEstimatorComparison(const std::vector<BenchRow>& rows)
+{
+  bool header = false;
+  for (const BenchRow& row : rows)
+  {
+    if (row.Method != "spt" || row.Estimator == "plain" || row.Estimator == "-" || row.RMSE <= 0.0)
+    {
+      continue;
+    }
+    auto samePlace = [&row](const BenchRow& other) {
+      return other.Method == "spt" && other.Estimator == "plain" && other.Depth == row.Depth &&
+        other.Volumes == row.Volumes && other.Cells == row.Cells && other.RMSE > 0.0;
+    };
+    const BenchRow* plain = nullptr;
+    std::vector<const BenchRow*> curve; // plain's rows over time
+    for (const BenchRow& other : rows)
+    {
+      if (samePlace(other))
+      {
+        curve.push_back(&other);
+        plain = other.Repetitions == row.Repetitions ? &other : plain;
+      }
+    }
+    if (!plain)
+    {
+      continue;
+    }
+    std::sort(curve.begin(), curve.end(),
+      [](const BenchRow* a, const BenchRow* b) { return a->Median < b->Median; });
+    std::string atTime = "-";
+    if (curve.size() >= 2)
+    {
+      std::vector<double> times, errors;
+      for (const BenchRow* point : curve)
+      {
+        times.push_back(point->Median);
+        errors.push_back(point->RMSE);
+      }
+      bool outside = false;
+      const double plainAtTime = InterpolateLogLog(times, errors, row.Median, outside);
+      atTime = Format("%.3f", row.RMSE / plainAtTime) + (outside ? "*" : "");
+    }
+    if (!header)
+    {
+      std::printf("\nestimators against plain (same depth mode, LR, volumes and cells; at the "
+                  "same time: plain's curve over time, log-log; * = beyond its times):\n\n"
+                  "| estimator | depth | LR | RMSE | plain RMSE | RMSE ratio, same LR | "
+                  "RMSE overlap ratio, same LR | time ratio, same LR | RMSE ratio, same time "
+                  "|\n|---|---|---|---|---|---|---|---|---|\n");
+      header = true;
+    }
+    const std::string overlap = row.OverlapRMSE > 0.0 && plain->OverlapRMSE > 0.0
+      ? Format("%.3f", row.OverlapRMSE / plain->OverlapRMSE)
+      : std::string("-");
+    std::printf("| %s | %s | %d | %.5f | %.5f | %.3f | %s | %.2f | %s |\n", row.Estimator.c_str(),
+      row.Depth.c_str(), row.Repetitions, row.RMSE, plain->RMSE, row.RMSE / plain->RMSE,
+      overlap.c_str(), row.Median / plain->Median, atTime.c_str());
+  }
+}
+
+//------------------------------------------------------------------------------
 std::vector<PlotSeries> BenchPlotSeries(const std::vector<BenchRow>& rows)
 {
-  bool split = false, refined = false;
+  bool split = false, refined = false, estimators = false;
+  std::string firstEstimator;
   for (const BenchRow& row : rows)
   {
     split = split || row.Volumes != rows.front().Volumes;
     refined = refined || row.Level != rows.front().Level;
+    if (row.Method == "spt")
+    {
+      firstEstimator = firstEstimator.empty() ? row.Estimator : firstEstimator;
+      estimators = estimators || row.Estimator != firstEstimator;
+    }
   }
   std::vector<PlotSeries> series;
   for (const BenchRow& row : rows)
@@ -304,6 +378,10 @@ std::vector<PlotSeries> BenchPlotSeries(const std::vector<BenchRow>& rows)
     if (row.Method == "spt")
     {
       name += " " + row.Depth;
+      if (estimators)
+      {
+        name += " " + row.Estimator;
+      }
     }
     if (split)
     {

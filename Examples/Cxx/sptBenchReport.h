@@ -44,6 +44,15 @@ void PrintCostExponents(const std::vector<BenchRow>& rows);
  */
 void PrintCurveAgainstPoints(const std::vector<BenchRow>& rows);
 
+/**
+ * For each spt row of an estimator other than plain: its RMSE (whole image
+ * and overlap) as a ratio to plain's at the same depth mode, LR, volumes and
+ * cells, its time as a ratio to plain's at the same LR, and its RMSE as a
+ * ratio to plain's at the same time (plain's curve over time, log-log
+ * interpolated; * = beyond plain's measured times). Nothing without plain rows.
+ */
+void PrintEstimatorComparison(const std::vector<BenchRow>& rows);
+
 /// One series per SPT depth mode (and split, and level) over LR; one point per other row.
 std::vector<PlotSeries> BenchPlotSeries(const std::vector<BenchRow>& rows);
 }

@@ -37,6 +37,27 @@
           and Back are the fixed depths of the original SPT.
         </Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="Estimator"
+                         command="SetEstimator"
+                         number_of_elements="1"
+                         default_values="3">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Plain" />
+          <Entry value="1" text="Stratified" />
+          <Entry value="2" text="Coverage" />
+          <Entry value="3" text="Stratified Coverage" />
+        </EnumerationDomain>
+        <Documentation>
+          How the repetitions become the image; every estimator converges to
+          the same volume rendering integral. Plain is the paper's
+          (independent random numbers, coverage from the particles).
+          Stratified spreads each cell's random numbers evenly over the
+          repetitions; Coverage adds one pass per frame that computes the
+          exact opacity of every pixel and keeps only the colour from the
+          particles. Stratified Coverage (the default) does both and needs
+          several times fewer repetitions for the same error.
+        </Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="Seed"
                          command="SetSeed"
                          number_of_elements="1"
@@ -120,6 +141,7 @@
         <ExposedProperties>
           <Property name="RepetitionCount" />
           <Property name="DepthMode" />
+          <Property name="Estimator" />
           <Property name="Seed" />
           <Property name="ProgressiveRefinement" />
           <Property name="MaximumRepetitionCount" />

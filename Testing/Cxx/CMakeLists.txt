@@ -32,6 +32,7 @@ set(TestStochasticInterpenetrating_ARGS "${_scenes}/bluntfin-post.json" 200 16)
 set(spt_api_tests
   TestStochasticMapperAPI.cxx,NO_VALID,NO_OUTPUT
   TestStochasticMapperBehaviour.cxx,NO_VALID,NO_OUTPUT
+  TestStochasticEstimators.cxx,NO_VALID,NO_OUTPUT
   TestStochasticMapperSpecialization.cxx,NO_VALID,NO_OUTPUT
   TestStochasticMultiVolumeAPI.cxx,NO_VALID,NO_OUTPUT
   TestStochasticBadInput.cxx,NO_VALID,NO_OUTPUT)
@@ -102,7 +103,11 @@ endfunction ()
 # Convergence to the exact reference: slope and bias floor (statistical, fixed
 # seed; see the test's header). Scene, image size, largest LR. Every scene
 # runs with each estimator the mapper offers (test name suffix: none for the
-# default, "-plain", ...), so each one is checked for consistency on each.
+# default, "-plain", ...), so each one is checked for consistency on each:
+# the default and the paper's plain at the size and LR given, the two
+# halves of the default (stratified alone, coverage alone) at 48 pixels and
+# a largest LR of 64 (a fifth of the cost; the bias floor's tolerance is the
+# same, resolved less finely), so that the suite stays short.
 set(_scenes "${CMAKE_SOURCE_DIR}/Examples/Scenes")
 set(spt_estimators "stratified-coverage" plain stratified coverage)
 foreach (case IN ITEMS
@@ -126,11 +131,17 @@ foreach (case IN ITEMS
   list(SUBLIST parts 4 -1 modes) # extra arguments, if any
   foreach (estimator IN LISTS spt_estimators)
     set(suffix "-${estimator}")
+    set(estimator_size ${size})
+    set(estimator_repetitions ${repetitions})
     if (estimator STREQUAL "stratified-coverage")
       set(suffix "") # the default
+    elseif (NOT estimator STREQUAL "plain")
+      set(estimator_size 48)
+      set(estimator_repetitions 64)
     endif ()
     spt_add_driver_test("Convergence-${name}${suffix}" TestStochasticConvergence
-      "${_scenes}/${scene}" ${size} ${repetitions} ${modes} estimator ${estimator})
+      "${_scenes}/${scene}" ${estimator_size} ${estimator_repetitions} ${modes}
+      estimator ${estimator})
   endforeach ()
 endforeach ()
 

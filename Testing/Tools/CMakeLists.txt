@@ -111,6 +111,14 @@ endforeach ()
 spt_add_cli_test(BadInput.MissingScene FAIL NONGL
   COMMAND $<TARGET_FILE:spt-render> "${_bad}/no-such-scene.json" --method reference -o "${_bad}/x.png"
   OUTPUT "cannot open scene file .*no-such-scene.json")
+# --estimator: the paper's plain estimator by name; an unknown name lists the valid ones.
+spt_add_cli_test(RenderEstimatorPlain
+  COMMAND $<TARGET_FILE:spt-render> "${CMAKE_SOURCE_DIR}/Examples/Scenes/spx.json"
+          --method spt --size 32x32 --repetitions 2 --estimator plain -o "${_work}/spx-plain.png"
+  OUTPUT "spt 32x32 in" FILES "${_work}/spx-plain.png")
+spt_add_cli_test(BadInput.Estimator FAIL
+  COMMAND $<TARGET_FILE:spt-render> "${_bad}/good.json" --method spt --estimator magic -o "${_bad}/x.png"
+  OUTPUT "unknown --estimator 'magic'; valid: plain, stratified, coverage, stratified-coverage")
 spt_add_cli_test(BadInput.Usage FAIL NONGL
   COMMAND $<TARGET_FILE:spt-render> "${_bad}/good.json" --method magic -o "${_bad}/x.png"
   OUTPUT "--method must be reference, spt or vtk-pt")
@@ -129,26 +137,26 @@ spt_add_cli_test(Bench
           --repetitions 1,4 --resample-dims 24 --depth-modes exact,front --frames 1
           --cache "${_work}/bench-cache" --csv "${_work}/bench.csv" --plot "${_work}/bench.png"
           --images "${_work}/bench-images" --progressive
-  OUTPUT "\\| spt \\| Front \\| 4 \\| 2 \\| 640 \\|${_nine_numbers} - \\|.*\\| spt-raster \\| - \\| 4 \\| 2 \\| 640 \\|.*\\| vtk-raycast \\| - \\| - \\| 2 \\|.*\\| vtk-resample \\| - \\| - \\| 2 \\| 640 \\| [0-9.]+ \\|.*24x24x24 images, vtkMultiVolume.*spt curve against.*\\| Exact \\| vtk-resample \\|.*\\| 0.0050 \\| "
+  OUTPUT "\\| spt \\| Front \\| stratified-coverage \\| 4 \\| 2 \\| 640 \\|${_nine_numbers} - \\|.*\\| spt-raster \\| - \\| - \\| 4 \\| 2 \\| 640 \\|.*\\| vtk-raycast \\| - \\| - \\| - \\| 2 \\|.*\\| vtk-resample \\| - \\| - \\| - \\| 2 \\| 640 \\| [0-9.]+ \\|.*24x24x24 images, vtkMultiVolume.*spt curve against.*\\| Exact \\| stratified-coverage \\| vtk-resample \\|.*\\| 0.0050 \\| "
   FILES "${_work}/bench.csv" "${_work}/bench.png" "${_work}/bench-images/vtk-resample-v2-640.png")
 set_tests_properties(Tools.Bench PROPERTIES FIXTURES_SETUP bench-cache)
 # The rows read back from that CSV: the same table, and the plot redrawn.
 spt_add_cli_test(BenchFromCsv
   COMMAND $<TARGET_FILE:spt-bench> "${CMAKE_SOURCE_DIR}/Examples/Scenes/coarse-blobs.json"
           --size 32x32 --from-csv "${_work}/bench.csv" --plot "${_work}/bench-replot.png"
-  OUTPUT "\\| spt-raster \\| - \\| 4 \\| 2 \\| 640 \\|.*\\| vtk-resample \\| - \\| - \\| 2 \\| 640 \\|.*vtkMultiVolume"
+  OUTPUT "\\| spt \\| Exact \\| stratified-coverage \\| 1 \\|.*\\| spt-raster \\| - \\| - \\| 4 \\| 2 \\| 640 \\|.*\\| vtk-resample \\| - \\| - \\| - \\| 2 \\| 640 \\|.*vtkMultiVolume"
   FILES "${_work}/bench-replot.png" FIXTURES bench-cache)
 spt_add_cli_test(BenchSplit
   COMMAND $<TARGET_FILE:spt-bench> "${CMAKE_SOURCE_DIR}/Examples/Scenes/spx.json"
           --size 32x32 --methods spt,vtk-pt,vtk-resample --resample-dims 16 --repetitions 2
           --split 1,3 --frames 1 --cache "${_work}/bench-cache"
-  OUTPUT "\\| spt \\| Exact \\| 2 \\| 3 \\|.*\\| vtk-pt \\| - \\| - \\| 3 \\|.*vtk-resample is not split \\(--split 3\\)")
+  OUTPUT "\\| spt \\| Exact \\| stratified-coverage \\| 2 \\| 3 \\|.*\\| vtk-pt \\| - \\| - \\| - \\| 3 \\|.*vtk-resample is not split \\(--split 3\\)")
 # Cell-count growth: spx's tetrahedra refined once (x 8), the exponent per method.
 spt_add_cli_test(BenchSubdivide
   COMMAND $<TARGET_FILE:spt-bench> "${CMAKE_SOURCE_DIR}/Examples/Scenes/spx.json"
           --size 32x32 --methods spt,vtk-pt,vtk-resample --resample-dims 16 --repetitions 2
           --subdivide 0,1 --frames 1 --cache "${_work}/bench-cache"
-  OUTPUT "\\| spt \\| Exact \\| 2 \\| 1 \\| 103488 \\|.*fitted exponent.*\\| spt \\| Exact \\| 2 \\| 12936 / 103488 \\| [0-9.]+ / [0-9.]+ \\| [0-9.-]+ \\|.*\\| vtk-resample \\| - \\| - \\| 12936 / 103488 \\|")
+  OUTPUT "\\| spt \\| Exact \\| stratified-coverage \\| 2 \\| 1 \\| 103488 \\|.*fitted exponent.*\\| spt \\| Exact \\| 2 \\| 12936 / 103488 \\| [0-9.]+ / [0-9.]+ \\| [0-9.-]+ \\|.*\\| vtk-resample \\| - \\| - \\| 12936 / 103488 \\|")
 spt_add_cli_test(BenchBadResampleDimensions FAIL
   COMMAND $<TARGET_FILE:spt-bench> "${CMAKE_SOURCE_DIR}/Examples/Scenes/spx.json"
           --methods vtk-resample --resample-dims 1x2
@@ -163,8 +171,19 @@ spt_add_cli_test(BenchSpecializations
           --size 32x32
           --methods spt,spt-no-culling,spt-no-variants,spt-no-direct,spt-no-region,spt-no-cache,spt-general
           --repetitions 1 --frames 1 --cache "${_work}/bench-cache"
-  OUTPUT "\\| spt-no-cache \\| Exact \\| 1 \\|.*x spt's time.*\\| spt-general \\| Exact \\| 1 \\|.*x spt's time"
+  OUTPUT "\\| spt-no-cache \\| Exact \\| stratified-coverage \\| 1 \\|.*x spt's time.*\\| spt-general \\| Exact \\| stratified-coverage \\| 1 \\|.*x spt's time"
   FIXTURES bench-cache)
+# The estimators side by side: a row each, and each one's RMSE and time as
+# ratios to plain's (at the same LR, and at the same time on plain's curve).
+spt_add_cli_test(BenchEstimators
+  COMMAND $<TARGET_FILE:spt-bench> "${CMAKE_SOURCE_DIR}/Examples/Scenes/coarse-blobs.json"
+          --size 32x32 --methods spt --repetitions 1,4,16 --frames 1
+          --estimators plain,stratified,coverage,stratified-coverage --cache "${_work}/bench-cache"
+  OUTPUT "\\| spt \\| Exact \\| plain \\| 16 \\|.*\\| spt \\| Exact \\| stratified-coverage \\| 16 \\|.*estimators against plain.*\\| stratified \\| Exact \\| 4 \\|.*\\| stratified-coverage \\| Exact \\| 16 \\| [0-9.]+ \\| [0-9.]+ \\| [0-9.]+ \\| [0-9.]+ \\| [0-9.]+ \\| [0-9.*]+ \\|"
+  FIXTURES bench-cache)
+spt_add_cli_test(BenchBadEstimator FAIL
+  COMMAND $<TARGET_FILE:spt-bench> "${CMAKE_SOURCE_DIR}/Examples/Scenes/spx.json" --estimators plain,magic
+  OUTPUT "unknown 'magic'; valid: plain, stratified, coverage, stratified-coverage")
 spt_add_cli_test(BenchUsage FAIL
   COMMAND $<TARGET_FILE:spt-bench> "${CMAKE_SOURCE_DIR}/Examples/Scenes/spx.json" --methods magic
   OUTPUT "unknown method magic")

@@ -37,6 +37,7 @@ TEST(BenchReport, CsvRoundTrip)
   spt::BenchRow stochastic;
   stochastic.Method = "spt";
   stochastic.Depth = "Exact";
+  stochastic.Estimator = "stratified-coverage";
   stochastic.Repetitions = 16;
   stochastic.Volumes = 2;
   stochastic.Level = 1;
@@ -64,6 +65,8 @@ TEST(BenchReport, CsvRoundTrip)
   ASSERT_EQ(rows.size(), 2u);
   EXPECT_EQ(rows[0].Method, "spt");
   EXPECT_EQ(rows[0].Depth, "Exact");
+  EXPECT_EQ(rows[0].Estimator, "stratified-coverage");
+  EXPECT_EQ(rows[1].Estimator, "-");
   EXPECT_EQ(rows[0].Repetitions, 16);
   EXPECT_EQ(rows[0].Volumes, 2);
   EXPECT_EQ(rows[0].Level, 1);

@@ -73,6 +73,10 @@ def main():
     t.check(display.Representation == "Stochastic Volume", "Representation = 'Stochastic Volume'")
     t.check(display.GetProperty("DepthMode").Available == ["Exact", "Front", "Middle", "Back"],
             "DepthMode offers Exact, Front, Middle, Back")
+    t.check(display.GetProperty("Estimator").Available
+            == ["Plain", "Stratified", "Coverage", "Stratified Coverage"]
+            and display.Estimator == "Stratified Coverage",
+            "Estimator offers Plain, Stratified, Coverage, Stratified Coverage (the default)")
     t.check((display.RepetitionCount, display.Seed, display.ProgressiveRefinement) == (reps, 1, 0),
             "RepetitionCount, Seed, ProgressiveRefinement are properties of the display")
 

@@ -12,6 +12,7 @@
 #include "sptSceneRendering.h"
 
 #include "vtkStochasticScene.h"
+#include "vtkTimerLog.h"
 
 #include <cstdio>
 #include <cstdlib>
@@ -121,6 +122,8 @@ int main(int argc, char* argv[])
     return Usage("nothing to write: give -o out.png and/or --raw out.vti");
   }
 
+  vtkNew<vtkTimerLog> loading;
+  loading->StartTimer();
   vtkNew<vtkStochasticScene> scene;
   if (!dataDirectory.empty())
   {
@@ -131,11 +134,13 @@ int main(int argc, char* argv[])
     std::fprintf(stderr, "spt-render: %s\n", scene->GetErrorMessage());
     return 1;
   }
+  loading->StopTimer();
   if (width > 0)
   {
     scene->SetSize(width, height);
   }
 
+  options.FloatImage = !rawPath.empty();
   spt::RenderedImage image;
   std::string error;
   if (!spt::RenderScene(scene, options, image, error))
@@ -155,8 +160,17 @@ int main(int argc, char* argv[])
   }
   if (options.Progress)
   {
-    std::fprintf(stderr, "spt-render: %s %dx%d in %.3f s\n", spt::MethodName(options.Method),
-      scene->GetWidth(), scene->GetHeight(), image.Seconds);
+    // The whole render, so that the time printed is the time waited; the
+    // window renders are counted so that a second, unasked-for one shows.
+    char covers[128] = "ray integration";
+    if (options.Method != spt::Method::Reference)
+    {
+      std::snprintf(covers, sizeof(covers), "window, uploads, %d window render%s, read-back",
+        image.WindowRenders, image.WindowRenders == 1 ? "" : "s");
+    }
+    std::fprintf(stderr, "spt-render: %s %dx%d in %.3f s (%s); scene read in %.3f s\n",
+      spt::MethodName(options.Method), scene->GetWidth(), scene->GetHeight(), image.Seconds,
+      covers, loading->GetElapsedTime());
   }
   return 0;
 }

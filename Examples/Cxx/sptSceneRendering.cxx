@@ -58,6 +58,13 @@ struct ErrorFlag
   }
 };
 
+/// Counts the window's renders (its EndEvent), whoever asks for them: a
+/// capture that renders again shows in the count the tool prints.
+void CountRender(vtkObject*, unsigned long, void* clientData, void*)
+{
+  ++*static_cast<int*>(clientData);
+}
+
 void PrintProgress(vtkObject*, unsigned long, void* clientData, void* callData)
 {
   const double progress = *static_cast<double*>(callData);
@@ -167,6 +174,10 @@ bool RenderOnGPU(vtkStochasticScene* scene, const RenderOptions& options, Render
   renderer->SetBackground(background);
   renderer->SetBackgroundAlpha(0.0);
   window->AddRenderer(renderer);
+  vtkNew<vtkCallbackCommand> renderCounter;
+  renderCounter->SetCallback(CountRender);
+  renderCounter->SetClientData(&image.WindowRenders);
+  window->AddObserver(vtkCommand::EndEvent, renderCounter);
   vtkNew<vtkCamera> camera;
   scene->ConfigureCamera(camera);
   renderer->SetActiveCamera(camera);
@@ -216,14 +227,10 @@ bool RenderOnGPU(vtkStochasticScene* scene, const RenderOptions& options, Render
   if (options.Method == Method::ProjectedTetrahedra)
   {
     // VTK 9.1's projected tetrahedra draw nothing in the first render of a
-    // fresh window (seen under OSMesa and GLX): warm up, then time a frame.
+    // fresh window (seen under OSMesa and GLX): a warm-up frame first.
     window->Render();
   }
-  vtkNew<vtkTimerLog> timer;
-  timer->StartTimer();
   window->Render();
-  timer->StopTimer();
-  image.Seconds = timer->GetElapsedTime();
   if (errors.Raised)
   {
     error = std::string(MethodName(options.Method)) + ": " + errors.Message;
@@ -233,10 +240,17 @@ bool RenderOnGPU(vtkStochasticScene* scene, const RenderOptions& options, Render
   vtkNew<vtkWindowToImageFilter> capture;
   capture->SetInput(window);
   capture->ReadFrontBufferOff();
+  // The frame just rendered: by default the filter renders the window again,
+  // which for spt is a second full set of repetitions the user waits for.
+  capture->ShouldRerenderOff();
   capture->SetInputBufferTypeToRGB();
   capture->Update();
   image.Bytes = vtkSmartPointer<vtkImageData>::New();
   image.Bytes->DeepCopy(capture->GetOutput());
+  if (!options.FloatImage)
+  {
+    return true;
+  }
 
   vtkNew<vtkFloatArray> pixels;
   window->GetRGBAPixelData(0, 0, width - 1, height - 1, 0, pixels);
@@ -339,7 +353,14 @@ bool RenderScene(
   {
     return RenderReference(scene, options, image, error);
   }
-  return RenderOnGPU(scene, options, image, error);
+  // Timed from outside: the window's creation and destruction (context,
+  // uploads, releasing them) are part of what the user waits for.
+  vtkNew<vtkTimerLog> timer;
+  timer->StartTimer();
+  const bool rendered = RenderOnGPU(scene, options, image, error);
+  timer->StopTimer();
+  image.Seconds = timer->GetElapsedTime();
+  return rendered;
 }
 
 //------------------------------------------------------------------------------

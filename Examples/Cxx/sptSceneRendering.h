@@ -39,13 +39,22 @@ struct RenderOptions
   int DepthMode = 0;       ///< spt: vtkStochasticTetrahedraMapper::DepthModes
   unsigned int Seed = 0;   ///< spt
   bool Progress = true;    ///< progress line on stderr
+  /// GPU methods: also make the float image (--raw). Without it nothing is read
+  /// back but the 8-bit capture, and a scene with surfaces is not rendered a
+  /// second time without its volumes.
+  bool FloatImage = true;
 };
 
 struct RenderedImage
 {
   vtkSmartPointer<vtkImageData> RGBA;  ///< float "RGBA", SCENE-FORMAT.md's --raw
   vtkSmartPointer<vtkImageData> Bytes; ///< GPU methods: the window as captured (8-bit RGB)
-  double Seconds = 0.0;                ///< wall time of the rendering itself
+  /// Wall time of the whole rendering the user waits for: for the GPU methods
+  /// the window and its context, uploads, every window render (warm-up
+  /// included), the read-back and closing the window; for the reference its
+  /// ray integration.
+  double Seconds = 0.0;
+  int WindowRenders = 0; ///< GPU methods: how many times the window rendered
 };
 
 bool ParseMethod(const std::string& name, Method& method);

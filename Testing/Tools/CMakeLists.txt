@@ -54,6 +54,36 @@ spt_add_cli_test(RenderVTKProjectedTetrahedra
   COMMAND $<TARGET_FILE:spt-render> "${CMAKE_SOURCE_DIR}/Examples/Scenes/spx.json"
           --method vtk-pt --size 64x64 -o "${_work}/spx-pt.png" --raw "${_work}/spx-pt.vti"
   FILES "${_work}/spx-pt.png" "${_work}/spx-pt.vti")
+# No render the user did not ask for: spt-render counts the window's renders
+# (its EndEvent) and prints them. spt: one; with surfaces and --raw, a second
+# one without the volumes (the float image's background); vtk-pt: a warm-up
+# frame first (VTK 9.1 draws nothing in a fresh window's first). A capture
+# that renders the window again (vtkWindowToImageFilter's default) adds one.
+foreach (case IN ITEMS
+    "spt|spx|-o|1 window render,"
+    "spt-raw|spx|--raw|1 window render,"
+    "surfaces|bluntfin-surface|-o|1 window render,"
+    "surfaces-raw|bluntfin-surface|--raw|2 window renders,"
+    "vtk-pt|spx|-o|2 window renders,")
+  string(REPLACE "|" ";" parts "${case}")
+  list(GET parts 0 name)
+  list(GET parts 1 scene)
+  list(GET parts 2 output)
+  list(GET parts 3 renders)
+  set(method spt)
+  if (name STREQUAL "vtk-pt")
+    set(method vtk-pt)
+  endif ()
+  set(file "${_work}/renders-${name}.png")
+  if (output STREQUAL "--raw")
+    set(file "${_work}/renders-${name}.vti")
+  endif ()
+  spt_add_cli_test("RenderCountsWindowRenders.${name}"
+    COMMAND $<TARGET_FILE:spt-render> "${CMAKE_SOURCE_DIR}/Examples/Scenes/${scene}.json"
+            --method ${method} --size 40x32 --repetitions 4 ${output} "${file}"
+    OUTPUT "${method} 40x32 in [0-9.]+ s \\(window, uploads, ${renders} read-back\\)"
+    FILES "${file}")
+endforeach ()
 
 # Bad input.
 add_executable(sptMakeBadInputs MakeBadInputs.cxx)

@@ -146,11 +146,18 @@ int main(int argc, char* argv[])
   }
   window->SetSize(width, height);
   window->AddRenderer(renderer);
+  if (mapperName == "pt")
+  {
+    // VTK 9.1's projected tetrahedra draw nothing in the first render of a
+    // fresh window: a warm-up frame first.
+    window->Render();
+  }
   window->Render();
 
   vtkNew<vtkWindowToImageFilter> capture;
   capture->SetInput(window);
   capture->ReadFrontBufferOff();
+  capture->ShouldRerenderOff(); // the frame above, not one more
   vtkNew<vtkPNGWriter> writer;
   writer->SetFileName(outputPath.c_str());
   writer->SetInputConnection(capture->GetOutputPort());

@@ -100,6 +100,7 @@ bool WriteErrorTimePlot(vtkRenderWindow* window, const std::vector<PlotSeries>& 
   vtkNew<vtkWindowToImageFilter> capture;
   capture->SetInput(window);
   capture->ReadFrontBufferOff();
+  capture->ShouldRerenderOff(); // the frame above, not one more
   capture->Update();
   vtkNew<vtkPNGWriter> writer;
   writer->SetFileName(path.c_str());

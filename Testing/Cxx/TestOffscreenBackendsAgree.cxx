@@ -22,10 +22,14 @@ vtkSmartPointer<vtkImageData> Render(vtkUnstructuredGrid* grid, int backend)
   }
   window->SetSize(300, 300);
   window->AddRenderer(spt::test::NewProjectedTetrahedraScene(grid, "density"));
+  // VTK 9.1's projected tetrahedra draw nothing in the first render of a
+  // fresh window: a warm-up frame, then the frame compared.
+  window->Render();
   window->Render();
   vtkNew<vtkWindowToImageFilter> capture;
   capture->SetInput(window);
   capture->ReadFrontBufferOff();
+  capture->ShouldRerenderOff(); // the frame above, not one more
   capture->Update();
   auto image = vtkSmartPointer<vtkImageData>::New();
   image->DeepCopy(capture->GetOutput());

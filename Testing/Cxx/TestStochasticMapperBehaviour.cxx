@@ -88,6 +88,7 @@ int TestStochasticMapperBehaviour(int argc, char* argv[])
   vtkNew<vtkWindowToImageFilter> capture;
   capture->SetInput(views.Window);
   capture->ReadFrontBufferOff();
+  capture->ShouldRerenderOff(); // the frame above, not one more
   capture->Update();
   auto* pixels = vtkUnsignedCharArray::SafeDownCast(capture->GetOutput()->GetPointData()->GetScalars());
   const int components = pixels->GetNumberOfComponents();

@@ -202,3 +202,37 @@ spt_add_cli_test(BenchSplitNeedsOneVolume FAIL
   COMMAND $<TARGET_FILE:spt-bench> "${CMAKE_SOURCE_DIR}/Examples/Scenes/coarse-blobs.json"
           --split 2 --size 16x16 --cache "${_work}/bench-cache"
   OUTPUT "--split needs a scene of one volume")
+
+# scripts/bench-gpu: with no nvidia-smi, and with a GPU (a stand-in
+# nvidia-smi) but no X display for VTK's GLX window, it exits naming what is
+# missing; with SPT_BENCH_GPU_ALLOW_SOFTWARE and SPT_BENCH_GPU_QUICK it runs
+# end to end on llvmpipe (tiny runs, the spt-bench built here) and prints its
+# table, through OSMesa and through GLX under Xvfb (the GPU's path).
+set(_bench_gpu "${CMAKE_SOURCE_DIR}/scripts/bench-gpu")
+spt_add_cli_test(BenchGpu.NoGPU FAIL
+  COMMAND "${CMAKE_COMMAND}" -E env "SPT_BENCH_GPU_NVIDIA_SMI=${_work}/no-such-nvidia-smi"
+          "${_bench_gpu}" --check-only
+  OUTPUT "bench-gpu: missing: no NVIDIA GPU: .*no-such-nvidia-smi not found")
+spt_add_cli_test(BenchGpu.NoDisplay FAIL
+  COMMAND "${CMAKE_COMMAND}" -E env --unset=DISPLAY
+          "SPT_BENCH_GPU_NVIDIA_SMI=${CMAKE_CURRENT_SOURCE_DIR}/FakeNvidiaSmi.sh"
+          "${_bench_gpu}" --check-only
+  OUTPUT "bench-gpu: missing: an X display on the GPU: DISPLAY is not set")
+set(_bench_gpu_quick SPT_BENCH_GPU_ALLOW_SOFTWARE=1 SPT_BENCH_GPU_QUICK=1
+  "SPT_BUILD_DIR=${CMAKE_BINARY_DIR}")
+set(_bench_gpu_table "NOT GPU numbers.*\\| \\(i\\) one repetition against the raster limit, 96x96 \\| spt Exact LR 1 [0-9.]+ ms.*\\| \\(ii\\) error against time, 32x32, against vtk-resample \\|.*\\| \\(iii\\) progressive spt to vtk-pt's error, 32x32 \\|.*\\| \\(iv\\) cost exponent, 32x32, spt \\| cells 12936 / 103488, .*wall time")
+spt_add_cli_test(BenchGpu.SoftwareQuick
+  COMMAND "${CMAKE_COMMAND}" -E env --unset=DISPLAY ${_bench_gpu_quick}
+          "SPT_BENCH_GPU_OUT=${_work}/bench-gpu-osmesa" "${_bench_gpu}" --no-build
+  OUTPUT "SPT_RENDER_WINDOW=osmesa.*${_bench_gpu_table}")
+set(_bench_gpu_tests Tools.BenchGpu.SoftwareQuick)
+if (SPT_XVFB_RUN)
+  spt_add_cli_test(BenchGpu.SoftwareQuickGLX
+    COMMAND "${SPT_XVFB_RUN}" -a -s "-screen 0 1280x1024x24"
+            "${CMAKE_COMMAND}" -E env ${_bench_gpu_quick}
+            "SPT_BENCH_GPU_OUT=${_work}/bench-gpu-glx" "${_bench_gpu}" --no-build
+    OUTPUT "SPT_RENDER_WINDOW=glx.*${_bench_gpu_table}")
+  list(APPEND _bench_gpu_tests Tools.BenchGpu.SoftwareQuickGLX)
+endif ()
+# Both write the reference cache in build/spt-bench-cache.
+set_tests_properties(${_bench_gpu_tests} PROPERTIES RESOURCE_LOCK spt-bench-cache)

@@ -54,6 +54,36 @@ spt_add_cli_test(RenderVTKProjectedTetrahedra
   COMMAND $<TARGET_FILE:spt-render> "${CMAKE_SOURCE_DIR}/Examples/Scenes/spx.json"
           --method vtk-pt --size 64x64 -o "${_work}/spx-pt.png" --raw "${_work}/spx-pt.vti"
   FILES "${_work}/spx-pt.png" "${_work}/spx-pt.vti")
+# No render the user did not ask for: spt-render counts the window's renders
+# (its EndEvent) and prints them. spt: one; with surfaces and --raw, a second
+# one without the volumes (the float image's background); vtk-pt: a warm-up
+# frame first (VTK 9.1 draws nothing in a fresh window's first). A capture
+# that renders the window again (vtkWindowToImageFilter's default) adds one.
+foreach (case IN ITEMS
+    "spt|spx|-o|1 window render,"
+    "spt-raw|spx|--raw|1 window render,"
+    "surfaces|bluntfin-surface|-o|1 window render,"
+    "surfaces-raw|bluntfin-surface|--raw|2 window renders,"
+    "vtk-pt|spx|-o|2 window renders,")
+  string(REPLACE "|" ";" parts "${case}")
+  list(GET parts 0 name)
+  list(GET parts 1 scene)
+  list(GET parts 2 output)
+  list(GET parts 3 renders)
+  set(method spt)
+  if (name STREQUAL "vtk-pt")
+    set(method vtk-pt)
+  endif ()
+  set(file "${_work}/renders-${name}.png")
+  if (output STREQUAL "--raw")
+    set(file "${_work}/renders-${name}.vti")
+  endif ()
+  spt_add_cli_test("RenderCountsWindowRenders.${name}"
+    COMMAND $<TARGET_FILE:spt-render> "${CMAKE_SOURCE_DIR}/Examples/Scenes/${scene}.json"
+            --method ${method} --size 40x32 --repetitions 4 ${output} "${file}"
+    OUTPUT "${method} 40x32 in [0-9.]+ s \\(window, uploads, ${renders} read-back\\)"
+    FILES "${file}")
+endforeach ()
 
 # Bad input.
 add_executable(sptMakeBadInputs MakeBadInputs.cxx)
@@ -191,3 +221,37 @@ spt_add_cli_test(BenchSplitNeedsOneVolume FAIL
   COMMAND $<TARGET_FILE:spt-bench> "${CMAKE_SOURCE_DIR}/Examples/Scenes/coarse-blobs.json"
           --split 2 --size 16x16 --cache "${_work}/bench-cache"
   OUTPUT "--split needs a scene of one volume")
+
+# scripts/bench-gpu: with no nvidia-smi, and with a GPU (a stand-in
+# nvidia-smi) but no X display for VTK's GLX window, it exits naming what is
+# missing; with SPT_BENCH_GPU_ALLOW_SOFTWARE and SPT_BENCH_GPU_QUICK it runs
+# end to end on llvmpipe (tiny runs, the spt-bench built here) and prints its
+# table, through OSMesa and through GLX under Xvfb (the GPU's path).
+set(_bench_gpu "${CMAKE_SOURCE_DIR}/scripts/bench-gpu")
+spt_add_cli_test(BenchGpu.NoGPU FAIL
+  COMMAND "${CMAKE_COMMAND}" -E env "SPT_BENCH_GPU_NVIDIA_SMI=${_work}/no-such-nvidia-smi"
+          "${_bench_gpu}" --check-only
+  OUTPUT "bench-gpu: missing: no NVIDIA GPU: .*no-such-nvidia-smi not found")
+spt_add_cli_test(BenchGpu.NoDisplay FAIL
+  COMMAND "${CMAKE_COMMAND}" -E env --unset=DISPLAY
+          "SPT_BENCH_GPU_NVIDIA_SMI=${CMAKE_CURRENT_SOURCE_DIR}/FakeNvidiaSmi.sh"
+          "${_bench_gpu}" --check-only
+  OUTPUT "bench-gpu: missing: an X display on the GPU: DISPLAY is not set")
+set(_bench_gpu_quick SPT_BENCH_GPU_ALLOW_SOFTWARE=1 SPT_BENCH_GPU_QUICK=1
+  "SPT_BUILD_DIR=${CMAKE_BINARY_DIR}")
+set(_bench_gpu_table "NOT GPU numbers.*\\| \\(i\\) one repetition against the raster limit, 96x96 \\| spt Exact LR 1 [0-9.]+ ms.*\\| \\(ii\\) error against time, 32x32, against vtk-resample \\|.*\\| \\(iii\\) progressive spt to vtk-pt's error, 32x32 \\|.*\\| \\(iv\\) cost exponent, 32x32, spt \\| cells 12936 / 103488, .*wall time")
+spt_add_cli_test(BenchGpu.SoftwareQuick
+  COMMAND "${CMAKE_COMMAND}" -E env --unset=DISPLAY ${_bench_gpu_quick}
+          "SPT_BENCH_GPU_OUT=${_work}/bench-gpu-osmesa" "${_bench_gpu}" --no-build
+  OUTPUT "SPT_RENDER_WINDOW=osmesa.*${_bench_gpu_table}")
+set(_bench_gpu_tests Tools.BenchGpu.SoftwareQuick)
+if (SPT_XVFB_RUN)
+  spt_add_cli_test(BenchGpu.SoftwareQuickGLX
+    COMMAND "${SPT_XVFB_RUN}" -a -s "-screen 0 1280x1024x24"
+            "${CMAKE_COMMAND}" -E env ${_bench_gpu_quick}
+            "SPT_BENCH_GPU_OUT=${_work}/bench-gpu-glx" "${_bench_gpu}" --no-build
+    OUTPUT "SPT_RENDER_WINDOW=glx.*${_bench_gpu_table}")
+  list(APPEND _bench_gpu_tests Tools.BenchGpu.SoftwareQuickGLX)
+endif ()
+# Both write the reference cache in build/spt-bench-cache.
+set_tests_properties(${_bench_gpu_tests} PROPERTIES RESOURCE_LOCK spt-bench-cache)

@@ -5,7 +5,8 @@
 //   LR = 4, 8, ..., MAX_LR (progressive refinement gives the nested snapshots);
 // - the estimator is the mapper's default unless "estimator NAME" names one
 //   (vtkStochasticTetrahedraMapper::GetEstimatorName);
-// - the fitted log-log slope of RMSE over LR must lie in [-0.6, -0.4] for
+// - the fitted log-log slope over LR of the noise (sqrt(MSE(A - B) / 2) of
+//   two runs A, B with independent seeds, at each LR) must lie in [-0.6, -0.4] for
 //   independent numbers (plain, coverage). Stratified numbers (stratified,
 //   stratified-coverage) remove the variance of each cell's own existence
 //   test, which then falls like 1/LR^2, and leave the part from the cells'
@@ -42,6 +43,7 @@
 #include "vtkStochasticTetrahedraMapper.h"
 #include "vtkVolume.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -49,20 +51,37 @@
 
 namespace
 {
-/// Least-squares slope of log RMSE over log LR.
-double FitSlope(const std::vector<int>& counts, const std::vector<spt::ImageError>& errors)
+/// Least-squares slope of log y over log LR.
+double FitSlope(const std::vector<int>& counts, const std::vector<double>& values)
 {
   const double n = double(counts.size());
   double sx = 0, sy = 0, sxx = 0, sxy = 0;
   for (std::size_t i = 0; i < counts.size(); ++i)
   {
-    const double x = std::log(double(counts[i])), y = std::log(errors[i].ColorRMSE(true));
+    const double x = std::log(double(counts[i])), y = std::log(values[i]);
     sx += x;
     sy += y;
     sxx += x * x;
     sxy += x * y;
   }
   return (n * sxy - sx * sy) / (n * sxx - sx * sx);
+}
+
+/// The noise (RMS over R, G, B) of one run from two: sqrt(MSE(A - B) / 2) over the mask.
+double PairNoise(const std::vector<float>& a, const std::vector<float>& b,
+  const std::vector<unsigned char>& mask)
+{
+  double sum = 0.0, count = 0.0;
+  for (std::size_t p = 0; p < mask.size(); ++p)
+  {
+    for (int c = 0; mask[p] && c < 3; ++c)
+    {
+      const double d = a[4 * p + c] - b[4 * p + c];
+      sum += d * d;
+      count += 1.0;
+    }
+  }
+  return std::sqrt(0.5 * sum / std::max(count, 1.0));
 }
 
 }
@@ -181,31 +200,40 @@ int TestStochasticConvergence(int argc, char* argv[])
   }
   std::vector<int> counts;
   std::vector<spt::ImageError> errors;
+  std::vector<double> noises;
   for (int target = 4; target <= maximum; target *= 2)
   {
-    if (!a.Render(target))
+    if (!a.Render(target) || !b.Render(target))
     {
       return EXIT_FAILURE;
     }
     counts.push_back(target);
     errors.push_back(spt::CompareImages(a.Image.data(), exact, pixels, mask));
-    std::printf("LR=%4d RMSE=%.6f\n", target, errors.back().ColorRMSE(true));
+    noises.push_back(PairNoise(a.Image, b.Image, mask));
+    std::printf("LR=%4d RMSE=%.6f noise=%.6f\n", target, errors.back().ColorRMSE(true),
+      noises.back());
   }
-  const double slope = FitSlope(counts, errors);
+  // The slope is the noise's, from the two independent runs at each LR: what
+  // 1/sqrt(LR) (or faster, stratified) describes. The RMSE also holds the
+  // bias, which the floor below bounds; where an estimator's noise comes down
+  // to a bias of a few 1e-4 (exact coverage on notch_stress: 0.0011 in blue,
+  // as plain's), the RMSE's slope flattens for that reason alone.
+  const double slope = FitSlope(counts, noises);
+  std::vector<double> rmse;
+  for (const spt::ImageError& error : errors)
+  {
+    rmse.push_back(error.ColorRMSE(true));
+  }
   const double steepest = stratified ? -1.1 : -0.6;
-  std::printf(
-    "slope of log RMSE over log LR: %.3f (accepted: %.1f .. -0.4)\n", slope, steepest);
+  std::printf("slope of log noise over log LR: %.3f (accepted: %.1f .. -0.4); of log RMSE: %.3f\n",
+    slope, steepest, FitSlope(counts, rmse));
   // Written so that NaN fails (a NaN pixel makes every error NaN).
   if (!(slope >= steepest && slope <= -0.4))
   {
-    std::cerr << "ERROR: RMSE does not fall as the estimator's numbers say it must\n";
+    std::cerr << "ERROR: the noise does not fall as the estimator's numbers say it must\n";
     ++failures;
   }
 
-  if (!b.Render(maximum))
-  {
-    return EXIT_FAILURE;
-  }
   const spt::test::BiasEstimate bias =
     spt::test::EstimateBias(a.Image, b.Image, exact, mask);
   const char* channels = "RGB";

@@ -174,6 +174,7 @@
           <PropertyGroup label="Stochastic Tetrahedra">
             <Property name="RepetitionCount" />
             <Property name="DepthMode" />
+            <Property name="Estimator" />
             <Property name="Seed" />
             <Property name="ProgressiveRefinement" />
             <Property name="MaximumRepetitionCount" panel_visibility="advanced" />

@@ -103,11 +103,11 @@ endfunction ()
 # Convergence to the exact reference: slope and bias floor (statistical, fixed
 # seed; see the test's header). Scene, image size, largest LR. Every scene
 # runs with each estimator the mapper offers (test name suffix: none for the
-# default, "-plain", ...), so each one is checked for consistency on each:
-# the default and the paper's plain at the size and LR given, the two
-# halves of the default (stratified alone, coverage alone) at 48 pixels and
-# a largest LR of 64 (a fifth of the cost; the bias floor's tolerance is the
-# same, resolved less finely), so that the suite stays short.
+# default, "-plain", ...), so each one is checked for consistency on each,
+# at the same size and LR. (A cheaper 48 x 48, LR 64 run of the two halves of
+# the default was tried: its bias floor estimate resolves only about 0.007 on
+# the bright scenes, and one pair of seeds put stratified's on bluntfin-inside
+# at 0.0075 while eight seeds put it at 0 +- 0.003.)
 set(_scenes "${CMAKE_SOURCE_DIR}/Examples/Scenes")
 set(spt_estimators "stratified-coverage" plain stratified coverage)
 foreach (case IN ITEMS
@@ -131,17 +131,11 @@ foreach (case IN ITEMS
   list(SUBLIST parts 4 -1 modes) # extra arguments, if any
   foreach (estimator IN LISTS spt_estimators)
     set(suffix "-${estimator}")
-    set(estimator_size ${size})
-    set(estimator_repetitions ${repetitions})
     if (estimator STREQUAL "stratified-coverage")
       set(suffix "") # the default
-    elseif (NOT estimator STREQUAL "plain")
-      set(estimator_size 48)
-      set(estimator_repetitions 64)
     endif ()
     spt_add_driver_test("Convergence-${name}${suffix}" TestStochasticConvergence
-      "${_scenes}/${scene}" ${estimator_size} ${estimator_repetitions} ${modes}
-      estimator ${estimator})
+      "${_scenes}/${scene}" ${size} ${repetitions} ${modes} estimator ${estimator})
   endforeach ()
 endforeach ()
 

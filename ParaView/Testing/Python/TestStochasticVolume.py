@@ -31,10 +31,12 @@ def options(parser):
                              "another seed gives 0.0000 on bluntfin, twice the extinction 0.01")
 
 
-def baseline_check(args, png, name, noise, expect_match=True):
+def baseline_check(args, png, name, noise, expect_match=True, baseline_noise=None):
     """png against the baseline name: ParaView's (VTK's) regression comparison,
     and the statistical check of sptpvtest.agreement with noise, two images of
-    this run with other seeds. expect_match=False: both must fail."""
+    this run with other seeds, and baseline_noise, two images of the baseline's
+    estimator (default: noise, when png was made the baseline's way).
+    expect_match=False: both must fail."""
     baseline = os.path.join(args.baseline_dir, name)
     error = t.image_error(png, baseline) if os.path.isfile(baseline) else float("inf")
     print("      %s: vtkImageDifference error %.4f (threshold %.4f)" % (name, error, args.threshold))
@@ -45,7 +47,7 @@ def baseline_check(args, png, name, noise, expect_match=True):
         compared = False
         print("      " + str(e).strip())
     agrees = os.path.isfile(baseline) and t.agreement(
-        t.read_png(png), t.read_png(baseline), noise, label="vs " + name)
+        t.read_png(png), t.read_png(baseline), noise, baseline_noise, label="vs " + name)
     if expect_match:
         t.check(compared and agrees, "%s matches %s (test image in %s)"
                 % (os.path.basename(png), name, args.output_dir))
@@ -93,22 +95,41 @@ def main():
     t.check(covered > 0.15 and image.max() > 0.5,
             "the volume is visible: %.0f%% of the pixels, brightest %.2f" % (100 * covered, image.max()))
 
-    # Another seed: other noise. (These two images are also the serial
-    # reference of TestStochasticParallel.py.)
+    # Another seed: other noise. (These two images, of the default estimator,
+    # are also the serial reference of TestStochasticParallel.py.)
     display.Seed = 2
     other = t.screenshot(view, out("bluntfin-seed2.png"))
     noise = (image, t.read_png(other))
     rmse = ((noise[1] - noise[0]) ** 2).mean(axis=(0, 1)) ** 0.5
     t.check(rmse.max() > 0.0, "seed 2 gives other noise (RMSE vs seed 1 per channel: %s)"
             % " / ".join("%.4f" % n for n in rmse))
+
+    # The baseline was rendered with the paper's plain estimator (before the
+    # estimators existed): plain's images must match it, and the default's
+    # must agree with it within both estimators' noise.
+    display.Estimator = "Plain"
+    plain_pngs = []
+    for seed, name in ((1, "bluntfin-plain.png"), (2, "bluntfin-plain-seed2.png")):
+        display.Seed = seed
+        plain_pngs.append(t.screenshot(view, out(name)))
+    plain_noise = tuple(t.read_png(png) for png in plain_pngs)
+    display.Estimator = "Stratified Coverage"
+    default_rmse = ((noise[1] - noise[0]) ** 2).mean() ** 0.5
+    plain_rmse = ((plain_noise[1] - plain_noise[0]) ** 2).mean() ** 0.5
+    print("      noise RMSE between seeds: default %.4f, plain %.4f" % (default_rmse, plain_rmse))
+    t.check(default_rmse < 0.5 * plain_rmse,
+            "the default estimator's noise is below half of plain's at the same LR")
+    for png in plain_pngs:
+        baseline_check(args, png, "StochasticVolumeBluntfin.png", plain_noise)
     for png in (first, other):
-        baseline_check(args, png, "StochasticVolumeBluntfin.png", noise)
+        baseline_check(args, png, "StochasticVolumeBluntfin.png", noise, baseline_noise=plain_noise)
 
     # Negative control: twice the extinction must not match the baseline.
     display.Seed = 1
     display.ScalarOpacityUnitDistance = volume["unit_distance"] / 2
     denser = t.screenshot(view, out("bluntfin-denser.png"))
-    baseline_check(args, denser, "StochasticVolumeBluntfin.png", noise, expect_match=False)
+    baseline_check(args, denser, "StochasticVolumeBluntfin.png", noise, expect_match=False,
+                   baseline_noise=plain_noise)
     display.ScalarOpacityUnitDistance = volume["unit_distance"]
 
     # A fixed seed repeats the image exactly (checked at 2 repetitions, to be quick).
@@ -140,6 +161,7 @@ def main():
     # Two volumes as two blocks: merged into one grid, one shared stochastic buffer.
     blocks = t.two_volumes(reader)
     both = t.show_stochastic(blocks, view, volume, reps, seed=1)
+    both.Estimator = "Plain"  # the estimator its baseline was rendered with
     t.place_camera(view, scene["camera"])
     two = t.screenshot(view, out("two-blocks.png"))
     both.UpdatePropertyInformation()

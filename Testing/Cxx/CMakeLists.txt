@@ -40,7 +40,8 @@ set(spt_api_tests
 vtk_add_test_cxx(sptRenderingCxxTests spt_tests ${spt_image_tests} ${spt_api_tests})
 # Registered by hand below, but compiled into the same driver.
 list(APPEND spt_tests TestOffscreenBackendsAgree.cxx TestStochasticConvergence.cxx
-  TestStochasticOverlap.cxx TestStochasticStability.cxx TestStochasticExtremes.cxx)
+  TestStochasticOverlap.cxx TestStochasticStability.cxx TestStochasticExtremes.cxx
+  TestStochasticSameImages.cxx)
 list(REMOVE_DUPLICATES spt_tests)
 vtk_test_cxx_executable(sptRenderingCxxTests spt_tests RENDERING_FACTORY)
 
@@ -164,6 +165,12 @@ foreach (case IN ITEMS
   spt_add_driver_test("Overlap-${name}" TestStochasticOverlap
     "${_scenes}/${scene}" ${size} ${repetitions} ${modes} ${extra})
 endforeach ()
+
+# Fixed-seed ensembles against the float images of the shader before its
+# optimization (issue 14): what is computed must not change (tolerance in
+# the test's header). "TestStochasticSameImages write DIR SCENES" rewrites them.
+spt_add_driver_test("TestStochasticSameImages" TestStochasticSameImages
+  "${CMAKE_CURRENT_SOURCE_DIR}/../Data/SameImages" "${_scenes}")
 
 # Numerical stability on stiff and extreme cases, against the reference or a
 # closed form (see each test's header for what its cases assert).

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace spt
 {
@@ -53,7 +54,72 @@ TransferFunctionTable BuildTransferFunctionTable(
   {
     table.Extinction[4 * i] = std::max(table.Extinction[4 * i], table.Extinction[4 * (i - 1)]);
   }
+  BuildInverseGuide(table);
   return table;
+}
+
+//------------------------------------------------------------------------------
+int TableGuideCell(const TransferFunctionTable& table, float target)
+{
+  // In float, as the shader: the guide below is built for exactly this.
+  const float cell = std::floor(target * table.GuideScale);
+  return static_cast<int>(std::min(std::max(cell, 0.0f), static_cast<float>(table.Size - 1)));
+}
+
+//------------------------------------------------------------------------------
+void BuildInverseGuide(TransferFunctionTable& table)
+{
+  // Per cell j, every float target T whose computed cell is j lies in
+  // [lowest(j), highest(j)], the smallest and largest such floats (the
+  // computed cell is monotone in T). The search for T ends at the first
+  // entry with S >= T (upwards) or S > T (downwards), both monotone in T,
+  // so it ends in [first S >= lowest(j), first S > highest(j)]: the guide's
+  // range, exact whatever float rounds (no margin needed).
+  const int size = table.Size;
+  std::vector<float> cumulative(size);
+  for (int i = 0; i < size; ++i)
+  {
+    cumulative[i] = table.Extinction[4 * i];
+  }
+  const double top = cumulative[size - 1];
+  const float scale = static_cast<float>(size / top);
+  table.GuideScale = top > 0.0 && std::isfinite(scale) ? scale : 0.0f;
+  table.Guide.assign(2 * size, 0.0f);
+  // lowest[j]: the smallest float target whose cell is >= j (j >= 1).
+  std::vector<float> lowest(size + 1, std::numeric_limits<float>::infinity());
+  if (table.GuideScale > 0.0f)
+  {
+    for (int j = 1; j < size; ++j)
+    {
+      float t = static_cast<float>(j / double(table.GuideScale));
+      while (TableGuideCell(table, t) >= j)
+      {
+        t = std::nextafter(t, -std::numeric_limits<float>::infinity());
+      }
+      while (TableGuideCell(table, t) < j)
+      {
+        t = std::nextafter(t, std::numeric_limits<float>::infinity());
+      }
+      lowest[j] = t;
+    }
+  }
+  for (int j = 0; j < size; ++j)
+  {
+    // Cell 0 holds every target below lowest[1], the last every one above.
+    const int first = j == 0
+      ? 0
+      : static_cast<int>(std::lower_bound(cumulative.begin(), cumulative.end(), lowest[j]) -
+          cumulative.begin());
+    int last = size; // past every entry: "none"
+    if (j + 1 < size && table.GuideScale > 0.0f)
+    {
+      const float highest = std::nextafter(lowest[j + 1], -std::numeric_limits<float>::infinity());
+      last = static_cast<int>(
+        std::upper_bound(cumulative.begin(), cumulative.end(), highest) - cumulative.begin());
+    }
+    table.Guide[2 * j] = static_cast<float>(first);
+    table.Guide[2 * j + 1] = static_cast<float>(last);
+  }
 }
 }
 
@@ -162,6 +228,42 @@ double TableInverseCumulative(const TransferFunctionTable& table, double target,
 }
 
 //------------------------------------------------------------------------------
+double TableGuidedInverseCumulative(
+  const TransferFunctionTable& table, float target, bool increasing)
+{
+  const int last = table.Size - 1;
+  const int cell = TableGuideCell(table, target);
+  int low = static_cast<int>(table.Guide[2 * cell]);
+  int high = static_cast<int>(table.Guide[2 * cell + 1]);
+  // The first entry in [low, high] (high: none) with S >= target upwards, S > target downwards.
+  while (low < high)
+  {
+    const int middle = (low + high) / 2;
+    const float entry = table.Extinction[4 * middle];
+    if (increasing ? entry >= target : entry > target)
+    {
+      high = middle;
+    }
+    else
+    {
+      low = middle + 1;
+    }
+  }
+  // TableInverseCumulative's entry: the smallest with S >= target (the last
+  // if none) upwards; the largest with S <= target (the first if none)
+  // downwards, then the interval [first, first + 1] to interpolate in.
+  const int first = increasing ? std::min(low, last) - 1 : std::max(low - 1, 0);
+  if (increasing ? first < 0 : first == last)
+  {
+    return increasing ? table.ScalarMin : table.ScalarMax;
+  }
+  const double s0 = Entry(table, first, 0), s1 = Entry(table, first + 1, 0);
+  const double f = s1 > s0 ? (target - s0) / (s1 - s0) : (increasing ? 1.0 : 0.0);
+  const double entryScalar = first + std::min(std::max(f, 0.0), 1.0);
+  return table.ScalarMin + (table.ScalarMax - table.ScalarMin) * entryScalar / last;
+}
+
+//------------------------------------------------------------------------------
 double LimitSwitchWidth(const TransferFunctionTable& table)
 {
   // One entry. The shader forms S(s_b) - S(s_f) in float: its rounding is
@@ -212,7 +314,7 @@ bool SampleParticleFraction(const TransferFunctionTable& table, double length, d
   else
   {
     const double target = cumulativeFront + tauStar * ds / length;
-    const double sStar = TableInverseCumulative(table, target, ds > 0.0);
+    const double sStar = TableGuidedInverseCumulative(table, static_cast<float>(target), ds > 0.0);
     w = (sStar - sFront) / ds;
   }
   w = std::min(std::max(w, 0.0), 1.0);

@@ -28,6 +28,15 @@ struct TransferFunctionTable
   /// below that float, and S(s_{i+1}) - S(s_i).
   std::vector<float> Extinction;
   std::vector<float> Color;      ///< Size x 4: r, g, b, 1
+  /**
+   * A guide to the inverse of S (TableGuidedInverseCumulative): Size cells
+   * of equal width in S (cell = floor(target * GuideScale) in float, clamped);
+   * per cell, the range [first, last] of entries (as floats) in which the
+   * binary search of any float target of that cell ends, in either direction.
+   * It narrows the search from all entries to a few, with the same result.
+   */
+  std::vector<float> Guide;
+  float GuideScale = 0.0f;
 
   /// Scalar of entry i.
   double ScalarAt(int i) const
@@ -61,6 +70,22 @@ SPTSTOCHASTICMODEL_EXPORT double TableCumulativeDifference(
  */
 SPTSTOCHASTICMODEL_EXPORT double TableInverseCumulative(
   const TransferFunctionTable& table, double target, bool increasing);
+
+/**
+ * TableInverseCumulative as the shader computes it, for a float target: the
+ * binary search starts from the guide's range for the target's cell instead
+ * of from every entry, and both directions share one search (the first
+ * entry with S >= target upwards, with S > target downwards). The same entry,
+ * hence the same result, as TableInverseCumulative (unit-tested).
+ */
+SPTSTOCHASTICMODEL_EXPORT double TableGuidedInverseCumulative(
+  const TransferFunctionTable& table, float target, bool increasing);
+
+/// Fills table.Guide and GuideScale from table.Extinction's S (BuildTransferFunctionTable calls it).
+SPTSTOCHASTICMODEL_EXPORT void BuildInverseGuide(TransferFunctionTable& table);
+
+/// The guide cell of a float target, as the shader computes it (float arithmetic).
+SPTSTOCHASTICMODEL_EXPORT int TableGuideCell(const TransferFunctionTable& table, float target);
 
 /// Scalar width below which a segment uses the small-ds limit (SPT-MODEL section 5):
 /// one table entry, where float differences of S still keep their digits.

@@ -12,6 +12,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
+#include <cstdio>
+#include <limits>
 #include <cmath>
 #include <random>
 #include <vector>
@@ -290,5 +293,78 @@ TEST(TransferFunctionTable, FaintRangeAfterAnOpaqueOneKeepsItsOpticalDepth)
       EXPECT_NEAR(difference / exact, 1.0, 1e-4) << "s = " << s << ", " << entries << " entries";
     }
     EXPECT_NEAR(spt::TableLimitExtinction(table, s) / tf.Extinction(s), 1.0, 1e-4) << "s = " << s;
+  }
+}
+
+TEST(TransferFunctionTable, GuidedInverseIsTheBinarySearchsResult)
+{
+  // The shader inverts S through a guide table (a few entries searched, not
+  // all 4096); for every float target it must end on the same entry as the
+  // full binary search, hence give the same scalar to the bit: at every
+  // entry's S and its float neighbours, at the guide's cell boundaries, in
+  // zero-opacity plateaus (S flat: the near end in both directions), below
+  // 0 and above the table's end, and at random.
+  struct Case
+  {
+    std::vector<std::array<double, 2>> Opacity;
+    double Unit;
+  };
+  const std::vector<Case> cases = {
+    { { { 0.0, 0.0 }, { 1.0, 0.8 } }, 0.13 },                                     // a ramp (spx's)
+    { { { 0.0, 0.7 }, { 0.3, 0.7 }, { 0.3, 0.0 }, { 0.6, 0.0 }, { 0.6, 0.9 }, { 1.0, 0.2 } },
+      0.3 },                                                                       // a gap, steps
+    { { { 0.0, 0.0 }, { 0.9, 0.0 }, { 0.95, 1.0 }, { 1.0, 0.0 } }, 1e-6 },       // stiff, mostly empty
+    { { { 0.0, 1.0 }, { 0.1, 1.0 }, { 0.1001, 1e-3 }, { 1.0, 1e-3 } }, 1.0 },    // faint after opaque
+    { { { 0.0, 0.0 }, { 1.0, 0.0 } }, 1.0 },                                     // all transparent
+  };
+  std::mt19937 random(14);
+  for (std::size_t c = 0; c < cases.size(); ++c)
+  {
+    spt::TransferFunction tf;
+    std::string error;
+    ASSERT_TRUE(tf.Build(cases[c].Opacity, { { 0.0, 1.0, 1.0, 1.0 } }, cases[c].Unit, true, error))
+      << error;
+    const spt::TransferFunctionTable table = spt::BuildTransferFunctionTable(tf, 0.0, 1.0, 4096);
+    ASSERT_EQ(table.Guide.size(), 2u * table.Size);
+    std::vector<float> targets = { 0.0f, -1.0f, -1e-30f, 1e30f,
+      std::numeric_limits<float>::infinity() };
+    const float top = table.Extinction[4 * (table.Size - 1)];
+    for (int i = 0; i < table.Size; ++i)
+    {
+      const float s = table.Extinction[4 * i];
+      targets.push_back(s);
+      targets.push_back(std::nextafter(s, -1e30f));
+      targets.push_back(std::nextafter(s, 1e30f));
+    }
+    if (table.GuideScale > 0.0f)
+    {
+      for (int j = 0; j <= table.Size; ++j)
+      {
+        const float b = static_cast<float>(j / double(table.GuideScale));
+        targets.push_back(b);
+        targets.push_back(std::nextafter(b, -1e30f));
+        targets.push_back(std::nextafter(b, 1e30f));
+      }
+    }
+    std::uniform_real_distribution<float> uniform(-0.01f * top, 1.01f * top);
+    for (int k = 0; k < 20000; ++k)
+    {
+      targets.push_back(uniform(random));
+    }
+    int longest = 0;
+    for (float target : targets)
+    {
+      for (bool increasing : { true, false })
+      {
+        const double full = spt::TableInverseCumulative(table, target, increasing);
+        const double guided = spt::TableGuidedInverseCumulative(table, target, increasing);
+        ASSERT_EQ(full, guided) << "case " << c << ", target " << target
+                                << (increasing ? " upwards" : " downwards");
+      }
+      const int cell = spt::TableGuideCell(table, target);
+      longest = std::max(longest,
+        static_cast<int>(table.Guide[2 * cell + 1] - table.Guide[2 * cell]));
+    }
+    std::printf("case %zu: longest guide range %d entries\n", c, longest);
   }
 }

@@ -224,6 +224,12 @@ bool GPUVolume::PrepareTables(vtkVolumeProperty* property, vtkOpenGLRenderWindow
   }
   this->ExtinctionTexture->Create1DFromRaw(TableSize, 4, VTK_FLOAT, this->Table.Extinction.data());
   this->ColorTexture->Create1DFromRaw(TableSize, 4, VTK_FLOAT, this->Table.Color.data());
+  this->GuideTexture->SetContext(window);
+  this->GuideTexture->ReleaseGraphicsResources(window);
+  this->GuideTexture->SetInternalFormat(GL_RG32F);
+  this->GuideTexture->SetFormat(GL_RG);
+  this->GuideTexture->SetDataType(GL_FLOAT);
+  this->GuideTexture->Create1DFromRaw(TableSize, 2, VTK_FLOAT, this->Table.Guide.data());
   this->TexturesUploaded = true;
   ++this->TableUploads;
   this->Changed = this->Changed || !this->Reuploading;
@@ -297,6 +303,7 @@ void GPUVolume::Draw(vtkOpenGLState* state, vtkShaderProgram* program,
   if (!variant.CellScalars)
   {
     program->SetUniformf("switchWidth", static_cast<float>(LimitSwitchWidth(this->Table)));
+    program->SetUniformf("guideScale", this->Table.GuideScale);
   }
   // cellOffset (SPT_MULTI_VOLUME) is set per batch by Draw.
   this->Cells.Bind(program);
@@ -304,6 +311,11 @@ void GPUVolume::Draw(vtkOpenGLState* state, vtkShaderProgram* program,
   program->SetUniformi("extinctionTable", this->ExtinctionTexture->GetTextureUnit());
   this->ColorTexture->Activate();
   program->SetUniformi("colorTable", this->ColorTexture->GetTextureUnit());
+  if (!variant.CellScalars)
+  {
+    this->GuideTexture->Activate();
+    program->SetUniformi("guideTable", this->GuideTexture->GetTextureUnit());
+  }
   // Exit faces only: faces are wound outward (CellBuffers), so the exit faces
   // are the back faces; a mirroring matrix turns that over. The shader checks
   // the exit face anyway (one fragment per cell).
@@ -311,6 +323,10 @@ void GPUVolume::Draw(vtkOpenGLState* state, vtkShaderProgram* program,
   state->vtkglCullFace(modelToWorld->Determinant() < 0.0 ? GL_BACK : GL_FRONT);
   this->Cells.Draw(program, cellOffset);
   state->vtkglDisable(GL_CULL_FACE);
+  if (!variant.CellScalars)
+  {
+    this->GuideTexture->Deactivate();
+  }
   this->ColorTexture->Deactivate();
   this->ExtinctionTexture->Deactivate();
   this->Cells.Release();
@@ -319,9 +335,9 @@ void GPUVolume::Draw(vtkOpenGLState* state, vtkShaderProgram* program,
 //------------------------------------------------------------------------------
 std::size_t GPUVolume::GetGPUBytes() const
 {
-  // Two RGBA32F 1-D tables while they are on the GPU.
+  // Two RGBA32F 1-D tables and the RG32F guide while they are on the GPU.
   const std::size_t tables =
-    this->TexturesUploaded ? 2 * std::size_t(this->Table.Size) * 4 * sizeof(float) : 0;
+    this->TexturesUploaded ? std::size_t(this->Table.Size) * 10 * sizeof(float) : 0;
   return this->Cells.GetGPUBytes() + tables;
 }
 
@@ -332,7 +348,9 @@ std::size_t GPUVolume::GetHostBytes() const
   const TetrahedralMesh& mesh = this->Mesh;
   return sizeof(double) * (mesh.Points.capacity() + mesh.Scalars.capacity()) +
     sizeof(vtkIdType) * mesh.Tetrahedra.capacity() +
-    sizeof(float) * (this->Table.Extinction.capacity() + this->Table.Color.capacity()) +
+    sizeof(float) *
+      (this->Table.Extinction.capacity() + this->Table.Color.capacity() +
+        this->Table.Guide.capacity()) +
     this->Visible.capacity();
 }
 
@@ -342,6 +360,7 @@ void GPUVolume::ReleaseGraphicsResources(vtkWindow* window)
   this->Cells.ReleaseGraphicsResources(window);
   this->ExtinctionTexture->ReleaseGraphicsResources(window);
   this->ColorTexture->ReleaseGraphicsResources(window);
+  this->GuideTexture->ReleaseGraphicsResources(window);
   this->CellsUploaded = false;
   this->TablesValid = false;
   this->TexturesUploaded = false;

@@ -129,6 +129,7 @@ private:
   long long CellUploads = 0;
   vtkNew<vtkTextureObject> ExtinctionTexture;
   vtkNew<vtkTextureObject> ColorTexture;
+  vtkNew<vtkTextureObject> GuideTexture; // the inverse's guide (TransferFunctionTable::Guide)
 
   CellBuffers Cells;
   vtkIdType CellsPerBatch = 0;

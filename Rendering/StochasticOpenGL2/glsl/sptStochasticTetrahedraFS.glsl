@@ -31,6 +31,10 @@ uniform vec2 viewportSize;
 #endif
 uniform sampler1D extinctionTable;  // per entry: S(s) - S(min) high float, sigma(s), rest of S, step of S
 uniform sampler1D colorTable;       // per entry: r, g, b
+#ifndef SPT_CELL_SCALARS
+uniform sampler1D guideTable;       // per S cell: the entries the inverse's search spans
+uniform float guideScale;           // S cells per unit of S
+#endif
 uniform mat4 modelToEye;
 uniform mat4 eyeToClip;
 uniform float nearDistance;
@@ -169,62 +173,44 @@ float tableExtinction(float s)
   return mix(texelFetch(extinctionTable, i, 0).g, texelFetch(extinctionTable, i + 1, 0).g, f);
 }
 
+#ifndef SPT_CELL_SCALARS
+// TableGuidedInverseCumulative: the binary search over the few entries the
+// guide gives for the target's cell (not over all of them), one search for
+// both directions: the same entry as the full search, so the same result.
+// (Both branches of an if, and a loop to its longest lane, cost every
+// fragment on a SIMD CPU: hence one search, and a short one.)
 float tableInverseCumulative(float target, bool increasing)
 {
   int last = tableSize - 1;
-  float entryScalar;
-  if (increasing)
+  int cell = int(clamp(floor(target * guideScale), 0.0, float(last)));
+  vec2 range = texelFetch(guideTable, cell, 0).rg;
+  int low = int(range.x);
+  int high = int(range.y);
+  while (low < high)
   {
-    int low = 0;
-    int high = last;
-    while (low < high)
+    int middle = (low + high) / 2;
+    float entry = entryCumulative(middle);
+    if (increasing ? entry >= target : entry > target)
     {
-      int middle = (low + high) / 2;
-      if (entryCumulative(middle) >= target)
-      {
-        high = middle;
-      }
-      else
-      {
-        low = middle + 1;
-      }
+      high = middle;
     }
-    if (low == 0)
+    else
     {
-      return tableMin;
+      low = middle + 1;
     }
-    float s0 = entryCumulative(low - 1);
-    float s1 = entryCumulative(low);
-    float f = s1 > s0 ? (target - s0) / (s1 - s0) : 1.0;
-    entryScalar = float(low - 1) + clamp(f, 0.0, 1.0);
   }
-  else
+  int first = increasing ? min(low, last) - 1 : max(low - 1, 0);
+  if (increasing ? first < 0 : first == last)
   {
-    int low = 0;
-    int high = last;
-    while (low < high)
-    {
-      int middle = (low + high + 1) / 2;
-      if (entryCumulative(middle) <= target)
-      {
-        low = middle;
-      }
-      else
-      {
-        high = middle - 1;
-      }
-    }
-    if (low == last)
-    {
-      return tableMin + tableSpan;
-    }
-    float s0 = entryCumulative(low);
-    float s1 = entryCumulative(low + 1);
-    float f = s1 > s0 ? (target - s0) / (s1 - s0) : 0.0;
-    entryScalar = float(low) + clamp(f, 0.0, 1.0);
+    return increasing ? tableMin : tableMin + tableSpan;
   }
+  float s0 = entryCumulative(first);
+  float s1 = entryCumulative(first + 1);
+  float f = s1 > s0 ? (target - s0) / (s1 - s0) : (increasing ? 1.0 : 0.0);
+  float entryScalar = float(first) + clamp(f, 0.0, 1.0);
   return tableMin + tableSpan * entryScalar / float(last);
 }
+#endif
 
 #ifndef SPT_CELL_SCALARS
 float tableLimitExtinction(float s)

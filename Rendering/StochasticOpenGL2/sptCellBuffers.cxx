@@ -1,6 +1,7 @@
 #include "sptCellBuffers.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "sptTetrahedralMesh.h"
 
@@ -70,7 +71,7 @@ bool CellBuffers::Upload(vtkOpenGLRenderWindow* window, const TetrahedralMesh& m
   // inverted), so that culling front faces leaves one fragment per cell and
   // pixel: on its exit face.
   std::vector<unsigned int> indices(12 * cells);
-  std::vector<float> cellData(16 * cells);
+  std::vector<float> cellData(CellBuffers::FloatsPerCell * cells);
   static const int faces[4][3] = { { 1, 2, 3 }, { 0, 3, 2 }, { 0, 1, 3 }, { 0, 2, 1 } };
   for (vtkIdType c = 0; c < cells; ++c)
   {
@@ -98,22 +99,47 @@ bool CellBuffers::Upload(vtkOpenGLRenderWindow* window, const TetrahedralMesh& m
         indices[12 * c + 3 * f + v] = renumbered[ids[corner]];
       }
     }
-    // Vertex 0 (shifted), then the three edges from it, taken in double: a
-    // cell far thinner than the mesh (1e-6 of it) keeps its shape, which
-    // float vertex positions at the mesh's scale would round away; the
-    // shader intersects the ray in this cell-local frame.
-    for (int v = 0; v < 4; ++v)
+    // What every fragment of the cell needs, once per cell and in double:
+    // vertex 0 (shifted) and the sum of the edge lengths (the scale of the
+    // parallel-face tolerance), then per vertex k the gradient of its
+    // barycentric coordinate, lambda_k(x) = g_k . (x - p0) + [k == 0], with
+    // its scalar. The gradients are the rows of the edge matrix's inverse
+    // (g_0 = -(g_1 + g_2 + g_3), summed in double): a cell far thinner than
+    // the mesh (1e-6 of it) keeps its planes, which float vertex positions
+    // at the mesh's scale would round away; the shader takes the ray into
+    // this cell-local frame instead of forming the planes per fragment.
+    float* texels = &cellData[CellBuffers::FloatsPerCell * c];
+    double g[4][3];
+    for (int r = 0; r < 3; ++r)
+    {
+      // Row r of E^-1 (E's columns are the edges): cross products over 6 V.
+      const double* a = e[(r + 1) % 3];
+      const double* b = e[(r + 2) % 3];
+      g[r + 1][0] = (a[1] * b[2] - a[2] * b[1]) / volume6;
+      g[r + 1][1] = (a[2] * b[0] - a[0] * b[2]) / volume6;
+      g[r + 1][2] = (a[0] * b[1] - a[1] * b[0]) / volume6;
+    }
+    double extent = 0.0;
+    for (int i = 0; i < 3; ++i)
+    {
+      g[0][i] = -(g[1][i] + g[2][i] + g[3][i]);
+      extent += std::sqrt(e[i][0] * e[i][0] + e[i][1] * e[i][1] + e[i][2] * e[i][2]);
+    }
+    for (int i = 0; i < 3; ++i)
+    {
+      texels[i] = vertices[3 * renumbered[ids[0]] + i];
+    }
+    texels[3] = static_cast<float>(extent);
+    for (int k = 0; k < 4; ++k)
     {
       for (int i = 0; i < 3; ++i)
       {
-        cellData[16 * c + 4 * v + i] = v == 0
-          ? vertices[3 * renumbered[ids[0]] + i]
-          : static_cast<float>(e[v - 1][i]);
+        texels[4 * (k + 1) + i] = static_cast<float>(g[k][i]);
       }
       // Relative to the range's low end, taken in double: a field like
       // 1e12 + [0, 10] (64-bit ids, absolute temperatures) keeps its digits.
-      cellData[16 * c + 4 * v + 3] = static_cast<float>(
-        (mesh.CellScalars ? mesh.Scalars[cell] : mesh.Scalars[ids[v]]) - mesh.ScalarRange[0]);
+      texels[4 * (k + 1) + 3] = static_cast<float>(
+        (mesh.CellScalars ? mesh.Scalars[cell] : mesh.Scalars[ids[k]]) - mesh.ScalarRange[0]);
     }
   }
   for (const auto& batch : this->Batches)
@@ -135,10 +161,11 @@ bool CellBuffers::Upload(vtkOpenGLRenderWindow* window, const TetrahedralMesh& m
   {
     return false;
   }
-  // One texture buffer holds at most GL_MAX_TEXTURE_BUFFER_SIZE texels, 4 per cell.
+  // One texture buffer holds at most GL_MAX_TEXTURE_BUFFER_SIZE texels.
   GLint texels = 0;
   glGetIntegerv(GL_MAX_TEXTURE_BUFFER_SIZE, &texels);
-  vtkIdType perBatch = std::max<vtkIdType>(1, static_cast<vtkIdType>(texels) / 4);
+  vtkIdType perBatch =
+    std::max<vtkIdType>(1, static_cast<vtkIdType>(texels) / CellBuffers::TexelsPerCell);
   if (cellsPerBatch > 0)
   {
     perBatch = std::min(perBatch, cellsPerBatch);
@@ -148,14 +175,15 @@ bool CellBuffers::Upload(vtkOpenGLRenderWindow* window, const TetrahedralMesh& m
     std::unique_ptr<Batch> batch(new Batch);
     batch->First = first;
     batch->Count = std::min(perBatch, cells - first);
-    if (!batch->Data->Upload(&cellData[16 * first], static_cast<std::size_t>(16 * batch->Count),
+    if (!batch->Data->Upload(&cellData[FloatsPerCell * first],
+          static_cast<std::size_t>(FloatsPerCell * batch->Count),
           vtkOpenGLBufferObject::TextureBuffer))
     {
       return false;
     }
     batch->Texture->SetContext(window);
     if (!batch->Texture->CreateTextureBuffer(
-          static_cast<unsigned int>(4 * batch->Count), 4, VTK_FLOAT, batch->Data))
+          static_cast<unsigned int>(TexelsPerCell * batch->Count), 4, VTK_FLOAT, batch->Data))
     {
       return false;
     }

@@ -1,8 +1,9 @@
 /**
  * @file sptCellBuffers.h
  * @brief The mesh on the GPU: each tetrahedron's four faces as triangles
- *        (vertex + index buffers) and its vertices and scalars as four texels
- *        of a buffer texture the fragment shader reads by gl_PrimitiveID / 4.
+ *        (vertex + index buffers), and as five texels of a buffer texture
+ *        the fragment shader reads by gl_PrimitiveID / 4: vertex 0 and the
+ *        cell's size, then its barycentric gradients and vertex scalars.
  *
  * Coordinates are uploaded relative to a shift (the data's centre), in float,
  * so that large offsets lose no precision; the mapper folds the shift into
@@ -32,6 +33,10 @@ struct TetrahedralMesh;
 class CellBuffers
 {
 public:
+  /// RGBA32F texels per cell in the texture buffer (80 bytes).
+  static constexpr int TexelsPerCell = 5;
+  static constexpr int FloatsPerCell = 4 * TexelsPerCell;
+
   CellBuffers();
   ~CellBuffers();
 
@@ -39,11 +44,12 @@ public:
    * Uploads the mesh's cells for which keep is nonzero (all when keep is
    * empty) and that have a volume (TetrahedronHasVolume); shift is
    * subtracted from every point first, and mesh.ScalarRange[0] from every
-   * scalar. Per cell, the texture buffer holds vertex 0 and the edges to
-   * vertices 1-3 (each computed in double), with each vertex's scalar.
+   * scalar. Per cell, the texture buffer holds vertex 0 with the sum of its
+   * three edges' lengths, then for each vertex k the gradient of its
+   * barycentric coordinate (model axes, computed in double) with its scalar.
    *
    * The cells go up in batches of at most cellsPerBatch (0: as many as one
-   * texture buffer holds, GL_MAX_TEXTURE_BUFFER_SIZE / 4), one texture
+   * texture buffer holds, GL_MAX_TEXTURE_BUFFER_SIZE / TexelsPerCell), one texture
    * buffer and one draw call each: a mesh larger than the context's texture
    * buffer limit still renders.
    */

@@ -294,6 +294,19 @@ void GPUVolume::Draw(vtkOpenGLState* state, vtkShaderProgram* program,
   vtkMatrix4x4::Multiply4x4(modelToWorld, shift, modelToEye);
   vtkMatrix4x4::Multiply4x4(worldToEye, modelToEye, modelToEye);
   UploadMatrix(program, "modelToEye", modelToEye);
+  // The ray goes into the cells' frame (model axes): the linear part's
+  // inverse, in double, column-major.
+  vtkNew<vtkMatrix4x4> eyeToModel;
+  vtkMatrix4x4::Invert(modelToEye, eyeToModel);
+  float linear[9];
+  for (int column = 0; column < 3; ++column)
+  {
+    for (int row = 0; row < 3; ++row)
+    {
+      linear[3 * column + row] = static_cast<float>(eyeToModel->GetElement(row, column));
+    }
+  }
+  program->SetUniformMatrix3x3("eyeToModel", linear);
   // The cells' scalars are uploaded relative to the mesh's lowest (CellBuffers).
   program->SetUniformf(
     "tableMin", static_cast<float>(this->Table.ScalarMin - this->Mesh.ScalarRange[0]));

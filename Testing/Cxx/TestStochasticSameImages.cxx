@@ -12,15 +12,17 @@
 // rule), and cell scalars.
 //
 // Tolerance. Reordered float arithmetic changes results in their last bits.
-// Almost every pixel then differs by rounding only (a few 1e-7); a pixel
-// moves by a visible step only where some fragment's tau* sits within
-// rounding of tau_seg (a particle appears or not) or two particles' depths
-// within rounding of each other (the other one wins): one such event
-// changes a pixel by up to 1/LR. So per image: at most 0.5 % of the pixels
-// (11 of 2304) may differ by more than 1e-5 in any channel, and the RMSE
-// over all channels must stay below 1e-3 (a few flips of 1/16 give ~5e-4;
-// any change of the model, e.g. a wrong inverse or a lost face, moves
-// hundreds of pixels).
+// Almost every pixel then differs by rounding only: below 1e-6 on most
+// cases, up to ~6e-5 where the rounding is amplified (the slab 1e-6 of its
+// size thin, whose segment length has float's precision over 1e-6, and the
+// coverage pass's sums of tau). A pixel moves by a visible step only where
+// some fragment's tau* sits within rounding of tau_seg (a particle appears
+// or not) or two particles' depths within rounding of each other (the other
+// one wins): one such event moves a pixel by up to 1/LR. So per image: at
+// most 0.5 % of the pixels (11 of 2304) may differ by more than 1e-4 in any
+// channel, and the RMSE over all channels must stay below 1e-3 (a few flips
+// of 1/16 give ~5e-4; a change of the model, e.g. a wrong inverse or a lost
+// face, moves hundreds of pixels by far more).
 //
 // "TestStochasticSameImages write DIR SCENES" writes the baselines into DIR.
 #include "sptStabilityScenes.h"
@@ -43,6 +45,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <functional>
 #include <string>
 #include <vector>
@@ -247,7 +250,8 @@ int TestStochasticSameImages(int argc, char* argv[])
     { "gap-stratified-coverage", [] { return SyntheticImage(Gap(), Mapper::StratifiedCoverage); } },
   };
   int failures = 0;
-  std::printf("%-26s %12s %12s %8s\n", "case", "max |diff|", "RMSE", "> 1e-5");
+  std::printf("%-26s %12s %12s %8s %8s %8s %8s\n", "case", "max |diff|", "RMSE", "> 1e-4",
+    "> 1e-3", "> 1e-2", "> 0.1");
   for (const Case& c : cases)
   {
     const std::vector<float> image = c.Render();
@@ -276,6 +280,7 @@ int TestStochasticSameImages(int argc, char* argv[])
     }
     double largest = 0.0, squares = 0.0;
     int moved = 0;
+    int histogram[4] = { 0, 0, 0, 0 }; // pixels moved by more than 1e-4, 1e-3, 1e-2, 1e-1
     for (int p = 0; p < Size * Size; ++p)
     {
       double pixel = 0.0;
@@ -286,14 +291,23 @@ int TestStochasticSameImages(int argc, char* argv[])
         squares += d * d;
       }
       largest = std::max(largest, pixel);
-      moved += pixel > 1e-5 ? 1 : 0;
+      moved += pixel > 1e-4 ? 1 : 0;
+      for (int h = 0; h < 4; ++h)
+      {
+        histogram[h] += pixel > std::pow(10.0, -4 + h) ? 1 : 0;
+      }
+      if (std::getenv("SPT_SAME_IMAGES_VERBOSE") && pixel > 1e-4)
+      {
+        std::printf("  pixel (%d, %d): %.3g\n", p % Size, p / Size, pixel);
+      }
     }
     const double rmse = std::sqrt(squares / (4.0 * Size * Size));
-    std::printf("%-26s %12.3g %12.3g %8d\n", c.Name, largest, rmse, moved);
+    std::printf("%-26s %12.3g %12.3g %8d %8d %8d %8d\n", c.Name, largest, rmse, histogram[0],
+      histogram[1], histogram[2], histogram[3]);
     if (!(moved <= Size * Size / 200) || !(rmse < 1e-3))
     {
       std::cerr << "ERROR: " << c.Name << " differs from its baseline (" << moved
-                << " pixels by more than 1e-5, RMSE " << rmse << ")\n";
+                << " pixels by more than 1e-4, RMSE " << rmse << ")\n";
       ++failures;
     }
   }

@@ -22,8 +22,9 @@
 // for every segment, with no random number and no particle (sptEstimator.h).
 //SPT::Defines
 
-uniform samplerBuffer cells;        // 4 texels per cell: vertex 0 xyz (model, shifted), then
-                                    // the edges to vertices 1-3; w: each vertex's scalar
+uniform samplerBuffer cells;        // 5 texels per cell: vertex 0 xyz (model, shifted) and the
+                                    // sum of its edges' lengths, then per vertex k the gradient
+                                    // of its barycentric coordinate (model axes) and its scalar
 #ifdef SPT_OPAQUE_DEPTH
 uniform sampler2D opaqueDepth;      // the scene's depth under this viewport
 uniform mat4 clipToEye;
@@ -36,6 +37,7 @@ uniform sampler1D guideTable;       // per S cell: the entries the inverse's sea
 uniform float guideScale;           // S cells per unit of S
 #endif
 uniform mat4 modelToEye;
+uniform mat3 eyeToModel;            // the inverse of modelToEye's linear part
 uniform mat4 eyeToClip;
 uniform float nearDistance;
 uniform float tableMin;
@@ -237,22 +239,13 @@ vec3 tableColor(float s)
 void main()
 {
   int cell = gl_PrimitiveID / 4; // in this volume's cell buffer
-  // The cell in a frame at its vertex 0 (eye axes): p[k] are vertices
-  // relative to it, exact to float's relative precision however thin the
-  // cell is next to its distance from the camera.
-  vec4 first = texelFetch(cells, 4 * cell);
+  int texel = 5 * cell;           // sptCellBuffers: TexelsPerCell
+  // The cell in a frame at its vertex 0 (model axes), where its barycentric
+  // gradients were computed in double at upload: exact to float's relative
+  // precision however thin the cell is next to its distance from the camera.
+  vec4 first = texelFetch(cells, texel);
   vec4 corner = modelToEye * vec4(first.xyz, 1.0);
   vec3 cornerEye = corner.xyz / corner.w;
-  vec3 p[4];
-  float s[4];
-  p[0] = vec3(0.0);
-  s[0] = first.w;
-  for (int k = 1; k < 4; ++k)
-  {
-    vec4 texel = texelFetch(cells, 4 * cell + k);
-    p[k] = mat3(modelToEye) * texel.xyz;
-    s[k] = texel.w; // the same four times for cell scalars
-  }
 
 #ifdef SPT_PARALLEL_PROJECTION
   vec3 rayStart = vec3(eyePosition.xy, 0.0);
@@ -266,24 +259,28 @@ void main()
   // Ray parameters are measured from the ray's point nearest the cell
   // (tBase from the camera), so that the segment's length is a difference
   // of small numbers: a cell 1e-6 thick at distance 1e3 keeps its length.
+  // The ray then goes into the cell's frame (the eye's t is kept: the map
+  // is linear): origin and direction in model axes.
   float tBase = dot(cornerEye - rayStart, direction);
-  vec3 origin = rayStart + tBase * direction - cornerEye; // in the cell's frame
+  vec3 origin = eyeToModel * (rayStart + tBase * direction - cornerEye);
+  vec3 along = eyeToModel * direction;
+  // The cell's edges (summed) in units of t: exact for a rigid or uniformly
+  // scaled matrix, as the edges measured in eye space were.
+  float extent = first.w / length(along);
 
-  // The segment: clip the ray by the four inward face planes; the
-  // barycentric coordinate of vertex k is its face plane's distance, scaled.
+  // The segment: clip the ray by the four inward face planes, where vertex
+  // k's barycentric coordinate is g_k . x + [k == 0] along the ray.
   float tIn = tNear - tBase;
   float tOut = 3.0e38;
   vec4 weightAtOrigin;
   vec4 weightRate;
-  float extent = length(p[1]) + length(p[2]) + length(p[3]);
+  float s[4];
   for (int k = 0; k < 4; ++k)
   {
-    vec3 a = p[(k + 1) % 4];
-    vec3 n = cross(p[(k + 2) % 4] - a, p[(k + 3) % 4] - a);
-    float height = dot(n, p[k] - a);
-    n /= height; // now dot(n, x - a) is vertex k's barycentric coordinate
-    float inside = dot(n, origin - a);
-    float rate = dot(n, direction);
+    vec4 plane = texelFetch(cells, texel + 1 + k);
+    s[k] = plane.w; // the same four times for cell scalars
+    float inside = dot(plane.xyz, origin) + (k == 0 ? 1.0 : 0.0);
+    float rate = dot(plane.xyz, along);
     weightAtOrigin[k] = inside;
     weightRate[k] = rate;
     // A ray in (or within rounding of) a face's plane: the rasterizer gave

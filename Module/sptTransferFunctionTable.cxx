@@ -292,15 +292,46 @@ double TableLimitExtinction(const TransferFunctionTable& table, double s)
 }
 
 //------------------------------------------------------------------------------
+double TableSegmentOpticalDepth(const TransferFunctionTable& table, double length, double sFront,
+  double sBack, double& cumulativeFront)
+{
+  const double switchWidth = LimitSwitchWidth(table);
+  const double ds = sBack - sFront;
+  const bool limit = std::abs(ds) <= switchWidth;
+  const double middle = 0.5 * (sFront + sBack);
+  // TableLimitExtinction's interval, or the segment's ends.
+  const double a = limit ? std::max(middle - 0.5 * switchWidth, table.ScalarMin) : sFront;
+  const double b = limit ? std::min(middle + 0.5 * switchWidth, table.ScalarMax) : sBack;
+  int i, j;
+  double fa, fb;
+  Locate(table, a, i, fa);
+  Locate(table, b, j, fb);
+  const double difference = ((Entry(table, j, 0) - Entry(table, i, 0)) +
+                              (Entry(table, j, 2) - Entry(table, i, 2))) +
+    (fb * Entry(table, j, 3) - fa * Entry(table, i, 3));
+  cumulativeFront = Entry(table, i, 0) + Entry(table, i, 2) + fa * Entry(table, i, 3);
+  if (!limit)
+  {
+    return length * std::max(difference / ds, 0.0);
+  }
+  if (!(b > a))
+  {
+    // Only for a middle more than half a switch width outside the table:
+    // TableExtinction there is the end entry's sigma.
+    return length * Entry(table, middle < table.ScalarMin ? 0 : table.Size - 1, 1);
+  }
+  return length * (difference / (b - a));
+}
+
+//------------------------------------------------------------------------------
 bool SampleParticleFraction(const TransferFunctionTable& table, double length, double sFront,
   double sBack, double u, double& w)
 {
-  const double cumulativeFront = TableCumulative(table, sFront);
-  const double sigmaMiddle = TableLimitExtinction(table, 0.5 * (sFront + sBack));
   const double switchWidth = LimitSwitchWidth(table);
   // The difference of S from its parts, as the shader forms it.
-  const double tauSegment = segmentOpticalDepth(length, sFront, sBack, 0.0,
-    TableCumulativeDifference(table, sFront, sBack), sigmaMiddle, switchWidth);
+  double cumulativeFront;
+  const double tauSegment =
+    TableSegmentOpticalDepth(table, length, sFront, sBack, cumulativeFront);
   const double tauStar = exponentialSample(u);
   if (!(tauStar < tauSegment))
   {

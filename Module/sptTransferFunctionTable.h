@@ -101,6 +101,19 @@ SPTSTOCHASTICMODEL_EXPORT double LimitSwitchWidth(const TransferFunctionTable& t
 SPTSTOCHASTICMODEL_EXPORT double TableLimitExtinction(const TransferFunctionTable& table, double s);
 
 /**
+ * tau_seg of a segment of length L from sFront to sBack as the shader forms
+ * it: segmentOpticalDepth (sptOpticalModel.h) with
+ * TableCumulativeDifference(sFront, sBack) and
+ * TableLimitExtinction((sFront + sBack) / 2), value for value, but reading
+ * the table at one pair of scalars whichever branch applies (the ends, or
+ * one switch width around the middle), since a SIMD lane pays for both
+ * branches. cumulativeFront is S there at the first of the pair: S(sFront)
+ * where the quotient applies (what the particle's inversion needs).
+ */
+SPTSTOCHASTICMODEL_EXPORT double TableSegmentOpticalDepth(const TransferFunctionTable& table,
+  double length, double sFront, double sBack, double& cumulativeFront);
+
+/**
  * The stochastic rule for one fragment (SPT-MODEL section 4): a segment of
  * length L whose scalar goes from sFront to sBack gets a particle iff
  * tau* = -ln(1 - u) < tau_seg; then w in [0, 1] is where it lies (fraction of

@@ -317,6 +317,9 @@ void GPUVolume::Draw(vtkOpenGLState* state, vtkShaderProgram* program,
   {
     program->SetUniformf("switchWidth", static_cast<float>(LimitSwitchWidth(this->Table)));
     program->SetUniformf("guideScale", this->Table.GuideScale);
+    const float ends[2] = { this->Table.Extinction[1],
+      this->Table.Extinction[4 * (this->Table.Size - 1) + 1] };
+    program->SetUniform2f("extinctionEnds", ends);
   }
   // cellOffset (SPT_MULTI_VOLUME) is set per batch by Draw.
   this->Cells.Bind(program);

@@ -368,3 +368,49 @@ TEST(TransferFunctionTable, GuidedInverseIsTheBinarySearchsResult)
     std::printf("case %zu: longest guide range %d entries\n", c, longest);
   }
 }
+
+TEST(TransferFunctionTable, SegmentOpticalDepthReadsOnePairAndGivesTheSameValue)
+{
+  // The shader reads the table at one pair of scalars for tau_seg, whichever
+  // branch applies; the value must be segmentOpticalDepth's with
+  // TableCumulativeDifference and TableLimitExtinction to the bit, and S at
+  // the front TableCumulative's where the quotient applies: across the
+  // switch, for ds of either sign, at the table's ends and outside them.
+  spt::TransferFunction tf;
+  std::string error;
+  ASSERT_TRUE(tf.Build({ { 0.0, 0.7 }, { 0.3, 0.7 }, { 0.3, 0.0 }, { 0.6, 0.0 }, { 0.6, 0.9 },
+                         { 1.0, 0.2 } },
+    { { 0.0, 1.0, 1.0, 1.0 } }, 0.3, true, error));
+  const spt::TransferFunctionTable table = spt::BuildTransferFunctionTable(tf, 0.0, 1.0, 4096);
+  const double width = spt::LimitSwitchWidth(table);
+  std::mt19937 random(14);
+  std::uniform_real_distribution<double> scalar(-0.01, 1.01);
+  std::uniform_real_distribution<double> exponent(-14.0, 0.0);
+  int limits = 0, quotients = 0;
+  for (int k = 0; k < 200000; ++k)
+  {
+    const double sFront = k % 97 == 0 ? -0.5 : k % 89 == 0 ? 1.5 : scalar(random);
+    const double step = (k % 2 ? 1.0 : -1.0) * (k % 3 == 0 ? width * (1.0 + 1e-3 * (k % 5 - 2))
+                                                            : std::pow(10.0, exponent(random)));
+    const double sBack = sFront + step;
+    const double length = 0.7;
+    double cumulativeFront;
+    const double tau =
+      spt::TableSegmentOpticalDepth(table, length, sFront, sBack, cumulativeFront);
+    const double expected = spt::segmentOpticalDepth(length, sFront, sBack, 0.0,
+      spt::TableCumulativeDifference(table, sFront, sBack),
+      spt::TableLimitExtinction(table, 0.5 * (sFront + sBack)), width);
+    ASSERT_EQ(tau, expected) << sFront << " -> " << sBack;
+    if (std::abs(sBack - sFront) > width)
+    {
+      ASSERT_EQ(cumulativeFront, spt::TableCumulative(table, sFront)) << sFront;
+      ++quotients;
+    }
+    else
+    {
+      ++limits;
+    }
+  }
+  EXPECT_GT(limits, 1000);
+  EXPECT_GT(quotients, 1000);
+}

@@ -6,8 +6,8 @@
 // of SPT-MODEL section 4: a particle exists iff tau* = -ln(1 - u) < tau_seg,
 // and lies at the depth selected by SPT_DEPTH_MODE. The functions mirror
 // Module/sptOpticalModel.h, sptRandom.h and sptTransferFunctionTable.cxx
-// line for line, with the same names (segmentOpticalDepth is inlined in
-// main, so that only its taken branch reads the table).
+// line for line, with the same names (TableSegmentOpticalDepth is inlined
+// in main, where its front entry also gives S(sFront)).
 //
 // Variants (sptShaderVariant.h), so a scene pays only for what it uses:
 // SPT_DEPTH_MODE, SPT_PARALLEL_PROJECTION; SPT_OPAQUE_DEPTH when the renderer
@@ -45,6 +45,7 @@ uniform float tableSpan;
 uniform int tableSize;
 #ifndef SPT_CELL_SCALARS
 uniform float switchWidth;
+uniform vec2 extinctionEnds;        // sigma at the table's first and last entries
 #endif
 #ifdef SPT_MULTI_VOLUME
 uniform int cellOffset;             // this draw's first cell number in the random numbers
@@ -145,28 +146,6 @@ float entryCumulative(int i)
   return texelFetch(extinctionTable, i, 0).r;
 }
 
-float tableCumulative(float s)
-{
-  int i;
-  float f;
-  locate(s, i, f);
-  vec4 entry = texelFetch(extinctionTable, i, 0);
-  return entry.r + entry.b + f * entry.a;
-}
-
-float tableCumulativeDifference(float a, float b)
-{
-  int i;
-  int j;
-  float fa;
-  float fb;
-  locate(a, i, fa);
-  locate(b, j, fb);
-  vec4 ea = texelFetch(extinctionTable, i, 0);
-  vec4 eb = texelFetch(extinctionTable, j, 0);
-  return ((eb.r - ea.r) + (eb.b - ea.b)) + (fb * eb.a - fa * ea.a);
-}
-
 float tableExtinction(float s)
 {
   int i;
@@ -211,19 +190,6 @@ float tableInverseCumulative(float target, bool increasing)
   float f = s1 > s0 ? (target - s0) / (s1 - s0) : (increasing ? 1.0 : 0.0);
   float entryScalar = float(first) + clamp(f, 0.0, 1.0);
   return tableMin + tableSpan * entryScalar / float(last);
-}
-#endif
-
-#ifndef SPT_CELL_SCALARS
-float tableLimitExtinction(float s)
-{
-  float low = max(s - 0.5 * switchWidth, tableMin);
-  float high = min(s + 0.5 * switchWidth, tableMin + tableSpan);
-  if (!(high > low))
-  {
-    return tableExtinction(s);
-  }
-  return tableCumulativeDifference(low, high) / (high - low);
 }
 #endif
 
@@ -368,15 +334,29 @@ void main()
   float sFront = dot(weightIn, vec4(s[0], s[1], s[2], s[3]));
   float sBack = dot(weightOut, vec4(s[0], s[1], s[2], s[3]));
 
-  // tau_seg as segmentOpticalDepth (sptOpticalModel.h) forms it, reading
-  // the table for the branch taken only: most fragments end at the test
-  // below, so what only a particle needs (S at the front) waits for it.
+  // tau_seg as TableSegmentOpticalDepth forms it (segmentOpticalDepth's
+  // value): one pair of table reads for either branch, the ends or one
+  // switch width around the middle (a SIMD lane pays for both branches of
+  // a select), and the front's entry gives S(sFront) for the inversion.
   float ds = sBack - sFront;
   bool limit = abs(ds) <= switchWidth;
-  float tauSegment = limit ? len * tableLimitExtinction(0.5 * (sFront + sBack))
-                           : len * max(tableCumulativeDifference(sFront, sBack) / ds, 0.0);
+  float sMiddle = 0.5 * (sFront + sBack);
+  float a = limit ? max(sMiddle - 0.5 * switchWidth, tableMin) : sFront;
+  float b = limit ? min(sMiddle + 0.5 * switchWidth, tableMin + tableSpan) : sBack;
+  int i;
+  int j;
+  float fa;
+  float fb;
+  locate(a, i, fa);
+  locate(b, j, fb);
+  vec4 ea = texelFetch(extinctionTable, i, 0);
+  vec4 eb = texelFetch(extinctionTable, j, 0);
+  float difference = ((eb.r - ea.r) + (eb.b - ea.b)) + (fb * eb.a - fa * ea.a);
+  float tauSegment = !limit ? len * max(difference / ds, 0.0)
+    : b > a                 ? len * (difference / (b - a))
+                            : len * (sMiddle < tableMin ? extinctionEnds.x : extinctionEnds.y);
 #ifdef SPT_COVERAGE_PASS
-  gl_FragData[0] = vec4(tauSegment * tableColor(0.5 * (sFront + sBack)), tauSegment);
+  gl_FragData[0] = vec4(tauSegment * tableColor(sMiddle), tauSegment);
   return;
 #else
   if (!(tauStar < tauSegment))
@@ -393,7 +373,7 @@ void main()
   }
   else
   {
-    float target = tableCumulative(sFront) + tauStar * ds / len;
+    float target = (ea.r + ea.b + fa * ea.a) + tauStar * ds / len; // tableCumulative(sFront)
     w = (tableInverseCumulative(target, ds > 0.0) - sFront) / ds;
   }
   w = clamp(w, 0.0, 1.0);

@@ -64,7 +64,7 @@ public:
   /**
    * The most cells uploaded in one texture buffer and drawn in one call; 0
    * (the default) means as many as the context's texture buffers hold
-   * (GL_MAX_TEXTURE_BUFFER_SIZE / 4 cells: 33.5 M on Mesa llvmpipe). Larger
+   * (GL_MAX_TEXTURE_BUFFER_SIZE / 5 cells: 26.8 M on Mesa llvmpipe). Larger
    * meshes are uploaded and drawn in several batches with the same image.
    * Set lower to bound the size of single GPU allocations.
    */

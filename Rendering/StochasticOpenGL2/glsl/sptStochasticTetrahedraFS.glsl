@@ -6,8 +6,8 @@
 // of SPT-MODEL section 4: a particle exists iff tau* = -ln(1 - u) < tau_seg,
 // and lies at the depth selected by SPT_DEPTH_MODE. The functions mirror
 // Module/sptOpticalModel.h, sptRandom.h and sptTransferFunctionTable.cxx
-// line for line, with the same names (segmentOpticalDepth is inlined in
-// main, so that only its taken branch reads the table).
+// line for line, with the same names (TableSegmentOpticalDepth is inlined
+// in main, where its front entry also gives S(sFront)).
 //
 // Variants (sptShaderVariant.h), so a scene pays only for what it uses:
 // SPT_DEPTH_MODE, SPT_PARALLEL_PROJECTION; SPT_OPAQUE_DEPTH when the renderer
@@ -22,8 +22,9 @@
 // for every segment, with no random number and no particle (sptEstimator.h).
 //SPT::Defines
 
-uniform samplerBuffer cells;        // 4 texels per cell: vertex 0 xyz (model, shifted), then
-                                    // the edges to vertices 1-3; w: each vertex's scalar
+uniform samplerBuffer cells;        // 5 texels per cell: vertex 0 xyz (model, shifted) and the
+                                    // sum of its edges' lengths, then per vertex k the gradient
+                                    // of its barycentric coordinate (model axes) and its scalar
 #ifdef SPT_OPAQUE_DEPTH
 uniform sampler2D opaqueDepth;      // the scene's depth under this viewport
 uniform mat4 clipToEye;
@@ -31,7 +32,12 @@ uniform vec2 viewportSize;
 #endif
 uniform sampler1D extinctionTable;  // per entry: S(s) - S(min) high float, sigma(s), rest of S, step of S
 uniform sampler1D colorTable;       // per entry: r, g, b
+#ifndef SPT_CELL_SCALARS
+uniform sampler1D guideTable;       // per S cell: the entries the inverse's search spans
+uniform float guideScale;           // S cells per unit of S
+#endif
 uniform mat4 modelToEye;
+uniform mat3 eyeToModel;            // the inverse of modelToEye's linear part
 uniform mat4 eyeToClip;
 uniform float nearDistance;
 uniform float tableMin;
@@ -39,6 +45,7 @@ uniform float tableSpan;
 uniform int tableSize;
 #ifndef SPT_CELL_SCALARS
 uniform float switchWidth;
+uniform vec2 extinctionEnds;        // sigma at the table's first and last entries
 #endif
 #ifdef SPT_MULTI_VOLUME
 uniform int cellOffset;             // this draw's first cell number in the random numbers
@@ -139,28 +146,6 @@ float entryCumulative(int i)
   return texelFetch(extinctionTable, i, 0).r;
 }
 
-float tableCumulative(float s)
-{
-  int i;
-  float f;
-  locate(s, i, f);
-  vec4 entry = texelFetch(extinctionTable, i, 0);
-  return entry.r + entry.b + f * entry.a;
-}
-
-float tableCumulativeDifference(float a, float b)
-{
-  int i;
-  int j;
-  float fa;
-  float fb;
-  locate(a, i, fa);
-  locate(b, j, fb);
-  vec4 ea = texelFetch(extinctionTable, i, 0);
-  vec4 eb = texelFetch(extinctionTable, j, 0);
-  return ((eb.r - ea.r) + (eb.b - ea.b)) + (fb * eb.a - fa * ea.a);
-}
-
 float tableExtinction(float s)
 {
   int i;
@@ -169,73 +154,42 @@ float tableExtinction(float s)
   return mix(texelFetch(extinctionTable, i, 0).g, texelFetch(extinctionTable, i + 1, 0).g, f);
 }
 
+#ifndef SPT_CELL_SCALARS
+// TableGuidedInverseCumulative: the binary search over the few entries the
+// guide gives for the target's cell (not over all of them), one search for
+// both directions: the same entry as the full search, so the same result.
+// (Both branches of an if, and a loop to its longest lane, cost every
+// fragment on a SIMD CPU: hence one search, and a short one.)
 float tableInverseCumulative(float target, bool increasing)
 {
   int last = tableSize - 1;
-  float entryScalar;
-  if (increasing)
+  int cell = int(clamp(floor(target * guideScale), 0.0, float(last)));
+  vec2 range = texelFetch(guideTable, cell, 0).rg;
+  int low = int(range.x);
+  int high = int(range.y);
+  while (low < high)
   {
-    int low = 0;
-    int high = last;
-    while (low < high)
+    int middle = (low + high) / 2;
+    float entry = entryCumulative(middle);
+    if (increasing ? entry >= target : entry > target)
     {
-      int middle = (low + high) / 2;
-      if (entryCumulative(middle) >= target)
-      {
-        high = middle;
-      }
-      else
-      {
-        low = middle + 1;
-      }
+      high = middle;
     }
-    if (low == 0)
+    else
     {
-      return tableMin;
+      low = middle + 1;
     }
-    float s0 = entryCumulative(low - 1);
-    float s1 = entryCumulative(low);
-    float f = s1 > s0 ? (target - s0) / (s1 - s0) : 1.0;
-    entryScalar = float(low - 1) + clamp(f, 0.0, 1.0);
   }
-  else
+  int first = increasing ? min(low, last) - 1 : max(low - 1, 0);
+  if (increasing ? first < 0 : first == last)
   {
-    int low = 0;
-    int high = last;
-    while (low < high)
-    {
-      int middle = (low + high + 1) / 2;
-      if (entryCumulative(middle) <= target)
-      {
-        low = middle;
-      }
-      else
-      {
-        high = middle - 1;
-      }
-    }
-    if (low == last)
-    {
-      return tableMin + tableSpan;
-    }
-    float s0 = entryCumulative(low);
-    float s1 = entryCumulative(low + 1);
-    float f = s1 > s0 ? (target - s0) / (s1 - s0) : 0.0;
-    entryScalar = float(low) + clamp(f, 0.0, 1.0);
+    return increasing ? tableMin : tableMin + tableSpan;
   }
+  float s0 = entryCumulative(first);
+  float s1 = entryCumulative(first + 1);
+  float f = s1 > s0 ? (target - s0) / (s1 - s0) : (increasing ? 1.0 : 0.0);
+  float entryScalar = float(first) + clamp(f, 0.0, 1.0);
   return tableMin + tableSpan * entryScalar / float(last);
-}
-
-#ifndef SPT_CELL_SCALARS
-float tableLimitExtinction(float s)
-{
-  float low = max(s - 0.5 * switchWidth, tableMin);
-  float high = min(s + 0.5 * switchWidth, tableMin + tableSpan);
-  if (!(high > low))
-  {
-    return tableExtinction(s);
-  }
-  return tableCumulativeDifference(low, high) / (high - low);
 }
 #endif
 
@@ -251,22 +205,13 @@ vec3 tableColor(float s)
 void main()
 {
   int cell = gl_PrimitiveID / 4; // in this volume's cell buffer
-  // The cell in a frame at its vertex 0 (eye axes): p[k] are vertices
-  // relative to it, exact to float's relative precision however thin the
-  // cell is next to its distance from the camera.
-  vec4 first = texelFetch(cells, 4 * cell);
+  int texel = 5 * cell;           // sptCellBuffers: TexelsPerCell
+  // The cell in a frame at its vertex 0 (model axes), where its barycentric
+  // gradients were computed in double at upload: exact to float's relative
+  // precision however thin the cell is next to its distance from the camera.
+  vec4 first = texelFetch(cells, texel);
   vec4 corner = modelToEye * vec4(first.xyz, 1.0);
   vec3 cornerEye = corner.xyz / corner.w;
-  vec3 p[4];
-  float s[4];
-  p[0] = vec3(0.0);
-  s[0] = first.w;
-  for (int k = 1; k < 4; ++k)
-  {
-    vec4 texel = texelFetch(cells, 4 * cell + k);
-    p[k] = mat3(modelToEye) * texel.xyz;
-    s[k] = texel.w; // the same four times for cell scalars
-  }
 
 #ifdef SPT_PARALLEL_PROJECTION
   vec3 rayStart = vec3(eyePosition.xy, 0.0);
@@ -280,24 +225,28 @@ void main()
   // Ray parameters are measured from the ray's point nearest the cell
   // (tBase from the camera), so that the segment's length is a difference
   // of small numbers: a cell 1e-6 thick at distance 1e3 keeps its length.
+  // The ray then goes into the cell's frame (the eye's t is kept: the map
+  // is linear): origin and direction in model axes.
   float tBase = dot(cornerEye - rayStart, direction);
-  vec3 origin = rayStart + tBase * direction - cornerEye; // in the cell's frame
+  vec3 origin = eyeToModel * (rayStart + tBase * direction - cornerEye);
+  vec3 along = eyeToModel * direction;
+  // The cell's edges (summed) in units of t: exact for a rigid or uniformly
+  // scaled matrix, as the edges measured in eye space were.
+  float extent = first.w / length(along);
 
-  // The segment: clip the ray by the four inward face planes; the
-  // barycentric coordinate of vertex k is its face plane's distance, scaled.
+  // The segment: clip the ray by the four inward face planes, where vertex
+  // k's barycentric coordinate is g_k . x + [k == 0] along the ray.
   float tIn = tNear - tBase;
   float tOut = 3.0e38;
   vec4 weightAtOrigin;
   vec4 weightRate;
-  float extent = length(p[1]) + length(p[2]) + length(p[3]);
+  float s[4];
   for (int k = 0; k < 4; ++k)
   {
-    vec3 a = p[(k + 1) % 4];
-    vec3 n = cross(p[(k + 2) % 4] - a, p[(k + 3) % 4] - a);
-    float height = dot(n, p[k] - a);
-    n /= height; // now dot(n, x - a) is vertex k's barycentric coordinate
-    float inside = dot(n, origin - a);
-    float rate = dot(n, direction);
+    vec4 plane = texelFetch(cells, texel + 1 + k);
+    s[k] = plane.w; // the same four times for cell scalars
+    float inside = dot(plane.xyz, origin) + (k == 0 ? 1.0 : 0.0);
+    float rate = dot(plane.xyz, along);
     weightAtOrigin[k] = inside;
     weightRate[k] = rate;
     // A ray in (or within rounding of) a face's plane: the rasterizer gave
@@ -385,15 +334,29 @@ void main()
   float sFront = dot(weightIn, vec4(s[0], s[1], s[2], s[3]));
   float sBack = dot(weightOut, vec4(s[0], s[1], s[2], s[3]));
 
-  // tau_seg as segmentOpticalDepth (sptOpticalModel.h) forms it, reading
-  // the table for the branch taken only: most fragments end at the test
-  // below, so what only a particle needs (S at the front) waits for it.
+  // tau_seg as TableSegmentOpticalDepth forms it (segmentOpticalDepth's
+  // value): one pair of table reads for either branch, the ends or one
+  // switch width around the middle (a SIMD lane pays for both branches of
+  // a select), and the front's entry gives S(sFront) for the inversion.
   float ds = sBack - sFront;
   bool limit = abs(ds) <= switchWidth;
-  float tauSegment = limit ? len * tableLimitExtinction(0.5 * (sFront + sBack))
-                           : len * max(tableCumulativeDifference(sFront, sBack) / ds, 0.0);
+  float sMiddle = 0.5 * (sFront + sBack);
+  float a = limit ? max(sMiddle - 0.5 * switchWidth, tableMin) : sFront;
+  float b = limit ? min(sMiddle + 0.5 * switchWidth, tableMin + tableSpan) : sBack;
+  int i;
+  int j;
+  float fa;
+  float fb;
+  locate(a, i, fa);
+  locate(b, j, fb);
+  vec4 ea = texelFetch(extinctionTable, i, 0);
+  vec4 eb = texelFetch(extinctionTable, j, 0);
+  float difference = ((eb.r - ea.r) + (eb.b - ea.b)) + (fb * eb.a - fa * ea.a);
+  float tauSegment = !limit ? len * max(difference / ds, 0.0)
+    : b > a                 ? len * (difference / (b - a))
+                            : len * (sMiddle < tableMin ? extinctionEnds.x : extinctionEnds.y);
 #ifdef SPT_COVERAGE_PASS
-  gl_FragData[0] = vec4(tauSegment * tableColor(0.5 * (sFront + sBack)), tauSegment);
+  gl_FragData[0] = vec4(tauSegment * tableColor(sMiddle), tauSegment);
   return;
 #else
   if (!(tauStar < tauSegment))
@@ -410,7 +373,7 @@ void main()
   }
   else
   {
-    float target = tableCumulative(sFront) + tauStar * ds / len;
+    float target = (ea.r + ea.b + fa * ea.a) + tauStar * ds / len; // tableCumulative(sFront)
     w = (tableInverseCumulative(target, ds > 0.0) - sFront) / ds;
   }
   w = clamp(w, 0.0, 1.0);

@@ -14,6 +14,13 @@ checks = {
     "the window factory is wrapped":
         vtkspt.vtkOffscreenRenderWindowFactory.GetBackendName(1) == "glx",
 }
+checks["the estimator defaults to stratified-coverage"] = (
+    mapper.GetEstimator() == vtkspt.vtkStochasticTetrahedraMapper.StratifiedCoverage
+    and vtkspt.vtkStochasticTetrahedraMapper.GetEstimatorName(mapper.GetEstimator())
+    == "stratified-coverage")
+mapper.SetEstimatorToPlain()
+checks["SetEstimatorToPlain is wrapped"] = (
+    mapper.GetEstimator() == vtkspt.vtkStochasticTetrahedraMapper.Plain)
 mapper.SetRepetitionCount(0)
 checks["RepetitionCount clamps to 1"] = mapper.GetRepetitionCount() == 1
 checks["the mapper has one input port per volume"] = (

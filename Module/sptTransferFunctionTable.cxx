@@ -63,7 +63,14 @@ int TableGuideCell(const TransferFunctionTable& table, float target)
 {
   // In float, as the shader: the guide below is built for exactly this.
   const float cell = std::floor(target * table.GuideScale);
-  return static_cast<int>(std::min(std::max(cell, 0.0f), static_cast<float>(table.Size - 1)));
+  // NaN (an infinite target times the zero scale of an all-transparent
+  // table) goes to cell 0, as any target below the table does; casting it
+  // to int would be undefined (UBSan found it).
+  if (!(cell >= 0.0f))
+  {
+    return 0;
+  }
+  return static_cast<int>(std::min(cell, static_cast<float>(table.Size - 1)));
 }
 
 //------------------------------------------------------------------------------

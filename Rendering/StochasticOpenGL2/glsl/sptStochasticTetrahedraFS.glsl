@@ -163,7 +163,8 @@ float tableExtinction(float s)
 float tableInverseCumulative(float target, bool increasing)
 {
   int last = tableSize - 1;
-  int cell = int(clamp(floor(target * guideScale), 0.0, float(last)));
+  float guideCell = floor(target * guideScale);
+  int cell = guideCell >= 0.0 ? int(min(guideCell, float(last))) : 0; // NaN: cell 0
   vec2 range = texelFetch(guideTable, cell, 0).rg;
   int low = int(range.x);
   int high = int(range.y);

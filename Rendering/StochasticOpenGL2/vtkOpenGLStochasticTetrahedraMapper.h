@@ -135,7 +135,9 @@ public:
    * SPT_OPAQUE_DEPTH (the renderer has visible opaque geometry besides
    * volumes), SPT_CELL_SCALARS (every drawn input has cell scalars),
    * SPT_MULTI_VOLUME (several inputs drawn, or one in several batches),
-   * SPT_RASTER_LIMIT where they apply. Each feature costs only the scenes that use it; this tells a test
+   * SPT_STRATIFIED (a stratified Estimator), SPT_RASTER_LIMIT where they
+   * apply. (The exact-coverage pass compiles the same shader with
+   * SPT_COVERAGE_PASS as well.) Each feature costs only the scenes that use it; this tells a test
    * or a user which one ran. Empty before the first drawn repetition.
    */
   std::string GetShaderDefines();

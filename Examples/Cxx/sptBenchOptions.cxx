@@ -1,5 +1,7 @@
 #include "sptBenchOptions.h"
 
+#include "sptSceneRendering.h"
+
 #include "vtkOpenGLStochasticTetrahedraMapper.h"
 
 #include <algorithm>
@@ -135,12 +137,7 @@ int ParseBenchOptions(int argc, char* argv[], BenchOptions& options)
         const int estimator = vtkStochasticTetrahedraMapper::GetEstimatorFromName(item.c_str());
         if (estimator < 0)
         {
-          std::string valid;
-          for (int e = 0; e < vtkStochasticTetrahedraMapper::NumberOfEstimators; ++e)
-          {
-            valid += std::string(e ? ", " : "") + vtkStochasticTetrahedraMapper::GetEstimatorName(e);
-          }
-          return Usage(("--estimators: unknown '" + item + "'; valid: " + valid).c_str());
+          return Usage("--estimators: unknown '" + item + "'; valid: " + EstimatorNames());
         }
         options.Estimators.push_back(estimator);
       }

@@ -30,6 +30,29 @@ endforeach ()
 list(JOIN _spt_python_module_names "\", \"" SPT_PYTHON_MODULES)
 set(SPT_PYTHON_MODULES "\"${SPT_PYTHON_MODULES}\"")
 
+# __init__.py loads the headless library into the global symbol scope before
+# VTK's OpenGL library (README: "Headless rendering"): by its file name (the
+# soname), relative to the package, as the extension modules' RPATH finds it.
+set(SPT_PYTHON_TO_LIB "${_spt_python_to_lib}")
+_vtk_module_get_module_property(SPT::RenderingHeadless
+  PROPERTY "library_name"
+  VARIABLE _spt_headless_library_name)
+set(SPT_HEADLESS_LIBRARY
+  "${CMAKE_SHARED_LIBRARY_PREFIX}${_spt_headless_library_name}${CMAKE_SHARED_LIBRARY_SUFFIX}.1")
+# Where VTK was built with OSMesa or EGL, its own window is headless and the
+# bridge stays unused (vtkOffscreenRenderWindowFactory makes the same choice).
+set(SPT_VTK_HAS_HEADLESS_WINDOW False)
+get_target_property(_spt_vtk_gl_includes VTK::RenderingOpenGL2 INTERFACE_INCLUDE_DIRECTORIES)
+foreach (_spt_dir IN LISTS _spt_vtk_gl_includes)
+  if (EXISTS "${_spt_dir}/vtkRenderingOpenGLConfigure.h")
+    file(STRINGS "${_spt_dir}/vtkRenderingOpenGLConfigure.h" _spt_headless_defines
+      REGEX "^#define VTK_OPENGL_HAS_(OSMESA|EGL)")
+    if (_spt_headless_defines)
+      set(SPT_VTK_HAS_HEADLESS_WINDOW True)
+    endif ()
+  endif ()
+endforeach ()
+
 configure_file(
   "${CMAKE_CURRENT_LIST_DIR}/vtkspt__init__.py.in"
   "${CMAKE_BINARY_DIR}/${SPT_PYTHON_DESTINATION}/vtkspt/__init__.py"

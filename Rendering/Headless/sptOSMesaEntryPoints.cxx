@@ -3,8 +3,10 @@
 #include <GL/osmesa.h>
 
 #include <dlfcn.h>
+#include <link.h>
 
 #include <algorithm>
+#include <cstring>
 #include <mutex>
 #include <vector>
 
@@ -38,6 +40,31 @@ bool OSMesaContextIsCurrent()
   std::lock_guard<std::mutex> lock(RegistryMutex);
   const auto& contexts = LiveContexts();
   return std::find(contexts.begin(), contexts.end(), current) != contexts.end();
+}
+
+/// Position of the first loaded object whose path contains name in the
+/// dynamic linker's list (load order), or -1.
+int LoadPosition(const char* name)
+{
+  struct Search
+  {
+    const char* Name;
+    int Index;
+    int Found;
+  } search{ name, 0, -1 };
+  dl_iterate_phdr(
+    [](dl_phdr_info* info, size_t, void* data) -> int {
+      auto* s = static_cast<Search*>(data);
+      if (info->dlpi_name && std::strstr(info->dlpi_name, s->Name))
+      {
+        s->Found = s->Index;
+        return 1;
+      }
+      ++s->Index;
+      return 0;
+    },
+    &search);
+  return search.Found;
 }
 
 template <typename Function>
@@ -113,12 +140,27 @@ const char* CheckOSMesaEntryPoints()
   }
   if (!osmesa)
   {
-    return "libOSMesa is not loaded in this process.";
+    return "libOSMesa is not loaded in this process (in Python: vtkspt loads it on "
+           "import when DISPLAY is unset or SPT_RENDER_WINDOW=osmesa).";
   }
   const bool coreFromOSMesa = dlsym(RTLD_DEFAULT, "glClear") == dlsym(osmesa, "glClear");
   const bool glewInterposed =
     dlsym(RTLD_DEFAULT, "glewInit") == reinterpret_cast<void*>(&glewInit);
   dlclose(osmesa);
+  // A library's symbols are bound when it is loaded (Python loads extension
+  // modules with RTLD_NOW), so VTK's OpenGL library must come after this one:
+  // loaded before, its glewInit and gl* calls already go to GLEW and GLVND.
+  const int vtkOpenGL = LoadPosition("libvtkRenderingOpenGL2");
+  const int headless = LoadPosition("libsptRenderingHeadless");
+  if (vtkOpenGL >= 0 && headless >= 0 && vtkOpenGL < headless)
+  {
+    return "VTK's OpenGL library (libvtkRenderingOpenGL2) was loaded before "
+           "sptRenderingHeadless, so its GL calls are already bound to libOpenGL and "
+           "GLEW and cannot reach OSMesa. In Python, import vtkspt before vtk or any "
+           "vtkmodules rendering module, with no DISPLAY or SPT_RENDER_WINDOW=osmesa "
+           "(or use SPT_RENDER_WINDOW=glx with an X server); in C++, link "
+           "SPT::RenderingHeadless before VTK's rendering libraries.";
+  }
   if (!coreFromOSMesa)
   {
     return "core GL symbols resolve to libOpenGL/libGL, not libOSMesa: link "

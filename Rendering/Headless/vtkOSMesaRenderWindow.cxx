@@ -68,8 +68,23 @@ void vtkOSMesaRenderWindow::Initialize()
   this->Size[0] = this->Size[0] > 0 ? this->Size[0] : 300;
   this->Size[1] = this->Size[1] > 0 ? this->Size[1] : 300;
   this->SetReadyForRendering(true);
-  this->MakeCurrent();
+  if (!this->BindBuffer())
+  {
+    this->DestroyContext();
+    return;
+  }
   this->OpenGLInit();
+  // VTK's OpenGLInit() only logs a failed glewInit and goes on; rendering on
+  // would then call GL entry points GLEW never loaded (a segmentation fault).
+  if (!this->Initialized)
+  {
+    vtkErrorMacro("The OSMesa context was created, but VTK could not initialize OpenGL on it "
+                  "(GLEW failed, see the error above), so this window cannot render: VTK's "
+                  "GL calls do not reach OSMesa in this process. "
+      << spt::CheckOSMesaEntryPoints());
+    this->DestroyContext();
+    return;
+  }
   this->Mapped = 1;
 }
 
@@ -100,9 +115,15 @@ void vtkOSMesaRenderWindow::DestroyContext()
 //------------------------------------------------------------------------------
 void vtkOSMesaRenderWindow::MakeCurrent()
 {
+  this->BindBuffer();
+}
+
+//------------------------------------------------------------------------------
+bool vtkOSMesaRenderWindow::BindBuffer()
+{
   if (!this->Context)
   {
-    return;
+    return false;
   }
   const int width = this->Size[0] > 0 ? this->Size[0] : 300;
   const int height = this->Size[1] > 0 ? this->Size[1] : 300;
@@ -114,13 +135,16 @@ void vtkOSMesaRenderWindow::MakeCurrent()
   }
   else if (this->IsCurrent())
   {
-    return;
+    return true;
   }
   if (!OSMesaMakeCurrent(
         AsContext(this->Context), this->ColorBuffer.data(), GL_UNSIGNED_BYTE, width, height))
   {
-    vtkErrorMacro("OSMesaMakeCurrent failed for a " << width << "x" << height << " buffer.");
+    vtkErrorMacro("OSMesaMakeCurrent failed for a " << width << "x" << height
+                                                    << " buffer: larger than OSMesa allows?");
+    return false;
   }
+  return true;
 }
 
 //------------------------------------------------------------------------------
@@ -147,7 +171,10 @@ void vtkOSMesaRenderWindow::Render()
       return; // the error was reported by Initialize()
     }
   }
-  this->MakeCurrent();
+  if (!this->BindBuffer())
+  {
+    return; // a size OSMesa cannot allocate: reported, nothing drawn
+  }
   this->Superclass::Render();
 }
 

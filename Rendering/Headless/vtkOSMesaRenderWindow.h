@@ -68,6 +68,9 @@ private:
 
   bool CreateContext();
   void DestroyContext();
+  /// Binds the context to the colour buffer at the current size; false,
+  /// after an error, when OSMesa refuses (a buffer larger than it allows).
+  bool BindBuffer();
 
   void* Context = nullptr;             // OSMesaContext, kept opaque in the header
   std::vector<unsigned char> ColorBuffer; // RGBA8, Size[0] x Size[1]

@@ -1,14 +1,17 @@
 #include "vtkOffscreenRenderWindowFactory.h"
 
+#include "sptOSMesaEntryPoints.h"
 #include "vtkOSMesaRenderWindow.h"
 
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderingOpenGLConfigure.h" // VTK_OPENGL_HAS_OSMESA, VTK_OPENGL_HAS_EGL
+#include "vtkVersionMacros.h"            // VTK_SOURCE_VERSION
 
 #include <cstdlib>
 #include <cstring>
+#include <string>
 
 vtkStandardNewMacro(vtkOffscreenRenderWindowFactory);
 
@@ -22,6 +25,39 @@ vtkRenderWindow* NewVTKOffscreenWindow()
   window->SetOffScreenRendering(1);
   return window;
 }
+
+#if !defined(VTK_OPENGL_HAS_OSMESA) && !defined(VTK_OPENGL_HAS_EGL)
+vtkObject* NewOSMesaRenderWindowObject()
+{
+  return vtkOSMesaRenderWindow::New();
+}
+
+/// Answers vtkRenderWindow::New() with the OSMesa window.
+class OSMesaWindowObjectFactory : public vtkObjectFactory
+{
+public:
+  static OSMesaWindowObjectFactory* New()
+  {
+    auto* factory = new OSMesaWindowObjectFactory;
+    factory->InitializeObjectBase();
+    return factory;
+  }
+  const char* GetVTKSourceVersion() override { return VTK_SOURCE_VERSION; }
+  const char* GetDescription() override
+  {
+    return "StochasticTetra: vtkRenderWindow is vtkOSMesaRenderWindow (no X server)";
+  }
+
+protected:
+  OSMesaWindowObjectFactory()
+  {
+    this->RegisterOverride("vtkRenderWindow", "vtkOSMesaRenderWindow",
+      "OSMesa render window without an X server", 1, NewOSMesaRenderWindowObject);
+  }
+};
+#endif
+
+bool RenderWindowOverridden = false;
 
 /// One sample per pixel, at its centre: images then align pixel for pixel
 /// with the reference renderer's rays (multisampling blends edge pixels).
@@ -65,7 +101,7 @@ const char* vtkOffscreenRenderWindowFactory::GetBackendName(int backend)
 }
 
 //------------------------------------------------------------------------------
-vtkRenderWindow* vtkOffscreenRenderWindowFactory::NewRenderWindow(int backend)
+const char* vtkOffscreenRenderWindowFactory::GetBackendProblem(int backend)
 {
   if (backend == FromEnvironment)
   {
@@ -75,32 +111,81 @@ vtkRenderWindow* vtkOffscreenRenderWindowFactory::NewRenderWindow(int backend)
   {
     case OSMesa:
 #if defined(VTK_OPENGL_HAS_OSMESA) || defined(VTK_OPENGL_HAS_EGL)
-      // VTK has a headless window of its own; the factory returns it.
-      return SingleSampled(NewVTKOffscreenWindow());
+      return ""; // VTK's own headless window
 #else
-      return SingleSampled(vtkOSMesaRenderWindow::New());
+      return spt::CheckOSMesaEntryPoints();
 #endif
     case GLX:
     {
       const char* display = std::getenv("DISPLAY");
-      if (!display || !*display)
-      {
-        vtkNew<vtkOffscreenRenderWindowFactory> reporter;
-        vtkErrorWithObjectMacro(reporter, "SPT_RENDER_WINDOW=glx needs an X server, but DISPLAY is not "
-                               "set (run under xvfb-run, or use SPT_RENDER_WINDOW=osmesa).");
-        return nullptr;
-      }
-      return SingleSampled(NewVTKOffscreenWindow());
+      return display && *display ? ""
+                                 : "SPT_RENDER_WINDOW=glx needs an X server, but DISPLAY is not "
+                                   "set (run under xvfb-run, or use SPT_RENDER_WINDOW=osmesa).";
     }
     default:
-    {
-      vtkNew<vtkOffscreenRenderWindowFactory> reporter;
-      vtkErrorWithObjectMacro(reporter, "Unknown SPT_RENDER_WINDOW value '"
-        << (std::getenv("SPT_RENDER_WINDOW") ? std::getenv("SPT_RENDER_WINDOW") : "")
-        << "': use osmesa or glx.");
-      return nullptr;
-    }
+      return "Unknown SPT_RENDER_WINDOW value: use osmesa or glx.";
   }
+}
+
+//------------------------------------------------------------------------------
+vtkRenderWindow* vtkOffscreenRenderWindowFactory::NewRenderWindow(int backend)
+{
+  if (backend == FromEnvironment)
+  {
+    backend = GetBackendFromEnvironment();
+  }
+  const char* problem = GetBackendProblem(backend);
+  if (problem[0] != '\0')
+  {
+    vtkNew<vtkOffscreenRenderWindowFactory> reporter;
+    const char* name = std::getenv("SPT_RENDER_WINDOW");
+    vtkErrorWithObjectMacro(reporter, "No " << GetBackendName(backend) << " window"
+      << (backend < 0 && name ? std::string(" (SPT_RENDER_WINDOW='") + name + "')" : "") << ": "
+      << problem);
+    return nullptr;
+  }
+#if defined(VTK_OPENGL_HAS_OSMESA) || defined(VTK_OPENGL_HAS_EGL)
+  // VTK has a headless window of its own; the factory returns it.
+  return SingleSampled(NewVTKOffscreenWindow());
+#else
+  return SingleSampled(
+    backend == OSMesa ? vtkOSMesaRenderWindow::New() : NewVTKOffscreenWindow());
+#endif
+}
+
+//------------------------------------------------------------------------------
+bool vtkOffscreenRenderWindowFactory::OverrideRenderWindow()
+{
+  if (RenderWindowOverridden)
+  {
+    return true;
+  }
+  vtkNew<vtkOffscreenRenderWindowFactory> reporter;
+#if defined(VTK_OPENGL_HAS_OSMESA) || defined(VTK_OPENGL_HAS_EGL)
+  vtkErrorWithObjectMacro(reporter, "VTK has a headless render window of its own; use it.");
+  return false;
+#else
+  const char* problem = spt::CheckOSMesaEntryPoints();
+  if (problem[0] != '\0')
+  {
+    vtkErrorWithObjectMacro(reporter, "vtkRenderWindow cannot be the OSMesa window: " << problem);
+    return false;
+  }
+  // Factories answer in registration order and VTK's OpenGL factory (the X
+  // window) is registered first: switch its vtkRenderWindow override off.
+  vtkObjectFactory::SetAllEnableFlags(0, "vtkRenderWindow");
+  vtkNew<OSMesaWindowObjectFactory> factory;
+  vtkObjectFactory::RegisterFactory(factory);
+  vtkObjectFactory::SetAllEnableFlags(1, "vtkRenderWindow", "vtkOSMesaRenderWindow");
+  RenderWindowOverridden = true;
+  return true;
+#endif
+}
+
+//------------------------------------------------------------------------------
+bool vtkOffscreenRenderWindowFactory::IsRenderWindowOverridden()
+{
+  return RenderWindowOverridden;
 }
 
 //------------------------------------------------------------------------------
@@ -108,5 +193,7 @@ void vtkOffscreenRenderWindowFactory::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Backend from environment: " << GetBackendName(GetBackendFromEnvironment())
+     << "\n";
+  os << indent << "vtkRenderWindow overridden: " << (RenderWindowOverridden ? "yes" : "no")
      << "\n";
 }

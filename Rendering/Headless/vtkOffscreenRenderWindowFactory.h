@@ -45,9 +45,31 @@ public:
    * A new offscreen render window for the backend (FromEnvironment reads
    * SPT_RENDER_WINDOW). The caller owns the reference. Returns nullptr, after
    * a vtkErrorWithObjectMacro naming the reason, when the backend cannot work
-   * here (an unknown name, or GLX without DISPLAY).
+   * here (GetBackendProblem: an unknown name, GLX without DISPLAY, OSMesa
+   * after VTK's OpenGL library was loaded without it).
    */
   static vtkRenderWindow* NewRenderWindow(int backend = FromEnvironment);
+
+  /**
+   * Why the backend cannot give a working window in this process, or an empty
+   * string when it can (FromEnvironment reads SPT_RENDER_WINDOW). For OSMesa
+   * on a VTK without its own: libOSMesa and this library must come before
+   * VTK's OpenGL library in the process (README: "Headless rendering"). The
+   * Python package raises this as vtkspt.HeadlessRenderingError.
+   */
+  static const char* GetBackendProblem(int backend = FromEnvironment);
+
+  /**
+   * Makes VTK's object factory return vtkOSMesaRenderWindow for
+   * vtkRenderWindow::New() (VTK's own X window aborts the process when there
+   * is no X server). `import vtkspt` calls it when DISPLAY is unset. Returns
+   * false, after a vtkErrorWithObjectMacro, when the OSMesa backend cannot
+   * work here (GetBackendProblem) or VTK has a headless window of its own.
+   */
+  static bool OverrideRenderWindow();
+
+  /// Whether OverrideRenderWindow() is in effect.
+  static bool IsRenderWindowOverridden();
 
   /// The backend SPT_RENDER_WINDOW selects (OSMesa when unset), or -2 if unknown.
   static int GetBackendFromEnvironment();

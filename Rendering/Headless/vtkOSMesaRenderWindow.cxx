@@ -6,6 +6,9 @@
 
 #include <GL/osmesa.h>
 
+#include <cstdlib>
+#include <string>
+
 vtkStandardNewMacro(vtkOSMesaRenderWindow);
 
 namespace
@@ -47,7 +50,12 @@ bool vtkOSMesaRenderWindow::CreateContext()
   this->Context = OSMesaCreateContextAttribs(attributes, nullptr);
   if (!this->Context)
   {
-    vtkErrorMacro("OSMesaCreateContextAttribs failed to create an OpenGL 3.2 core context.");
+    const char* versionOverride = std::getenv("MESA_GL_VERSION_OVERRIDE");
+    vtkErrorMacro("OSMesaCreateContextAttribs failed to create an OpenGL 3.2 core context, "
+                  "which VTK's OpenGL2 backend needs"
+      << (versionOverride ? std::string(" (MESA_GL_VERSION_OVERRIDE=") + versionOverride + ")"
+                          : std::string())
+      << ": this window cannot render.");
     return false;
   }
   spt::RegisterOSMesaContext(this->Context);

@@ -4,3 +4,29 @@ add_test(NAME Python.ImportFromBuildTree
   COMMAND "${SPT_PYTHON_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestImport.py")
 set_tests_properties(Python.ImportFromBuildTree PROPERTIES
   ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${SPT_PYTHON_DESTINATION}")
+
+# Headless Python (README: "Headless rendering"): with DISPLAY unset and
+# nothing preloaded, the mapper renders spx through `import vtkspt` and a
+# plain vtkRenderWindow and the factory's window, against the C++ baseline
+# of TestStochasticSPX; the ensemble is read into numpy.
+set(_spt_python_env "PYTHONPATH=${CMAKE_BINARY_DIR}/${SPT_PYTHON_DESTINATION}"
+  "SPT_DATA_DIR=${SPT_DATA_DIR}")
+add_test(NAME Python.HeadlessMapper
+  COMMAND "${SPT_PYTHON_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestHeadlessMapper.py"
+    "${CMAKE_SOURCE_DIR}/Examples/Scenes/spx.json"
+    "${CMAKE_CURRENT_SOURCE_DIR}/../Data/Baseline/TestStochasticSPX.png"
+    "${CMAKE_BINARY_DIR}/Testing/Temporary/Python")
+set_tests_properties(Python.HeadlessMapper PROPERTIES
+  ENVIRONMENT "${_spt_python_env}"
+  ENVIRONMENT_MODIFICATION "DISPLAY=unset:;SPT_RENDER_WINDOW=unset:"
+  FAIL_REGULAR_EXPRESSION "(\n|^)ERROR: ;ERR\\|;Segmentation"
+  TIMEOUT 300)
+
+# Orders and conditions that cannot give a GL context: clear errors, no crash
+# (each case in its own interpreter; the VTK errors are expected there).
+add_test(NAME Python.HeadlessErrors
+  COMMAND "${SPT_PYTHON_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestHeadlessErrors.py")
+set_tests_properties(Python.HeadlessErrors PROPERTIES
+  ENVIRONMENT "${_spt_python_env}"
+  ENVIRONMENT_MODIFICATION "DISPLAY=unset:;SPT_RENDER_WINDOW=unset:"
+  TIMEOUT 300)

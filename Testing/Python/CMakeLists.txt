@@ -30,3 +30,14 @@ set_tests_properties(Python.HeadlessErrors PROPERTIES
   ENVIRONMENT "${_spt_python_env}"
   ENVIRONMENT_MODIFICATION "DISPLAY=unset:;SPT_RENDER_WINDOW=unset:"
   TIMEOUT 300)
+
+# The Python example, run as a user runs it (README: "Using it").
+add_test(NAME Python.ExampleRenderVolume
+  COMMAND "${SPT_PYTHON_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestExampleRenderVolume.py"
+    "${CMAKE_SOURCE_DIR}/Examples/Python/render_volume.py" "${SPT_DATA_DIR}/spx.vtu"
+    "${CMAKE_BINARY_DIR}/Testing/Temporary/Python")
+set_tests_properties(Python.ExampleRenderVolume PROPERTIES
+  ENVIRONMENT "${_spt_python_env}"
+  ENVIRONMENT_MODIFICATION "DISPLAY=unset:;SPT_RENDER_WINDOW=unset:"
+  FAIL_REGULAR_EXPRESSION "(\n|^)ERROR: ;ERR\\|;Segmentation"
+  TIMEOUT 300)

@@ -38,6 +38,14 @@ if (SPT_PVPYTHON)
   set_tests_properties(ParaView.LoadPlugin.pvpython PROPERTIES
     ENVIRONMENT "${_spt_env}" LABELS paraview TIMEOUT 300
     FAIL_REGULAR_EXPRESSION "${_spt_fail_output}")
+  # The property panel: labels, domains, defaults and documentation of the
+  # mapper's settings, read from the proxy's XML.
+  add_test(NAME ParaView.PropertyPanel.pvpython
+    COMMAND "${SPT_PVPYTHON}" "${_spt_scripts}/TestPropertyPanel.py"
+      --plugin "${_spt_plugin}" --data-dir "${SPT_DATA_DIR}" --output-dir "${_spt_out}/panel")
+  set_tests_properties(ParaView.PropertyPanel.pvpython PROPERTIES
+    ENVIRONMENT "${_spt_env}" LABELS paraview TIMEOUT 300
+    FAIL_REGULAR_EXPRESSION "${_spt_fail_output}")
 endif ()
 
 # LoadPlugin in pvbatch; the baselines; its seed-1 and seed-2 images are the

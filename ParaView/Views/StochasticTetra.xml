@@ -17,8 +17,10 @@
                          default_values="32">
         <IntRangeDomain name="range" min="1" max="65536" />
         <Documentation>
-          Repetitions (LR) averaged per still frame. The noise falls as
-          1/sqrt(LR); the time grows as LR.
+          Repetitions (LR) drawn and averaged per still render, 1 to 65536
+          (default 32). The noise falls as 1/sqrt(LR) with the Plain
+          estimator, and faster with the others; the time grows as LR. With
+          Progressive Refinement each further render adds this many.
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="DepthMode"
@@ -32,9 +34,10 @@
           <Entry value="3" text="Back" />
         </EnumerationDomain>
         <Documentation>
-          Where a particle lies inside its cell: Exact samples the depth of
-          the nearest particle (correct where volumes overlap); Front, Middle
-          and Back are the fixed depths of the original SPT.
+          Where a particle lies inside its cell. Exact (the default) samples
+          the depth of the nearest particle and stays correct where volumes
+          overlap; Front, Middle and Back are the fixed depths of the
+          original SPT, kept for comparison.
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="Estimator"
@@ -64,8 +67,9 @@
                          default_values="0">
         <IntRangeDomain name="range" min="0" />
         <Documentation>
-          Seed of the counter-based random numbers: a fixed seed gives the
-          same image run after run.
+          Seed of the random numbers, 0 or more (default 0): a fixed seed
+          gives the same image run after run, another seed another sample of
+          the noise.
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="ProgressiveRefinement"
@@ -74,9 +78,11 @@
                          default_values="1">
         <BooleanDomain name="bool" />
         <Documentation>
-          Keep adding repetitions over successive still renders while the
-          camera, data and transfer functions stay unchanged, up to
-          MaximumRepetitionCount.
+          On (the default): every still render adds Repetition Count
+          repetitions to the image while the camera, data and transfer
+          functions stay unchanged, up to Maximum Repetition Count; any change
+          starts afresh. Off: every render shows Repetition Count
+          repetitions.
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="MaximumRepetitionCount"
@@ -85,7 +91,8 @@
                          default_values="1024">
         <IntRangeDomain name="range" min="1" max="1048576" />
         <Documentation>
-          Upper bound of the repetitions progressive refinement accumulates.
+          Upper bound of the repetitions progressive refinement accumulates,
+          1 to 1048576 (default 1024).
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="AccumulatedRepetitionCount"
@@ -93,7 +100,8 @@
                          information_only="1">
         <SimpleIntInformationHelper />
         <Documentation>
-          Repetitions in the last rendered image (of the first rank).
+          Read-only: repetitions in the last rendered image (of the first
+          rank).
         </Documentation>
       </IntVectorProperty>
       <IdTypeVectorProperty name="NumberOfDrawnCells"
@@ -101,8 +109,8 @@
                             information_only="1">
         <SimpleIdTypeInformationHelper />
         <Documentation>
-          Cells drawn per repetition (of the first rank): cells whose scalar
-          range maps to zero opacity are left out.
+          Read-only: cells drawn per repetition (of the first rank); cells
+          whose scalar range maps to zero opacity are left out.
         </Documentation>
       </IdTypeVectorProperty>
     </Proxy>

@@ -1,0 +1,107 @@
+"""What ParaView's property panel shows of the mapper's settings, read from the
+proxy's XML in pvpython: the "Stochastic Tetrahedra" group of the
+representation holds them in order, each with its label, domain (range,
+enumeration entries, boolean), default, panel visibility, and a documentation
+(the panel's tooltip) that states the default and, for a range, its bounds.
+
+Labels are ParaView's, made from the property names; they are also the
+Python names (display.RepetitionCount), so they are not renamed.
+
+    pvpython TestPropertyPanel.py --plugin StochasticTetra.so
+"""
+import os
+import re
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import sptpvtest as t  # noqa: E402
+
+from paraview import servermanager  # noqa: E402
+
+# name: label, domain, default, panel visibility, what the documentation says
+SETTINGS = [
+    ("RepetitionCount", "Repetition Count", ("range", 1, 65536), 32, "default",
+     ["default 32", "1 to 65536", "1/sqrt(LR)"]),
+    ("DepthMode", "Depth Mode", ("enum", ["Exact", "Front", "Middle", "Back"]), 0, "default",
+     ["Exact (the default)", "overlap"]),
+    ("Estimator", "Estimator",
+     ("enum", ["Plain", "Stratified", "Coverage", "Stratified Coverage"]), 3, "default",
+     ["Stratified Coverage (the default)", "Plain"]),
+    ("Seed", "Seed", ("range", 0, None), 0, "default", ["default 0", "0 or more"]),
+    ("ProgressiveRefinement", "Progressive Refinement", ("bool",), 1, "default",
+     ["On (the default)", "Maximum Repetition Count"]),
+    ("MaximumRepetitionCount", "Maximum Repetition Count", ("range", 1, 1 << 20), 1024, "advanced",
+     ["default 1024", "1 to 1048576"]),
+    ("AccumulatedRepetitionCount", "Accumulated Repetition Count", ("information",), None,
+     "advanced", ["Read-only"]),
+    ("NumberOfDrawnCells", "Number Of Drawn Cells", ("information",), None, "advanced",
+     ["Read-only"]),
+]
+
+
+def domain_of(prop):
+    """The property's domain as the panel uses it: ('range', min, max),
+    ('enum', [texts]) with values 0, 1, ..., ('bool',), or ('information',)."""
+    if prop.GetInformationOnly():
+        return ("information",)
+    iterator = prop.NewDomainIterator()
+    iterator.Begin()
+    found = []
+    while not iterator.IsAtEnd():
+        domain = iterator.GetDomain()
+        kind = domain.GetClassName()
+        if kind == "vtkSMIntRangeDomain":
+            found.append(("range", domain.GetMinimum(0) if domain.GetMinimumExists(0) else None,
+                          domain.GetMaximum(0) if domain.GetMaximumExists(0) else None))
+        elif kind == "vtkSMEnumerationDomain":
+            entries = [domain.GetEntryText(i) for i in range(domain.GetNumberOfEntries())]
+            values = [domain.GetEntryValue(i) for i in range(domain.GetNumberOfEntries())]
+            found.append(("enum", entries) if values == list(range(len(entries)))
+                         else ("enum with values", entries, values))
+        elif kind == "vtkSMBooleanDomain":
+            found.append(("bool",))
+        else:
+            found.append((kind,))
+        iterator.Next()
+    return found[0] if len(found) == 1 else tuple(found)
+
+
+def main():
+    args = t.parse_args(__doc__)
+    t.load_plugin(args.plugin)
+    manager = servermanager.ProxyManager()
+    display = manager.GetPrototypeProxy("representations", "UnstructuredGridRepresentation")
+    mapper = manager.GetPrototypeProxy("mappers", "StochasticTetrahedraMapper")
+    t.check(display is not None and mapper is not None, "the representation and mapper proxies exist")
+
+    group = None
+    for i in range(display.GetNumberOfPropertyGroups()):
+        if display.GetPropertyGroup(i).GetXMLLabel() == "Stochastic Tetrahedra":
+            group = display.GetPropertyGroup(i)
+    t.check(group is not None, "the representation has a 'Stochastic Tetrahedra' group")
+    names = [display.GetPropertyName(group.GetProperty(i)) for i in range(group.GetNumberOfProperties())]
+    t.check(names == [s[0] for s in SETTINGS], "the group lists the settings in order (got %s)" % names)
+
+    for name, label, domain, default, visibility, words in SETTINGS:
+        prop = display.GetProperty(name)
+        t.check(prop is not None and prop.GetXMLLabel() == label,
+                "%s is labelled %r (got %r)" % (name, label, prop and prop.GetXMLLabel()))
+        got = domain_of(prop)
+        t.check(got == domain, "%s has the domain %s (got %s)" % (name, domain, got))
+        # (The <ExposedProperties> entry's panel_visibility, where it has one.)
+        shown = prop.GetPanelVisibility()
+        t.check(shown == visibility, "%s is shown as %s (got %s)" % (name, visibility, shown))
+        if default is not None:
+            value = mapper.GetProperty(name).GetDefaultValue(0)
+            t.check(value == default, "%s defaults to %s (got %s)" % (name, default, value))
+        documentation = prop.GetDocumentation()
+        text = re.sub(r"\s+", " ", documentation.GetDescription() if documentation else "").strip()
+        missing = [w for w in words if w not in text]
+        t.check(len(text) > 40 and text.endswith(".") and not missing,
+                "%s's documentation is sentences saying %s (missing %s): %r"
+                % (name, words, missing, text))
+    print("TestPropertyPanel: all checks passed")
+
+
+if __name__ == "__main__":
+    main()

@@ -88,3 +88,22 @@ set_tests_properties(ParaView.StochasticParallel PROPERTIES
   LABELS paraview TIMEOUT 600
   FAIL_REGULAR_EXPRESSION "${_spt_fail_output}"
   FIXTURES_REQUIRED SPTParaViewSerialImages)
+
+# The GUI as users run it: the paraview executable, the plugin from
+# PV_PLUGIN_PATH, a Python script (--script; Python comes from
+# python3-paraview, installed or unpacked) that opens bluntfin, switches it to
+# Stochastic Volume, saves a screenshot and compares it with the pvbatch
+# baseline. The GUI exits 0 whatever the script does, so the script's own
+# verdict decides (ParaView/README.md: "Tests").
+find_program(SPT_PARAVIEW_GUI NAMES paraview)
+if (SPT_PARAVIEW_GUI)
+  add_test(NAME ParaView.GUISmoke
+    COMMAND "${SPT_PARAVIEW_GUI}" --dr "--script=${_spt_scripts}/TestGUISmoke.py" --exit)
+  set_tests_properties(ParaView.GUISmoke PROPERTIES
+    ENVIRONMENT "${_spt_env};PV_PLUGIN_PATH=${_spt_plugin_dir};SPT_GUI_SCRIPT_DIR=${_spt_scripts};SPT_GUI_OUTPUT_DIR=${_spt_out}/gui;SPT_GUI_BASELINE=${CMAKE_CURRENT_SOURCE_DIR}/Data/Baseline/StochasticVolumeBluntfin.png"
+    LABELS paraview TIMEOUT 300
+    PASS_REGULAR_EXPRESSION "TestGUISmoke: all checks passed"
+    FAIL_REGULAR_EXPRESSION "FAIL: ;${_spt_fail_output}")
+else ()
+  message(WARNING "paraview (the GUI) not found: ParaView.GUISmoke is not added.")
+endif ()

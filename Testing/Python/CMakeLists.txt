@@ -41,3 +41,11 @@ set_tests_properties(Python.ExampleRenderVolume PROPERTIES
   ENVIRONMENT_MODIFICATION "DISPLAY=unset:;SPT_RENDER_WINDOW=unset:"
   FAIL_REGULAR_EXPRESSION "(\n|^)ERROR: ;ERR\\|;Segmentation"
   TIMEOUT 300)
+
+# The ParaView panel's domains and defaults are the mapper's (no ParaView needed).
+add_test(NAME Python.ParaViewDomains
+  COMMAND "${SPT_PYTHON_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestParaViewDomains.py"
+    "${CMAKE_SOURCE_DIR}/ParaView/Views/StochasticTetra.xml")
+set_tests_properties(Python.ParaViewDomains PROPERTIES
+  ENVIRONMENT "${_spt_python_env}"
+  FAIL_REGULAR_EXPRESSION "(\n|^)ERROR: ;ERR\\|")

@@ -36,7 +36,8 @@ if (image_size LESS 1000)
 endif ()
 
 if (PYTHON)
-  run("import the installed Python package" "${CMAKE_COMMAND}" -E env
-    "PYTHONPATH=${prefix}/${PYTHON_DESTINATION}"
+  # No DISPLAY: the import must find the installed OSMesa bridge (TestImport.py).
+  run("import the installed Python package" "${CMAKE_COMMAND}" -E env --unset=DISPLAY
+    --unset=SPT_RENDER_WINDOW "PYTHONPATH=${prefix}/${PYTHON_DESTINATION}"
     "${PYTHON}" "${SOURCE_DIR}/Testing/Python/TestImport.py")
 endif ()

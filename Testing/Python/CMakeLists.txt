@@ -3,7 +3,8 @@
 add_test(NAME Python.ImportFromBuildTree
   COMMAND "${SPT_PYTHON_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestImport.py")
 set_tests_properties(Python.ImportFromBuildTree PROPERTIES
-  ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${SPT_PYTHON_DESTINATION}")
+  ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${SPT_PYTHON_DESTINATION}"
+  ENVIRONMENT_MODIFICATION "DISPLAY=unset:;SPT_RENDER_WINDOW=unset:")
 
 # Headless Python (README: "Headless rendering"): with DISPLAY unset and
 # nothing preloaded, the mapper renders spx through `import vtkspt` and a

@@ -73,6 +73,14 @@ centre = reference.GetOutput().GetPointData().GetArray("RGBA").GetTuple4(12)
 expected = 1.0 - (1.0 - 0.4) ** (2.0 / 0.5)
 checks["the reference renders from Python"] = abs(centre[3] - expected) < 1e-6
 
+# Without an X server the import has loaded the OSMesa bridge ahead of VTK's
+# OpenGL library, by its path relative to the package (build tree and install).
+import os  # noqa: E402
+if not os.environ.get("DISPLAY"):
+    factory = vtkspt.vtkOffscreenRenderWindowFactory
+    checks["with no DISPLAY the OSMesa window can work: '%s'" % factory.GetBackendProblem(
+        factory.OSMesa)] = factory.GetBackendProblem(factory.OSMesa) == ""
+
 failed = [name for name, ok in checks.items() if not ok]
 for name in failed:
     print("ERROR: expected", name)

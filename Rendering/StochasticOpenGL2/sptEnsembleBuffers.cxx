@@ -154,16 +154,23 @@ bool EnsembleBuffers::Resize(vtkOpenGLRenderWindow* window, int width, int heigh
   }
   vtkOpenGLState* state = window->GetState();
   state->PushFramebufferBindings();
+  // The textures are new GL objects, but vtkOpenGLFramebufferObject skips an
+  // Add*Attachment of the vtkTextureObject it already holds: detach first, or
+  // after a resize the passes draw into the deleted textures (nothing shows).
   this->ParticleFramebuffer->SetContext(window);
   this->ParticleFramebuffer->Bind();
+  this->ParticleFramebuffer->RemoveColorAttachment(0);
+  this->ParticleFramebuffer->RemoveDepthAttachment();
   this->ParticleFramebuffer->AddColorAttachment(0, this->ParticleColor);
   this->ParticleFramebuffer->AddDepthAttachment(this->ParticleDepth);
   this->ParticleFramebuffer->ActivateDrawBuffers(1);
   this->OpaqueFramebuffer->SetContext(window);
   this->OpaqueFramebuffer->Bind();
+  this->OpaqueFramebuffer->RemoveDepthAttachment();
   this->OpaqueFramebuffer->AddDepthAttachment(this->OpaqueDepth);
   this->SumFramebuffer->SetContext(window);
   this->SumFramebuffer->Bind();
+  this->SumFramebuffer->RemoveColorAttachment(0);
   this->SumFramebuffer->AddColorAttachment(0, this->Sum);
   this->SumFramebuffer->ActivateDrawBuffers(1);
   const bool complete = this->ParticleFramebuffer->CheckFrameBufferStatus(GL_FRAMEBUFFER) != 0;
@@ -316,6 +323,7 @@ bool EnsembleBuffers::BeginCoverage()
     }
     this->CoverageFramebuffer->SetContext(this->Window);
     this->CoverageFramebuffer->Bind();
+    this->CoverageFramebuffer->RemoveColorAttachment(0); // a new texture (Resize)
     this->CoverageFramebuffer->AddColorAttachment(0, this->CoverageSum);
   }
   ++this->CoveragePasses;

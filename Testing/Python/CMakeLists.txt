@@ -50,3 +50,12 @@ add_test(NAME Python.ParaViewDomains
 set_tests_properties(Python.ParaViewDomains PROPERTIES
   ENVIRONMENT "${_spt_python_env}"
   FAIL_REGULAR_EXPRESSION "(\n|^)ERROR: ;ERR\\|")
+
+# The mapper keeps drawing after its window is resized.
+add_test(NAME Python.MapperResize
+  COMMAND "${SPT_PYTHON_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestMapperResize.py"
+    "${CMAKE_SOURCE_DIR}/Examples/Scenes/spx.json")
+set_tests_properties(Python.MapperResize PROPERTIES
+  ENVIRONMENT "${_spt_python_env}"
+  ENVIRONMENT_MODIFICATION "DISPLAY=unset:;SPT_RENDER_WINDOW=unset:"
+  FAIL_REGULAR_EXPRESSION "(\n|^)ERROR;ERR\\|;Segmentation")

@@ -5,7 +5,8 @@ the pvbatch baseline (TestStochasticVolume.py: Density, the transfer functions
 and camera of Examples/Scenes/bluntfin.json, the Plain estimator, LR 16, seed
 1, 256 x 256, no FXAA), renders, saves a screenshot and compares it with
 StochasticVolumeBluntfin.png (vtkImageDifference, threshold 0.003, as the
-pvbatch test); twice the extinction must not match. Settings come from the environment (the GUI passes no
+pvbatch test); twice the extinction must not match; a screenshot at another
+resolution (200 x 150) shows the volume too. Settings come from the environment (the GUI passes no
 arguments to the script): SPT_DATA_DIR, SPT_GUI_BASELINE, SPT_GUI_OUTPUT_DIR,
 SPT_GUI_SCRIPT_DIR (this folder).
 Every check prints "ok:" or "FAIL:"; the last line says all passed.
@@ -91,6 +92,14 @@ def main():
     display.ScalarOpacityUnitDistance = volume.get("unit_distance", 1.0) / 2.0
     t.check(not matches(screenshot("gui-bluntfin-denser.png")),
             "twice the extinction does NOT match the baseline (the comparison can fail)")
+    # File > Save Screenshot at another resolution than the view's (a resize
+    # of the window the mapper draws into; it used to come out empty).
+    display.ScalarOpacityUnitDistance = volume.get("unit_distance", 1.0)
+    other = os.path.join(output_dir, "gui-bluntfin-200x150.png")
+    SaveScreenshot(other, view, ImageResolution=[200, 150], TransparentBackground=0)
+    shown = t.coverage_fraction(t.read_png(other))
+    t.check(shown > 0.1, "a 200 x 150 screenshot of the 256 x 256 view shows the volume "
+            "(covers %.3f)" % shown)
     Hide(reader, view)  # the GUI's own repaints after the script draw nothing
     print("TestGUISmoke: all checks passed", flush=True)
 

@@ -287,7 +287,8 @@ void ConfigureReference(vtkStochasticScene* scene, vtkStochasticReferenceRendere
   {
     double color[3];
     scene->GetSurfaceColor(s, color);
-    reference->AddSurface(scene->GetSurface(s), color[0], color[1], color[2]);
+    reference->AddSurface(
+      scene->GetSurface(s), color[0], color[1], color[2], scene->GetSurfaceOpacity(s), nullptr);
   }
   vtkNew<vtkCamera> camera;
   scene->ConfigureCamera(camera);

@@ -6,8 +6,10 @@ vtk_module_add_module(SPT::RenderingReference
   SOURCES
     sptBoundingVolumeHierarchy.cxx
     sptRayIntegral.cxx
+    sptSurfaceCrossings.cxx
   HEADERS
     sptBoundingVolumeHierarchy.h
     sptRayIntegral.h
+    sptSurfaceCrossings.h
   TEMPLATES
     sptRayIntegral.txx)

@@ -2,12 +2,15 @@
 
 #include "sptBoundingVolumeHierarchy.h"
 #include "sptRayIntegral.h"
+#include "sptSurfaceCrossings.h"
 #include "sptTetrahedralMesh.h"
 #include "sptTransferFunction.h"
 
 #include "vtkAbstractVolumeMapper.h"
 #include "vtkCamera.h"
+#include "vtkActor.h"
 #include "vtkCellArray.h"
+#include "vtkCellData.h"
 #include "vtkDataSet.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
@@ -17,11 +20,14 @@
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
+#include "vtkMapper.h"
 #include "vtkPolyData.h"
+#include "vtkProperty.h"
 #include "vtkSMPTools.h"
 #include "vtkSmartPointer.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkTriangleFilter.h"
+#include "vtkUnsignedCharArray.h"
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
 
@@ -84,7 +90,14 @@ struct SurfaceInput
   vtkSmartPointer<vtkPolyData> Surface;
   Vec3 Color;
   vtkSmartPointer<vtkMatrix4x4> Matrix;
+  double Opacity = 1.0;
+  /// RGBA per point or per cell (an actor's mapped scalars), or none.
+  vtkSmartPointer<vtkUnsignedCharArray> Colors;
+  bool CellColors = false;
 };
+
+/// The name the mapped colours travel under through the triangle filter.
+const char* const SurfaceColorsName = "sptSurfaceColors";
 
 /// A volume ready for rays: each tetrahedron as four inward face planes and
 /// its scalar as a linear function anchored at its first vertex.
@@ -99,9 +112,13 @@ struct PreparedVolume
 
 struct PreparedSurfaces
 {
+  using RGBA = std::array<double, 4>;
   std::vector<std::array<Vec3, 3>> Triangles;
-  std::vector<Vec3> Colors; // per triangle
+  std::vector<std::array<RGBA, 3>> Colors; // per triangle vertex, opacity in [3]
+  std::vector<int> Surface;                // which input each triangle is from
+  std::vector<bool> Opaque;                // opacity 1 at all three vertices: ends the ray
   spt::BoundingVolumeHierarchy Hierarchy;
+  bool AnyTranslucent = false;
 };
 
 bool PrepareVolume(const VolumeInput& input, const Vec3& origin, PreparedVolume& prepared,
@@ -206,22 +223,58 @@ void PrepareSurfaces(
   const std::vector<SurfaceInput>& inputs, const Vec3& origin, PreparedSurfaces& prepared)
 {
   std::vector<spt::BoundingVolumeHierarchy::Box> boxes;
-  for (const SurfaceInput& input : inputs)
+  for (std::size_t index = 0; index < inputs.size(); ++index)
   {
+    const SurfaceInput& input = inputs[index];
+    vtkNew<vtkPolyData> coloured;
+    coloured->ShallowCopy(input.Surface);
+    if (input.Colors)
+    {
+      vtkNew<vtkUnsignedCharArray> colors;
+      colors->DeepCopy(input.Colors);
+      colors->SetName(SurfaceColorsName);
+      (input.CellColors ? static_cast<vtkDataSetAttributes*>(coloured->GetCellData())
+                        : coloured->GetPointData())
+        ->AddArray(colors);
+    }
     vtkNew<vtkTriangleFilter> triangles;
-    triangles->SetInputData(input.Surface);
+    triangles->SetInputData(coloured);
     triangles->PassVertsOff();
     triangles->PassLinesOff();
     triangles->Update();
     vtkPolyData* mesh = triangles->GetOutput();
     vtkCellArray* polys = mesh->GetPolys();
+    auto* colors = vtkUnsignedCharArray::SafeDownCast(input.CellColors
+        ? mesh->GetCellData()->GetArray(SurfaceColorsName)
+        : mesh->GetPointData()->GetArray(SurfaceColorsName));
+    // Cell colours follow the output's cells: verts and lines come first.
+    vtkIdType cellId = mesh->GetNumberOfVerts() + mesh->GetNumberOfLines();
     vtkIdType npts;
     const vtkIdType* ids;
-    for (polys->InitTraversal(); polys->GetNextCell(npts, ids);)
+    for (polys->InitTraversal(); polys->GetNextCell(npts, ids); ++cellId)
     {
       if (npts != 3)
       {
         continue;
+      }
+      std::array<PreparedSurfaces::RGBA, 3> vertexColors;
+      bool opaque = true;
+      for (int v = 0; v < 3; ++v)
+      {
+        PreparedSurfaces::RGBA& rgba = vertexColors[v];
+        if (colors && colors->GetNumberOfComponents() == 4)
+        {
+          const vtkIdType at = input.CellColors ? cellId : ids[v];
+          for (int c = 0; c < 4; ++c)
+          {
+            rgba[c] = colors->GetTypedComponent(at, c) / 255.0;
+          }
+        }
+        else
+        {
+          rgba = { input.Color[0], input.Color[1], input.Color[2], input.Opacity };
+        }
+        opaque = opaque && rgba[3] >= 1.0;
       }
       std::array<Vec3, 3> triangle;
       spt::BoundingVolumeHierarchy::Box box;
@@ -235,15 +288,20 @@ void PrepareSurfaces(
         box[2 * axis + 1] = std::max({ triangle[0][axis], triangle[1][axis], triangle[2][axis] });
       }
       prepared.Triangles.push_back(triangle);
-      prepared.Colors.push_back(input.Color);
+      prepared.Colors.push_back(vertexColors);
+      prepared.Surface.push_back(static_cast<int>(index));
+      prepared.Opaque.push_back(opaque);
+      prepared.AnyTranslucent = prepared.AnyTranslucent || !opaque;
       boxes.push_back(box);
     }
   }
   prepared.Hierarchy.Build(boxes);
 }
 
-/// Nearest two-sided hit of a ray with a triangle (Moller-Trumbore), or -1.
-double IntersectTriangle(const std::array<Vec3, 3>& tri, const Vec3& o, const Vec3& d)
+/// Nearest two-sided hit of a ray with a triangle (Moller-Trumbore), or -1;
+/// the hit's barycentric coordinates of vertices 1 and 2 in *u, *v if given.
+double IntersectTriangle(const std::array<Vec3, 3>& tri, const Vec3& o, const Vec3& d,
+  double* uOut = nullptr, double* vOut = nullptr)
 {
   const Vec3 e1 = Subtract(tri[1], tri[0]), e2 = Subtract(tri[2], tri[0]);
   const Vec3 p = Cross(d, e2);
@@ -264,6 +322,11 @@ double IntersectTriangle(const std::array<Vec3, 3>& tri, const Vec3& o, const Ve
   if (v < 0.0 || u + v > 1.0)
   {
     return -1.0;
+  }
+  if (uOut && vOut)
+  {
+    *uOut = u;
+    *vOut = v;
   }
   return Dot(e2, q) * inverse;
 }
@@ -344,9 +407,28 @@ int vtkStochasticReferenceRenderer::GetNumberOfVolumes()
 void vtkStochasticReferenceRenderer::AddSurface(
   vtkPolyData* surface, double red, double green, double blue, vtkMatrix4x4* matrix)
 {
+  this->AddSurface(surface, red, green, blue, 1.0, matrix);
+}
+
+//------------------------------------------------------------------------------
+void vtkStochasticReferenceRenderer::AddSurface(vtkPolyData* surface, double red, double green,
+  double blue, double opacity, vtkMatrix4x4* matrix)
+{
+  if (!surface)
+  {
+    vtkErrorMacro("AddSurface: the surface is null.");
+    return;
+  }
+  if (!(opacity >= 0.0 && opacity <= 1.0))
+  {
+    vtkErrorMacro("AddSurface: opacity must lie in [0, 1], got " << opacity
+                                                                 << "; the surface is not added.");
+    return;
+  }
   SurfaceInput input;
   input.Surface = surface;
   input.Color = { red, green, blue };
+  input.Opacity = opacity;
   if (matrix)
   {
     input.Matrix = vtkSmartPointer<vtkMatrix4x4>::New();
@@ -357,10 +439,48 @@ void vtkStochasticReferenceRenderer::AddSurface(
 }
 
 //------------------------------------------------------------------------------
+void vtkStochasticReferenceRenderer::AddSurface(vtkActor* actor)
+{
+  vtkMapper* mapper = actor ? actor->GetMapper() : nullptr;
+  vtkPolyData* surface = mapper ? vtkPolyData::SafeDownCast(mapper->GetInput()) : nullptr;
+  if (!surface)
+  {
+    vtkErrorMacro("AddSurface: the actor has no mapper with a vtkPolyData input.");
+    return;
+  }
+  mapper->Update();
+  vtkProperty* property = actor->GetProperty();
+  double color[3];
+  property->GetColor(color);
+  this->AddSurface(surface, color[0], color[1], color[2], property->GetOpacity(),
+    actor->GetMatrix());
+  if (this->Internal->Surfaces.empty() || this->Internal->Surfaces.back().Surface != surface)
+  {
+    return; // refused above
+  }
+  // Scalars through the mapper's lookup table, times the property's opacity,
+  // as vtkMapper colours them.
+  int cellFlag = 0;
+  vtkUnsignedCharArray* colors = mapper->MapScalars(surface, property->GetOpacity(), cellFlag);
+  if (colors)
+  {
+    SurfaceInput& input = this->Internal->Surfaces.back();
+    input.Colors = colors;
+    input.CellColors = cellFlag == 1;
+  }
+}
+
+//------------------------------------------------------------------------------
 void vtkStochasticReferenceRenderer::RemoveAllSurfaces()
 {
   this->Internal->Surfaces.clear();
   this->Modified();
+}
+
+//------------------------------------------------------------------------------
+int vtkStochasticReferenceRenderer::GetNumberOfSurfaces()
+{
+  return static_cast<int>(this->Internal->Surfaces.size());
 }
 
 //------------------------------------------------------------------------------
@@ -474,6 +594,7 @@ int vtkStochasticReferenceRenderer::RequestData(
   const Vec3 background = { this->Background[0], this->Background[1], this->Background[2] };
   auto renderRows = [&](vtkIdType rowBegin, vtkIdType rowEnd) {
     std::vector<spt::RaySegment> segments;
+    std::vector<spt::SurfaceCrossing> crossings;
     for (vtkIdType row = rowBegin; row < rowEnd; ++row)
     {
       for (int column = 0; column < width; ++column)
@@ -499,12 +620,29 @@ int vtkStochasticReferenceRenderer::RequestData(
 
         double tEnd = rayLength;
         Vec3 behind = background;
-        surfaces.Hierarchy.Traverse(rayOrigin.data(), inverse, 0.0, tEnd, [&](std::uint32_t t) {
-          const double hit = IntersectTriangle(surfaces.Triangles[t], rayOrigin, direction);
-          if (hit >= 0.0 && hit < tEnd)
+        crossings.clear();
+        surfaces.Hierarchy.Traverse(rayOrigin.data(), inverse, 0.0, rayLength, [&](std::uint32_t t) {
+          double u = 0.0, v = 0.0;
+          const double hit = IntersectTriangle(surfaces.Triangles[t], rayOrigin, direction, &u, &v);
+          if (!(hit >= 0.0 && hit < tEnd))
+          {
+            return;
+          }
+          // The colour and opacity there, interpolated as the rasterizer does.
+          const auto& vertex = surfaces.Colors[t];
+          PreparedSurfaces::RGBA rgba;
+          for (int c = 0; c < 4; ++c)
+          {
+            rgba[c] = (1.0 - u - v) * vertex[0][c] + u * vertex[1][c] + v * vertex[2][c];
+          }
+          if (surfaces.Opaque[t])
           {
             tEnd = hit;
-            behind = surfaces.Colors[t];
+            behind = { rgba[0], rgba[1], rgba[2] };
+          }
+          else
+          {
+            crossings.push_back({ hit, rgba[3], { rgba[0], rgba[1], rgba[2] }, surfaces.Surface[t] });
           }
         });
 
@@ -552,7 +690,17 @@ int vtkStochasticReferenceRenderer::RequestData(
           });
         }
 
-        const spt::RayIntegral ray = spt::IntegrateRay(segments, transfers, 0.0, tEnd, tolerance);
+        spt::RayIntegral ray;
+        if (crossings.empty())
+        {
+          ray = spt::IntegrateRay(segments, transfers, 0.0, tEnd, tolerance);
+        }
+        else
+        {
+          // Translucent surfaces in front of the opaque end, each crossed once.
+          spt::MergeSurfaceCrossings(crossings, 1e-9 * rayLength);
+          ray = spt::IntegrateRayWithSurfaces(segments, crossings, transfers, 0.0, tEnd, tolerance);
+        }
         float* pixel = pixels + 4 * (vtkIdType(row) * width + column);
         for (int c = 0; c < 3; ++c)
         {

@@ -16,11 +16,14 @@
  * Cells are found with a bounding volume hierarchy per volume; pixels run in
  * parallel (vtkSMPTools); ProgressEvent is fired as rows complete.
  * Non-tetrahedral linear cells are split as the mapper splits them
- * (spt::BuildTetrahedralMesh). Surfaces are opaque, unlit and flat coloured.
+ * (spt::BuildTetrahedralMesh). Surfaces are unlit and flat coloured (or
+ * coloured per vertex or cell through an actor's mapper), opaque or
+ * translucent (sptSurfaceCrossings.h).
  *
  * The output is a vtkImageData of Size[0] x Size[1] x 1 with the float RGBA
  * point array "RGBA": RGB the final colour (background or surface included),
- * A the volumes' coverage 1 - transmittance.
+ * A the coverage 1 - transmittance through the volumes and the translucent
+ * surfaces (up to the first opaque surface).
  *
  * @sa vtkStochasticTetrahedraMapper
  */
@@ -32,6 +35,7 @@
 
 #include <memory> // For the internals
 
+class vtkActor;
 class vtkCamera;
 class vtkDataSet;
 class vtkMatrix4x4;
@@ -74,7 +78,27 @@ public:
   /// Add an opaque, unlit surface of one colour (polygons are triangulated).
   void AddSurface(vtkPolyData* surface, double red, double green, double blue,
     vtkMatrix4x4* matrix = nullptr);
+
+  /**
+   * Add an unlit surface of one colour and opacity in [0, 1] (an error, and
+   * nothing added, outside it). Each crossing of a ray with it, where T is
+   * the transmittance so far, adds T opacity colour and leaves T (1 -
+   * opacity); opacity 1 ends the ray as an opaque surface does. A ray through
+   * an edge shared by two of its triangles crosses it once.
+   */
+  void AddSurface(vtkPolyData* surface, double red, double green, double blue, double opacity,
+    vtkMatrix4x4* matrix);
+
+  /**
+   * Add the surface an actor shows: its mapper's vtkPolyData input, its
+   * matrix, and the colours a vtkMapper gives it (scalars through the
+   * mapper's lookup table, point or cell, times the property's opacity;
+   * without scalar colouring the property's colour and opacity). Drawn flat
+   * and unlit, interpolated across each triangle as a rasterizer does.
+   */
+  void AddSurface(vtkActor* actor);
   void RemoveAllSurfaces();
+  int GetNumberOfSurfaces();
 
   ///@{
   /// The camera; its clipping range bounds the rays.

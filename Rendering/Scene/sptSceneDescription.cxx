@@ -340,7 +340,7 @@ bool ParseSceneDescription(const std::string& text, SceneDescription& scene, std
       {
         const std::string key = "surfaces[" + std::to_string(i) + "]";
         const Json::Value& value = root["surfaces"][i];
-        CheckKeys(value, key, { "file", "color" });
+        CheckKeys(value, key, { "file", "color", "opacity" });
         if (!value.isMember("file"))
         {
           Fail(key + ".file", "missing");
@@ -350,6 +350,14 @@ bool ParseSceneDescription(const std::string& text, SceneDescription& scene, std
         if (value.isMember("color"))
         {
           surface.Color = UnitColor(value["color"], key + ".color");
+        }
+        if (value.isMember("opacity"))
+        {
+          surface.Opacity = Number(value["opacity"], key + ".opacity");
+          if (!(surface.Opacity >= 0.0 && surface.Opacity <= 1.0))
+          {
+            Fail(key + ".opacity", "must lie in [0, 1] (1 is opaque, the default)");
+          }
         }
         scene.Surfaces.push_back(surface);
       }

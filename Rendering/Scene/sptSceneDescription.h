@@ -50,6 +50,8 @@ struct SceneSurface
 {
   std::string File;
   std::array<double, 3> Color = { 1.0, 1.0, 1.0 };
+  /// Fraction absorbed at each crossing, in [0, 1]; 1 (the default) is opaque.
+  double Opacity = 1.0;
 };
 
 struct SceneDescription

@@ -89,6 +89,7 @@ struct LoadedSurface
 {
   vtkSmartPointer<vtkPolyData> Surface;
   double Color[3];
+  double Opacity = 1.0;
 };
 
 /// Reads a VTK XML (.vt?) or legacy (.vtk) dataset; nullptr with error set.
@@ -279,6 +280,7 @@ bool vtkStochasticScene::Load(const std::string& text, const std::string& baseDi
       loaded.Surface = outer->GetOutput();
     }
     std::copy(surface.Color.begin(), surface.Color.end(), loaded.Color);
+    loaded.Opacity = surface.Opacity;
     internal.Surfaces.push_back(loaded);
   }
   internal.Error.clear();
@@ -540,18 +542,44 @@ vtkVolume* vtkStochasticScene::NewMultiVolume(vtkStochasticTetrahedraMapper* map
 }
 
 //------------------------------------------------------------------------------
-void vtkStochasticScene::AddSurfaceActors(vtkRenderer* renderer)
+double vtkStochasticScene::GetSurfaceOpacity(int index)
 {
-  for (const LoadedSurface& surface : this->Internal->Surfaces)
+  return index >= 0 && index < this->GetNumberOfSurfaces() ? this->Internal->Surfaces[index].Opacity
+                                                           : 1.0;
+}
+
+//------------------------------------------------------------------------------
+vtkActor* vtkStochasticScene::NewSurfaceActor(int index)
+{
+  if (index < 0 || index >= this->GetNumberOfSurfaces())
   {
-    vtkNew<vtkPolyDataMapper> mapper;
-    mapper->SetInputData(surface.Surface);
-    mapper->ScalarVisibilityOff();
-    vtkNew<vtkActor> actor;
-    actor->SetMapper(mapper);
-    actor->GetProperty()->SetColor(surface.Color[0], surface.Color[1], surface.Color[2]);
-    actor->GetProperty()->LightingOff();
-    renderer->AddActor(actor);
+    vtkErrorMacro("NewSurfaceActor: no surface " << index << " (the scene has "
+                                                 << this->GetNumberOfSurfaces() << ").");
+    return nullptr;
+  }
+  const LoadedSurface& surface = this->Internal->Surfaces[index];
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputData(surface.Surface);
+  mapper->ScalarVisibilityOff();
+  vtkActor* actor = vtkActor::New();
+  actor->SetMapper(mapper);
+  actor->GetProperty()->SetColor(surface.Color[0], surface.Color[1], surface.Color[2]);
+  actor->GetProperty()->SetOpacity(surface.Opacity);
+  actor->GetProperty()->LightingOff();
+  return actor;
+}
+
+//------------------------------------------------------------------------------
+void vtkStochasticScene::AddSurfaceActors(vtkRenderer* renderer, int which)
+{
+  for (int i = 0; i < this->GetNumberOfSurfaces(); ++i)
+  {
+    const bool translucent = this->GetSurfaceOpacity(i) < 1.0;
+    if (which == AllSurfaces || (which == OpaqueSurfaces) != translucent)
+    {
+      vtkSmartPointer<vtkActor> actor = vtkSmartPointer<vtkActor>::Take(this->NewSurfaceActor(i));
+      renderer->AddActor(actor);
+    }
   }
 }
 

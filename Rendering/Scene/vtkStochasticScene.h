@@ -28,6 +28,7 @@ class vtkCamera;
 class vtkMatrix4x4;
 class vtkRenderer;
 class vtkVolume;
+class vtkActor;
 class vtkPolyData;
 class vtkUnstructuredGrid;
 class vtkVolumeProperty;
@@ -81,10 +82,12 @@ public:
   ///@}
 
   ///@{
-  /// The opaque surfaces (outer surfaces of whatever datasets were named).
+  /// The surfaces (outer surfaces of whatever datasets were named).
   int GetNumberOfSurfaces();
   vtkPolyData* GetSurface(int index);
   void GetSurfaceColor(int index, double rgb[3]);
+  /// In [0, 1]: the fraction absorbed at each crossing; 1 is opaque (1 for a bad index).
+  double GetSurfaceOpacity(int index);
   ///@}
 
   /// Union of the volumes' bounds after their transforms.
@@ -118,8 +121,29 @@ public:
    */
   vtkVolume* NewMultiVolume(vtkStochasticTetrahedraMapper* mapper);
 
-  /// Adds the surfaces to renderer as flat, unlit actors, as the reference draws them.
-  void AddSurfaceActors(vtkRenderer* renderer);
+  /**
+   * A new flat, unlit vtkActor (the caller owns it) showing surface index as
+   * the reference draws it: the surface's colour and opacity on its
+   * property, scalar colouring off. nullptr (with an error) for a bad index.
+   */
+  vtkActor* NewSurfaceActor(int index);
+
+  /// Which surfaces AddSurfaceActors adds.
+  enum SurfaceSelection
+  {
+    AllSurfaces = 0,
+    OpaqueSurfaces = 1,     ///< opacity 1
+    TranslucentSurfaces = 2 ///< opacity below 1
+  };
+
+  /**
+   * Adds the surfaces (all of them, or the opaque or the translucent ones) to
+   * renderer as NewSurfaceActor makes them: VTK then draws the translucent
+   * ones in its own translucent pass (blending or depth peeling), apart from
+   * the volumes. For the stochastic mapper, give translucent actors to
+   * vtkStochasticTetrahedraMapper::AddTranslucentActor instead.
+   */
+  void AddSurfaceActors(vtkRenderer* renderer, int which = AllSurfaces);
 
 protected:
   vtkStochasticScene();

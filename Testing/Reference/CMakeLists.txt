@@ -16,3 +16,16 @@ target_link_libraries(sptReferenceTests
 target_compile_definitions(sptReferenceTests PRIVATE "SPT_TEST_DATA_DIR=\"${SPT_DATA_DIR}\"")
 gtest_discover_tests(sptReferenceTests TEST_PREFIX "Reference." DISCOVERY_TIMEOUT 30
   PROPERTIES LABELS nongl)
+
+# Translucent surfaces (issue 16) against closed forms.
+add_executable(sptReferenceSurfaceTests TestReferenceSurfaces.cxx)
+target_link_libraries(sptReferenceSurfaceTests
+  PRIVATE
+    SPT::RenderingReference
+    VTK::CommonCore
+    VTK::CommonDataModel
+    VTK::FiltersSources
+    VTK::RenderingCore
+    GTest::gtest_main)
+gtest_discover_tests(sptReferenceSurfaceTests TEST_PREFIX "Reference." DISCOVERY_TIMEOUT 30
+  PROPERTIES LABELS nongl)

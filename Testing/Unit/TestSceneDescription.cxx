@@ -57,6 +57,26 @@ TEST(SceneDescription, FullExampleOfTheFormat)
   EXPECT_EQ(scene.Volumes[0].Transform[3], 5.0);
   ASSERT_EQ(scene.Surfaces.size(), 1u);
   EXPECT_EQ(scene.Surfaces[0].Color[1], 0.8);
+  EXPECT_EQ(scene.Surfaces[0].Opacity, 1.0); // the default: opaque
+}
+
+TEST(SceneDescription, SurfaceOpacityLiesInTheUnitInterval)
+{
+  const std::string head = R"({ "volumes": [ { "file": "a.vtu", "array": "x", "opacity": [[0, 0]] } ],
+    "surfaces": [ { "file": "s.vtp", "opacity": )";
+  for (const char* good : { "0", "0.4", "1" })
+  {
+    spt::SceneDescription scene;
+    std::string error;
+    ASSERT_TRUE(spt::ParseSceneDescription(head + good + "} ] }", scene, error)) << error;
+    EXPECT_EQ(scene.Surfaces[0].Opacity, std::stod(good));
+  }
+  for (const char* bad : { "-0.01", "1.5", "\"half\"", "[0.4]" })
+  {
+    const std::string error = ErrorOf(head + bad + "} ] }");
+    EXPECT_NE(error.find("surfaces[0].opacity"), std::string::npos) << bad << ": " << error;
+  }
+  EXPECT_NE(ErrorOf(head + "1.5} ] }").find("[0, 1]"), std::string::npos);
 }
 
 TEST(SceneDescription, ErrorsNameTheKey)

@@ -35,6 +35,18 @@ inline Real extinctionFromOpacity(Real opacity, Real unitDistance)
   return -std::log1p(-a) / unitDistance;
 }
 
+/**
+ * The optical depth of one crossing of a translucent surface of opacity a:
+ * -ln(1 - a), so that its transmittance is 1 - a (a clamped as above: a = 1,
+ * an opaque surface, is a depth of 13.8, transmittance 1e-6). The exact-
+ * coverage pass adds it to the volumes' optical depth along the ray.
+ */
+template <typename Real>
+inline Real surfaceOpticalDepth(Real opacity)
+{
+  return extinctionFromOpacity(opacity, Real(1));
+}
+
 /// Opacity 1 - exp(-tau) of an optical depth, without cancellation for small tau.
 template <typename Real>
 inline Real opacityFromOpticalDepth(Real tau)

@@ -140,12 +140,50 @@ inline std::array<std::uint32_t, 2> stratifiedKeys(
   return { words[0], words[1] };
 }
 
+/// The top bit of the "cell" word: set for surface fragments, never for a
+/// cell (cell numbers stay below 2^31).
+constexpr std::uint32_t SurfaceStreamBit = 0x80000000u;
+
+/// What the surfaces' seed is XORed with (see surfaceStream).
+constexpr std::uint32_t SurfaceSeedKey = 0x2545F491u;
+
+/**
+ * The "cell" word of a translucent surface's triangle (issue 16): triangles
+ * are numbered over all of a render's surfaces, and the top bit sets their
+ * numbers apart from every cell's, so no surface fragment ever draws a
+ * cell's number. A difference in the top bit alone is not enough for PCG's
+ * hash, which carries it upward only: the numbers of triangle k and of cell
+ * k at one pixel came out correlated (0.26, Testing/Unit/TestSurfaceModel).
+ * So surfaces also hash a different seed word (seed ^ SurfaceSeedKey:
+ * surfaceFragmentUniform, surfaceStratifiedUniform), which differs in many
+ * low bits and mixes through every word.
+ */
+inline std::uint32_t surfaceStream(std::uint32_t triangle)
+{
+  return SurfaceStreamBit | triangle;
+}
+
 /// The mapper's stratified random number for one fragment and repetition.
 inline float stratifiedUniform(std::uint32_t pixelX, std::uint32_t pixelY, std::uint32_t cell,
   std::uint32_t repetition, std::uint32_t seed)
 {
   const auto keys = stratifiedKeys(pixelX, pixelY, cell, seed);
   return uniformFromHash(stratifiedPoint(repetition, keys[0], keys[1]));
+}
+
+/// The random number of a translucent surface's fragment (surfaceStream).
+inline float surfaceFragmentUniform(std::uint32_t pixelX, std::uint32_t pixelY,
+  std::uint32_t triangle, std::uint32_t repetition, std::uint32_t seed)
+{
+  return fragmentUniform(pixelX, pixelY, surfaceStream(triangle), repetition, seed ^ SurfaceSeedKey);
+}
+
+/// The stratified random number of a translucent surface's fragment (surfaceStream).
+inline float surfaceStratifiedUniform(std::uint32_t pixelX, std::uint32_t pixelY,
+  std::uint32_t triangle, std::uint32_t repetition, std::uint32_t seed)
+{
+  return stratifiedUniform(
+    pixelX, pixelY, surfaceStream(triangle), repetition, seed ^ SurfaceSeedKey);
 }
 }
 

@@ -182,7 +182,18 @@ bool RenderOnGPU(vtkStochasticScene* scene, const RenderOptions& options, Render
   scene->ConfigureCamera(camera);
   renderer->SetActiveCamera(camera);
 
-  scene->AddSurfaceActors(renderer);
+  // Opaque surfaces in the renderer for every method. Translucent ones: in
+  // the renderer for vtk-pt (VTK's own translucent pass: depth peeling),
+  // in the stochastic mapper's buffer for spt (below).
+  const bool stochastic = options.Method != Method::ProjectedTetrahedra;
+  scene->AddSurfaceActors(renderer,
+    stochastic ? vtkStochasticScene::OpaqueSurfaces : vtkStochasticScene::AllSurfaces);
+  if (!stochastic)
+  {
+    renderer->SetUseDepthPeeling(1);
+    renderer->SetMaximumNumberOfPeels(16);
+    renderer->SetOcclusionRatio(0.0);
+  }
 
   ErrorFlag errors;
   vtkNew<vtkCallbackCommand> errorObserver;
@@ -216,6 +227,14 @@ bool RenderOnGPU(vtkStochasticScene* scene, const RenderOptions& options, Render
     }
     mapper->SetSeed(options.Seed);
     mapper->AddObserver(vtkCommand::ErrorEvent, errorObserver);
+    for (int s = 0; s < scene->GetNumberOfSurfaces(); ++s)
+    {
+      if (scene->GetSurfaceOpacity(s) < 1.0)
+      {
+        auto actor = vtkSmartPointer<vtkActor>::Take(scene->NewSurfaceActor(s));
+        mapper->AddTranslucentActor(actor);
+      }
+    }
     // Several volumes share one mapper and one stochastic buffer.
     auto volume = vtkSmartPointer<vtkVolume>::Take(scene->GetNumberOfVolumes() > 1
         ? scene->NewMultiVolume(mapper)

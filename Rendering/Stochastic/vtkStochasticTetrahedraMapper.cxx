@@ -3,6 +3,8 @@
 #include "sptTetrahedralMesh.h"
 
 #include "vtkAbstractArray.h"
+#include "vtkActor.h"
+#include "vtkActorCollection.h"
 #include "vtkAlgorithm.h"
 #include "vtkCellData.h"
 #include "vtkCompositeDataIterator.h"
@@ -50,10 +52,55 @@ vtkStochasticTetrahedraMapper::vtkStochasticTetrahedraMapper()
   // Port 0 is the one volume; ports 1... are the further volumes of a vtkMultiVolume.
   this->SetNumberOfInputPorts(MaximumNumberOfInputs);
   std::fill(this->InputComponents, this->InputComponents + MaximumNumberOfInputs, -1);
+  this->TranslucentActors = vtkActorCollection::New();
 }
 
 //------------------------------------------------------------------------------
-vtkStochasticTetrahedraMapper::~vtkStochasticTetrahedraMapper() = default;
+vtkStochasticTetrahedraMapper::~vtkStochasticTetrahedraMapper()
+{
+  this->TranslucentActors->Delete();
+}
+
+//------------------------------------------------------------------------------
+void vtkStochasticTetrahedraMapper::AddTranslucentActor(vtkActor* actor)
+{
+  if (!actor)
+  {
+    vtkErrorMacro("AddTranslucentActor: the actor is null.");
+    return;
+  }
+  if (!this->TranslucentActors->IsItemPresent(actor))
+  {
+    this->TranslucentActors->AddItem(actor);
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkStochasticTetrahedraMapper::RemoveTranslucentActor(vtkActor* actor)
+{
+  if (actor && this->TranslucentActors->IsItemPresent(actor))
+  {
+    this->TranslucentActors->RemoveItem(actor);
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkStochasticTetrahedraMapper::RemoveAllTranslucentActors()
+{
+  if (this->TranslucentActors->GetNumberOfItems() > 0)
+  {
+    this->TranslucentActors->RemoveAllItems();
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+int vtkStochasticTetrahedraMapper::GetNumberOfTranslucentActors()
+{
+  return this->TranslucentActors->GetNumberOfItems();
+}
 
 //------------------------------------------------------------------------------
 int vtkStochasticTetrahedraMapper::FillInputPortInformation(int port, vtkInformation* info)
@@ -220,6 +267,7 @@ void vtkStochasticTetrahedraMapper::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "DepthMode: " << GetDepthModeName(this->DepthMode) << "\n";
   os << indent << "Estimator: " << GetEstimatorName(this->Estimator) << "\n";
+  os << indent << "TranslucentActors: " << this->TranslucentActors->GetNumberOfItems() << "\n";
   os << indent << "RepetitionCount: " << this->RepetitionCount << "\n";
   os << indent << "MaximumRepetitionCount: " << this->MaximumRepetitionCount << "\n";
   os << indent << "ProgressiveRefinement: " << (this->ProgressiveRefinement ? "On" : "Off")

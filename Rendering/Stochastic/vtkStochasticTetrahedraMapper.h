@@ -41,6 +41,14 @@
  * array selection apply to every port. Shown by a plain vtkVolume, the
  * mapper draws port 0 only.
  *
+ * Translucent surfaces go into the same buffer (AddTranslucentActor): a
+ * surface of opacity a is, in each repetition, an opaque particle with
+ * probability a at its own depth, so it competes with the volumes' particles
+ * in the same depth test and any interleaving of surfaces and volumes
+ * converges to the right image. Such an actor is given to the mapper instead
+ * of the renderer (VTK draws a renderer's translucent actors in a pass of its
+ * own, before and apart from the volumes).
+ *
  * This is the abstract API; New() returns the OpenGL implementation
  * (vtkOpenGLStochasticTetrahedraMapper) once SPT::RenderingStochasticOpenGL2
  * is loaded, and nullptr otherwise.
@@ -54,6 +62,8 @@
 #include "sptRenderingStochasticModule.h" // For export macro
 #include "vtkUnstructuredGridVolumeMapper.h"
 
+class vtkActor;
+class vtkActorCollection;
 class vtkImageData;
 namespace spt
 {
@@ -180,6 +190,31 @@ public:
   vtkGetMacro(AccumulatedRepetitionCount, int);
 
   ///@{
+  /**
+   * Translucent surfaces drawn in the volumes' stochastic buffer (issue 16).
+   * The actor's mapper input (vtkPolyData: polygons and strips; points and
+   * lines are not drawn), its matrix and its colours as a vtkMapper gives
+   * them (scalars through the mapper's lookup table, per point or cell, times
+   * the property's opacity; without scalar colouring the property's colour
+   * and opacity) are drawn flat and unlit: a fragment of opacity a is a
+   * particle with probability a, in every estimator (the exact-coverage pass
+   * adds -ln(1 - a) of optical depth). What the stochastic path does not
+   * reproduce, lighting (the ambient and diffuse colours are ignored) and
+   * textures, is named in one warning per actor, and drawn flat. Give the
+   * actor to the mapper, not to the renderer as well (it would be drawn
+   * twice: the mapper warns). Opacity 1 works too (a particle every
+   * repetition); opaque actors left in the renderer keep working as before.
+   * Invisible actors are skipped. Surfaces show where the volume's render
+   * runs: a mapper with no volume visible draws none of them.
+   */
+  void AddTranslucentActor(vtkActor* actor);
+  void RemoveTranslucentActor(vtkActor* actor);
+  void RemoveAllTranslucentActors();
+  int GetNumberOfTranslucentActors();
+  vtkActorCollection* GetTranslucentActors() { return this->TranslucentActors; }
+  ///@}
+
+  ///@{
   /// Seed of the counter-based random numbers; a fixed seed gives the same
   /// image run after run.
   vtkSetMacro(Seed, unsigned int);
@@ -219,6 +254,9 @@ protected:
 
   /// Components set by SelectInputScalarArray; -1 (magnitude) by default.
   int InputComponents[MaximumNumberOfInputs];
+
+  /// The actors of AddTranslucentActor, in order.
+  vtkActorCollection* TranslucentActors;
 
 private:
   vtkStochasticTetrahedraMapper(const vtkStochasticTetrahedraMapper&) = delete;

@@ -12,9 +12,12 @@ vtk_object_factory_configure(
 set(shader_files
   glsl/sptEnsembleAccumulateFS.glsl
   glsl/sptEnsembleCompositeFS.glsl
+  glsl/sptRandomNumbers.glsl
   glsl/sptRasterLimitFS.glsl
   glsl/sptStochasticTetrahedraFS.glsl
-  glsl/sptStochasticTetrahedraVS.glsl)
+  glsl/sptStochasticTetrahedraVS.glsl
+  glsl/sptTranslucentSurfaceFS.glsl
+  glsl/sptTranslucentSurfaceVS.glsl)
 set(shader_sources)
 set(shader_headers)
 foreach (shader_file IN LISTS shader_files)
@@ -38,6 +41,8 @@ vtk_module_add_module(SPT::RenderingStochasticOpenGL2
     sptEnsembleBuffers.cxx
     sptGPUVolume.cxx
     sptShaderVariant.cxx
+    sptSurfaceBuffers.cxx
+    sptTranslucentSurfaces.cxx
   PRIVATE_HEADERS
     ${factory_header}
     ${shader_headers}
@@ -45,4 +50,6 @@ vtk_module_add_module(SPT::RenderingStochasticOpenGL2
     sptEnsembleBuffers.h
     sptEnsembleKey.h
     sptGPUVolume.h
-    sptShaderVariant.h)
+    sptShaderVariant.h
+    sptSurfaceBuffers.h
+    sptTranslucentSurfaces.h)

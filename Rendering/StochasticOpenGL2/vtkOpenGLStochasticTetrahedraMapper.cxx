@@ -5,6 +5,7 @@
 #include "sptGPUVolume.h"
 #include "sptScreenBounds.h"
 #include "sptShaderVariant.h"
+#include "sptTranslucentSurfaces.h"
 
 #include "vtkCamera.h"
 #include "vtkCompositeDataSet.h"
@@ -28,6 +29,7 @@
 #include "vtkSmartPointer.h"
 #include "vtk_glew.h"
 
+#include "sptRandomNumbers.h"
 #include "sptRasterLimitFS.h"
 #include "sptStochasticTetrahedraFS.h"
 #include "sptStochasticTetrahedraVS.h"
@@ -55,6 +57,7 @@ struct vtkOpenGLStochasticTetrahedraMapper::Internals
 {
   std::unique_ptr<spt::GPUVolume> Volumes[MaximumNumberOfInputs]; // by input port
   spt::EnsembleBuffers Ensemble;
+  spt::TranslucentSurfaces Surfaces; // AddTranslucentActor's, in the same buffer
   spt::EnsembleKey LastKey;
   vtkOpenGLRenderWindow* Window = nullptr;
   double SecondsPerRepetition = 0.0;
@@ -212,11 +215,14 @@ void vtkOpenGLStochasticTetrahedraMapper::Render(vtkRenderer* renderer, vtkVolum
   }
   internal.Window = window;
 
-  // 2. Transfer-function tables and cells on the GPU (cached).
+  // 2. Transfer-function tables and cells on the GPU (cached), and the
+  //    translucent actors' triangles, if any.
   if (!this->UploadVolumes(window))
   {
     return;
   }
+  const bool surfaces =
+    internal.Surfaces.Prepare(window, renderer, this->TranslucentActors, this);
   bool rebuilt = false;
   this->NumberOfDrawnCells = 0;
   this->NumberOfCellBatches = 0;
@@ -275,6 +281,7 @@ void vtkOpenGLStochasticTetrahedraMapper::Render(vtkRenderer* renderer, vtkVolum
     const double* matrix = input.Volume->GetMatrix()->GetData();
     key.Matrices.insert(key.Matrices.end(), matrix, matrix + 16);
   }
+  internal.Surfaces.AddToKey(key);
   const int viewport[4] = { x, y, width, height };
   std::copy(viewport, viewport + 4, key.Viewport);
   // Where the volumes can show: every pass is scissored to it.
@@ -313,8 +320,9 @@ void vtkOpenGLStochasticTetrahedraMapper::Render(vtkRenderer* renderer, vtkVolum
   }
   // One repetition that nothing will add to is the mean itself: no sum to
   // clear, no accumulation pass (EnsembleBuffers, "When one repetition...").
+  const bool anything = this->NumberOfDrawnCells > 0 || surfaces;
   const bool direct = (this->Specializations & DirectSingleRepetition) &&
-    !this->ProgressiveRefinement && repetitions == 1 && this->NumberOfDrawnCells > 0;
+    !this->ProgressiveRefinement && repetitions == 1 && anything;
 
   // The ensemble's passes set these; VTK's state comes back afterwards.
   vtkOpenGLState* state = window->GetState();
@@ -375,6 +383,13 @@ void vtkOpenGLStochasticTetrahedraMapper::Render(vtkRenderer* renderer, vtkVolum
       opaqueDepth->Deactivate();
     }
   };
+  // The translucent actors, into the same buffer (their own program; none
+  // without them).
+  auto drawSurfaces = [&](const spt::ShaderVariant& of, int repetition) {
+    return !surfaces ||
+      internal.Surfaces.Draw(window, of, eyeToClip, worldToEye,
+        of.OpaqueDepth ? internal.Ensemble.GetOpaqueDepth() : nullptr, repetition, this->Seed);
+  };
 
   // 4. The exact-coverage estimators: once per ensemble, the optical depth of
   // every segment summed along each ray (sptEstimator.h). Kept while
@@ -385,8 +400,8 @@ void vtkOpenGLStochasticTetrahedraMapper::Render(vtkRenderer* renderer, vtkVolum
     spt::ShaderVariant coverageVariant = variant;
     coverageVariant.CoveragePass = true;
     vtkShaderProgram* coverage =
-      this->NumberOfDrawnCells > 0 ? this->ReadyProgram(window, coverageVariant) : nullptr;
-    if (this->NumberOfDrawnCells > 0 && !coverage)
+      anything ? this->ReadyProgram(window, coverageVariant) : nullptr;
+    if (anything && !coverage)
     {
       vtkErrorMacro("The coverage pass's shader did not compile; nothing is drawn.");
       return;
@@ -401,10 +416,16 @@ void vtkOpenGLStochasticTetrahedraMapper::Render(vtkRenderer* renderer, vtkVolum
       setViewUniforms(coverage, coverageVariant);
       drawVolumes(coverage, coverageVariant);
     }
+    const bool drawn = drawSurfaces(coverageVariant, 0);
     internal.Ensemble.EndCoverage();
+    if (!drawn)
+    {
+      vtkErrorMacro("The translucent surfaces' shader did not compile; nothing is drawn.");
+      return;
+    }
   }
 
-  if (repetitions > 0 && this->NumberOfDrawnCells > 0)
+  if (repetitions > 0 && anything)
   {
     vtkShaderProgram* program = this->ReadyProgram(window, variant);
     if (!program)
@@ -424,7 +445,13 @@ void vtkOpenGLStochasticTetrahedraMapper::Render(vtkRenderer* renderer, vtkVolum
       window->GetShaderCache()->ReadyShaderProgram(program);
       program->SetUniformi("repetition", this->AccumulatedRepetitionCount + r);
       drawVolumes(program, variant);
+      const bool drawn = drawSurfaces(variant, this->AccumulatedRepetitionCount + r);
       internal.Ensemble.EndRepetition(!direct);
+      if (!drawn)
+      {
+        vtkErrorMacro("The translucent surfaces' shader did not compile; nothing is drawn.");
+        return;
+      }
     }
     // Wait for the GPU so the time per repetition is real: it budgets the
     // repetitions of interactive renders.
@@ -459,6 +486,12 @@ void vtkOpenGLStochasticTetrahedraMapper::ComputeScreenRegion(
         covered, spt::ScreenRectangle(gpu.GetBounds(), modelToClip->GetData(), width, height));
     }
   }
+  double surfaceBounds[6];
+  if (internal.Surfaces.GetBounds(surfaceBounds))
+  {
+    covered = spt::Union(
+      covered, spt::ScreenRectangle(surfaceBounds, worldToClip->GetData(), width, height));
+  }
   region[0] = covered.X0;
   region[1] = covered.Y0;
   region[2] = covered.X1;
@@ -480,11 +513,14 @@ vtkShaderProgram* vtkOpenGLStochasticTetrahedraMapper::ReadyProgram(
   this->Internal->ShaderDefines = variant.Defines();
   // The benchmark's raster limit: the same vertex stage, no fragment work.
   std::string fragment = variant.RasterLimit ? sptRasterLimitFS : sptStochasticTetrahedraFS;
-  const std::string marker = "//SPT::Defines";
-  const std::size_t at = fragment.find(marker);
-  if (at != std::string::npos)
+  for (const auto& splice : { std::make_pair(std::string("//SPT::Defines"), this->Internal->ShaderDefines),
+         std::make_pair(std::string("//SPT::Random"), std::string(sptRandomNumbers)) })
   {
-    fragment.replace(at, marker.size(), this->Internal->ShaderDefines);
+    const std::size_t at = fragment.find(splice.first);
+    if (at != std::string::npos)
+    {
+      fragment.replace(at, splice.first.size(), splice.second);
+    }
   }
   return window->GetShaderCache()->ReadyShaderProgram(
     sptStochasticTetrahedraVS, fragment.c_str(), "");
@@ -514,6 +550,7 @@ void vtkOpenGLStochasticTetrahedraMapper::ReleaseGraphicsResources(vtkWindow* wi
     }
   }
   internal.Ensemble.ReleaseGraphicsResources(window);
+  internal.Surfaces.ReleaseGraphicsResources(window);
   internal.LastKey = spt::EnsembleKey();
   internal.Window = nullptr;
   this->AccumulatedRepetitionCount = 0;
@@ -523,6 +560,30 @@ void vtkOpenGLStochasticTetrahedraMapper::ReleaseGraphicsResources(vtkWindow* wi
 std::string vtkOpenGLStochasticTetrahedraMapper::GetShaderDefines()
 {
   return this->Internal->ShaderDefines;
+}
+
+//------------------------------------------------------------------------------
+std::string vtkOpenGLStochasticTetrahedraMapper::GetSurfaceShaderDefines()
+{
+  return this->Internal->Surfaces.GetShaderDefines();
+}
+
+//------------------------------------------------------------------------------
+vtkIdType vtkOpenGLStochasticTetrahedraMapper::GetNumberOfSurfaceDraws()
+{
+  return static_cast<vtkIdType>(this->Internal->Surfaces.GetNumberOfDraws());
+}
+
+//------------------------------------------------------------------------------
+vtkIdType vtkOpenGLStochasticTetrahedraMapper::GetNumberOfSurfaceUploads()
+{
+  return static_cast<vtkIdType>(this->Internal->Surfaces.GetNumberOfUploads());
+}
+
+//------------------------------------------------------------------------------
+vtkIdType vtkOpenGLStochasticTetrahedraMapper::GetNumberOfDrawnTriangles()
+{
+  return this->Internal->Surfaces.GetNumberOfTriangles();
 }
 
 //------------------------------------------------------------------------------
@@ -553,6 +614,7 @@ vtkIdType vtkOpenGLStochasticTetrahedraMapper::GetNumberOfTableUploads()
 vtkIdType vtkOpenGLStochasticTetrahedraMapper::GetGPUMemoryInBytes()
 {
   return static_cast<vtkIdType>(this->Internal->Ensemble.GetGPUBytes()) +
+    static_cast<vtkIdType>(this->Internal->Surfaces.GetGPUBytes()) +
     this->Internal->Sum([](const spt::GPUVolume& v) { return v.GetGPUBytes(); });
 }
 
@@ -577,6 +639,10 @@ void vtkOpenGLStochasticTetrahedraMapper::PrintSelf(ostream& os, vtkIndent inden
      << region[1] << ", " << region[3] << ")\n";
   os << indent << "NumberOfAccumulationPasses: " << this->GetNumberOfAccumulationPasses() << "\n";
   os << indent << "NumberOfCoveragePasses: " << this->GetNumberOfCoveragePasses() << "\n";
+  os << indent << "SurfaceShaderDefines (last render): " << this->GetSurfaceShaderDefines() << "\n";
+  os << indent << "NumberOfSurfaceDraws: " << this->GetNumberOfSurfaceDraws() << "\n";
+  os << indent << "NumberOfSurfaceUploads: " << this->GetNumberOfSurfaceUploads() << "\n";
+  os << indent << "NumberOfDrawnTriangles: " << this->GetNumberOfDrawnTriangles() << "\n";
   os << indent << "NumberOfCellUploads: " << this->GetNumberOfCellUploads() << "\n";
   os << indent << "NumberOfTableUploads: " << this->GetNumberOfTableUploads() << "\n";
   os << indent << "GPUMemoryInBytes: " << this->GetGPUMemoryInBytes() << "\n";

@@ -143,6 +143,20 @@ public:
   std::string GetShaderDefines();
 
   /**
+   * The translucent actors' shader (AddTranslucentActor; issue 16): the
+   * #define lines of its last program (SPT_STRATIFIED, SPT_OPAQUE_DEPTH,
+   * SPT_COVERAGE_PASS as the scene needs), empty while no translucent actor
+   * was drawn; the passes that drew them (one per repetition and per
+   * coverage pass: surfaces add no pass of their own, they are drawn in the
+   * cells' passes), their uploads (only when an actor's data, mapper, lookup
+   * table or property changes) and the triangles drawn per repetition.
+   */
+  std::string GetSurfaceShaderDefines();
+  vtkIdType GetNumberOfSurfaceDraws();
+  vtkIdType GetNumberOfSurfaceUploads();
+  vtkIdType GetNumberOfDrawnTriangles();
+
+  /**
    * Passes that added a repetition to the float sum, since construction.
    * With RepetitionCount 1 and ProgressiveRefinement off the one repetition
    * is the image, and goes to the composite with no sum and no such pass.

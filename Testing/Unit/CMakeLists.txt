@@ -7,6 +7,7 @@ add_executable(sptUnitTests
   TestSceneDescription.cxx
   TestSceneParserFuzz.cxx
   TestScreenBounds.cxx
+  TestSurfaceModel.cxx
   TestTransferFunction.cxx)
 target_link_libraries(sptUnitTests
   PRIVATE

@@ -141,6 +141,24 @@ foreach (case IN ITEMS
   endforeach ()
 endforeach ()
 
+# Translucent surfaces in the volumes' buffer (issue 16): an isosurface of
+# bluntfin's Density at opacity 0.4 inside bluntfin, and a plane at opacity
+# 0.5 through post_small inside bluntfin. The default estimator only (each
+# run costs about half a minute on llvmpipe; every estimator is checked on
+# closed forms in TestStochasticTranslucentSurfaces, and the others were run
+# on these scenes by hand: README, "Translucent surfaces").
+foreach (case IN ITEMS
+    "bluntfin-isosurface|bluntfin-isosurface.json|64|64"
+    "bluntfin-post-plane|bluntfin-post-plane.json|64|64")
+  string(REPLACE "|" ";" parts "${case}")
+  list(GET parts 0 name)
+  list(GET parts 1 scene)
+  list(GET parts 2 size)
+  list(GET parts 3 repetitions)
+  spt_add_driver_test("Convergence-${name}" TestStochasticConvergence
+    "${_scenes}/${scene}" ${size} ${repetitions} estimator stratified-coverage)
+endforeach ()
+
 # Where volumes overlap: Exact's bias floor stays below 1/255 and below VTK's
 # per-prop (or per-partition) compositing; on the coarse scenes Front, Middle
 # and Back keep a clear bias (see the test's header). Scene, image size, LR,

@@ -9,6 +9,7 @@
 
 #include "sptTestSupport.h"
 
+#include "vtkActor.h"
 #include "vtkExtractCells.h"
 #include "vtkFloatArray.h"
 #include "vtkIdList.h"
@@ -72,12 +73,14 @@ inline vtkSmartPointer<vtkPartitionedDataSet> SplitInterleaved(vtkUnstructuredGr
   return split;
 }
 
-/// For RenderReference: no volume at all, the surfaces alone.
+/// For RenderReference: no volume and no translucent surface, the opaque surfaces alone
+/// (what the mapper's image is composited over).
 const std::vector<int> SurfacesOnly = { -1 };
 
 /**
  * The reference image (float RGBA) of the scene's volumes listed in only
- * (all when empty; none with SurfacesOnly) and all its surfaces, at size x size.
+ * (all when empty; none with SurfacesOnly) and its surfaces (the opaque
+ * ones only with SurfacesOnly), at size x size.
  */
 inline std::vector<float> RenderReference(vtkStochasticScene* scene, vtkCamera* camera, int size,
   const std::vector<int>& only = std::vector<int>())
@@ -92,11 +95,17 @@ inline std::vector<float> RenderReference(vtkStochasticScene* scene, vtkCamera* 
         scene->GetVolumeProperty(v), scene->GetVolumeMatrix(v));
     }
   }
+  const bool opaqueOnly = only == SurfacesOnly;
   for (int i = 0; i < scene->GetNumberOfSurfaces(); ++i)
   {
+    if (opaqueOnly && scene->GetSurfaceOpacity(i) < 1.0)
+    {
+      continue;
+    }
     double color[3];
     scene->GetSurfaceColor(i, color);
-    reference->AddSurface(scene->GetSurface(i), color[0], color[1], color[2]);
+    reference->AddSurface(scene->GetSurface(i), color[0], color[1], color[2],
+      scene->GetSurfaceOpacity(i), nullptr);
   }
   double background[3];
   scene->GetBackground(background);
@@ -182,8 +191,9 @@ struct StochasticRun
     renderer->SetActiveCamera(camera);
     this->Window->AddRenderer(renderer);
     // Opaque surfaces, flat and unlit as the reference draws them; what
-    // lies behind the volume is captured before the volume is added.
-    scene->AddSurfaceActors(renderer);
+    // lies behind the volume is captured before the volume is added. The
+    // translucent ones go into the mapper's buffer (AddTranslucentActor).
+    scene->AddSurfaceActors(renderer, vtkStochasticScene::OpaqueSurfaces);
     this->Window->Render();
     vtkNew<vtkFloatArray> behind;
     this->Window->GetRGBAPixelData(0, 0, size - 1, size - 1, 0, behind);
@@ -191,6 +201,14 @@ struct StochasticRun
     this->Mapper->SetDepthMode(mode);
     this->Mapper->SetSeed(seed);
     this->Mapper->SetMaximumRepetitionCount(maximum);
+    for (int s = 0; s < scene->GetNumberOfSurfaces(); ++s)
+    {
+      if (scene->GetSurfaceOpacity(s) < 1.0)
+      {
+        this->Mapper->AddTranslucentActor(
+          vtkSmartPointer<vtkActor>::Take(scene->NewSurfaceActor(s)));
+      }
+    }
     // Several volumes: one mapper, one shared buffer (vtkStochasticMultiVolume).
     auto volume = vtkSmartPointer<vtkVolume>::Take(scene->GetNumberOfVolumes() > 1
         ? scene->NewMultiVolume(this->Mapper)

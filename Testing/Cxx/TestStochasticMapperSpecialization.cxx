@@ -18,7 +18,11 @@
 // - The GPU and host memory it holds (more for a larger mesh), and the
 //   raster-limit mode (the same geometry with a trivial fragment shader:
 //   constant colour wherever a cell covers the pixel).
+// - Translucent surfaces (sptSurfaceSpecialization.h): none of their pass,
+//   shader or upload in a scene without them, the cells' shader the same
+//   with them, and in theirs only what the scene needs.
 #include "sptMapperView.h"
+#include "sptSurfaceSpecialization.h"
 
 #include "sptImageMetrics.h"
 
@@ -583,5 +587,6 @@ int TestStochasticMapperSpecialization(int argc, char* argv[])
   TestMemory(grid);
   TestRasterLimit(grid);
   TestGeneralPath(grid);
+  spt::test::TestTranslucentSurfaceSpecialization(grid, Expect);
   return Expect.Failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
 }

@@ -227,14 +227,7 @@ bool RenderOnGPU(vtkStochasticScene* scene, const RenderOptions& options, Render
     }
     mapper->SetSeed(options.Seed);
     mapper->AddObserver(vtkCommand::ErrorEvent, errorObserver);
-    for (int s = 0; s < scene->GetNumberOfSurfaces(); ++s)
-    {
-      if (scene->GetSurfaceOpacity(s) < 1.0)
-      {
-        auto actor = vtkSmartPointer<vtkActor>::Take(scene->NewSurfaceActor(s));
-        mapper->AddTranslucentActor(actor);
-      }
-    }
+    scene->AddTranslucentSurfaceActors(mapper);
     // Several volumes share one mapper and one stochastic buffer.
     auto volume = vtkSmartPointer<vtkVolume>::Take(scene->GetNumberOfVolumes() > 1
         ? scene->NewMultiVolume(mapper)

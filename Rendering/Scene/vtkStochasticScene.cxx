@@ -584,6 +584,18 @@ void vtkStochasticScene::AddSurfaceActors(vtkRenderer* renderer, int which)
 }
 
 //------------------------------------------------------------------------------
+void vtkStochasticScene::AddTranslucentSurfaceActors(vtkStochasticTetrahedraMapper* mapper)
+{
+  for (int i = 0; mapper && i < this->GetNumberOfSurfaces(); ++i)
+  {
+    if (this->GetSurfaceOpacity(i) < 1.0)
+    {
+      mapper->AddTranslucentActor(vtkSmartPointer<vtkActor>::Take(this->NewSurfaceActor(i)));
+    }
+  }
+}
+
+//------------------------------------------------------------------------------
 void vtkStochasticScene::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);

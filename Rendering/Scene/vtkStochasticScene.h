@@ -145,6 +145,14 @@ public:
    */
   void AddSurfaceActors(vtkRenderer* renderer, int which = AllSurfaces);
 
+  /**
+   * Gives the translucent surfaces (opacity below 1) to mapper as
+   * NewSurfaceActor makes them (AddTranslucentActor), so that they are drawn
+   * in the volumes' stochastic buffer; with AddSurfaceActors(renderer,
+   * OpaqueSurfaces) that draws the whole scene as the reference does.
+   */
+  void AddTranslucentSurfaceActors(vtkStochasticTetrahedraMapper* mapper);
+
 protected:
   vtkStochasticScene();
   ~vtkStochasticScene() override;

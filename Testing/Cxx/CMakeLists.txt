@@ -16,7 +16,8 @@ set(spt_image_tests
   TestStochasticOpaqueSurface,TestStochasticMapperScene.cxx
   TestStochasticParallel,TestStochasticMapperScene.cxx
   TestStochasticTwoVolumes,TestStochasticMapperScene.cxx
-  TestStochasticInterpenetrating,TestStochasticMapperScene.cxx)
+  TestStochasticInterpenetrating,TestStochasticMapperScene.cxx
+  TestStochasticTranslucentPlane,TestStochasticMapperScene.cxx)
 # The mapper's baselines: scene, width, repetitions (fixed seed).
 set(_scenes "${CMAKE_SOURCE_DIR}/Examples/Scenes")
 set(TestStochasticSPX_ARGS "${_scenes}/spx.json" 200 16)
@@ -29,6 +30,7 @@ set(TestStochasticOpaqueSurface_ARGS "${_scenes}/bluntfin-surface.json" 200 16)
 set(TestStochasticParallel_ARGS "${_scenes}/spx-parallel.json" 200 16)
 set(TestStochasticTwoVolumes_ARGS "${_scenes}/bluntfin-density-pressure.json" 200 16)
 set(TestStochasticInterpenetrating_ARGS "${_scenes}/bluntfin-post.json" 200 16)
+set(TestStochasticTranslucentPlane_ARGS "${_scenes}/post_small-plane.json" 200 16)
 set(spt_api_tests
   TestStochasticMapperAPI.cxx,NO_VALID,NO_OUTPUT
   TestStochasticMapperBehaviour.cxx,NO_VALID,NO_OUTPUT

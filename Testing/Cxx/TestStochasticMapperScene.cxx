@@ -35,12 +35,14 @@ int TestStochasticMapperScene(int argc, char* argv[])
   vtkNew<vtkCamera> camera;
   scene->ConfigureCamera(camera);
   renderer->SetActiveCamera(camera);
-  scene->AddSurfaceActors(renderer);
+  // Opaque surfaces in the renderer, translucent ones in the mapper's buffer.
+  scene->AddSurfaceActors(renderer, vtkStochasticScene::OpaqueSurfaces);
   // Several volumes share the mapper and its buffer (vtkStochasticMultiVolume).
   auto mapper =
     vtkSmartPointer<vtkStochasticTetrahedraMapper>::Take(vtkStochasticTetrahedraMapper::New());
   mapper->SetRepetitionCount(std::atoi(argv[3]));
   mapper->SetSeed(1);
+  scene->AddTranslucentSurfaceActors(mapper);
   auto volume = vtkSmartPointer<vtkVolume>::Take(scene->GetNumberOfVolumes() > 1
       ? scene->NewMultiVolume(mapper)
       : scene->NewVolume(0, mapper));

@@ -9,7 +9,6 @@
 
 #include "sptTestSupport.h"
 
-#include "vtkActor.h"
 #include "vtkExtractCells.h"
 #include "vtkFloatArray.h"
 #include "vtkIdList.h"
@@ -201,14 +200,7 @@ struct StochasticRun
     this->Mapper->SetDepthMode(mode);
     this->Mapper->SetSeed(seed);
     this->Mapper->SetMaximumRepetitionCount(maximum);
-    for (int s = 0; s < scene->GetNumberOfSurfaces(); ++s)
-    {
-      if (scene->GetSurfaceOpacity(s) < 1.0)
-      {
-        this->Mapper->AddTranslucentActor(
-          vtkSmartPointer<vtkActor>::Take(scene->NewSurfaceActor(s)));
-      }
-    }
+    scene->AddTranslucentSurfaceActors(this->Mapper);
     // Several volumes: one mapper, one shared buffer (vtkStochasticMultiVolume).
     auto volume = vtkSmartPointer<vtkVolume>::Take(scene->GetNumberOfVolumes() > 1
         ? scene->NewMultiVolume(this->Mapper)

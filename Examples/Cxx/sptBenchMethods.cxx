@@ -77,8 +77,11 @@ vtkSmartPointer<vtkUnstructuredGridVolumeMapper> NewUnstructuredMapper(const std
 }
 
 /// The window with the scene's camera, background and surfaces, and what
-/// they show without the volumes (spt composes its mean over that).
-bool BuildWindow(vtkStochasticScene* scene, Setup& setup, std::string& error)
+/// they show without the volumes (spt composes its mean over that). For
+/// spt the translucent surfaces go into the mapper's buffer (BuildStochastic);
+/// for VTK's methods into the renderer, drawn by depth peeling, as a VTK user
+/// would draw them (the side-by-side comparison of issue 16).
+bool BuildWindow(vtkStochasticScene* scene, bool stochastic, Setup& setup, std::string& error)
 {
   setup.Window =
     vtkSmartPointer<vtkRenderWindow>::Take(vtkOffscreenRenderWindowFactory::NewRenderWindow());
@@ -101,7 +104,14 @@ bool BuildWindow(vtkStochasticScene* scene, Setup& setup, std::string& error)
   vtkNew<vtkCamera> camera;
   scene->ConfigureCamera(camera);
   setup.Renderer->SetActiveCamera(camera);
-  scene->AddSurfaceActors(setup.Renderer);
+  scene->AddSurfaceActors(setup.Renderer,
+    stochastic ? vtkStochasticScene::OpaqueSurfaces : vtkStochasticScene::AllSurfaces);
+  if (!stochastic)
+  {
+    setup.Renderer->SetUseDepthPeeling(1);
+    setup.Renderer->SetMaximumNumberOfPeels(16);
+    setup.Renderer->SetOcclusionRatio(0.0);
+  }
   setup.Window->Render();
   vtkNew<vtkFloatArray> behind;
   setup.Window->GetRGBAPixelData(0, 0, width - 1, height - 1, 0, behind);
@@ -128,6 +138,7 @@ bool BuildStochastic(const BenchInput& input, int mode, int repetitions,
     setup.Stochastic->SetEstimator(input.Estimator);
   }
   setup.Stochastic->ProgressiveRefinementOff();
+  scene->AddTranslucentSurfaceActors(setup.Stochastic);
   vtkSmartPointer<vtkVolume> volume;
   if (input.Split > 1)
   {
@@ -175,7 +186,9 @@ bool Build(const BenchInput& input, const std::string& method, int mode, int rep
   Setup& setup, std::string& error)
 {
   vtkStochasticScene* scene = input.Scene;
-  if (!BuildWindow(scene, setup, error))
+  const int specializations = SpecializationsOfMethod(method);
+  const bool stochastic = method == "spt" || method == "spt-raster" || specializations >= 0;
+  if (!BuildWindow(scene, stochastic, setup, error))
   {
     return false;
   }
@@ -184,7 +197,6 @@ bool Build(const BenchInput& input, const std::string& method, int mode, int rep
   {
     parts = InterleaveCells(input.Grids[0], input.Split);
   }
-  const int specializations = SpecializationsOfMethod(method);
   if (method == "spt" || method == "spt-raster" || specializations >= 0)
   {
     if (!BuildStochastic(input, mode, repetitions, parts, setup, error))

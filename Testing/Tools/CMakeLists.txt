@@ -114,7 +114,8 @@ foreach (case_and_message IN ITEMS
     "text|array 'words' is not numeric"
     "quadratic|unsupported cell type\\(s\\): vtkQuadraticTetra"
     "malformed|not valid JSON"
-    "typo|volumes\\[0\\]\\.opacty: unknown key")
+    "typo|volumes\\[0\\]\\.opacty: unknown key"
+    "surface-opacity|surfaces\\[0\\]\\.opacity: must lie in \\[0, 1\\]")
   string(REPLACE "|" ";" parts "${case_and_message}")
   list(GET parts 0 case)
   list(GET parts 1 message)
@@ -137,6 +138,17 @@ foreach (method IN ITEMS spt vtk-pt)
             -o "${_work}/bluntfin-post-${method}.png" --raw "${_work}/bluntfin-post-${method}.vti"
     OUTPUT "${method} 40x32 in"
     FILES "${_work}/bluntfin-post-${method}.png" "${_work}/bluntfin-post-${method}.vti")
+endforeach ()
+# Translucent surfaces (issue 16): in the mapper's buffer (spt), by VTK's
+# depth peeling next to projected tetrahedra (vtk-pt).
+foreach (method IN ITEMS spt vtk-pt)
+  spt_add_cli_test("RenderTranslucentSurface.${method}"
+    COMMAND $<TARGET_FILE:spt-render> "${CMAKE_SOURCE_DIR}/Examples/Scenes/post_small-plane.json"
+            --method ${method} --size 40x32 --repetitions 4
+            -o "${_work}/post_small-plane-${method}.png"
+            --raw "${_work}/post_small-plane-${method}.vti"
+    OUTPUT "${method} 40x32 in"
+    FILES "${_work}/post_small-plane-${method}.png" "${_work}/post_small-plane-${method}.vti")
 endforeach ()
 spt_add_cli_test(BadInput.MissingScene FAIL NONGL
   COMMAND $<TARGET_FILE:spt-render> "${_bad}/no-such-scene.json" --method reference -o "${_bad}/x.png"

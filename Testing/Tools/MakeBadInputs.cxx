@@ -99,5 +99,8 @@ int main(int argc, char* argv[])
   std::ofstream(dir + "/malformed.json") << "{ \"size\": [16, 16], \"volumes\": [ { \"file\": ";
   std::ofstream(dir + "/typo.json")
     << "{ \"volumes\": [ { \"file\": \"good.vtu\", \"array\": \"s\", \"opacty\": [[0, 1]] } ] }";
+  std::ofstream(dir + "/surface-opacity.json")
+    << "{ \"volumes\": [ { \"file\": \"good.vtu\", \"array\": \"s\", \"opacity\": [[0, 1]] } ],"
+    << " \"surfaces\": [ { \"file\": \"good.vtu\", \"opacity\": 1.5 } ] }";
   return 0;
 }

@@ -3,7 +3,9 @@
 // with every estimator:
 // - a plane of opacity 0.4 in the middle of a homogeneous slab;
 // - two crossed planes in the slab (both orders along the rays);
-// - a closed cube around the slab (two crossings per ray).
+// - a closed cube around the slab (two crossings per ray);
+// - per-vertex colours through the actor's lookup table times its opacity
+//   (the slab transparent: surfaces are drawn with no cell drawn).
 // 32 x 32 pixels, parallel camera, LR 256, fixed seed. Over the 256 pixels
 // inside the slab each channel's mean must match the closed form within
 // four standard errors of that mean (from the pixels' spread; the pixels'
@@ -275,6 +277,43 @@ int TestStochasticTranslucentSurfaces(int, char*[])
         [](double) { return Composite({ { 0.3, Green }, Medium(1.0), { 0.3, Green } }); },
         name + ": closed surface around the slab");
     }
+  }
+
+  // Colours through the actor's lookup table (point scalars 0 at x = -1, 1 at
+  // x = 2, red to blue), times the property's opacity, interpolated across
+  // the plane; the slab made transparent (no cell drawn, the surface still is).
+  {
+    vtkSmartPointer<vtkPolyData> plane = Plane(0.5);
+    vtkNew<vtkDoubleArray> scalars;
+    for (vtkIdType p = 0; p < plane->GetNumberOfPoints(); ++p)
+    {
+      scalars->InsertNextValue((plane->GetPoint(p)[0] + 1.0) / 3.0);
+    }
+    plane->GetPointData()->SetScalars(scalars);
+    vtkNew<vtkColorTransferFunction> lookup;
+    lookup->AddRGBPoint(0.0, 1.0, 0.0, 0.0);
+    lookup->AddRGBPoint(1.0, 0.0, 0.0, 1.0);
+    vtkNew<vtkPolyDataMapper> mapper;
+    mapper->SetInputData(plane);
+    mapper->SetLookupTable(lookup);
+    mapper->SetScalarRange(0.0, 1.0);
+    vtkNew<vtkActor> actor;
+    actor->SetMapper(mapper);
+    actor->GetProperty()->SetOpacity(0.4);
+    actor->GetProperty()->LightingOff();
+    SurfaceView view(Mapper::StratifiedCoverage, { actor.GetPointer() });
+    vtkVolumeCollection* volumes = view.Renderer->GetVolumes();
+    volumes->InitTraversal();
+    volumes->GetNextVolume()->GetProperty()->GetScalarOpacity()->RemoveAllPoints();
+    volumes->InitTraversal();
+    volumes->GetNextVolume()->GetProperty()->GetScalarOpacity()->AddPoint(0.0, 0.0);
+    Check(view.Render(),
+      [](double x) {
+        const double t = (x + 1.0) / 3.0;
+        return std::array<double, 4>{ { 0.4 * (1.0 - t), 0.0, 0.4 * t, 0.4 } };
+      },
+      "per-vertex colours through the lookup table");
+    Expect(view.Mapper->GetNumberOfDrawnCells() == 0, "the transparent slab to draw no cell");
   }
 
   // The API.

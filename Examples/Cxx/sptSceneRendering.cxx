@@ -182,7 +182,18 @@ bool RenderOnGPU(vtkStochasticScene* scene, const RenderOptions& options, Render
   scene->ConfigureCamera(camera);
   renderer->SetActiveCamera(camera);
 
-  scene->AddSurfaceActors(renderer);
+  // Opaque surfaces in the renderer for every method. Translucent ones: in
+  // the renderer for vtk-pt (VTK's own translucent pass: depth peeling),
+  // in the stochastic mapper's buffer for spt (below).
+  const bool stochastic = options.Method != Method::ProjectedTetrahedra;
+  scene->AddSurfaceActors(renderer,
+    stochastic ? vtkStochasticScene::OpaqueSurfaces : vtkStochasticScene::AllSurfaces);
+  if (!stochastic)
+  {
+    renderer->SetUseDepthPeeling(1);
+    renderer->SetMaximumNumberOfPeels(16);
+    renderer->SetOcclusionRatio(0.0);
+  }
 
   ErrorFlag errors;
   vtkNew<vtkCallbackCommand> errorObserver;
@@ -216,6 +227,7 @@ bool RenderOnGPU(vtkStochasticScene* scene, const RenderOptions& options, Render
     }
     mapper->SetSeed(options.Seed);
     mapper->AddObserver(vtkCommand::ErrorEvent, errorObserver);
+    scene->AddTranslucentSurfaceActors(mapper);
     // Several volumes share one mapper and one stochastic buffer.
     auto volume = vtkSmartPointer<vtkVolume>::Take(scene->GetNumberOfVolumes() > 1
         ? scene->NewMultiVolume(mapper)
@@ -287,7 +299,8 @@ void ConfigureReference(vtkStochasticScene* scene, vtkStochasticReferenceRendere
   {
     double color[3];
     scene->GetSurfaceColor(s, color);
-    reference->AddSurface(scene->GetSurface(s), color[0], color[1], color[2]);
+    reference->AddSurface(
+      scene->GetSurface(s), color[0], color[1], color[2], scene->GetSurfaceOpacity(s), nullptr);
   }
   vtkNew<vtkCamera> camera;
   scene->ConfigureCamera(camera);

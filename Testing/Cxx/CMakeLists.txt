@@ -16,7 +16,8 @@ set(spt_image_tests
   TestStochasticOpaqueSurface,TestStochasticMapperScene.cxx
   TestStochasticParallel,TestStochasticMapperScene.cxx
   TestStochasticTwoVolumes,TestStochasticMapperScene.cxx
-  TestStochasticInterpenetrating,TestStochasticMapperScene.cxx)
+  TestStochasticInterpenetrating,TestStochasticMapperScene.cxx
+  TestStochasticTranslucentPlane,TestStochasticMapperScene.cxx)
 # The mapper's baselines: scene, width, repetitions (fixed seed).
 set(_scenes "${CMAKE_SOURCE_DIR}/Examples/Scenes")
 set(TestStochasticSPX_ARGS "${_scenes}/spx.json" 200 16)
@@ -29,13 +30,15 @@ set(TestStochasticOpaqueSurface_ARGS "${_scenes}/bluntfin-surface.json" 200 16)
 set(TestStochasticParallel_ARGS "${_scenes}/spx-parallel.json" 200 16)
 set(TestStochasticTwoVolumes_ARGS "${_scenes}/bluntfin-density-pressure.json" 200 16)
 set(TestStochasticInterpenetrating_ARGS "${_scenes}/bluntfin-post.json" 200 16)
+set(TestStochasticTranslucentPlane_ARGS "${_scenes}/post_small-plane.json" 200 16)
 set(spt_api_tests
   TestStochasticMapperAPI.cxx,NO_VALID,NO_OUTPUT
   TestStochasticMapperBehaviour.cxx,NO_VALID,NO_OUTPUT
   TestStochasticEstimators.cxx,NO_VALID,NO_OUTPUT
   TestStochasticMapperSpecialization.cxx,NO_VALID,NO_OUTPUT
   TestStochasticMultiVolumeAPI.cxx,NO_VALID,NO_OUTPUT
-  TestStochasticBadInput.cxx,NO_VALID,NO_OUTPUT)
+  TestStochasticBadInput.cxx,NO_VALID,NO_OUTPUT
+  TestStochasticTranslucentSurfaces.cxx,NO_VALID,NO_OUTPUT)
 
 vtk_add_test_cxx(sptRenderingCxxTests spt_tests ${spt_image_tests} ${spt_api_tests})
 # Registered by hand below, but compiled into the same driver.
@@ -138,6 +141,24 @@ foreach (case IN ITEMS
     spt_add_driver_test("Convergence-${name}${suffix}" TestStochasticConvergence
       "${_scenes}/${scene}" ${size} ${repetitions} ${modes} estimator ${estimator})
   endforeach ()
+endforeach ()
+
+# Translucent surfaces in the volumes' buffer (issue 16): an isosurface of
+# bluntfin's Density at opacity 0.4 inside bluntfin, and a plane at opacity
+# 0.5 through post_small inside bluntfin. The default estimator only (each
+# run costs about half a minute on llvmpipe; every estimator is checked on
+# closed forms in TestStochasticTranslucentSurfaces, and the others were run
+# on these scenes by hand: README, "Translucent surfaces").
+foreach (case IN ITEMS
+    "bluntfin-isosurface|bluntfin-isosurface.json|64|64"
+    "bluntfin-post-plane|bluntfin-post-plane.json|64|64")
+  string(REPLACE "|" ";" parts "${case}")
+  list(GET parts 0 name)
+  list(GET parts 1 scene)
+  list(GET parts 2 size)
+  list(GET parts 3 repetitions)
+  spt_add_driver_test("Convergence-${name}" TestStochasticConvergence
+    "${_scenes}/${scene}" ${size} ${repetitions} estimator stratified-coverage)
 endforeach ()
 
 # Where volumes overlap: Exact's bias floor stays below 1/255 and below VTK's

@@ -49,6 +49,7 @@ vtk_module_scan(
   REQUEST_MODULES  SPT::StochasticModel SPT::RenderingStochastic
                    SPT::RenderingStochasticOpenGL2 SPT::RenderingHeadless
                    SPT::RenderingReference SPT::RenderingScene
+                   SPT::RenderingExact
   PROVIDES_MODULES _spt_modules
   ENABLE_TESTS     "${BUILD_TESTING}")  # TEST_DEPENDS; the tests live in Testing/
 

@@ -19,6 +19,7 @@ find_program(SPT_XVFB_RUN xvfb-run DOC "xvfb-run, for the GLX variants of the re
 add_subdirectory(Unit)
 add_subdirectory(Reference)
 add_subdirectory(Cxx)
+add_subdirectory(Exact)
 if (SPT_WRAP_PYTHON)
   add_subdirectory(Python)
 endif ()

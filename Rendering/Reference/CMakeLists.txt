@@ -5,9 +5,11 @@ vtk_module_add_module(SPT::RenderingReference
     vtkStochasticReferenceRenderer
   SOURCES
     sptBoundingVolumeHierarchy.cxx
+    sptExactScene.cxx
     sptRayIntegral.cxx
   HEADERS
     sptBoundingVolumeHierarchy.h
+    sptExactScene.h
     sptRayIntegral.h
   TEMPLATES
     sptRayIntegral.txx)

@@ -38,6 +38,11 @@ public:
     Visitor&& visit) const;
 
   std::size_t GetNumberOfNodes() const { return this->Nodes.size(); }
+  /// Host memory of the nodes and the primitive order, in bytes.
+  std::size_t GetMemoryBytes() const
+  {
+    return this->Nodes.capacity() * sizeof(Node) + this->Order.capacity() * sizeof(std::uint32_t);
+  }
 
 private:
   struct Node

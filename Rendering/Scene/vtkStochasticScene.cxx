@@ -9,6 +9,7 @@
 #include "vtkColorTransferFunction.h"
 #include "vtkDataSet.h"
 #include "vtkDataSetSurfaceFilter.h"
+#include "vtkExactTetrahedraMapper.h"
 #include "vtkGenericDataObjectReader.h"
 #include "vtkMath.h"
 #include "vtkMatrix4x4.h"
@@ -482,6 +483,10 @@ vtkVolume* vtkStochasticScene::NewVolume(int index, vtkAbstractVolumeMapper* map
   {
     stochastic->SetArrayComponent(description.Component);
   }
+  if (auto* exact = vtkExactTetrahedraMapper::SafeDownCast(mapper))
+  {
+    exact->SetArrayComponent(description.Component);
+  }
   vtkVolume* volume = vtkVolume::New();
   volume->SetMapper(mapper);
   if (vtkProjectedTetrahedraMapper::SafeDownCast(mapper))
@@ -506,14 +511,15 @@ vtkVolume* vtkStochasticScene::NewVolume(int index, vtkAbstractVolumeMapper* map
 }
 
 //------------------------------------------------------------------------------
-vtkVolume* vtkStochasticScene::NewMultiVolume(vtkStochasticTetrahedraMapper* mapper)
+template <typename Mapper>
+vtkVolume* vtkStochasticScene::NewMultiVolumeOf(Mapper* mapper)
 {
   const int count = this->GetNumberOfVolumes();
-  if (!mapper || count == 0 || count > vtkStochasticTetrahedraMapper::MaximumNumberOfInputs)
+  if (!mapper || count == 0 || count > Mapper::MaximumNumberOfInputs)
   {
     vtkErrorMacro("NewMultiVolume: " << (mapper ? "" : "no mapper; ") << count
                                      << " volumes (1.."
-                                     << int(vtkStochasticTetrahedraMapper::MaximumNumberOfInputs)
+                                     << int(Mapper::MaximumNumberOfInputs)
                                      << " can share one mapper).");
     return nullptr;
   }
@@ -537,6 +543,18 @@ vtkVolume* vtkStochasticScene::NewMultiVolume(vtkStochasticTetrahedraMapper* map
   }
   multiVolume->SetMapper(mapper);
   return multiVolume;
+}
+
+//------------------------------------------------------------------------------
+vtkVolume* vtkStochasticScene::NewMultiVolume(vtkStochasticTetrahedraMapper* mapper)
+{
+  return this->NewMultiVolumeOf(mapper);
+}
+
+//------------------------------------------------------------------------------
+vtkVolume* vtkStochasticScene::NewMultiVolume(vtkExactTetrahedraMapper* mapper)
+{
+  return this->NewMultiVolumeOf(mapper);
 }
 
 //------------------------------------------------------------------------------

@@ -24,6 +24,7 @@
 
 class vtkAbstractVolumeMapper;
 class vtkStochasticTetrahedraMapper;
+class vtkExactTetrahedraMapper;
 class vtkCamera;
 class vtkMatrix4x4;
 class vtkRenderer;
@@ -101,7 +102,8 @@ public:
   /**
    * A new vtkVolume (the caller owns it) showing volume index through mapper:
    * the mapper gets the grid and the array selection (point or cell field data
-   * by name; the component too when it is a vtkStochasticTetrahedraMapper), the
+   * by name; the component too when it is a vtkStochasticTetrahedraMapper
+   * or a vtkExactTetrahedraMapper), the
    * volume the property and the matrix. A vtkProjectedTetrahedraMapper gets
    * the same colours with the opacity turned into its own convention
    * (a' = -ln(1 - a), SPT-MODEL section 2), so that it draws the opacity VTK
@@ -118,6 +120,10 @@ public:
    */
   vtkVolume* NewMultiVolume(vtkStochasticTetrahedraMapper* mapper);
 
+  /// The same for the exact CPU mapper (vtkExactTetrahedraMapper has the
+  /// same ports and per-port arrays).
+  vtkVolume* NewMultiVolume(vtkExactTetrahedraMapper* mapper);
+
   /// Adds the surfaces to renderer as flat, unlit actors, as the reference draws them.
   void AddSurfaceActors(vtkRenderer* renderer);
 
@@ -132,6 +138,11 @@ private:
   void operator=(const vtkStochasticScene&) = delete;
 
   bool Load(const std::string& text, const std::string& baseDirectory);
+#ifndef __VTK_WRAP__
+  /// NewMultiVolume for either mapper (they share the port interface).
+  template <typename Mapper>
+  vtkVolume* NewMultiVolumeOf(Mapper* mapper);
+#endif
 
   struct Internals;
   std::unique_ptr<Internals> Internal;

@@ -2,11 +2,41 @@
 
 #include "vtkMath.h"
 #include "vtkObjectFactory.h"
+#include "vtkCompositeDataSet.h"
+#include "vtkDataSet.h"
 #include "vtkStochasticTetrahedraMapper.h"
 
 #include <algorithm>
 
 vtkStandardNewMacro(vtkStochasticMultiVolume);
+
+namespace
+{
+/// Bounds of the input on port of another unstructured-grid mapper with one
+/// input per port (vtkExactTetrahedraMapper): false when it has none.
+bool InputBounds(vtkAbstractVolumeMapper* mapper, int port, double bounds[6])
+{
+  if (port < 0 || port >= mapper->GetNumberOfInputPorts() ||
+    mapper->GetNumberOfInputConnections(port) == 0)
+  {
+    return false;
+  }
+  vtkDataObject* input = mapper->GetInputDataObject(port, 0);
+  if (auto* composite = vtkCompositeDataSet::SafeDownCast(input))
+  {
+    composite->GetBounds(bounds);
+  }
+  else if (auto* dataset = vtkDataSet::SafeDownCast(input))
+  {
+    dataset->GetBounds(bounds);
+  }
+  else
+  {
+    return false;
+  }
+  return vtkMath::AreBoundsInitialized(bounds);
+}
+}
 
 //------------------------------------------------------------------------------
 vtkStochasticMultiVolume::vtkStochasticMultiVolume() = default;
@@ -17,17 +47,20 @@ double* vtkStochasticMultiVolume::GetBounds()
 {
   vtkMath::UninitializeBounds(this->Bounds);
   auto* mapper = vtkStochasticTetrahedraMapper::SafeDownCast(this->Mapper);
-  if (!mapper)
+  auto* unstructured = vtkUnstructuredGridVolumeMapper::SafeDownCast(this->Mapper);
+  if (!unstructured)
   {
     // Another mapper: VTK's own rule (vtkGPUVolumeRayCastMapper).
     return this->Superclass::GetBounds();
   }
-  mapper->Update();
+  unstructured->Update();
   bool first = true;
   for (const auto& entry : this->Volumes)
   {
     double data[6];
-    if (!entry.second || !mapper->GetInputBounds(entry.first, data))
+    const bool has = mapper ? mapper->GetInputBounds(entry.first, data)
+                            : InputBounds(unstructured, entry.first, data);
+    if (!entry.second || !has)
     {
       continue;
     }

@@ -1,0 +1,605 @@
+#include "vtkExactTetrahedraMapper.h"
+
+#include "sptExactScene.h"
+#include "sptImageWithDepth.h"
+
+#include "vtkAlgorithm.h"
+#include "vtkCamera.h"
+#include "vtkCellData.h"
+#include "vtkCommand.h"
+#include "vtkCompositeDataIterator.h"
+#include "vtkCompositeDataSet.h"
+#include "vtkDataSet.h"
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkMath.h"
+#include "vtkMatrix4x4.h"
+#include "vtkMultiVolume.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkPointData.h"
+#include "vtkPropCollection.h"
+#include "vtkRenderer.h"
+#include "vtkSMPTools.h"
+#include "vtkSmartPointer.h"
+#include "vtkStochasticMultiVolume.h"
+#include "vtkTimerLog.h"
+#include "vtkVolume.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <vector>
+
+vtkStandardNewMacro(vtkExactTetrahedraMapper);
+
+namespace
+{
+/// The first dataset of an input (a composite's first leaf): where an array
+/// chosen by id is looked up.
+vtkDataSet* FirstDataset(vtkDataObject* input)
+{
+  if (auto* composite = vtkCompositeDataSet::SafeDownCast(input))
+  {
+    vtkSmartPointer<vtkCompositeDataIterator> it;
+    it.TakeReference(composite->NewIterator());
+    for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
+    {
+      if (auto* leaf = vtkDataSet::SafeDownCast(it->GetCurrentDataObject()))
+      {
+        return leaf;
+      }
+    }
+    return nullptr;
+  }
+  return vtkDataSet::SafeDownCast(input);
+}
+
+/// Whether anything but volumes may have written depth in this renderer (as
+/// the stochastic mapper decides it): then the depth buffer ends the rays.
+bool HasOpaqueGeometry(vtkRenderer* renderer)
+{
+  if (renderer->GetPreserveDepthBuffer() || !renderer->GetErase())
+  {
+    return true; // depth we did not see drawn
+  }
+  vtkPropCollection* props = renderer->GetViewProps();
+  vtkCollectionSimpleIterator it;
+  props->InitTraversal(it);
+  while (vtkProp* prop = props->GetNextProp(it))
+  {
+    if (prop->GetVisibility() && !vtkVolume::SafeDownCast(prop) && prop->HasOpaqueGeometry())
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
+/// point = M (x, y, z, 1), divided by w.
+void Transform(vtkMatrix4x4* matrix, const double in[3], double out[3])
+{
+  double p[4] = { in[0], in[1], in[2], 1.0 };
+  matrix->MultiplyPoint(p, p);
+  for (int i = 0; i < 3; ++i)
+  {
+    out[i] = p[i] / p[3];
+  }
+}
+
+/// What a frame's image depends on besides the volumes: if it is the same,
+/// the last image is drawn again.
+struct FrameKey
+{
+  std::vector<double> Camera; // the composite projection matrix
+  int Viewport[4] = { 0, 0, 0, 0 };
+  int PixelSize = 0;
+  double Tolerance = 0.0;
+  std::vector<float> OpaqueDepth;
+
+  bool operator==(const FrameKey& other) const
+  {
+    return this->Camera == other.Camera &&
+      std::equal(this->Viewport, this->Viewport + 4, other.Viewport) &&
+      this->PixelSize == other.PixelSize && this->Tolerance == other.Tolerance &&
+      this->OpaqueDepth == other.OpaqueDepth;
+  }
+};
+}
+
+//------------------------------------------------------------------------------
+struct vtkExactTetrahedraMapper::Internals
+{
+  spt::ExactScene Scene;
+  spt::ImageWithDepth Drawer;
+  vtkOpenGLRenderWindow* Window = nullptr;
+  std::vector<float> OpaqueDepth; // window depth per viewport pixel; empty: none
+  std::vector<float> Image;       // premultiplied RGBA per image pixel
+  std::vector<float> ImageDepth;  // window depth per image pixel (1: no medium)
+  int ImageSize[2] = { 0, 0 };
+  FrameKey LastKey;
+  bool Complete = false;        // the last image was not aborted
+  double SecondsPerRay = 0.0;   // measured on the last integrated frame
+  bool WarnedPlainVolume = false;
+  bool WarnedMultisampled = false;
+};
+
+//------------------------------------------------------------------------------
+vtkExactTetrahedraMapper::vtkExactTetrahedraMapper()
+  : Internal(new Internals)
+{
+  // Port 0 is the one volume; ports 1... are the further volumes of a vtkMultiVolume.
+  this->SetNumberOfInputPorts(MaximumNumberOfInputs);
+  std::fill(this->InputComponents, this->InputComponents + MaximumNumberOfInputs, -1);
+}
+
+//------------------------------------------------------------------------------
+vtkExactTetrahedraMapper::~vtkExactTetrahedraMapper() = default;
+
+//------------------------------------------------------------------------------
+int vtkExactTetrahedraMapper::FillInputPortInformation(int port, vtkInformation* info)
+{
+  this->Superclass::FillInputPortInformation(port, info);
+  info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkCompositeDataSet");
+  if (port > 0)
+  {
+    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+  }
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+bool vtkExactTetrahedraMapper::GetInputBounds(int port, double bounds[6])
+{
+  if (port < 0 || port >= this->GetNumberOfInputPorts() ||
+    this->GetNumberOfInputConnections(port) == 0)
+  {
+    return false;
+  }
+  vtkDataObject* input = this->GetInputDataObject(port, 0);
+  if (auto* composite = vtkCompositeDataSet::SafeDownCast(input))
+  {
+    composite->GetBounds(bounds);
+  }
+  else if (auto* dataset = vtkDataSet::SafeDownCast(input))
+  {
+    dataset->GetBounds(bounds);
+  }
+  else
+  {
+    return false;
+  }
+  return vtkMath::AreBoundsInitialized(bounds);
+}
+
+//------------------------------------------------------------------------------
+double* vtkExactTetrahedraMapper::GetBounds()
+{
+  auto* composite = vtkCompositeDataSet::SafeDownCast(this->GetInputDataObject(0, 0));
+  if (!composite)
+  {
+    return this->Superclass::GetBounds();
+  }
+  composite->GetBounds(this->Bounds);
+  return this->Bounds;
+}
+
+//------------------------------------------------------------------------------
+void vtkExactTetrahedraMapper::SelectInputScalarArray(
+  int port, const char* name, int association, int component)
+{
+  if (port < 0 || port >= MaximumNumberOfInputs || !name)
+  {
+    vtkErrorMacro("SelectInputScalarArray: port " << port << " is not one of 0.."
+                                                  << MaximumNumberOfInputs - 1
+                                                  << " or the name is empty.");
+    return;
+  }
+  if (association != vtkDataObject::FIELD_ASSOCIATION_POINTS &&
+    association != vtkDataObject::FIELD_ASSOCIATION_CELLS)
+  {
+    vtkErrorMacro("SelectInputScalarArray: the association must be points or cells.");
+    return;
+  }
+  this->SetInputArrayToProcess(port, port, 0, association, name);
+  this->InputComponents[port] = component < 0 ? -1 : component;
+  this->Modified();
+}
+
+//------------------------------------------------------------------------------
+namespace
+{
+/// The array port shows, read as vtkStochasticTetrahedraMapper reads it: the
+/// port's own selection if any, else the mapper's ScalarMode and array.
+spt::ScalarSelection ReadSelection(vtkAbstractVolumeMapper* mapper, vtkInformation* portArray,
+  int port, int portComponent, int mapperComponent, vtkDataObject* inputObject)
+{
+  spt::ScalarSelection selection;
+  if (portArray && portArray->Has(vtkDataObject::FIELD_NAME()) &&
+    portArray->Has(vtkAlgorithm::INPUT_PORT()) &&
+    portArray->Get(vtkAlgorithm::INPUT_PORT()) == port)
+  {
+    selection.ArrayName = portArray->Get(vtkDataObject::FIELD_NAME());
+    const int association = portArray->Has(vtkDataObject::FIELD_ASSOCIATION())
+      ? portArray->Get(vtkDataObject::FIELD_ASSOCIATION())
+      : vtkDataObject::FIELD_ASSOCIATION_POINTS;
+    selection.Association = association == vtkDataObject::FIELD_ASSOCIATION_CELLS
+      ? spt::ScalarSelection::CellData
+      : spt::ScalarSelection::PointData;
+    selection.Component = portComponent;
+    return selection;
+  }
+  vtkDataSet* input = FirstDataset(inputObject);
+  const int mode = mapper->GetScalarMode();
+  const bool byField =
+    mode == VTK_SCALAR_MODE_USE_POINT_FIELD_DATA || mode == VTK_SCALAR_MODE_USE_CELL_FIELD_DATA;
+  bool cells = mode == VTK_SCALAR_MODE_USE_CELL_DATA || mode == VTK_SCALAR_MODE_USE_CELL_FIELD_DATA;
+  if (mode == VTK_SCALAR_MODE_DEFAULT && input && !input->GetPointData()->GetScalars() &&
+    input->GetCellData()->GetScalars())
+  {
+    cells = true; // as VTK's mappers do: point scalars if any, else cell scalars
+  }
+  selection.Association = cells ? spt::ScalarSelection::CellData : spt::ScalarSelection::PointData;
+  if (byField && mapper->GetArrayAccessMode() == VTK_GET_ARRAY_BY_NAME && mapper->GetArrayName())
+  {
+    selection.ArrayName = mapper->GetArrayName();
+  }
+  else if (byField)
+  {
+    vtkFieldData* data = input ? (cells ? static_cast<vtkFieldData*>(input->GetCellData())
+                                        : static_cast<vtkFieldData*>(input->GetPointData()))
+                               : nullptr;
+    const char* arrayName = data && data->GetAbstractArray(mapper->GetArrayId())
+      ? data->GetAbstractArray(mapper->GetArrayId())->GetName()
+      : nullptr;
+    selection.ArrayName = arrayName ? arrayName : "";
+  }
+  selection.Component = mapperComponent;
+  return selection;
+}
+}
+
+//------------------------------------------------------------------------------
+bool vtkExactTetrahedraMapper::PrepareVolumes(vtkVolume* volume)
+{
+  Internals& internal = *this->Internal;
+  auto* multiVolume = vtkMultiVolume::SafeDownCast(volume);
+  auto* ours = vtkStochasticMultiVolume::SafeDownCast(multiVolume);
+  bool any = false;
+  internal.Scene.SetTolerance(this->Tolerance);
+  internal.Scene.SetNumberOfVolumes(MaximumNumberOfInputs);
+  for (int port = 0; port < MaximumNumberOfInputs; ++port)
+  {
+    if (this->GetNumberOfInputConnections(port) == 0)
+    {
+      internal.Scene.ClearVolume(port);
+      continue;
+    }
+    if (!multiVolume && port > 0)
+    {
+      if (!internal.WarnedPlainVolume)
+      {
+        vtkWarningMacro("Input port " << port << " is connected, but a plain vtkVolume shows "
+                                      << "port 0 only; use a vtkStochasticMultiVolume.");
+        internal.WarnedPlainVolume = true;
+      }
+      internal.Scene.ClearVolume(port);
+      continue;
+    }
+    vtkVolume* shownBy =
+      ours ? ours->FindVolumeOfPort(port) : (multiVolume ? multiVolume->GetVolume(port) : volume);
+    if (!shownBy)
+    {
+      vtkErrorMacro("Input port " << port << " has no vtkVolume in the vtkMultiVolume "
+                                  << "(SetVolume(volume, " << port << ")); it is not drawn.");
+      internal.Scene.ClearVolume(port);
+      continue;
+    }
+    if (port > 0)
+    {
+      this->GetInputAlgorithm(port, 0)->Update(); // vtkVolume::Update updates port 0
+    }
+    vtkDataObject* data = this->GetInputDataObject(port, 0);
+    spt::ExactVolumeSource source;
+    source.Data = data;
+    source.Selection = ReadSelection(this, this->GetInputArrayInformation(port), port,
+      this->InputComponents[port], this->ArrayComponent, data);
+    source.Property = shownBy->GetProperty();
+    source.Matrix = shownBy->GetMatrix()->GetData(); // by value: see sptExactScene
+    std::string error, warning;
+    const bool ready = internal.Scene.Prepare(port, source, error, warning);
+    const std::string where = multiVolume ? "port " + std::to_string(port) : "this volume";
+    if (!warning.empty())
+    {
+      vtkWarningMacro(<< (multiVolume ? where + ": " : "") << warning << ".");
+    }
+    if (!ready)
+    {
+      vtkErrorMacro("Nothing is drawn for " << where << ": " << error << ".");
+      internal.Scene.ClearVolume(port);
+      continue;
+    }
+    any = true;
+  }
+  return any;
+}
+
+//------------------------------------------------------------------------------
+int vtkExactTetrahedraMapper::ChoosePixelSize(
+  vtkRenderer* renderer, vtkVolume* volume, int width, int height)
+{
+  (void)renderer;
+  const Internals& internal = *this->Internal;
+  if (this->InteractivePixelSize <= 1 || !(internal.SecondsPerRay > 0.0))
+  {
+    return 1;
+  }
+  // VTK allots each prop 1 / (desired update rate) shared out: while still
+  // (0.0001 frames per second by default) that is hours, while interacting a
+  // fraction of a second.
+  const double fullFrame = internal.SecondsPerRay * width * height;
+  const double allotted = volume->GetAllocatedRenderTime();
+  if (!(fullFrame > allotted))
+  {
+    return 1;
+  }
+  // Rays fall with the square of the block side.
+  const int fitting = static_cast<int>(std::ceil(std::sqrt(fullFrame / std::max(allotted, 1e-6))));
+  return std::min(64, std::max(this->InteractivePixelSize, fitting));
+}
+
+//------------------------------------------------------------------------------
+void vtkExactTetrahedraMapper::IntegrateImage(
+  vtkRenderer* renderer, int width, int height, int pixelSize)
+{
+  Internals& internal = *this->Internal;
+  const int imageWidth = (width + pixelSize - 1) / pixelSize;
+  const int imageHeight = (height + pixelSize - 1) / pixelSize;
+  internal.ImageSize[0] = imageWidth;
+  internal.ImageSize[1] = imageHeight;
+  internal.Image.assign(static_cast<std::size_t>(imageWidth) * imageHeight * 4, 0.0f);
+  internal.ImageDepth.assign(static_cast<std::size_t>(imageWidth) * imageHeight, 1.0f);
+
+  // Pixel centre -> ray from the near plane to the far plane, as the
+  // reference casts it (vtkStochasticReferenceRenderer).
+  vtkCamera* camera = renderer->GetActiveCamera();
+  vtkNew<vtkMatrix4x4> project, unproject;
+  project->DeepCopy(
+    camera->GetCompositeProjectionTransformMatrix(renderer->GetTiledAspectRatio(), -1.0, 1.0));
+  vtkMatrix4x4::Invert(project, unproject);
+  const std::vector<float>& opaque = internal.OpaqueDepth;
+
+  auto integrateRows = [&](vtkIdType rowBegin, vtkIdType rowEnd) {
+    spt::ExactScene::Workspace workspace;
+    for (vtkIdType row = rowBegin; row < rowEnd; ++row)
+    {
+      for (int column = 0; column < imageWidth; ++column)
+      {
+        // The block's centre in viewport pixels (the pixel centre for blocks of one).
+        const double x = 0.5 * (column * pixelSize + std::min(width, (column + 1) * pixelSize));
+        const double y =
+          0.5 * (row * pixelSize + std::min(height, static_cast<int>(row + 1) * pixelSize));
+        const double ndc[2] = { 2.0 * x / width - 1.0, 2.0 * y / height - 1.0 };
+        const double nearNDC[3] = { ndc[0], ndc[1], -1.0 }, farNDC[3] = { ndc[0], ndc[1], 1.0 };
+        double nearPoint[3], farPoint[3];
+        Transform(unproject, nearNDC, nearPoint);
+        Transform(unproject, farNDC, farPoint);
+        spt::ExactRay ray;
+        double length = 0.0;
+        for (int i = 0; i < 3; ++i)
+        {
+          ray.Origin[i] = nearPoint[i];
+          ray.Direction[i] = farPoint[i] - nearPoint[i];
+          length += ray.Direction[i] * ray.Direction[i];
+        }
+        length = std::sqrt(length);
+        for (double& d : ray.Direction)
+        {
+          d /= length;
+        }
+        ray.TEnd = length;
+        if (!opaque.empty())
+        {
+          const int px = std::min(width - 1, static_cast<int>(x));
+          const int py = std::min(height - 1, static_cast<int>(y));
+          const double depth = opaque[static_cast<std::size_t>(py) * width + px];
+          if (depth < 1.0)
+          {
+            const double surfaceNDC[3] = { ndc[0], ndc[1], 2.0 * depth - 1.0 };
+            double surface[3];
+            Transform(unproject, surfaceNDC, surface);
+            double t = 0.0;
+            for (int i = 0; i < 3; ++i)
+            {
+              t += (surface[i] - nearPoint[i]) * ray.Direction[i];
+            }
+            ray.TEnd = std::max(0.0, std::min(length, t));
+          }
+        }
+        const spt::ExactRayResult result = internal.Scene.Integrate(ray, workspace);
+        const std::size_t pixel = static_cast<std::size_t>(row) * imageWidth + column;
+        float* rgba = &internal.Image[4 * pixel];
+        for (int c = 0; c < 3; ++c)
+        {
+          rgba[c] = static_cast<float>(result.Integral.Color[c]);
+        }
+        rgba[3] = static_cast<float>(1.0 - result.Integral.Transmittance);
+        if (std::isfinite(result.TFirst))
+        {
+          double first[3], clip[3];
+          for (int i = 0; i < 3; ++i)
+          {
+            first[i] = ray.Origin[i] + result.TFirst * ray.Direction[i];
+          }
+          Transform(project, first, clip);
+          internal.ImageDepth[pixel] =
+            static_cast<float>(std::min(1.0, std::max(0.0, 0.5 * (clip[2] + 1.0))));
+        }
+      }
+    }
+  };
+
+  // Rows in blocks: the threads share a block, progress is reported between.
+  vtkNew<vtkTimerLog> timer;
+  timer->StartTimer();
+  this->InvokeEvent(vtkCommand::StartEvent, nullptr);
+  this->UpdateProgress(0.0);
+  const int block = std::max(1, imageHeight / 20);
+  internal.Complete = true;
+  for (int row = 0; row < imageHeight; row += block)
+  {
+    if (this->AbortExecute)
+    {
+      internal.Complete = false;
+      break;
+    }
+    vtkSMPTools::For(row, std::min(imageHeight, row + block), 1, integrateRows);
+    this->UpdateProgress(double(std::min(imageHeight, row + block)) / imageHeight);
+  }
+  this->InvokeEvent(vtkCommand::EndEvent, nullptr);
+  timer->StopTimer();
+  this->LastIntegrationSeconds = timer->GetElapsedTime();
+  if (internal.Complete)
+  {
+    internal.SecondsPerRay =
+      this->LastIntegrationSeconds / std::max(1.0, double(imageWidth) * imageHeight);
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkExactTetrahedraMapper::Render(vtkRenderer* renderer, vtkVolume* volume)
+{
+  Internals& internal = *this->Internal;
+  // 1. Cells and transfer functions of every input (rebuilt only on change).
+  if (!this->PrepareVolumes(volume))
+  {
+    return;
+  }
+  auto* window = vtkOpenGLRenderWindow::SafeDownCast(renderer->GetRenderWindow());
+  if (!window)
+  {
+    vtkErrorMacro("Needs an OpenGL render window to draw its image into.");
+    return;
+  }
+  if (internal.Window && internal.Window != window)
+  {
+    this->ReleaseGraphicsResources(internal.Window);
+  }
+  internal.Window = window;
+  int width, height, x, y;
+  renderer->GetTiledSizeAndOrigin(&width, &height, &x, &y);
+  if (width <= 0 || height <= 0)
+  {
+    return;
+  }
+
+  // 2. The opaque scene's depth ends the rays.
+  internal.OpaqueDepth.clear();
+  if (HasOpaqueGeometry(renderer) &&
+    !spt::ImageWithDepth::ReadDepth(x, y, width, height, internal.OpaqueDepth))
+  {
+    internal.OpaqueDepth.clear();
+    if (!internal.WarnedMultisampled)
+    {
+      vtkWarningMacro("The window's depth could not be read back (a multisampled window?): "
+                      "opaque geometry does not end the rays; use SetMultiSamples(0).");
+      internal.WarnedMultisampled = true;
+    }
+  }
+
+  // 3. Integrate the rays, unless nothing the image depends on changed.
+  FrameKey key;
+  vtkMatrix4x4* composite = renderer->GetActiveCamera()->GetCompositeProjectionTransformMatrix(
+    renderer->GetTiledAspectRatio(), -1.0, 1.0);
+  key.Camera.assign(composite->GetData(), composite->GetData() + 16);
+  const int viewport[4] = { x, y, width, height };
+  std::copy(viewport, viewport + 4, key.Viewport);
+  key.PixelSize = this->ChoosePixelSize(renderer, volume, width, height);
+  key.Tolerance = this->Tolerance;
+  key.OpaqueDepth = internal.OpaqueDepth;
+  const bool changed = internal.Scene.TakeChanged();
+  this->AbortExecute = 0;
+  if (changed || !internal.Complete || !(key == internal.LastKey))
+  {
+    this->IntegrateImage(renderer, width, height, key.PixelSize);
+    internal.LastKey = std::move(key);
+  }
+  else
+  {
+    this->LastIntegrationSeconds = 0.0;
+  }
+  this->LastPixelSize = internal.LastKey.PixelSize;
+
+  // 4. The image over the scene, at its depth.
+  if (!internal.Drawer.Draw(window, x, y, width, height, internal.ImageSize[0],
+        internal.ImageSize[1], this->LastPixelSize, internal.Image.data(),
+        internal.ImageDepth.data()))
+  {
+    vtkErrorMacro("Could not draw the image (" << internal.ImageSize[0] << " x "
+                                               << internal.ImageSize[1]
+                                               << "): float textures or the shader failed.");
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkExactTetrahedraMapper::ReleaseGraphicsResources(vtkWindow* window)
+{
+  this->Internal->Drawer.ReleaseGraphicsResources(window);
+  if (window == this->Internal->Window)
+  {
+    this->Internal->Window = nullptr;
+  }
+}
+
+//------------------------------------------------------------------------------
+bool vtkExactTetrahedraMapper::GetLastImage(vtkImageData* image)
+{
+  const Internals& internal = *this->Internal;
+  if (!image || internal.Image.empty())
+  {
+    return false;
+  }
+  image->SetExtent(0, internal.ImageSize[0] - 1, 0, internal.ImageSize[1] - 1, 0, 0);
+  vtkNew<vtkFloatArray> rgba;
+  rgba->SetName("RGBA");
+  rgba->SetNumberOfComponents(4);
+  rgba->SetNumberOfTuples(vtkIdType(internal.ImageSize[0]) * internal.ImageSize[1]);
+  std::copy(internal.Image.begin(), internal.Image.end(), rgba->GetPointer(0));
+  image->GetPointData()->SetScalars(rgba);
+  return true;
+}
+
+//------------------------------------------------------------------------------
+vtkIdType vtkExactTetrahedraMapper::GetNumberOfCells()
+{
+  return this->Internal->Scene.GetNumberOfCells();
+}
+
+//------------------------------------------------------------------------------
+int vtkExactTetrahedraMapper::GetNumberOfCellBuilds()
+{
+  return this->Internal->Scene.GetNumberOfCellBuilds();
+}
+
+//------------------------------------------------------------------------------
+std::size_t vtkExactTetrahedraMapper::GetHostMemoryBytes()
+{
+  const Internals& internal = *this->Internal;
+  return internal.Scene.GetMemoryBytes() +
+    sizeof(float) *
+    (internal.Image.capacity() + internal.ImageDepth.capacity() +
+      internal.OpaqueDepth.capacity() + internal.LastKey.OpaqueDepth.capacity());
+}
+
+//------------------------------------------------------------------------------
+void vtkExactTetrahedraMapper::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Tolerance: " << this->Tolerance << "\n";
+  os << indent << "InteractivePixelSize: " << this->InteractivePixelSize << "\n";
+  os << indent << "ArrayComponent: " << this->ArrayComponent << "\n";
+  os << indent << "LastPixelSize: " << this->LastPixelSize << "\n";
+  os << indent << "LastIntegrationSeconds: " << this->LastIntegrationSeconds << "\n";
+}

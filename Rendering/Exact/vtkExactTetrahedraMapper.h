@@ -1,0 +1,141 @@
+/**
+ * @class   vtkExactTetrahedraMapper
+ * @brief   Exact volume rendering of unstructured grids on the CPU, for
+ *          machines without a GPU.
+ *
+ * Every pixel's ray is integrated exactly (the emission-absorption integral
+ * of SPT-MODEL section 1, to Tolerance per channel) by the project's exact
+ * integrator (spt::ExactScene, the reference renderer's per-ray work), on
+ * every core (vtkSMPTools), and the image is drawn into the render window
+ * with its depth. Where vtkStochasticTetrahedraMapper needs a GPU to be
+ * fast, this mapper needs none: on llvmpipe or OSMesa (pvbatch on a cluster
+ * node, CI, a laptop over SSH) it gives the exact image faster than SPT gives
+ * a noisy one (README: "Which mapper").
+ *
+ * Inputs are those of vtkStochasticTetrahedraMapper: one vtkUnstructuredGrid
+ * (any linear 3-D cells), a composite dataset of them shown with one
+ * property, or several volumes through a vtkStochasticMultiVolume (one input
+ * per port, each with its own property, array (SelectInputScalarArray) and
+ * matrix); extinctions of overlapping volumes add and colours mix by
+ * extinction, exactly. The opaque scene's depth is read back from the window
+ * and ends the rays; the image is drawn with the depth where each ray first
+ * meets the medium, so that opaque geometry in front hides it.
+ *
+ * The cells (face planes, scalar gradients, bounding volume hierarchy) are
+ * built once per data, array or matrix change, the transfer function once
+ * per property change: a camera move only casts new rays. An unchanged
+ * frame (camera, viewport, volumes, opaque depth) redraws the last image.
+ * When a full frame would exceed the volume's allocated render time (VTK
+ * allots it from the window's desired update rate: while interacting), it
+ * renders coarser pixels (blocks of
+ * InteractivePixelSize, grown to fit the time), then the full image when
+ * still. Long frames fire StartEvent, ProgressEvent and EndEvent, and stop
+ * early when an observer calls SetAbortExecute(1) (the partial image
+ * is drawn, the next frame renders again).
+ *
+ * @sa vtkStochasticTetrahedraMapper vtkStochasticReferenceRenderer
+ * vtkStochasticMultiVolume vtkUnstructuredGridVolumeMapper
+ */
+#ifndef vtkExactTetrahedraMapper_h
+#define vtkExactTetrahedraMapper_h
+
+#include "sptRenderingExactModule.h" // For export macro
+#include "vtkUnstructuredGridVolumeMapper.h"
+
+#include <memory> // For the internals
+
+class vtkImageData;
+class vtkWindow;
+
+class SPTRENDERINGEXACT_EXPORT vtkExactTetrahedraMapper : public vtkUnstructuredGridVolumeMapper
+{
+public:
+  static vtkExactTetrahedraMapper* New();
+  vtkTypeMacro(vtkExactTetrahedraMapper, vtkUnstructuredGridVolumeMapper);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  void Render(vtkRenderer* renderer, vtkVolume* volume) override;
+  void ReleaseGraphicsResources(vtkWindow* window) override;
+
+  ///@{
+  /// Absolute error allowed per colour channel in each pixel's integral;
+  /// 1e-5 by default (the reference's is 1e-6).
+  vtkSetClampMacro(Tolerance, double, 1e-12, 1e-1);
+  vtkGetMacro(Tolerance, double);
+  ///@}
+
+  ///@{
+  /// Smallest block of pixels (side) one ray stands for while interacting;
+  /// 2 by default. 1 turns coarse interactive frames off.
+  vtkSetClampMacro(InteractivePixelSize, int, 1, 64);
+  vtkGetMacro(InteractivePixelSize, int);
+  ///@}
+
+  ///@{
+  /// Component of a vector array to show; -1 (the default) shows the magnitude.
+  vtkSetClampMacro(ArrayComponent, int, -1, VTK_INT_MAX);
+  vtkGetMacro(ArrayComponent, int);
+  ///@}
+
+  /// Input ports: the most volumes one vtkMultiVolume can show.
+  enum
+  {
+    MaximumNumberOfInputs = 16
+  };
+
+  /// As vtkStochasticTetrahedraMapper::SelectInputScalarArray.
+  void SelectInputScalarArray(int port, const char* name, int association, int component = -1);
+
+  /// Bounds of the input on port 0, composite inputs included.
+  double* GetBounds() VTK_SIZEHINT(6) override;
+  using Superclass::GetBounds;
+  /// Bounds of the input on port (data coordinates); false when it has none.
+  bool GetInputBounds(int port, double bounds[6]);
+
+  /**
+   * The last image as a float RGBA vtkImageData of its pixels (point array
+   * "RGBA"): premultiplied colour, alpha the coverage 1 - transmittance (what
+   * is blended over the scene). Coarse frames give the coarse image. Returns
+   * false before the first render.
+   */
+  bool GetLastImage(vtkImageData* image);
+
+  /// Side of the pixel blocks of the last frame (1: full resolution).
+  vtkGetMacro(LastPixelSize, int);
+  /// Wall seconds the last frame spent integrating (0 when it reused the image).
+  vtkGetMacro(LastIntegrationSeconds, double);
+  /// Cells ready for rays over all volumes (zero-volume cells left out).
+  vtkIdType GetNumberOfCells();
+  /// How many times cells were built since the mapper was made: camera
+  /// moves do not add to it.
+  int GetNumberOfCellBuilds();
+  /// Host memory of the prepared cells, hierarchies and images, in bytes.
+  std::size_t GetHostMemoryBytes();
+
+protected:
+  vtkExactTetrahedraMapper();
+  ~vtkExactTetrahedraMapper() override;
+
+  /// Accepts vtkUnstructuredGridBase and composite datasets of them.
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+
+  double Tolerance = 1e-5;
+  int InteractivePixelSize = 2;
+  int ArrayComponent = -1;
+  int LastPixelSize = 1;
+  double LastIntegrationSeconds = 0.0;
+
+private:
+  vtkExactTetrahedraMapper(const vtkExactTetrahedraMapper&) = delete;
+  void operator=(const vtkExactTetrahedraMapper&) = delete;
+
+  struct Internals;
+  std::unique_ptr<Internals> Internal;
+  int InputComponents[MaximumNumberOfInputs];
+
+  bool PrepareVolumes(vtkVolume* volume);
+  int ChoosePixelSize(vtkRenderer* renderer, vtkVolume* volume, int width, int height);
+  void IntegrateImage(vtkRenderer* renderer, int width, int height, int pixelSize);
+};
+
+#endif

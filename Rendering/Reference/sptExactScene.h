@@ -1,0 +1,137 @@
+/**
+ * @file sptExactScene.h
+ * @brief The exact emission-absorption integral of several overlapping
+ *        unstructured volumes, prepared once and integrated along any number
+ *        of rays: what vtkExactTetrahedraMapper renders every frame with.
+ *
+ * vtkStochasticReferenceRenderer prepares its cells relative to the camera on
+ * every run, which suits a reference image but not a camera that moves. Here
+ * each volume's cells (inward face planes, the scalar as a linear function,
+ * a bounding volume hierarchy) are placed relative to an anchor of their own
+ * (the centre of the volume's world bounds), so they do not depend on the
+ * camera: Prepare rebuilds a volume's cells only when its data, array or
+ * matrix changed, and its transfer function only when its property did.
+ * Rays are given in world coordinates; each volume takes them relative to
+ * its anchor, in double, so offsets far from the origin cost no precision.
+ *
+ * The per-ray work is the reference's (same planes, same face rule, same
+ * spt::IntegrateRay), so the two agree to the integration tolerance.
+ *
+ * @sa vtkStochasticReferenceRenderer sptRayIntegral.h
+ */
+#ifndef sptExactScene_h
+#define sptExactScene_h
+
+#include "sptRenderingReferenceModule.h" // For export macro
+
+#include "sptBoundingVolumeHierarchy.h"
+#include "sptRayIntegral.h"
+#include "sptTetrahedralMesh.h"
+#include "sptTransferFunction.h"
+
+#include "vtkType.h"
+
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
+class vtkDataObject;
+class vtkVolumeProperty;
+
+namespace spt
+{
+/// One volume as the scene is given it: a dataset or a composite of them
+/// (all leaves share the property), the array to show, the property and the
+/// model matrix (row-major, 16 values; nullptr: identity).
+struct ExactVolumeSource
+{
+  vtkDataObject* Data = nullptr;
+  ScalarSelection Selection;
+  vtkVolumeProperty* Property = nullptr;
+  const double* Matrix = nullptr;
+};
+
+/// One ray in world coordinates: origin + t * direction (unit), t in [0, TEnd].
+struct ExactRay
+{
+  double Origin[3];
+  double Direction[3];
+  double TEnd;
+};
+
+/// What a ray gives: the integral and where it first meets a cell that is
+/// not transparent (TFirst; infinite when none).
+struct ExactRayResult
+{
+  RayIntegral Integral;
+  double TFirst;
+};
+
+class SPTRENDERINGREFERENCE_EXPORT ExactScene
+{
+public:
+  ExactScene();
+  ~ExactScene();
+  ExactScene(const ExactScene&) = delete;
+  ExactScene& operator=(const ExactScene&) = delete;
+
+  /// Empties volume index (its rays see nothing) until it is prepared again.
+  void ClearVolume(std::size_t index);
+
+  /// Volumes beyond count are dropped.
+  void SetNumberOfVolumes(std::size_t count);
+  std::size_t GetNumberOfVolumes() const { return this->Volumes.size(); }
+
+  /**
+   * Makes volume index show source, rebuilding its cells only if the data
+   * (pointer or MTime), the selection or the matrix changed, and its
+   * transfer function only if the property (pointer or MTime) changed.
+   * Returns false with a sentence in error on bad input (the volume is then
+   * empty: its rays see nothing); warning may hold a sentence either way.
+   */
+  bool Prepare(std::size_t index, const ExactVolumeSource& source, std::string& error,
+    std::string& warning);
+
+  /// Whether the last Prepare of any volume rebuilt something; resets it.
+  bool TakeChanged();
+
+  /// Absolute error allowed per colour channel (spt::IntegrateRay).
+  void SetTolerance(double tolerance) { this->Tolerance = tolerance; }
+  double GetTolerance() const { return this->Tolerance; }
+
+  /// Scratch space of one thread: reuse it from ray to ray.
+  struct Workspace
+  {
+    std::vector<RaySegment> Segments;
+    std::vector<const TransferFunction*> Transfers;
+  };
+
+  /// The integral along ray through every volume.
+  ExactRayResult Integrate(const ExactRay& ray, Workspace& workspace) const;
+
+  /// World bounds of every prepared cell; false when there are none.
+  bool GetBounds(double bounds[6]) const;
+
+  /// Cells ready for rays (zero-volume cells are left out), over all volumes.
+  vtkIdType GetNumberOfCells() const;
+  /// Cells dropped for NaN or infinite scalars, over all volumes.
+  vtkIdType GetNumberOfSkippedCells() const;
+  /// Host memory of the prepared cells and hierarchies, in bytes.
+  std::size_t GetMemoryBytes() const;
+
+  /// How many times any volume's cells were rebuilt (for tests of the reuse).
+  int GetNumberOfCellBuilds() const { return this->CellBuilds; }
+
+  struct Cells; // one leaf dataset's cells
+  struct Volume;
+
+private:
+  std::vector<std::unique_ptr<Volume>> Volumes;
+  double Tolerance = 1e-6;
+  bool Changed = false;
+  int CellBuilds = 0;
+};
+}
+
+#endif

@@ -1,0 +1,31 @@
+# vtkExactTetrahedraMapper's tests (README: "Tests", "Which mapper"), in their
+# own VTK test driver linking SPT::RenderingExact and its TEST_DEPENDS.
+set(_vtk_build_test SPT::RenderingExact)
+
+set(spt_exact_image_tests
+  TestExactBluntfin,TestExactMapperScene.cxx
+  TestExactTwoVolumes,TestExactMapperScene.cxx
+  TestExactOpaqueSurface,TestExactMapperScene.cxx)
+set(_scenes "${CMAKE_SOURCE_DIR}/Examples/Scenes")
+set(TestExactBluntfin_ARGS "${_scenes}/bluntfin.json" 96)
+set(TestExactTwoVolumes_ARGS "${_scenes}/bluntfin-post.json" 96)
+set(TestExactOpaqueSurface_ARGS "${_scenes}/bluntfin-surface.json" 96)
+set(TestExactMapperBehaviour_ARGS "${_scenes}/bluntfin.json")
+set(spt_exact_api_tests
+  TestExactMapperBehaviour.cxx,NO_VALID,NO_OUTPUT)
+
+vtk_add_test_cxx(sptExactCxxTests spt_exact_tests ${spt_exact_image_tests} ${spt_exact_api_tests})
+list(REMOVE_DUPLICATES spt_exact_tests)
+vtk_test_cxx_executable(sptExactCxxTests spt_exact_tests RENDERING_FACTORY)
+
+set(_spt_test_prefix "${_vtk_build_test}Cxx-")
+foreach (test_spec IN LISTS spt_exact_image_tests spt_exact_api_tests)
+  string(REGEX REPLACE ",.*" "" test_name "${test_spec}")
+  get_filename_component(test_name "${test_name}" NAME_WE)
+  set_property(TEST "${_spt_test_prefix}${test_name}" APPEND PROPERTY
+    ENVIRONMENT "SPT_RENDER_WINDOW=osmesa")
+  set_property(TEST "${_spt_test_prefix}${test_name}" APPEND PROPERTY
+    ENVIRONMENT_MODIFICATION "DISPLAY=unset:")
+  set_property(TEST "${_spt_test_prefix}${test_name}" APPEND PROPERTY
+    ENVIRONMENT "SPT_DATA_DIR=${SPT_DATA_DIR}")
+endforeach ()

@@ -15,6 +15,7 @@ target_link_libraries(sptSceneTools
   PUBLIC
     SPT::RenderingHeadless
     SPT::RenderingStochasticOpenGL2
+    SPT::RenderingExact
     SPT::RenderingReference
     SPT::RenderingScene
     SPT::StochasticModel

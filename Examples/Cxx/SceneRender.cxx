@@ -1,7 +1,7 @@
 // spt-render: render a scene file (SCENE-FORMAT.md) with one method and write
 // the 8-bit PNG and/or the linear float RGBA image (--raw).
 //
-//   spt-render SCENE.json --method reference|spt|vtk-pt [--size WxH]
+//   spt-render SCENE.json --method reference|spt|vtk-pt|cpu-exact [--size WxH]
 //              [-o out.png] [--raw out.vti] [--data-dir DIR]
 //              [--tolerance T] [--repetitions N] [--depth-mode MODE] [--seed S]
 //              [--estimator NAME]
@@ -30,7 +30,7 @@ int Usage(const char* message)
     std::fprintf(stderr, "spt-render: %s\n", message);
   }
   std::fprintf(stderr,
-    "usage: spt-render SCENE.json --method reference|spt|vtk-pt [--size WxH]\n"
+    "usage: spt-render SCENE.json --method reference|spt|vtk-pt|cpu-exact [--size WxH]\n"
     "                  [-o out.png] [--raw out.vti] [--data-dir DIR] [--tolerance T]\n"
     "                  [--repetitions N] [--depth-mode exact|front|middle|back] [--seed S]\n"
     "                  [--estimator %s]\n"
@@ -54,7 +54,7 @@ int main(int argc, char* argv[])
     {
       if (!spt::ParseMethod(argv[++i], options.Method))
       {
-        return Usage("--method must be reference, spt or vtk-pt");
+        return Usage("--method must be reference, spt, vtk-pt or cpu-exact");
       }
       methodGiven = true;
     }

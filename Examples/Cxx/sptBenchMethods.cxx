@@ -5,6 +5,7 @@
 #include "sptImageMetrics.h"
 #include "sptTetrahedraSubdivision.h"
 
+#include "vtkExactTetrahedraMapper.h"
 #include "vtkOffscreenRenderWindowFactory.h"
 #include "vtkOpenGLStochasticTetrahedraMapper.h"
 #include "vtkStochasticMultiVolume.h"
@@ -20,6 +21,7 @@
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkProjectedTetrahedraMapper.h"
+#include "vtkSMPTools.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtkSmartPointer.h"
@@ -55,6 +57,7 @@ struct Setup
   vtkSmartPointer<vtkRenderWindow> Window;
   vtkSmartPointer<vtkRenderer> Renderer;
   vtkSmartPointer<vtkStochasticTetrahedraMapper> Stochastic; // spt only
+  vtkSmartPointer<vtkExactTetrahedraMapper> Exact;           // cpu-exact only
   std::vector<float> Behind;                                 // spt: what lies behind
   ResampledScene Resampled;                                  // vtk-resample only
 };
@@ -171,6 +174,55 @@ bool BuildStochastic(const BenchInput& input, int mode, int repetitions,
   return true;
 }
 
+/// cpu-exact: the scene's volumes through one vtkExactTetrahedraMapper, wired
+/// as for spt (a multi-volume for several volumes or --split).
+bool BuildExact(const BenchInput& input,
+  const std::vector<vtkSmartPointer<vtkUnstructuredGrid>>& parts, Setup& setup, std::string& error)
+{
+  vtkStochasticScene* scene = input.Scene;
+  setup.Exact = vtkSmartPointer<vtkExactTetrahedraMapper>::New();
+  setup.Exact->AddObserver(vtkCommand::ErrorEvent, setup.ErrorObserver);
+  vtkSmartPointer<vtkVolume> volume;
+  if (input.Split > 1)
+  {
+    auto multi = vtkSmartPointer<vtkStochasticMultiVolume>::New();
+    for (int part = 0; part < input.Split; ++part)
+    {
+      vtkNew<vtkVolume> shown;
+      shown->SetProperty(scene->GetVolumeProperty(0));
+      if (scene->GetVolumeMatrix(0))
+      {
+        shown->SetUserMatrix(scene->GetVolumeMatrix(0));
+      }
+      setup.Exact->SetInputDataObject(part, parts[part]);
+      setup.Exact->SelectInputScalarArray(part, scene->GetVolumeArrayName(0),
+        scene->GetVolumeAssociation(0) == 1 ? vtkDataObject::FIELD_ASSOCIATION_CELLS
+                                            : vtkDataObject::FIELD_ASSOCIATION_POINTS,
+        scene->GetVolumeComponent(0));
+      multi->SetVolume(shown, part);
+    }
+    multi->SetMapper(setup.Exact);
+    volume = multi;
+  }
+  else
+  {
+    const bool several = scene->GetNumberOfVolumes() > 1;
+    volume = vtkSmartPointer<vtkVolume>::Take(
+      several ? scene->NewMultiVolume(setup.Exact) : scene->NewVolume(0, setup.Exact));
+    if (!volume)
+    {
+      error = "the scene's volumes cannot share one mapper";
+      return false;
+    }
+    for (int v = 0; v < scene->GetNumberOfVolumes(); ++v)
+    {
+      setup.Exact->SetInputDataObject(v, input.Grids[v]);
+    }
+  }
+  setup.Renderer->AddVolume(volume);
+  return true;
+}
+
 bool Build(const BenchInput& input, const std::string& method, int mode, int repetitions,
   Setup& setup, std::string& error)
 {
@@ -213,6 +265,10 @@ bool Build(const BenchInput& input, const std::string& method, int mode, int rep
       opengl->RasterLimitModeOn();
     }
     return true;
+  }
+  if (method == "cpu-exact" || method == "cpu-exact-1thread")
+  {
+    return BuildExact(input, parts, setup, error);
   }
   if (method == "vtk-resample")
   {
@@ -272,11 +328,12 @@ bool WriteRowImage(const std::vector<float>& image, int width, int height, const
 /// The last frame as the float image SCENE-FORMAT.md's --raw describes.
 std::vector<float> Capture(Setup& setup, int width, int height)
 {
-  if (setup.Stochastic)
+  if (setup.Stochastic || setup.Exact)
   {
     vtkNew<vtkImageData> mean;
     std::vector<float> out(setup.Behind.size(), 0.0f);
-    if (!setup.Stochastic->GetEnsembleImage(mean))
+    if (setup.Stochastic ? !setup.Stochastic->GetEnsembleImage(mean)
+                         : !setup.Exact->GetLastImage(mean))
     {
       return out;
     }
@@ -323,11 +380,53 @@ bool MeasureRow(const BenchInput& input, int depthMode, const std::vector<float>
     row.Estimator =
       vtkStochasticTetrahedraMapper::GetEstimatorName(setup.Stochastic->GetEstimator());
   }
-  // Warm-up: uploads, shader compilation, and VTK 9.1's projected tetrahedra
-  // draw nothing in the first frame of a fresh window.
-  setup.Window->Render();
-  std::vector<double> times;
+  // cpu-exact-1thread: the same mapper on one thread (the speed-up's baseline).
+  struct Threads
+  {
+    bool Limited;
+    explicit Threads(bool one)
+      : Limited(one)
+    {
+      if (one)
+      {
+        vtkSMPTools::Initialize(1);
+      }
+    }
+    ~Threads()
+    {
+      if (this->Limited)
+      {
+        vtkSMPTools::Initialize(0); // the backend's default: every core
+      }
+    }
+  } threads(row.Method == "cpu-exact-1thread");
   vtkNew<vtkTimerLog> timer;
+  // Warm-up: uploads, shader compilation, and VTK 9.1's projected tetrahedra
+  // draw nothing in the first frame of a fresh window. For cpu-exact it is the
+  // first frame a user waits for (cells built), timed; then a camera move,
+  // which reuses the cells, timed too.
+  timer->StartTimer();
+  setup.Window->Render();
+  setup.Window->WaitForCompletion();
+  timer->StopTimer();
+  if (setup.Exact)
+  {
+    const double first = 1000.0 * timer->GetElapsedTime();
+    vtkCamera* camera = setup.Renderer->GetActiveCamera();
+    camera->Azimuth(5.0);
+    timer->StartTimer();
+    setup.Window->Render();
+    setup.Window->WaitForCompletion();
+    timer->StopTimer();
+    const double moved = 1000.0 * timer->GetElapsedTime();
+    camera->Azimuth(-5.0);
+    char note[160];
+    std::snprintf(note, sizeof(note),
+      "%d threads; first frame %.0f ms (cells built), after a camera move %.0f ms (%.2fx)",
+      vtkSMPTools::GetEstimatedNumberOfThreads(), first, moved, moved / first);
+    row.Note = note;
+  }
+  std::vector<double> times;
   for (int f = 0; f < input.Options->Frames; ++f)
   {
     setup.Renderer->GetActiveCamera()->Modified(); // a new frame, not a refinement
@@ -359,6 +458,11 @@ bool MeasureRow(const BenchInput& input, int depthMode, const std::vector<float>
     row.GPUBytesPerCell = double(opengl->GetGPUMemoryInBytes()) / row.Cells;
     row.HostBytesPerCell = double(opengl->GetHostMemoryInBytes()) / row.Cells;
   }
+  if (setup.Exact)
+  {
+    // Cells, hierarchies and the images (which scale with the image, not the cells).
+    row.HostBytesPerCell = double(setup.Exact->GetHostMemoryBytes()) / row.Cells;
+  }
   if (row.Method == "spt-raster")
   {
     return true; // its image is a constant colour: no error to measure
@@ -366,7 +470,7 @@ bool MeasureRow(const BenchInput& input, int depthMode, const std::vector<float>
   const int width = input.Scene->GetWidth(), height = input.Scene->GetHeight();
   const std::vector<float> image = Capture(setup, width, height);
   const std::size_t pixels = std::size_t(width) * height;
-  if (!setup.Stochastic)
+  if (!setup.Stochastic && !setup.Exact)
   {
     // A method that draws nothing without an error must not pass for a row
     // with the error of an empty image.

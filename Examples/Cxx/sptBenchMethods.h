@@ -13,7 +13,11 @@
  * (vtkProjectedTetrahedraMapper, opacity converted to its convention,
  * vtkStochasticScene::NewVolume), `vtk-zsweep`, `vtk-raycast` (VTK's
  * unstructured-grid mappers, the property as it is), `vtk-resample`
- * (sptBenchResample.h). VTK's unstructured-grid mappers get one vtkVolume per
+ * (sptBenchResample.h), `cpu-exact` (vtkExactTetrahedraMapper, the exact
+ * integral on every core; its note gives the first frame, which builds the
+ * cells, and a frame after a camera move, which reuses them) and
+ * `cpu-exact-1thread` (the same on one thread: the speed-up's baseline).
+ * VTK's unstructured-grid mappers get one vtkVolume per
  * grid (per-prop compositing, as a VTK user would).
  */
 #ifndef sptBenchMethods_h

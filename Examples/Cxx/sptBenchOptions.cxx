@@ -29,7 +29,8 @@ int Usage(const std::string& message)
     "                 [--progressive] [--images DIR] [--cache DIR] [--data-dir DIR]\n"
     "                 [--from-csv earlier.csv: print and plot those rows, measure nothing]\n"
     "methods also: spt-no-culling, spt-no-variants, spt-no-direct, spt-no-region,\n"
-    "spt-no-cache (spt with that specialization off) and spt-general (all off)\n");
+    "spt-no-cache (spt with that specialization off) and spt-general (all off);\n"
+    "cpu-exact (vtkExactTetrahedraMapper, every core) and cpu-exact-1thread (one thread)\n");
   return 2;
 }
 
@@ -71,7 +72,8 @@ std::vector<std::string> SplitList(const std::string& text)
 bool IsBenchMethod(const std::string& name)
 {
   return name == "spt" || name == "spt-raster" || SpecializationsOfMethod(name) >= 0 ||
-    name == "vtk-pt" || name == "vtk-zsweep" || name == "vtk-raycast" || name == "vtk-resample";
+    name == "vtk-pt" || name == "vtk-zsweep" || name == "vtk-raycast" || name == "vtk-resample" ||
+    name == "cpu-exact" || name == "cpu-exact-1thread";
 }
 
 //------------------------------------------------------------------------------

@@ -2,6 +2,7 @@
 
 #include "sptImageFiles.h"
 
+#include "vtkExactTetrahedraMapper.h"
 #include "vtkOffscreenRenderWindowFactory.h"
 #include "vtkStochasticReferenceRenderer.h"
 #include "vtkStochasticScene.h"
@@ -113,7 +114,8 @@ bool RenderReference(vtkStochasticScene* scene, const RenderOptions& options,
 
 /**
  * The --raw image of the stochastic mapper, in float: the mean of the
- * repetitions (premultiplied, alpha = coverage) over what lies behind. With
+ * repetitions (premultiplied, alpha = coverage) over what lies behind; the
+ * same for the exact CPU mapper's image. With
  * no surfaces that is the exact background colour; with surfaces, the scene
  * rendered again without the volumes (8-bit, so exact only for colours that
  * are multiples of 1/255).
@@ -124,9 +126,10 @@ bool ComposeStochasticImage(vtkRenderWindow* window, vtkRenderer* renderer, Rend
   vtkNew<vtkImageData> mean;
   vtkVolume* volume = vtkVolume::SafeDownCast(renderer->GetVolumes()->GetItemAsObject(0));
   auto* mapper = volume ? vtkStochasticTetrahedraMapper::SafeDownCast(volume->GetMapper()) : nullptr;
-  if (!mapper || !mapper->GetEnsembleImage(mean))
+  auto* exact = volume ? vtkExactTetrahedraMapper::SafeDownCast(volume->GetMapper()) : nullptr;
+  if (!(mapper && mapper->GetEnsembleImage(mean)) && !(exact && exact->GetLastImage(mean)))
   {
-    error = "the stochastic mapper produced no ensemble image";
+    error = "the mapper produced no float image";
     return false;
   }
   auto* behind = vtkFloatArray::SafeDownCast(image.RGBA->GetPointData()->GetScalars());
@@ -199,6 +202,21 @@ bool RenderOnGPU(vtkStochasticScene* scene, const RenderOptions& options, Render
       renderer->AddVolume(volume);
     }
   }
+  else if (options.Method == Method::ExactCPU)
+  {
+    vtkNew<vtkExactTetrahedraMapper> mapper;
+    mapper->AddObserver(vtkCommand::ErrorEvent, errorObserver);
+    // Several volumes share one mapper, as for spt.
+    auto volume = vtkSmartPointer<vtkVolume>::Take(scene->GetNumberOfVolumes() > 1
+        ? scene->NewMultiVolume(mapper)
+        : scene->NewVolume(0, mapper));
+    if (!volume)
+    {
+      error = "cpu-exact: the scene's volumes cannot share one mapper";
+      return false;
+    }
+    renderer->AddVolume(volume);
+  }
   else
   {
     auto mapper =
@@ -262,7 +280,7 @@ bool RenderOnGPU(vtkStochasticScene* scene, const RenderOptions& options, Render
   image.RGBA = vtkSmartPointer<vtkImageData>::New();
   image.RGBA->SetExtent(0, width - 1, 0, height - 1, 0, 0);
   image.RGBA->GetPointData()->SetScalars(pixels);
-  if (options.Method == Method::Stochastic)
+  if (options.Method == Method::Stochastic || options.Method == Method::ExactCPU)
   {
     return ComposeStochasticImage(window, renderer, image, background, error);
   }
@@ -313,6 +331,10 @@ bool ParseMethod(const std::string& name, Method& method)
   {
     method = Method::ProjectedTetrahedra;
   }
+  else if (name == "cpu-exact")
+  {
+    method = Method::ExactCPU;
+  }
   else
   {
     return false;
@@ -355,6 +377,8 @@ const char* MethodName(Method method)
       return "reference";
     case Method::Stochastic:
       return "spt";
+    case Method::ExactCPU:
+      return "cpu-exact";
     default:
       return "vtk-pt";
   }

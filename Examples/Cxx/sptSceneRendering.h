@@ -9,7 +9,9 @@
  * vtkProjectedTetrahedraMapper, one vtkVolume per scene volume, composited
  * per prop, as a VTK user would; it reads a transfer-function opacity as an
  * extinction per unit distance, SPT-MODEL section 2, so the scene hands it
- * the opacity converted to that convention: vtkStochasticScene::NewVolume).
+ * the opacity converted to that convention: vtkStochasticScene::NewVolume),
+ * `cpu-exact` (vtkExactTetrahedraMapper: the exact integral on the CPU, drawn
+ * into the window; several volumes share one mapper as for spt).
  */
 #ifndef sptSceneRendering_h
 #define sptSceneRendering_h
@@ -28,7 +30,8 @@ enum class Method
 {
   Reference,
   Stochastic,
-  ProjectedTetrahedra
+  ProjectedTetrahedra,
+  ExactCPU
 };
 
 struct RenderOptions

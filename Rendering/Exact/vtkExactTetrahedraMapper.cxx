@@ -93,7 +93,8 @@ void Transform(vtkMatrix4x4* matrix, const double in[3], double out[3])
 /// the last image is drawn again.
 struct FrameKey
 {
-  std::vector<double> Camera; // the composite projection matrix
+  vtkMTimeType CameraTime = 0; // a modified camera is a new frame (as for spt)
+  std::vector<double> Camera;  // the composite projection matrix
   int Viewport[4] = { 0, 0, 0, 0 };
   int PixelSize = 0;
   double Tolerance = 0.0;
@@ -101,7 +102,7 @@ struct FrameKey
 
   bool operator==(const FrameKey& other) const
   {
-    return this->Camera == other.Camera &&
+    return this->CameraTime == other.CameraTime && this->Camera == other.Camera &&
       std::equal(this->Viewport, this->Viewport + 4, other.Viewport) &&
       this->PixelSize == other.PixelSize && this->Tolerance == other.Tolerance &&
       this->OpaqueDepth == other.OpaqueDepth;
@@ -514,6 +515,7 @@ void vtkExactTetrahedraMapper::Render(vtkRenderer* renderer, vtkVolume* volume)
   vtkMatrix4x4* composite = renderer->GetActiveCamera()->GetCompositeProjectionTransformMatrix(
     renderer->GetTiledAspectRatio(), -1.0, 1.0);
   key.Camera.assign(composite->GetData(), composite->GetData() + 16);
+  key.CameraTime = renderer->GetActiveCamera()->GetMTime();
   const int viewport[4] = { x, y, width, height };
   std::copy(viewport, viewport + 4, key.Viewport);
   key.PixelSize = this->ChoosePixelSize(renderer, volume, width, height);

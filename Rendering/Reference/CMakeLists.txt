@@ -5,11 +5,14 @@ vtk_module_add_module(SPT::RenderingReference
     vtkStochasticReferenceRenderer
   SOURCES
     sptBoundingVolumeHierarchy.cxx
+    sptDisjointRayIntegral.cxx
     sptExactScene.cxx
     sptRayIntegral.cxx
   HEADERS
     sptBoundingVolumeHierarchy.h
+    sptDisjointRayIntegral.h
     sptExactScene.h
     sptRayIntegral.h
   TEMPLATES
+    sptDisjointRayIntegral.txx
     sptRayIntegral.txx)

@@ -1,5 +1,7 @@
 #include "sptExactScene.h"
 
+#include "sptDisjointRayIntegral.h"
+
 #include "vtkCompositeDataIterator.h"
 #include "vtkCompositeDataSet.h"
 #include "vtkDataSet.h"
@@ -405,7 +407,10 @@ ExactRayResult ExactScene::Integrate(const ExactRay& ray, Workspace& workspace) 
       });
     }
   }
-  if (!segments.empty())
+  // Most rays cross cells that do not overlap: the cheaper exact integral;
+  // where volumes overlap, the general mixture.
+  if (!segments.empty() &&
+    !IntegrateDisjointSegments(segments, transfers, tEnd, this->Tolerance, result.Integral))
   {
     result.Integral = IntegrateRay(segments, transfers, 0.0, tEnd, this->Tolerance);
   }

@@ -1,0 +1,74 @@
+/**
+ * @file sptDisjointRayIntegral.h
+ * @brief The exact integral along a ray whose segments do not overlap (one
+ *        conforming mesh, or volumes apart along this ray): the same result
+ *        as spt::IntegrateRay, at a fraction of its cost.
+ *
+ * On a piece where the opacity a(x) and the colour c(x) are linear (a
+ * segment split at the transfer function's breakpoints), the emission
+ * integral of one medium integrates by parts, since sigma exp(-tau) is the
+ * derivative of F = 1 - exp(-tau):
+ *
+ *   E = integral_0^L c sigma exp(-tau) dx = c(L) F(L) - c' J,
+ *   J = integral_0^L (1 - exp(-tau(x))) dx,
+ *
+ * tau(x) exact in closed form (meanExtinctionOfLinearOpacity). One scalar
+ * integral, with an integrand of one exp and one log, replaces the RGB
+ * integral of spt::IntegrateRay's general mixture (several media per piece);
+ * it is integrated by adaptive Gauss-Kronrod 3/7 to the piece's share of
+ * the tolerance. Where segments overlap the caller falls back to
+ * spt::IntegrateRay.
+ */
+#ifndef sptDisjointRayIntegral_h
+#define sptDisjointRayIntegral_h
+
+#include "sptRayIntegral.h"
+#include "sptRenderingReferenceModule.h" // For export macro
+
+#include <array>
+#include <vector>
+
+namespace spt
+{
+class TransferFunction;
+
+/// One medium on [0, Length] with a(x) linear from Opacity0 to Opacity1
+/// (in [0, MaximumUnitOpacity]) and c(x) linear from Color0 to Color1.
+struct LinearPiece
+{
+  double Length;
+  double Opacity0, Opacity1;
+  double InverseUnitDistance;
+  std::array<double, 3> Color0, Color1;
+};
+
+/// tau(x) over [0, x] of piece: exact.
+SPTRENDERINGREFERENCE_EXPORT double PieceOpticalDepthTo(const LinearPiece& piece, double x);
+
+/// J = integral over [0, Length] of 1 - exp(-tau(x)), to tolerance (absolute).
+SPTRENDERINGREFERENCE_EXPORT double PieceCoverageIntegral(const LinearPiece& piece, double tolerance);
+
+/// The emitted colour of piece relative to the transmittance at its start,
+/// each channel to tolerance (absolute).
+SPTRENDERINGREFERENCE_EXPORT std::array<double, 3> PieceEmission(
+  const LinearPiece& piece, double tolerance);
+
+/// Adaptive Gauss-Kronrod 3/7 of f on [a, b] to tolerance (absolute);
+/// exposed for its unit test.
+template <typename Function>
+double IntegrateAdaptively37(const Function& f, double a, double b, double tolerance, int depth = 0);
+
+/**
+ * The integral over [0, tEnd] of segments (sorted by TFront here) when no
+ * two overlap by more than 1e-9 of tEnd: true with result; false, leaving
+ * result alone, when some do (then use spt::IntegrateRay). Segments holding
+ * no medium may be in the list. transferFunctions[m] belongs to volume m.
+ */
+SPTRENDERINGREFERENCE_EXPORT bool IntegrateDisjointSegments(std::vector<RaySegment>& segments,
+  const std::vector<const TransferFunction*>& transferFunctions, double tEnd, double tolerance,
+  RayIntegral& result);
+}
+
+#include "sptDisjointRayIntegral.txx"
+
+#endif

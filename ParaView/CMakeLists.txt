@@ -18,8 +18,8 @@ find_package(ParaView 5.11 REQUIRED
   COMPONENTS RemotingCore RemotingServerManager RemotingViews)
 # ParaView's own VTK (9.2): the modules the project's modules depend on.
 find_package(VTK REQUIRED
-  COMPONENTS CommonCore CommonDataModel CommonExecutionModel FiltersGeneral
-             RenderingCore RenderingOpenGL2 RenderingVolume)
+  COMPONENTS CommonCore CommonDataModel CommonExecutionModel CommonMath CommonSystem
+             FiltersCore FiltersGeneral RenderingCore RenderingOpenGL2 RenderingVolume)
 spt_redirect_missing_paraview_hierarchies()
 if (NOT PARAVIEW_USE_PYTHON)
   message(WARNING "ParaView was built without Python: the tests need pvbatch with Python.")

@@ -80,3 +80,23 @@ set_tests_properties(ParaView.StochasticParallel PROPERTIES
   LABELS paraview TIMEOUT 600
   FAIL_REGULAR_EXPRESSION "${_spt_fail_output}"
   FIXTURES_REQUIRED SPTParaViewSerialImages)
+
+# "Exact Volume (CPU)": serially (its baseline; it leaves the serial image),
+# then on two ranks against that image (exact up to 8-bit compositing).
+add_test(NAME ParaView.ExactVolume
+  COMMAND "${SPT_PVBATCH}" "${_spt_scripts}/TestExactVolume.py"
+    --plugin "${_spt_plugin}" --data-dir "${SPT_DATA_DIR}" --output-dir "${_spt_out}/exact")
+set_tests_properties(ParaView.ExactVolume PROPERTIES
+  ENVIRONMENT "${_spt_env}" LABELS paraview TIMEOUT 600
+  FAIL_REGULAR_EXPRESSION "${_spt_fail_output}"
+  FIXTURES_SETUP SPTParaViewExactImage)
+add_test(NAME ParaView.ExactParallel
+  COMMAND "${MPIEXEC_EXECUTABLE}" ${MPIEXEC_NUMPROC_FLAG} 2 ${_spt_mpi_flags}
+    "${SPT_PVBATCH}" --mpi "${_spt_scripts}/TestExactVolume.py"
+    --data-dir "${SPT_DATA_DIR}" --reference-dir "${_spt_out}/exact"
+    --output-dir "${_spt_out}/exact-parallel")
+set_tests_properties(ParaView.ExactParallel PROPERTIES
+  ENVIRONMENT "${_spt_env};PV_PLUGIN_PATH=${_spt_plugin_dir};${_spt_mpi_env}"
+  LABELS paraview TIMEOUT 600
+  FAIL_REGULAR_EXPRESSION "${_spt_fail_output}"
+  FIXTURES_REQUIRED SPTParaViewExactImage)

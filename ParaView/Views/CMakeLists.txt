@@ -3,8 +3,10 @@
 # the "Stochastic Volume" representation of unstructured grids.
 vtk_module_add_module(SPT::RemotingStochasticViews
   CLASSES
+    vtkExactVolumeRepresentation
     vtkStochasticVolumeRepresentation)
 
 paraview_add_server_manager_xmls(
   XMLS
+    ExactTetra.xml
     StochasticTetra.xml)

@@ -1,0 +1,102 @@
+<ServerManagerConfiguration>
+  <!-- The exact CPU mapper and the "Exact Volume (CPU)" representation: a
+       block of its own, next to StochasticTetra.xml's. -->
+  <ProxyGroup name="mappers">
+    <Proxy name="ExactTetrahedraMapper"
+           class="vtkExactTetrahedraMapper"
+           processes="client|renderserver|dataserver">
+      <Documentation short_help="Exact volume rendering on the CPU.">
+        The emission-absorption integral of every pixel's ray, exactly, on
+        every core: for machines without a GPU (pvbatch on OSMesa or
+        llvmpipe), where it is faster than stochastic projected tetrahedra
+        and has no noise.
+      </Documentation>
+      <DoubleVectorProperty name="Tolerance"
+                            command="SetTolerance"
+                            number_of_elements="1"
+                            default_values="1e-05">
+        <DoubleRangeDomain name="range" min="1e-12" max="0.1" />
+        <Documentation>
+          Absolute error allowed per colour channel in each pixel's integral.
+        </Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="InteractivePixelSize"
+                         command="SetInteractivePixelSize"
+                         number_of_elements="1"
+                         default_values="2">
+        <IntRangeDomain name="range" min="1" max="64" />
+        <Documentation>
+          Smallest block of pixels one ray stands for while interacting, when
+          a full frame would take longer than the time allotted; 1 turns
+          coarse interactive frames off. Still frames are always full
+          resolution.
+        </Documentation>
+      </IntVectorProperty>
+    </Proxy>
+  </ProxyGroup>
+
+  <ProxyGroup name="representations">
+    <RepresentationProxy name="ExactVolumeRepresentation"
+                         class="vtkExactVolumeRepresentation"
+                         processes="client|renderserver|dataserver"
+                         base_proxygroup="representations"
+                         base_proxyname="UnstructuredGridVolumeRepresentation">
+      <Documentation>
+        Exact volume rendering of unstructured grids on the CPU.
+      </Documentation>
+      <StringVectorProperty name="SelectMapper"
+                            override="1"
+                            command="SetActiveVolumeMapper"
+                            number_of_elements="1"
+                            default_values="Exact tetra (CPU)"
+                            panel_visibility="never">
+        <StringListDomain name="list">
+          <String value="Exact tetra (CPU)" />
+        </StringListDomain>
+        <Documentation>
+          The volume mapper: always the exact one here.
+        </Documentation>
+      </StringVectorProperty>
+      <SubProxy command="SetExactMapper">
+        <Proxy name="ExactMapper"
+               proxygroup="mappers"
+               proxyname="ExactTetrahedraMapper" />
+        <ExposedProperties>
+          <Property name="Tolerance" />
+          <Property name="InteractivePixelSize" />
+        </ExposedProperties>
+      </SubProxy>
+    </RepresentationProxy>
+
+    <Extension name="UnstructuredGridRepresentation">
+      <RepresentationType subproxy="ExactVolumeRepresentation"
+                          text="Exact Volume (CPU)" />
+      <SubProxy>
+        <Proxy name="ExactVolumeRepresentation"
+               proxygroup="representations"
+               proxyname="ExactVolumeRepresentation" />
+        <ShareProperties subproxy="SurfaceRepresentation">
+          <Exception name="Input" />
+          <Exception name="Visibility" />
+        </ShareProperties>
+        <ShareProperties subproxy="VolumeRepresentation">
+          <Exception name="Input" />
+          <Exception name="Visibility" />
+          <Exception name="SelectMapper" />
+        </ShareProperties>
+        <ExposedProperties>
+          <PropertyGroup label="Exact Volume (CPU)">
+            <Property name="Tolerance" panel_visibility="advanced" />
+            <Property name="InteractivePixelSize" panel_visibility="advanced" />
+            <Hints>
+              <PropertyWidgetDecorator type="GenericDecorator"
+                                       mode="visibility"
+                                       property="Representation"
+                                       value="Exact Volume (CPU)" />
+            </Hints>
+          </PropertyGroup>
+        </ExposedProperties>
+      </SubProxy>
+    </Extension>
+  </ProxyGroup>
+</ServerManagerConfiguration>

@@ -422,7 +422,7 @@ bool MeasureRow(const BenchInput& input, int depthMode, const std::vector<float>
     camera->Azimuth(-5.0);
     char note[160];
     std::snprintf(note, sizeof(note),
-      "%d threads; first frame %.0f ms (cells built), after a camera move %.0f ms (%.2fx)",
+      "threads %d; first frame %.0f ms (cells built), after a camera move %.0f ms (%.2fx)",
       vtkSMPTools::GetEstimatedNumberOfThreads(), first, moved, moved / first);
     row.Note = note;
   }

@@ -496,9 +496,10 @@ void vtkExactTetrahedraMapper::Render(vtkRenderer* renderer, vtkVolume* volume)
     return;
   }
 
-  // 2. The opaque scene's depth ends the rays.
+  // 2. The opaque scene's depth ends the rays (read only where there is one).
   internal.OpaqueDepth.clear();
-  if (HasOpaqueGeometry(renderer) &&
+  this->LastOpaqueDepthRead = HasOpaqueGeometry(renderer);
+  if (this->LastOpaqueDepthRead &&
     !spt::ImageWithDepth::ReadDepth(x, y, width, height, internal.OpaqueDepth))
   {
     internal.OpaqueDepth.clear();
@@ -604,4 +605,5 @@ void vtkExactTetrahedraMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ArrayComponent: " << this->ArrayComponent << "\n";
   os << indent << "LastPixelSize: " << this->LastPixelSize << "\n";
   os << indent << "LastIntegrationSeconds: " << this->LastIntegrationSeconds << "\n";
+  os << indent << "LastOpaqueDepthRead: " << (this->LastOpaqueDepthRead ? "yes" : "no") << "\n";
 }

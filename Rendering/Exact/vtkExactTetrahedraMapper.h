@@ -104,6 +104,9 @@ public:
   vtkGetMacro(LastPixelSize, int);
   /// Wall seconds the last frame spent integrating (0 when it reused the image).
   vtkGetMacro(LastIntegrationSeconds, double);
+  /// Whether the last frame read the window's depth back: only when the
+  /// renderer has visible opaque geometry (or a depth it did not draw).
+  vtkGetMacro(LastOpaqueDepthRead, bool);
   /// Cells ready for rays over all volumes (zero-volume cells left out).
   vtkIdType GetNumberOfCells();
   /// How many times cells were built since the mapper was made: camera
@@ -124,6 +127,7 @@ protected:
   int ArrayComponent = -1;
   int LastPixelSize = 1;
   double LastIntegrationSeconds = 0.0;
+  bool LastOpaqueDepthRead = false;
 
 private:
   vtkExactTetrahedraMapper(const vtkExactTetrahedraMapper&) = delete;

@@ -1,19 +1,23 @@
 // vtkExactTetrahedraMapper's behaviour (README: "Which mapper"): the cells are
 // built once per data change and reused by camera moves; an unchanged frame
 // reuses its image; a composite input gives the single grid's image; coarse
-// pixels while interacting, full resolution when still; progress events and
-// abort; PrintSelf; bad input is an error and nothing is drawn.
+// pixels while interacting, full resolution when still; the depth read back
+// only with opaque geometry; progress events and abort; graphics resources
+// released and made again; PrintSelf; bad input is an error, nothing drawn.
 #include "../Cxx/sptStochasticRun.h"
 #include "../Cxx/sptTestSupport.h"
 
+#include "vtkActor.h"
 #include "vtkCallbackCommand.h"
 #include "vtkCamera.h"
 #include "vtkCommand.h"
+#include "vtkCubeSource.h"
 #include "vtkExactTetrahedraMapper.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
+#include "vtkPolyDataMapper.h"
 #include "vtkRenderer.h"
 #include "vtkStochasticScene.h"
 #include "vtkTestErrorObserver.h"
@@ -103,6 +107,30 @@ int TestExactMapperBehaviour(int argc, char* argv[])
   expect(mapper->GetNumberOfCellBuilds() == 1, "one cell build after the first frame");
   const std::vector<float> first = LastImage(mapper);
 
+  // The depth is read back only for a scene with opaque geometry; an opaque
+  // cube that covers no pixel leaves the image as it is.
+  expect(!mapper->GetLastOpaqueDepthRead(), "no depth read back without opaque geometry");
+  {
+    vtkNew<vtkCubeSource> cube;
+    cube->SetCenter(camera->GetPosition()[0] - 1e3 * camera->GetDirectionOfProjection()[0],
+      camera->GetPosition()[1] - 1e3 * camera->GetDirectionOfProjection()[1],
+      camera->GetPosition()[2] - 1e3 * camera->GetDirectionOfProjection()[2]); // behind the camera
+    vtkNew<vtkPolyDataMapper> cubeMapper;
+    cubeMapper->SetInputConnection(cube->GetOutputPort());
+    vtkNew<vtkActor> actor;
+    actor->SetMapper(cubeMapper);
+    renderer->AddActor(actor);
+    camera->Modified();
+    window->Render();
+    expect(mapper->GetLastOpaqueDepthRead(), "the depth read back with an opaque actor");
+    expect(LargestDifference(first, LastImage(mapper)) < 1e-6,
+      "an opaque actor covering nothing to leave the image as it is");
+    renderer->RemoveActor(actor);
+    camera->Modified();
+    window->Render();
+    expect(!mapper->GetLastOpaqueDepthRead(), "no depth read back once the actor is gone");
+  }
+
   // An unchanged frame redraws the image without integrating.
   window->Render();
   expect(mapper->GetLastIntegrationSeconds() == 0.0, "an unchanged frame to reuse its image");
@@ -167,6 +195,22 @@ int TestExactMapperBehaviour(int argc, char* argv[])
   camera->Azimuth(-5.0);
   window->Render();
   expect(LargestDifference(first, LastImage(mapper)) < 1e-6, "a complete frame after an abort");
+
+  // Released graphics resources are made again: the window shows the volume.
+  mapper->ReleaseGraphicsResources(window);
+  camera->Modified();
+  window->Render();
+  {
+    vtkNew<vtkFloatArray> pixels;
+    window->GetRGBAPixelData(0, 0, size - 1, size - 1, 0, pixels);
+    int lit = 0;
+    for (vtkIdType p = 0; p < pixels->GetNumberOfTuples(); ++p)
+    {
+      lit += pixels->GetComponent(p, 0) + pixels->GetComponent(p, 1) + pixels->GetComponent(p, 2) >
+        0.05;
+    }
+    expect(lit > size * size / 20, "the volume drawn again after ReleaseGraphicsResources");
+  }
 
   // PrintSelf lists the settings.
   std::ostringstream printed;

@@ -151,7 +151,19 @@ spt_add_cli_test(BadInput.Estimator FAIL
   OUTPUT "unknown --estimator 'magic'; valid: plain, stratified, coverage, stratified-coverage")
 spt_add_cli_test(BadInput.Usage FAIL NONGL
   COMMAND $<TARGET_FILE:spt-render> "${_bad}/good.json" --method magic -o "${_bad}/x.png"
-  OUTPUT "--method must be reference, spt or vtk-pt")
+  OUTPUT "--method must be reference, spt, vtk-pt or cpu-exact")
+# The exact CPU mapper through both tools: spt-render's image, and spt-bench's
+# rows on two coincident volumes (one thread and every core) with RMSE 0.0000
+# against the reference (the table's four decimals) and the camera-move note.
+spt_add_cli_test(RenderExactCPU
+  COMMAND $<TARGET_FILE:spt-render> "${CMAKE_SOURCE_DIR}/Examples/Scenes/spx.json"
+          --method cpu-exact --size 32x32 -o "${_work}/spx-cpu-exact.png"
+  OUTPUT "cpu-exact 32x32 in" FILES "${_work}/spx-cpu-exact.png")
+spt_add_cli_test(BenchExactCPU
+  COMMAND $<TARGET_FILE:spt-bench> "${CMAKE_SOURCE_DIR}/Examples/Scenes/coarse-blobs.json"
+          --size 32x32 --methods cpu-exact,cpu-exact-1thread --frames 1
+          --cache "${_work}/bench-cache"
+  OUTPUT "\\| cpu-exact \\| - \\| - \\| - \\| 2 \\| 640 \\| [0-9.]+ \\| [0-9.]+ \\| [0-9.]+ \\| 0.0000. \\|.*after a camera move.*\\| cpu-exact-1thread \\| - \\| - \\| - \\| 2 \\| 640 \\|.* 0.0000. \\|.*threads 1;")
 
 # The benchmark, small: every method, a table and a CSV; the reference
 # (cached) and --split on a one-volume scene; spt rows give their ratio to

@@ -7,8 +7,8 @@
 Serially it shows bluntfin.vtu (Density, Examples/Scenes/bluntfin.json's
 transfer functions) as "Exact Volume (CPU)", checks the representation and its
 properties, and compares the image with its baseline (ParaView's regression
-comparison), and a changed transfer function against the same baseline, which
-must fail; it leaves the image in DIR as exact.png.
+comparison), and ten times the extinction against the same baseline, which must
+fail; it leaves the image in DIR as exact.png.
 
 With --reference-dir (several ranks) the cells are spread over the ranks
 (RedistributeDataSet) and ParaView composites the ranks' images in visibility
@@ -78,15 +78,16 @@ def serial(args, scene, view, reader):
     print("      vtkImageDifference error %.4f" % t.image_error(png, baseline))
     t.compare_with_baseline(png, baseline, args.threshold, args.output_dir)
     t.check(True, "exact.png matches ExactVolumeBluntfin.png")
-    # Twice the extinction is another image: the comparison can fail.
-    display.ScalarOpacityUnitDistance = 0.5 * volume.get("unit_distance", 1.0)
+    # Ten times the extinction is another image: the comparison can fail
+    # (twice is within vtkImageDifference's per-pixel threshold on this smooth image).
+    display.ScalarOpacityUnitDistance = 0.1 * volume.get("unit_distance", 1.0)
     other = t.screenshot(view, os.path.join(args.output_dir, "exact-denser.png"))
     try:
         t.compare_with_baseline(other, baseline, args.threshold, args.output_dir)
         failed = False
     except RuntimeError:
         failed = True
-    t.check(failed, "twice the extinction does NOT match the baseline (the comparison can fail)")
+    t.check(failed, "ten times the extinction does NOT match the baseline (the comparison can fail)")
     print("TestExactVolume (serial): all checks passed")
 
 

@@ -381,8 +381,10 @@ bool MeasureRow(const BenchInput& input, int depthMode, const std::vector<float>
       vtkStochasticTetrahedraMapper::GetEstimatorName(setup.Stochastic->GetEstimator());
   }
   // cpu-exact-1thread: the same mapper on one thread (the speed-up's baseline).
+  // (Initialize(0) does not restore the TBB backend's count: the one before does.)
   struct Threads
   {
+    int Before = vtkSMPTools::GetEstimatedNumberOfThreads();
     bool Limited;
     explicit Threads(bool one)
       : Limited(one)
@@ -396,7 +398,7 @@ bool MeasureRow(const BenchInput& input, int depthMode, const std::vector<float>
     {
       if (this->Limited)
       {
-        vtkSMPTools::Initialize(0); // the backend's default: every core
+        vtkSMPTools::Initialize(this->Before);
       }
     }
   } threads(row.Method == "cpu-exact-1thread");

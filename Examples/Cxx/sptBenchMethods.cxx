@@ -421,11 +421,25 @@ bool MeasureRow(const BenchInput& input, int depthMode, const std::vector<float>
     setup.Window->WaitForCompletion();
     timer->StopTimer();
     const double moved = 1000.0 * timer->GetElapsedTime();
+    // The same move while interacting: the window asks for a frame in half
+    // the first one's time (VTK allots it to the volume), and the mapper
+    // fits coarser pixels to it.
+    const double stillRate = setup.Window->GetDesiredUpdateRate();
+    setup.Window->SetDesiredUpdateRate(1000.0 / (0.5 * first));
     camera->Azimuth(-5.0);
-    char note[160];
+    timer->StartTimer();
+    setup.Window->Render();
+    setup.Window->WaitForCompletion();
+    timer->StopTimer();
+    const double interactive = 1000.0 * timer->GetElapsedTime();
+    const int pixelSize = setup.Exact->GetLastPixelSize();
+    setup.Window->SetDesiredUpdateRate(stillRate);
+    char note[256];
     std::snprintf(note, sizeof(note),
-      "threads %d; first frame %.0f ms (cells built), after a camera move %.0f ms (%.2fx)",
-      vtkSMPTools::GetEstimatedNumberOfThreads(), first, moved, moved / first);
+      "threads %d; first frame %.0f ms (cells built), after a camera move %.0f ms (%.2fx), "
+      "interactive move %.0f ms (%.2fx, %dx%d pixels)",
+      vtkSMPTools::GetEstimatedNumberOfThreads(), first, moved, moved / first, interactive,
+      interactive / first, pixelSize, pixelSize);
     row.Note = note;
   }
   std::vector<double> times;

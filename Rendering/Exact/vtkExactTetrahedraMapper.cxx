@@ -1,5 +1,6 @@
 #include "vtkExactTetrahedraMapper.h"
 
+#include "sptExactMapperInputs.h"
 #include "sptExactScene.h"
 #include "sptImageWithDepth.h"
 
@@ -37,47 +38,6 @@ vtkStandardNewMacro(vtkExactTetrahedraMapper);
 
 namespace
 {
-/// The first dataset of an input (a composite's first leaf): where an array
-/// chosen by id is looked up.
-vtkDataSet* FirstDataset(vtkDataObject* input)
-{
-  if (auto* composite = vtkCompositeDataSet::SafeDownCast(input))
-  {
-    vtkSmartPointer<vtkCompositeDataIterator> it;
-    it.TakeReference(composite->NewIterator());
-    for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
-    {
-      if (auto* leaf = vtkDataSet::SafeDownCast(it->GetCurrentDataObject()))
-      {
-        return leaf;
-      }
-    }
-    return nullptr;
-  }
-  return vtkDataSet::SafeDownCast(input);
-}
-
-/// Whether anything but volumes may have written depth in this renderer (as
-/// the stochastic mapper decides it): then the depth buffer ends the rays.
-bool HasOpaqueGeometry(vtkRenderer* renderer)
-{
-  if (renderer->GetPreserveDepthBuffer() || !renderer->GetErase())
-  {
-    return true; // depth we did not see drawn
-  }
-  vtkPropCollection* props = renderer->GetViewProps();
-  vtkCollectionSimpleIterator it;
-  props->InitTraversal(it);
-  while (vtkProp* prop = props->GetNextProp(it))
-  {
-    if (prop->GetVisibility() && !vtkVolume::SafeDownCast(prop) && prop->HasOpaqueGeometry())
-    {
-      return true;
-    }
-  }
-  return false;
-}
-
 /// point = M (x, y, z, 1), divided by w.
 void Transform(vtkMatrix4x4* matrix, const double in[3], double out[3])
 {
@@ -210,59 +170,6 @@ void vtkExactTetrahedraMapper::SelectInputScalarArray(
 }
 
 //------------------------------------------------------------------------------
-namespace
-{
-/// The array port shows, read as vtkStochasticTetrahedraMapper reads it: the
-/// port's own selection if any, else the mapper's ScalarMode and array.
-spt::ScalarSelection ReadSelection(vtkAbstractVolumeMapper* mapper, vtkInformation* portArray,
-  int port, int portComponent, int mapperComponent, vtkDataObject* inputObject)
-{
-  spt::ScalarSelection selection;
-  if (portArray && portArray->Has(vtkDataObject::FIELD_NAME()) &&
-    portArray->Has(vtkAlgorithm::INPUT_PORT()) &&
-    portArray->Get(vtkAlgorithm::INPUT_PORT()) == port)
-  {
-    selection.ArrayName = portArray->Get(vtkDataObject::FIELD_NAME());
-    const int association = portArray->Has(vtkDataObject::FIELD_ASSOCIATION())
-      ? portArray->Get(vtkDataObject::FIELD_ASSOCIATION())
-      : vtkDataObject::FIELD_ASSOCIATION_POINTS;
-    selection.Association = association == vtkDataObject::FIELD_ASSOCIATION_CELLS
-      ? spt::ScalarSelection::CellData
-      : spt::ScalarSelection::PointData;
-    selection.Component = portComponent;
-    return selection;
-  }
-  vtkDataSet* input = FirstDataset(inputObject);
-  const int mode = mapper->GetScalarMode();
-  const bool byField =
-    mode == VTK_SCALAR_MODE_USE_POINT_FIELD_DATA || mode == VTK_SCALAR_MODE_USE_CELL_FIELD_DATA;
-  bool cells = mode == VTK_SCALAR_MODE_USE_CELL_DATA || mode == VTK_SCALAR_MODE_USE_CELL_FIELD_DATA;
-  if (mode == VTK_SCALAR_MODE_DEFAULT && input && !input->GetPointData()->GetScalars() &&
-    input->GetCellData()->GetScalars())
-  {
-    cells = true; // as VTK's mappers do: point scalars if any, else cell scalars
-  }
-  selection.Association = cells ? spt::ScalarSelection::CellData : spt::ScalarSelection::PointData;
-  if (byField && mapper->GetArrayAccessMode() == VTK_GET_ARRAY_BY_NAME && mapper->GetArrayName())
-  {
-    selection.ArrayName = mapper->GetArrayName();
-  }
-  else if (byField)
-  {
-    vtkFieldData* data = input ? (cells ? static_cast<vtkFieldData*>(input->GetCellData())
-                                        : static_cast<vtkFieldData*>(input->GetPointData()))
-                               : nullptr;
-    const char* arrayName = data && data->GetAbstractArray(mapper->GetArrayId())
-      ? data->GetAbstractArray(mapper->GetArrayId())->GetName()
-      : nullptr;
-    selection.ArrayName = arrayName ? arrayName : "";
-  }
-  selection.Component = mapperComponent;
-  return selection;
-}
-}
-
-//------------------------------------------------------------------------------
 bool vtkExactTetrahedraMapper::PrepareVolumes(vtkVolume* volume)
 {
   Internals& internal = *this->Internal;
@@ -305,7 +212,7 @@ bool vtkExactTetrahedraMapper::PrepareVolumes(vtkVolume* volume)
     vtkDataObject* data = this->GetInputDataObject(port, 0);
     spt::ExactVolumeSource source;
     source.Data = data;
-    source.Selection = ReadSelection(this, this->GetInputArrayInformation(port), port,
+    source.Selection = spt::ReadSelection(this, this->GetInputArrayInformation(port), port,
       this->InputComponents[port], this->ArrayComponent, data);
     source.Property = shownBy->GetProperty();
     source.Matrix = shownBy->GetMatrix()->GetData(); // by value: see sptExactScene
@@ -498,7 +405,7 @@ void vtkExactTetrahedraMapper::Render(vtkRenderer* renderer, vtkVolume* volume)
 
   // 2. The opaque scene's depth ends the rays (read only where there is one).
   internal.OpaqueDepth.clear();
-  this->LastOpaqueDepthRead = HasOpaqueGeometry(renderer);
+  this->LastOpaqueDepthRead = spt::HasOpaqueGeometry(renderer);
   if (this->LastOpaqueDepthRead &&
     !spt::ImageWithDepth::ReadDepth(x, y, width, height, internal.OpaqueDepth))
   {

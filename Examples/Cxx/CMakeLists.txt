@@ -54,6 +54,7 @@ add_executable(spt-render SceneRender.cxx)
 add_executable(spt-compare ImageCompare.cxx)
 add_executable(spt-bench
   Bench.cxx
+  sptBenchExact.cxx
   sptBenchMethods.cxx
   sptBenchOptions.cxx
   sptBenchReference.cxx

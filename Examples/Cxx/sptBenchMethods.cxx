@@ -1,5 +1,7 @@
 #include "sptBenchMethods.h"
 
+#include "sptBenchExact.h"
+
 #include "sptBenchResample.h"
 #include "sptImageFiles.h"
 #include "sptImageMetrics.h"
@@ -21,7 +23,6 @@
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkProjectedTetrahedraMapper.h"
-#include "vtkSMPTools.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtkSmartPointer.h"
@@ -174,55 +175,6 @@ bool BuildStochastic(const BenchInput& input, int mode, int repetitions,
   return true;
 }
 
-/// cpu-exact: the scene's volumes through one vtkExactTetrahedraMapper, wired
-/// as for spt (a multi-volume for several volumes or --split).
-bool BuildExact(const BenchInput& input,
-  const std::vector<vtkSmartPointer<vtkUnstructuredGrid>>& parts, Setup& setup, std::string& error)
-{
-  vtkStochasticScene* scene = input.Scene;
-  setup.Exact = vtkSmartPointer<vtkExactTetrahedraMapper>::New();
-  setup.Exact->AddObserver(vtkCommand::ErrorEvent, setup.ErrorObserver);
-  vtkSmartPointer<vtkVolume> volume;
-  if (input.Split > 1)
-  {
-    auto multi = vtkSmartPointer<vtkStochasticMultiVolume>::New();
-    for (int part = 0; part < input.Split; ++part)
-    {
-      vtkNew<vtkVolume> shown;
-      shown->SetProperty(scene->GetVolumeProperty(0));
-      if (scene->GetVolumeMatrix(0))
-      {
-        shown->SetUserMatrix(scene->GetVolumeMatrix(0));
-      }
-      setup.Exact->SetInputDataObject(part, parts[part]);
-      setup.Exact->SelectInputScalarArray(part, scene->GetVolumeArrayName(0),
-        scene->GetVolumeAssociation(0) == 1 ? vtkDataObject::FIELD_ASSOCIATION_CELLS
-                                            : vtkDataObject::FIELD_ASSOCIATION_POINTS,
-        scene->GetVolumeComponent(0));
-      multi->SetVolume(shown, part);
-    }
-    multi->SetMapper(setup.Exact);
-    volume = multi;
-  }
-  else
-  {
-    const bool several = scene->GetNumberOfVolumes() > 1;
-    volume = vtkSmartPointer<vtkVolume>::Take(
-      several ? scene->NewMultiVolume(setup.Exact) : scene->NewVolume(0, setup.Exact));
-    if (!volume)
-    {
-      error = "the scene's volumes cannot share one mapper";
-      return false;
-    }
-    for (int v = 0; v < scene->GetNumberOfVolumes(); ++v)
-    {
-      setup.Exact->SetInputDataObject(v, input.Grids[v]);
-    }
-  }
-  setup.Renderer->AddVolume(volume);
-  return true;
-}
-
 bool Build(const BenchInput& input, const std::string& method, int mode, int repetitions,
   Setup& setup, std::string& error)
 {
@@ -268,7 +220,9 @@ bool Build(const BenchInput& input, const std::string& method, int mode, int rep
   }
   if (method == "cpu-exact" || method == "cpu-exact-1thread")
   {
-    return BuildExact(input, parts, setup, error);
+    setup.Exact = vtkSmartPointer<vtkExactTetrahedraMapper>::New();
+    setup.Exact->AddObserver(vtkCommand::ErrorEvent, setup.ErrorObserver);
+    return AddExactVolumes(input, parts, setup.Exact, setup.Renderer, error);
   }
   if (method == "vtk-resample")
   {
@@ -381,27 +335,7 @@ bool MeasureRow(const BenchInput& input, int depthMode, const std::vector<float>
       vtkStochasticTetrahedraMapper::GetEstimatorName(setup.Stochastic->GetEstimator());
   }
   // cpu-exact-1thread: the same mapper on one thread (the speed-up's baseline).
-  // (Initialize(0) does not restore the TBB backend's count: the one before does.)
-  struct Threads
-  {
-    int Before = vtkSMPTools::GetEstimatedNumberOfThreads();
-    bool Limited;
-    explicit Threads(bool one)
-      : Limited(one)
-    {
-      if (one)
-      {
-        vtkSMPTools::Initialize(1);
-      }
-    }
-    ~Threads()
-    {
-      if (this->Limited)
-      {
-        vtkSMPTools::Initialize(this->Before);
-      }
-    }
-  } threads(row.Method == "cpu-exact-1thread");
+  const OneThreadScope threads(row.Method == "cpu-exact-1thread");
   vtkNew<vtkTimerLog> timer;
   // Warm-up: uploads, shader compilation, and VTK 9.1's projected tetrahedra
   // draw nothing in the first frame of a fresh window. For cpu-exact it is the
@@ -413,34 +347,8 @@ bool MeasureRow(const BenchInput& input, int depthMode, const std::vector<float>
   timer->StopTimer();
   if (setup.Exact)
   {
-    const double first = 1000.0 * timer->GetElapsedTime();
-    vtkCamera* camera = setup.Renderer->GetActiveCamera();
-    camera->Azimuth(5.0);
-    timer->StartTimer();
-    setup.Window->Render();
-    setup.Window->WaitForCompletion();
-    timer->StopTimer();
-    const double moved = 1000.0 * timer->GetElapsedTime();
-    // The same move while interacting: the window asks for a frame in half
-    // the first one's time (VTK allots it to the volume), and the mapper
-    // fits coarser pixels to it.
-    const double stillRate = setup.Window->GetDesiredUpdateRate();
-    setup.Window->SetDesiredUpdateRate(1000.0 / (0.5 * first));
-    camera->Azimuth(-5.0);
-    timer->StartTimer();
-    setup.Window->Render();
-    setup.Window->WaitForCompletion();
-    timer->StopTimer();
-    const double interactive = 1000.0 * timer->GetElapsedTime();
-    const int pixelSize = setup.Exact->GetLastPixelSize();
-    setup.Window->SetDesiredUpdateRate(stillRate);
-    char note[256];
-    std::snprintf(note, sizeof(note),
-      "threads %d; first frame %.0f ms (cells built), after a camera move %.0f ms (%.2fx), "
-      "interactive move %.0f ms (%.2fx, %dx%d pixels)",
-      vtkSMPTools::GetEstimatedNumberOfThreads(), first, moved, moved / first, interactive,
-      interactive / first, pixelSize, pixelSize);
-    row.Note = note;
+    row.Note = TimeExactCameraMoves(
+      setup.Window, setup.Renderer, setup.Exact, 1000.0 * timer->GetElapsedTime());
   }
   std::vector<double> times;
   for (int f = 0; f < input.Options->Frames; ++f)

@@ -41,7 +41,7 @@ vtkDataSet* FirstDataset(vtkDataObject* input)
 //------------------------------------------------------------------------------
 /// Whether anything but volumes may have written depth in this renderer (as
 /// the stochastic mapper decides it): then the depth buffer ends the rays.
-bool HasOpaqueGeometry(vtkRenderer* renderer)
+bool RendererHasOpaqueGeometry(vtkRenderer* renderer)
 {
   if (renderer->GetPreserveDepthBuffer() || !renderer->GetErase())
   {

@@ -20,8 +20,9 @@ namespace spt
 /**
  * Whether anything but volumes may have written depth in this renderer (as
  * the stochastic mapper decides it): then the depth buffer ends the rays.
+ * (Its own name: the plugin links both mappers statically.)
  */
-bool HasOpaqueGeometry(vtkRenderer* renderer);
+bool RendererHasOpaqueGeometry(vtkRenderer* renderer);
 
 /**
  * The array port shows: the port's own selection (portArray, from

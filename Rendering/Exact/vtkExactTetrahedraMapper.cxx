@@ -405,7 +405,7 @@ void vtkExactTetrahedraMapper::Render(vtkRenderer* renderer, vtkVolume* volume)
 
   // 2. The opaque scene's depth ends the rays (read only where there is one).
   internal.OpaqueDepth.clear();
-  this->LastOpaqueDepthRead = spt::HasOpaqueGeometry(renderer);
+  this->LastOpaqueDepthRead = spt::RendererHasOpaqueGeometry(renderer);
   if (this->LastOpaqueDepthRead &&
     !spt::ImageWithDepth::ReadDepth(x, y, width, height, internal.OpaqueDepth))
   {

@@ -15,6 +15,7 @@ target_link_libraries(sptSceneTools
   PUBLIC
     SPT::RenderingHeadless
     SPT::RenderingStochasticOpenGL2
+    SPT::RenderingExact
     SPT::RenderingReference
     SPT::RenderingScene
     SPT::StochasticModel
@@ -53,6 +54,7 @@ add_executable(spt-render SceneRender.cxx)
 add_executable(spt-compare ImageCompare.cxx)
 add_executable(spt-bench
   Bench.cxx
+  sptBenchExact.cxx
   sptBenchMethods.cxx
   sptBenchOptions.cxx
   sptBenchReference.cxx

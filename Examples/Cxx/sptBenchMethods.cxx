@@ -1,10 +1,13 @@
 #include "sptBenchMethods.h"
 
+#include "sptBenchExact.h"
+
 #include "sptBenchResample.h"
 #include "sptImageFiles.h"
 #include "sptImageMetrics.h"
 #include "sptTetrahedraSubdivision.h"
 
+#include "vtkExactTetrahedraMapper.h"
 #include "vtkOffscreenRenderWindowFactory.h"
 #include "vtkOpenGLStochasticTetrahedraMapper.h"
 #include "vtkStochasticMultiVolume.h"
@@ -55,6 +58,7 @@ struct Setup
   vtkSmartPointer<vtkRenderWindow> Window;
   vtkSmartPointer<vtkRenderer> Renderer;
   vtkSmartPointer<vtkStochasticTetrahedraMapper> Stochastic; // spt only
+  vtkSmartPointer<vtkExactTetrahedraMapper> Exact;           // cpu-exact only
   std::vector<float> Behind;                                 // spt: what lies behind
   ResampledScene Resampled;                                  // vtk-resample only
 };
@@ -226,6 +230,12 @@ bool Build(const BenchInput& input, const std::string& method, int mode, int rep
     }
     return true;
   }
+  if (method == "cpu-exact" || method == "cpu-exact-1thread")
+  {
+    setup.Exact = vtkSmartPointer<vtkExactTetrahedraMapper>::New();
+    setup.Exact->AddObserver(vtkCommand::ErrorEvent, setup.ErrorObserver);
+    return AddExactVolumes(input, parts, setup.Exact, setup.Renderer, error);
+  }
   if (method == "vtk-resample")
   {
     if (!ResampleScene(scene, input.Grids, input.Options->ResampleDimensions, setup.Resampled,
@@ -284,11 +294,12 @@ bool WriteRowImage(const std::vector<float>& image, int width, int height, const
 /// The last frame as the float image SCENE-FORMAT.md's --raw describes.
 std::vector<float> Capture(Setup& setup, int width, int height)
 {
-  if (setup.Stochastic)
+  if (setup.Stochastic || setup.Exact)
   {
     vtkNew<vtkImageData> mean;
     std::vector<float> out(setup.Behind.size(), 0.0f);
-    if (!setup.Stochastic->GetEnsembleImage(mean))
+    if (setup.Stochastic ? !setup.Stochastic->GetEnsembleImage(mean)
+                         : !setup.Exact->GetLastImage(mean))
     {
       return out;
     }
@@ -335,11 +346,23 @@ bool MeasureRow(const BenchInput& input, int depthMode, const std::vector<float>
     row.Estimator =
       vtkStochasticTetrahedraMapper::GetEstimatorName(setup.Stochastic->GetEstimator());
   }
-  // Warm-up: uploads, shader compilation, and VTK 9.1's projected tetrahedra
-  // draw nothing in the first frame of a fresh window.
-  setup.Window->Render();
-  std::vector<double> times;
+  // cpu-exact-1thread: the same mapper on one thread (the speed-up's baseline).
+  const OneThreadScope threads(row.Method == "cpu-exact-1thread");
   vtkNew<vtkTimerLog> timer;
+  // Warm-up: uploads, shader compilation, and VTK 9.1's projected tetrahedra
+  // draw nothing in the first frame of a fresh window. For cpu-exact it is the
+  // first frame a user waits for (cells built), timed; then a camera move,
+  // which reuses the cells, timed too.
+  timer->StartTimer();
+  setup.Window->Render();
+  setup.Window->WaitForCompletion();
+  timer->StopTimer();
+  if (setup.Exact)
+  {
+    row.Note = TimeExactCameraMoves(
+      setup.Window, setup.Renderer, setup.Exact, 1000.0 * timer->GetElapsedTime());
+  }
+  std::vector<double> times;
   for (int f = 0; f < input.Options->Frames; ++f)
   {
     setup.Renderer->GetActiveCamera()->Modified(); // a new frame, not a refinement
@@ -371,6 +394,11 @@ bool MeasureRow(const BenchInput& input, int depthMode, const std::vector<float>
     row.GPUBytesPerCell = double(opengl->GetGPUMemoryInBytes()) / row.Cells;
     row.HostBytesPerCell = double(opengl->GetHostMemoryInBytes()) / row.Cells;
   }
+  if (setup.Exact)
+  {
+    // Cells, hierarchies and the images (which scale with the image, not the cells).
+    row.HostBytesPerCell = double(setup.Exact->GetHostMemoryBytes()) / row.Cells;
+  }
   if (row.Method == "spt-raster")
   {
     return true; // its image is a constant colour: no error to measure
@@ -378,7 +406,7 @@ bool MeasureRow(const BenchInput& input, int depthMode, const std::vector<float>
   const int width = input.Scene->GetWidth(), height = input.Scene->GetHeight();
   const std::vector<float> image = Capture(setup, width, height);
   const std::size_t pixels = std::size_t(width) * height;
-  if (!setup.Stochastic)
+  if (!setup.Stochastic && !setup.Exact)
   {
     // A method that draws nothing without an error must not pass for a row
     // with the error of an empty image.

@@ -5,11 +5,16 @@ vtk_module_add_module(SPT::RenderingReference
     vtkStochasticReferenceRenderer
   SOURCES
     sptBoundingVolumeHierarchy.cxx
+    sptDisjointRayIntegral.cxx
+    sptExactScene.cxx
     sptRayIntegral.cxx
     sptSurfaceCrossings.cxx
   HEADERS
     sptBoundingVolumeHierarchy.h
+    sptDisjointRayIntegral.h
+    sptExactScene.h
     sptRayIntegral.h
     sptSurfaceCrossings.h
   TEMPLATES
+    sptDisjointRayIntegral.txx
     sptRayIntegral.txx)

@@ -24,6 +24,7 @@
 
 class vtkAbstractVolumeMapper;
 class vtkStochasticTetrahedraMapper;
+class vtkExactTetrahedraMapper;
 class vtkCamera;
 class vtkMatrix4x4;
 class vtkRenderer;
@@ -104,7 +105,8 @@ public:
   /**
    * A new vtkVolume (the caller owns it) showing volume index through mapper:
    * the mapper gets the grid and the array selection (point or cell field data
-   * by name; the component too when it is a vtkStochasticTetrahedraMapper), the
+   * by name; the component too when it is a vtkStochasticTetrahedraMapper
+   * or a vtkExactTetrahedraMapper), the
    * volume the property and the matrix. A vtkProjectedTetrahedraMapper gets
    * the same colours with the opacity turned into its own convention
    * (a' = -ln(1 - a), SPT-MODEL section 2), so that it draws the opacity VTK
@@ -120,6 +122,10 @@ public:
    * an error) when the scene has more volumes than the mapper has ports.
    */
   vtkVolume* NewMultiVolume(vtkStochasticTetrahedraMapper* mapper);
+
+  /// The same for the exact CPU mapper (vtkExactTetrahedraMapper has the
+  /// same ports and per-port arrays).
+  vtkVolume* NewMultiVolume(vtkExactTetrahedraMapper* mapper);
 
   /**
    * A new flat, unlit vtkActor (the caller owns it) showing surface index as
@@ -164,6 +170,11 @@ private:
   void operator=(const vtkStochasticScene&) = delete;
 
   bool Load(const std::string& text, const std::string& baseDirectory);
+#ifndef __VTK_WRAP__
+  /// NewMultiVolume for either mapper (they share the port interface).
+  template <typename Mapper>
+  vtkVolume* NewMultiVolumeOf(Mapper* mapper);
+#endif
 
   struct Internals;
   std::unique_ptr<Internals> Internal;

@@ -28,7 +28,7 @@ get_filename_component(SPT_DATA_DIR "${SPT_DATA_DIR}" ABSOLUTE)
 set(_spt_vtk_components
   CommonCore CommonDataModel CommonExecutionModel CommonMath CommonSystem
   CommonTransforms FiltersCore FiltersGeneral FiltersGeometry IOImage IOXML IOLegacy
-  ImagingCore jsoncpp
+  ImagingCore jsoncpp ParallelCore
   RenderingCore RenderingOpenGL2 RenderingVolume RenderingVolumeOpenGL2
   TestingCore TestingRendering InteractionStyle
   ChartsCore ViewsContext2D RenderingContext2D RenderingContextOpenGL2 RenderingFreeType)

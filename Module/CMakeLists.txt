@@ -3,12 +3,14 @@
 # tests. The GLSL mirrors sptOpticalModel.h line for line.
 vtk_module_add_module(SPT::StochasticModel
   SOURCES
+    sptDepthComposite.cxx
     sptImageMetrics.cxx
     sptScreenBounds.cxx
     sptTetrahedralMesh.cxx
     sptTransferFunction.cxx
     sptTransferFunctionTable.cxx
   HEADERS
+    sptDepthComposite.h
     sptEstimator.h
     sptImageMetrics.h
     sptOpticalModel.h

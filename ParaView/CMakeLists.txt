@@ -18,7 +18,7 @@ find_package(ParaView 5.11 REQUIRED
   COMPONENTS RemotingCore RemotingServerManager RemotingViews)
 # ParaView's own VTK (9.2): the modules the project's modules depend on.
 find_package(VTK REQUIRED
-  COMPONENTS CommonCore CommonDataModel CommonExecutionModel FiltersGeneral
+  COMPONENTS CommonCore CommonDataModel CommonExecutionModel FiltersGeneral ParallelCore
              RenderingCore RenderingOpenGL2 RenderingVolume)
 spt_redirect_missing_paraview_hierarchies()
 if (NOT PARAVIEW_USE_PYTHON)

@@ -80,3 +80,39 @@ set_tests_properties(ParaView.StochasticParallel PROPERTIES
   LABELS paraview TIMEOUT 600
   FAIL_REGULAR_EXPRESSION "${_spt_fail_output}"
   FIXTURES_REQUIRED SPTParaViewSerialImages)
+
+# Depth compositing (issue 15): sub-domains kept as they are, on 2 and 3
+# ranks (3 on 2 cores: oversubscribed), small images (96 x 96, LR 16) to keep
+# the suite's time. Each run renders its own serial images (all cells on rank 0).
+foreach (_spt_np_cases IN ITEMS "2:slabs,slabs-ordered,enclosed,two-volumes,empty-rank"
+                                "3:slabs,modulo,modulo-all,empty-rank")
+  string(REPLACE ":" ";" _spt_np_cases "${_spt_np_cases}")
+  list(GET _spt_np_cases 0 _spt_np)
+  list(GET _spt_np_cases 1 _spt_cases)
+  add_test(NAME ParaView.DepthCompositing.np${_spt_np}
+    COMMAND "${MPIEXEC_EXECUTABLE}" ${MPIEXEC_NUMPROC_FLAG} ${_spt_np} ${_spt_mpi_flags}
+      "${SPT_PVBATCH}" --mpi "${_spt_scripts}/TestStochasticDepthCompositing.py"
+      --data-dir "${SPT_DATA_DIR}" --cases "${_spt_cases}"
+      --output-dir "${_spt_out}/depth-np${_spt_np}")
+  set_tests_properties(ParaView.DepthCompositing.np${_spt_np} PROPERTIES
+    ENVIRONMENT "${_spt_env};PV_PLUGIN_PATH=${_spt_plugin_dir};${_spt_mpi_env}"
+    LABELS paraview TIMEOUT 600
+    FAIL_REGULAR_EXPRESSION "${_spt_fail_output}")
+endforeach ()
+
+# A rank that cannot render (no colour array): the error on every rank, no
+# volume, no hang (the timeout would catch one). The driver requires the
+# error in the output and the script's own checks.
+add_test(NAME ParaView.DepthCompositing.RankFails
+  COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/expect-output.sh"
+    "holds cells but cannot render them"
+    "TestStochasticDepthCompositing: all checks passed"
+    --
+    "${MPIEXEC_EXECUTABLE}" ${MPIEXEC_NUMPROC_FLAG} 2 ${_spt_mpi_flags}
+      "${SPT_PVBATCH}" --mpi "${_spt_scripts}/TestStochasticDepthCompositing.py"
+      --data-dir "${SPT_DATA_DIR}" --cases rank-fails
+      --output-dir "${_spt_out}/depth-fails")
+set_tests_properties(ParaView.DepthCompositing.RankFails PROPERTIES
+  ENVIRONMENT "${_spt_env};PV_PLUGIN_PATH=${_spt_plugin_dir};${_spt_mpi_env}"
+  LABELS paraview TIMEOUT 300
+  FAIL_REGULAR_EXPRESSION "OpenGL errors detected")

@@ -134,6 +134,28 @@
           The volume mapper: always the stochastic one here.
         </Documentation>
       </StringVectorProperty>
+      <!-- Issue 15: how the ranks of a parallel run are combined. -->
+      <IntVectorProperty name="ParallelCompositing"
+                         command="SetParallelCompositing"
+                         number_of_elements="1"
+                         default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Ordered" />
+          <Entry value="1" text="Depth, per repetition" />
+          <Entry value="2" text="Depth, all repetitions at once" />
+        </EnumerationDomain>
+        <Documentation>
+          How the ranks of a parallel run are combined. Ordered: ParaView's
+          ordered compositing; the cells are redistributed into convex
+          spatial partitions (unless UseDataPartitions is on, which needs
+          partitions separable in depth). Depth: every rank keeps and draws
+          the cells it has, in any decomposition, and the nearest particle of
+          each pixel is found across the ranks in every repetition: the same
+          estimator as a serial render, with no data moved; one rank draws
+          the image. "All repetitions at once" composites a frame's
+          repetitions in fewer, larger messages.
+        </Documentation>
+      </IntVectorProperty>
       <SubProxy command="SetStochasticMapper">
         <Proxy name="StochasticMapper"
                proxygroup="mappers"
@@ -180,6 +202,7 @@
             <Property name="MaximumRepetitionCount" panel_visibility="advanced" />
             <Property name="AccumulatedRepetitionCount" panel_visibility="advanced" />
             <Property name="NumberOfDrawnCells" panel_visibility="advanced" />
+            <Property name="ParallelCompositing" panel_visibility="advanced" />
             <Hints>
               <PropertyWidgetDecorator type="GenericDecorator"
                                        mode="visibility"

@@ -2,9 +2,17 @@
 
 #include "vtkAutoInit.h"
 #include "vtkColorTransferFunction.h"
+#include "vtkDataSet.h"
+#include "vtkInformation.h"
+#include "vtkMultiProcessController.h"
 #include "vtkObjectFactory.h"
+#include "vtkPVLODVolume.h"
+#include "vtkPVRenderView.h"
+#include "vtkPVView.h"
 #include "vtkStochasticTetrahedraMapper.h"
 #include "vtkVolumeProperty.h"
+
+#include <algorithm>
 
 // vtkStochasticTetrahedraMapper::New() returns the OpenGL implementation only
 // once its module's object factory is registered: do that when the plugin loads.
@@ -53,6 +61,11 @@ void vtkStochasticVolumeRepresentation::UpdateMapperParameters()
 {
   this->GetStochasticMapper(); // a representation made without its proxy has one too
   this->Superclass::UpdateMapperParameters();
+  if (this->StochasticMapper && this->ParallelCompositing == Ordered)
+  {
+    this->StochasticMapper->SetParallelCompositing(vtkStochasticTetrahedraMapper::NoCompositing);
+    this->StochasticMapper->SetController(nullptr);
+  }
   // A vector array shows the colour map's choice: its magnitude or one component.
   vtkColorTransferFunction* colors =
     this->Property ? this->Property->GetRGBTransferFunction(0) : nullptr;
@@ -65,8 +78,93 @@ void vtkStochasticVolumeRepresentation::UpdateMapperParameters()
 }
 
 //------------------------------------------------------------------------------
+int vtkStochasticVolumeRepresentation::ProcessViewRequest(
+  vtkInformationRequestKey* request_type, vtkInformation* inInfo, vtkInformation* outInfo)
+{
+  if (!this->Superclass::ProcessViewRequest(request_type, inInfo, outInfo))
+  {
+    return 0;
+  }
+  if (this->ParallelCompositing == Ordered)
+  {
+    return 1;
+  }
+  if (request_type == vtkPVView::REQUEST_UPDATE())
+  {
+    // The cells stay where they are: the view is told to order the ranks by
+    // their bounds (as with UseDataPartitions) instead of redistributing
+    // them. Ordered compositing stays on: IceT blends the ranks' images, and
+    // blending one rank's image over transparent ones, in any order, gives
+    // it back exactly (depth compositing would drop the volume's pixels,
+    // which have no depth).
+    vtkPVRenderView::SetOrderedCompositingConfiguration(
+      inInfo, this, vtkPVRenderView::USE_BOUNDS_FOR_REDISTRIBUTION);
+  }
+  else if (request_type == vtkPVView::REQUEST_RENDER())
+  {
+    this->PrepareDepthCompositing();
+  }
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+void vtkStochasticVolumeRepresentation::PrepareDepthCompositing()
+{
+  vtkMultiProcessController* global = vtkMultiProcessController::GetGlobalController();
+  vtkStochasticTetrahedraMapper* mapper = this->GetStochasticMapper();
+  if (!mapper || !global || global->GetNumberOfProcesses() < 2)
+  {
+    return; // serial (or the client of a server): nothing to composite here
+  }
+  // What ParaView's LOD volume checks before it calls the mapper (it draws
+  // nothing without the colour array): the ranks that will call the mapper
+  // must be the ones that share its collectives.
+  vtkDataSet* input = vtkDataSet::SafeDownCast(mapper->GetInputDataObject(0, 0));
+  int unused = 0;
+  const bool hasScalars = input &&
+    vtkAbstractMapper::GetScalars(input, mapper->GetScalarMode(), mapper->GetArrayAccessMode(),
+      mapper->GetArrayId(), mapper->GetArrayName(), unused) != nullptr;
+  const int cells = input ? static_cast<int>(std::min<vtkIdType>(input->GetNumberOfCells(), 1)) : 0;
+  const int visible = this->GetVisibility() ? 1 : 0;
+  const int mine[2] = { hasScalars && visible ? 1 : 0, cells > 0 && !hasScalars ? 1 : 0 };
+  const int ranks = global->GetNumberOfProcesses();
+  std::vector<int> all(2 * ranks);
+  global->AllGather(mine, all.data(), 2);
+  std::vector<int> rendering(ranks);
+  int failed = -1;
+  for (int r = 0; r < ranks; ++r)
+  {
+    rendering[r] = all[2 * r];
+    failed = failed < 0 && all[2 * r + 1] ? r : failed;
+  }
+  if (failed >= 0)
+  {
+    vtkErrorMacro("Depth compositing: rank " << failed << " holds cells but cannot render them "
+                  << "(it has no array '" << (mapper->GetArrayName() ? mapper->GetArrayName() : "")
+                  << "'); no rank draws this volume.");
+    this->Actor->SetVisibility(0);
+    return;
+  }
+  this->Actor->SetVisibility(this->GetVisibility());
+  // A controller of the ranks that render, made again only when they change
+  // (PartitionController is collective on every rank).
+  if (rendering != this->RenderingRanks)
+  {
+    this->RenderingController.TakeReference(
+      global->PartitionController(rendering[global->GetLocalProcessId()], global->GetLocalProcessId()));
+    this->RenderingRanks = rendering;
+  }
+  mapper->SetController(this->RenderingController);
+  mapper->SetParallelCompositing(this->ParallelCompositing == DepthAllAtOnce
+      ? vtkStochasticTetrahedraMapper::AllAtOnce
+      : vtkStochasticTetrahedraMapper::PerRepetition);
+}
+
+//------------------------------------------------------------------------------
 void vtkStochasticVolumeRepresentation::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "StochasticMapper: " << this->StochasticMapper.GetPointer() << "\n";
+  static const char* const modes[] = { "Ordered", "DepthPerRepetition", "DepthAllAtOnce" };
+  os << indent << "ParallelCompositing: " << modes[this->ParallelCompositing] << "\n";
 }

@@ -21,6 +21,17 @@
  * array follows the colour map's vector mode, as in ParaView's other volume
  * representations.
  *
+ * ParallelCompositing chooses how the ranks of a parallel run are combined.
+ * Ordered (the default) is ParaView's: cells are redistributed into convex
+ * k-d tree boxes unless UseDataPartitions is on, and IceT blends the ranks'
+ * images in visibility order, which needs partitions separable in depth.
+ * Depth keeps every rank's cells where they are (no redistribution, any
+ * decomposition) and combines the ranks' particles by depth in every
+ * repetition (the mapper's PerRepetition or AllAtOnce compositing): the image
+ * is then the serial estimator, drawn by one rank; the others draw no volume,
+ * and IceT's blend of one image over empty ones returns it unchanged
+ * (ParaView/README.md, "Depth compositing").
+ *
  * @sa vtkStochasticTetrahedraMapper vtkUnstructuredGridVolumeRepresentation
  */
 #ifndef vtkStochasticVolumeRepresentation_h
@@ -30,6 +41,9 @@
 #include "vtkSmartPointer.h"                  // For the mapper
 #include "vtkUnstructuredGridVolumeRepresentation.h"
 
+#include <vector> // For the ranks that render
+
+class vtkMultiProcessController;
 class vtkStochasticTetrahedraMapper;
 
 class SPTREMOTINGSTOCHASTICVIEWS_EXPORT vtkStochasticVolumeRepresentation
@@ -53,6 +67,24 @@ public:
   vtkStochasticTetrahedraMapper* GetStochasticMapper();
   ///@}
 
+  /// How the ranks' images are combined in a parallel run.
+  enum ParallelCompositingModes
+  {
+    Ordered = 0,           ///< ParaView's ordered compositing (redistributes unless UseDataPartitions)
+    DepthPerRepetition,    ///< depth compositing, one repetition at a time
+    DepthAllAtOnce         ///< depth compositing, all repetitions of a frame together
+  };
+
+  ///@{
+  /// Ordered (default), DepthPerRepetition or DepthAllAtOnce.
+  vtkSetClampMacro(ParallelCompositing, int, Ordered, DepthAllAtOnce);
+  vtkGetMacro(ParallelCompositing, int);
+  ///@}
+
+  /// Depth mode: keeps the data partitions as they are (no redistribution).
+  int ProcessViewRequest(vtkInformationRequestKey* request_type, vtkInformation* inInfo,
+    vtkInformation* outInfo) override;
+
 protected:
   vtkStochasticVolumeRepresentation();
   ~vtkStochasticVolumeRepresentation() override;
@@ -61,6 +93,18 @@ protected:
   void UpdateMapperParameters() override;
 
   vtkSmartPointer<vtkStochasticTetrahedraMapper> StochasticMapper;
+  int ParallelCompositing = Ordered;
+
+  /**
+   * Depth mode, before every render (collective on every rank): the ranks
+   * whose volume will render get a controller of their own for the mapper,
+   * and a rank that holds cells but cannot render them (no such array) stops
+   * the frame on every rank with an error instead of a hang.
+   */
+  void PrepareDepthCompositing();
+
+  vtkSmartPointer<vtkMultiProcessController> RenderingController; // the ranks that render
+  std::vector<int> RenderingRanks; // which ranks RenderingController holds (1: renders)
 
 private:
   vtkStochasticVolumeRepresentation(const vtkStochasticVolumeRepresentation&) = delete;

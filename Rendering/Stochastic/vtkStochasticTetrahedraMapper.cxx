@@ -12,6 +12,7 @@
 #include "vtkFieldData.h"
 #include "vtkInformation.h"
 #include "vtkMath.h"
+#include "vtkMultiProcessController.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkSmartPointer.h"
@@ -53,7 +54,10 @@ vtkStochasticTetrahedraMapper::vtkStochasticTetrahedraMapper()
 }
 
 //------------------------------------------------------------------------------
-vtkStochasticTetrahedraMapper::~vtkStochasticTetrahedraMapper() = default;
+vtkStochasticTetrahedraMapper::~vtkStochasticTetrahedraMapper()
+{
+  this->SetController(nullptr);
+}
 
 //------------------------------------------------------------------------------
 int vtkStochasticTetrahedraMapper::FillInputPortInformation(int port, vtkInformation* info)
@@ -228,7 +232,14 @@ void vtkStochasticTetrahedraMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ArrayComponent: " << this->ArrayComponent << "\n";
   os << indent << "NumberOfDrawnCells: " << this->NumberOfDrawnCells << "\n";
   os << indent << "AccumulatedRepetitionCount: " << this->AccumulatedRepetitionCount << "\n";
+  static const char* const compositing[] = { "NoCompositing", "PerRepetition", "AllAtOnce" };
+  os << indent << "ParallelCompositing: " << compositing[this->ParallelCompositing] << "\n";
+  os << indent << "Controller: " << this->Controller << "\n";
+  os << indent << "CompositedBytes: " << this->CompositedBytes << "\n";
 }
+
+//------------------------------------------------------------------------------
+vtkCxxSetObjectMacro(vtkStochasticTetrahedraMapper, Controller, vtkMultiProcessController);
 
 //------------------------------------------------------------------------------
 spt::ScalarSelection vtkStochasticTetrahedraMapper::GetScalarSelection(

@@ -41,6 +41,16 @@
  * array selection apply to every port. Shown by a plain vtkVolume, the
  * mapper draws port 0 only.
  *
+ * In a parallel program each rank may hold its own cells, in any
+ * decomposition (interleaved, enclosed, interpenetrating sub-domains): with a
+ * Controller of more than one process and ParallelCompositing set to
+ * PerRepetition or AllAtOnce, every rank draws its own cells and the nearest
+ * particle of each pixel is found across the ranks by depth, so the image on
+ * rank 0 (the only rank that draws it) is the serial estimator of the whole
+ * mesh (ParaView/README.md, "Depth compositing"). Every rank must render
+ * every frame; when the ranks disagree on the image size or settings, or one
+ * cannot render, every rank reports it with vtkErrorMacro and none draws.
+ *
  * This is the abstract API; New() returns the OpenGL implementation
  * (vtkOpenGLStochasticTetrahedraMapper) once SPT::RenderingStochasticOpenGL2
  * is loaded, and nullptr otherwise.
@@ -55,6 +65,7 @@
 #include "vtkUnstructuredGridVolumeMapper.h"
 
 class vtkImageData;
+class vtkMultiProcessController;
 namespace spt
 {
 struct ScalarSelection;
@@ -186,6 +197,43 @@ public:
   vtkGetMacro(Seed, unsigned int);
   ///@}
 
+  /// How the ranks of a parallel run are composited (see Controller).
+  enum ParallelCompositingModes
+  {
+    NoCompositing = 0, ///< each rank draws its own cells only (ParaView's ordered compositing)
+    PerRepetition,     ///< the nearest particle across the ranks, one repetition at a time
+    AllAtOnce          ///< the same, with the repetitions of a frame composited together
+  };
+
+  ///@{
+  /**
+   * Depth compositing across the ranks of Controller: NoCompositing (the
+   * default: every rank draws its own image, for a compositor that orders
+   * them), PerRepetition (two collectives per repetition: the depth keys,
+   * then the winning colours) or AllAtOnce (the depth keys of every
+   * repetition of the frame in one collective, the winning colours summed
+   * over them in one more: the same image, fewer and larger messages). Only
+   * with a Controller of more than one process; serial renders ignore it.
+   */
+  vtkSetClampMacro(ParallelCompositing, int, NoCompositing, AllAtOnce);
+  vtkGetMacro(ParallelCompositing, int);
+  ///@}
+
+  ///@{
+  /**
+   * The processes that share the image (default none: serial). Every
+   * process of the controller must render the same frames.
+   */
+  virtual void SetController(vtkMultiProcessController* controller);
+  vtkGetObjectMacro(Controller, vtkMultiProcessController);
+  ///@}
+
+  /**
+   * Bytes this rank handed to the compositing collectives in the last render
+   * (depth keys, colours, coverage, the frame agreement); 0 when serial.
+   */
+  vtkGetMacro(CompositedBytes, vtkIdType);
+
 protected:
   vtkStochasticTetrahedraMapper();
 
@@ -202,6 +250,9 @@ protected:
   int ArrayComponent = -1;
   int AccumulatedRepetitionCount = 0;
   vtkIdType NumberOfDrawnCells = 0;
+  int ParallelCompositing = NoCompositing;
+  vtkMultiProcessController* Controller = nullptr;
+  vtkIdType CompositedBytes = 0;
 
   /**
    * The array selected for port by SelectInputScalarArray (or

@@ -35,6 +35,7 @@ vtk_module_add_module(SPT::RenderingStochasticOpenGL2
     ${factory_source}
     ${shader_sources}
     sptCellBuffers.cxx
+    sptDistributedEnsemble.cxx
     sptEnsembleBuffers.cxx
     sptGPUVolume.cxx
     sptShaderVariant.cxx
@@ -42,6 +43,7 @@ vtk_module_add_module(SPT::RenderingStochasticOpenGL2
     ${factory_header}
     ${shader_headers}
     sptCellBuffers.h
+    sptDistributedEnsemble.h
     sptEnsembleBuffers.h
     sptEnsembleKey.h
     sptGPUVolume.h

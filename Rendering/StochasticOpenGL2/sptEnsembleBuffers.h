@@ -21,6 +21,11 @@
  * SetExactCoverage(true), Composite() and DownloadMean() give the ratio
  * estimator of sptEstimator.h instead of sum / count.
  *
+ * Parallel depth compositing (sptDistributedEnsemble.h) reads each
+ * repetition's particles back (ReadParticles, between BeginRepetition and
+ * EndRepetition(false)) and adds what the ranks composited to the sum
+ * (AddToSum); the coverage sum is read and replaced the same way.
+ *
  * Every pass (clears, accumulation, composite, the opaque-depth copy) is
  * scissored to SetRegion()'s rectangle: the pixels the volumes can cover
  * (sptScreenBounds.h). Outside it the ensemble is zero, which DownloadMean()
@@ -66,6 +71,24 @@ public:
   /// Adds the particles to the sum, or (accumulate false) keeps them as the mean.
   void EndRepetition(bool accumulate = true);
 
+  /// Pixels of the region (what the Read/Write calls below move, row by row).
+  int GetRegionPixels() const
+  {
+    return (this->Region[2] - this->Region[0]) * (this->Region[3] - this->Region[1]);
+  }
+
+  /// The region's particles of the repetition being drawn: RGBA (alpha 1
+  /// where a particle won) and window depth (1 where none did).
+  void ReadParticles(float* rgba, float* depth);
+
+  /// Adds rgba (the region's RGBA floats, e.g. several repetitions composited
+  /// across the ranks) to the sum with one accumulation pass.
+  void AddToSum(const float* rgba);
+
+  /// The region of the coverage sum as RGBA floats, and its replacement.
+  void ReadCoverage(float* rgba);
+  void WriteCoverage(const float* rgba);
+
   /// True while the mean is a single repetition's particles (there is no sum to add to).
   bool IsMeanInParticles() const { return this->MeanInParticles; }
 
@@ -98,6 +121,11 @@ private:
   void BindRegion(vtkOpenGLFramebufferObject* framebuffer);
   /// Scissors to the region moved by (x, y).
   void ScissorRegion(int x, int y);
+
+  /// Adds ParticleColor to the sum (the particle framebuffer's bindings pushed).
+  void AccumulateParticles();
+  /// Writes the region of texture from rgba.
+  void WriteRegion(vtkTextureObject* texture, const float* rgba);
 
   /// Where the mean is: the sum (over count), or the one repetition's particles.
   vtkTextureObject* Mean();

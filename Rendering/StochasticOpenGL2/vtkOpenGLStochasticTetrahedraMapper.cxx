@@ -1,5 +1,6 @@
 #include "vtkOpenGLStochasticTetrahedraMapper.h"
 
+#include "sptDistributedEnsemble.h"
 #include "sptEnsembleBuffers.h"
 #include "sptEnsembleKey.h"
 #include "sptGPUVolume.h"
@@ -11,6 +12,7 @@
 #include "vtkDataSet.h"
 #include "vtkImageData.h"
 #include "vtkMatrix4x4.h"
+#include "vtkMultiProcessController.h"
 #include "vtkMultiVolume.h"
 #include "vtkStochasticMultiVolume.h"
 #include "vtkNew.h"
@@ -40,6 +42,20 @@ vtkStandardNewMacro(vtkOpenGLStochasticTetrahedraMapper);
 
 namespace
 {
+/// Whether data (a dataset or a composite of them) holds no cell at all.
+bool HasNoCells(vtkDataObject* data)
+{
+  if (auto* dataset = vtkDataSet::SafeDownCast(data))
+  {
+    return dataset->GetNumberOfCells() == 0;
+  }
+  if (auto* composite = vtkCompositeDataSet::SafeDownCast(data))
+  {
+    return composite->GetNumberOfCells() == 0;
+  }
+  return data == nullptr;
+}
+
 /// Row-major VTK matrix -> the column-major floats GLSL expects.
 void UploadMatrix(vtkShaderProgram* program, const char* name, vtkMatrix4x4* matrix)
 {
@@ -55,6 +71,7 @@ struct vtkOpenGLStochasticTetrahedraMapper::Internals
 {
   std::unique_ptr<spt::GPUVolume> Volumes[MaximumNumberOfInputs]; // by input port
   spt::EnsembleBuffers Ensemble;
+  spt::DistributedEnsemble Distributed; // depth compositing across the Controller's ranks
   spt::EnsembleKey LastKey;
   vtkOpenGLRenderWindow* Window = nullptr;
   double SecondsPerRepetition = 0.0;
@@ -194,16 +211,41 @@ bool vtkOpenGLStochasticTetrahedraMapper::UploadVolumes(vtkOpenGLRenderWindow* w
 void vtkOpenGLStochasticTetrahedraMapper::Render(vtkRenderer* renderer, vtkVolume* volume)
 {
   Internals& internal = *this->Internal;
+  // Depth compositing across ranks: every rank must reach the frame agreement
+  // (below) once per frame, whatever happens to it before, or the others
+  // would wait for it in a collective.
+  const bool parallel = this->ParallelCompositing != NoCompositing &&
+    spt::DistributedEnsemble::IsParallel(this->Controller);
+  this->CompositedBytes = 0;
+  internal.Distributed.ResetBytes();
+  spt::FrameTerms terms;
+  spt::FrameAgreement agreement;
+  auto abortFrame = [&]() {
+    if (parallel)
+    {
+      terms.Failed = 1;
+      internal.Distributed.Agree(this->Controller, terms, agreement);
+      this->CompositedBytes = internal.Distributed.GetBytes();
+    }
+  };
+  // A rank that owns no cells draws nothing but takes part.
+  const bool emptyRank = parallel && HasNoCells(this->GetInputDataObject(0, 0));
   // 1. Tetrahedra and scalars of every input (no GL needed: bad input is
   //    reported first).
-  if (!this->PrepareVolumes(volume))
+  if (emptyRank)
   {
+    internal.Inputs.clear();
+  }
+  else if (!this->PrepareVolumes(volume))
+  {
+    abortFrame();
     return;
   }
   auto* window = vtkOpenGLRenderWindow::SafeDownCast(renderer->GetRenderWindow());
   if (!window)
   {
     vtkErrorMacro("Needs an OpenGL render window.");
+    abortFrame();
     return;
   }
   if (internal.Window && internal.Window != window)
@@ -213,8 +255,9 @@ void vtkOpenGLStochasticTetrahedraMapper::Render(vtkRenderer* renderer, vtkVolum
   internal.Window = window;
 
   // 2. Transfer-function tables and cells on the GPU (cached).
-  if (!this->UploadVolumes(window))
+  if (!emptyRank && !this->UploadVolumes(window))
   {
+    abortFrame();
     return;
   }
   bool rebuilt = false;
@@ -232,6 +275,7 @@ void vtkOpenGLStochasticTetrahedraMapper::Render(vtkRenderer* renderer, vtkVolum
   if (width <= 0 || height <= 0 || !internal.Ensemble.Resize(window, width, height))
   {
     vtkErrorMacro("Could not allocate the ensemble buffers (" << width << " x " << height << ").");
+    abortFrame();
     return;
   }
 
@@ -248,7 +292,9 @@ void vtkOpenGLStochasticTetrahedraMapper::Render(vtkRenderer* renderer, vtkVolum
     variant.CellScalars = variant.CellScalars && internal.Volume(input.Port).HasCellScalars();
   }
   // Cells numbered from an offset: several volumes, or one in several batches.
-  variant.MultiVolume = internal.Inputs.size() > 1 || this->NumberOfCellBatches > 1;
+  // In parallel every rank numbers its cells after the lower ranks' (the
+  // agreement's offset), so that no two ranks share random numbers.
+  variant.MultiVolume = internal.Inputs.size() > 1 || this->NumberOfCellBatches > 1 || parallel;
   variant.RasterLimit = this->RasterLimitMode;
   variant.Stratified = IsStratified(this->Estimator);
   // The raster limit measures rasterization alone: no coverage pass.
@@ -291,7 +337,7 @@ void vtkOpenGLStochasticTetrahedraMapper::Render(vtkRenderer* renderer, vtkVolum
   internal.Ensemble.SetRegion(key.Region);
   key.Window = window;
   // (A single repetition kept without a sum, below, cannot be added to.)
-  const bool keep = this->ProgressiveRefinement && !rebuilt && key == internal.LastKey &&
+  bool keep = this->ProgressiveRefinement && !rebuilt && key == internal.LastKey &&
     this->AccumulatedRepetitionCount > 0 && !internal.Ensemble.IsMeanInParticles();
   if (!keep)
   {
@@ -313,8 +359,59 @@ void vtkOpenGLStochasticTetrahedraMapper::Render(vtkRenderer* renderer, vtkVolum
   }
   // One repetition that nothing will add to is the mean itself: no sum to
   // clear, no accumulation pass (EnsembleBuffers, "When one repetition...").
+  // (In parallel the ranks' particles meet in the sum: never direct.)
   const bool direct = (this->Specializations & DirectSingleRepetition) &&
-    !this->ProgressiveRefinement && repetitions == 1 && this->NumberOfDrawnCells > 0;
+    !this->ProgressiveRefinement && repetitions == 1 && this->NumberOfDrawnCells > 0 && !parallel;
+
+  // The programs, before the agreement: a rank whose shader fails says so there.
+  vtkShaderProgram* program = nullptr;
+  if (this->NumberOfDrawnCells > 0 && repetitions > 0)
+  {
+    program = this->ReadyProgram(window, variant);
+    if (!program)
+    {
+      vtkErrorMacro("The stochastic tetrahedra shader did not compile; nothing is drawn.");
+      abortFrame();
+      return;
+    }
+  }
+
+  // The frame agreement (parallel only): the same size, settings and
+  // repetitions on every rank, the union of their regions, this rank's first
+  // cell number; or every rank aborts the frame.
+  int cellNumberOffset = 0;
+  if (parallel)
+  {
+    terms.Width = width;
+    terms.Height = height;
+    terms.Seed = this->Seed;
+    terms.Estimator = this->Estimator;
+    terms.DepthMode = this->DepthMode;
+    terms.Compositing = this->ParallelCompositing;
+    terms.Repetitions = repetitions;
+    terms.Keep = keep;
+    terms.Accumulated = this->AccumulatedRepetitionCount;
+    std::copy(key.Region, key.Region + 4, terms.Region);
+    terms.DrawnCells = this->NumberOfDrawnCells;
+    const bool agreed = internal.Distributed.Agree(this->Controller, terms, agreement);
+    this->CompositedBytes = internal.Distributed.GetBytes();
+    if (!agreed)
+    {
+      vtkErrorMacro("Parallel compositing: " << agreement.Error << ".");
+      this->AccumulatedRepetitionCount = 0;
+      internal.LastKey = spt::EnsembleKey(); // the next frame starts afresh
+      return;
+    }
+    internal.Ensemble.SetRegion(agreement.Region);
+    repetitions = agreement.Repetitions;
+    cellNumberOffset = static_cast<int>(agreement.CellOffset);
+    if (keep && !agreement.Keep)
+    {
+      this->AccumulatedRepetitionCount = 0;
+      repetitions = std::min(this->RepetitionCount, agreement.Repetitions);
+    }
+    keep = agreement.Keep;
+  }
 
   // The ensemble's passes set these; VTK's state comes back afterwards.
   vtkOpenGLState* state = window->GetState();
@@ -363,7 +460,7 @@ void vtkOpenGLStochasticTetrahedraMapper::Render(vtkRenderer* renderer, vtkVolum
       opaqueDepth->Activate();
       program->SetUniformi("opaqueDepth", opaqueDepth->GetTextureUnit());
     }
-    int cellOffset = 0; // no two volumes share random numbers
+    int cellOffset = cellNumberOffset; // no two volumes (or ranks) share random numbers
     for (const Internals::DrawnInput& input : internal.Inputs)
     {
       spt::GPUVolume& gpu = internal.Volume(input.Port);
@@ -402,29 +499,64 @@ void vtkOpenGLStochasticTetrahedraMapper::Render(vtkRenderer* renderer, vtkVolum
       drawVolumes(coverage, coverageVariant);
     }
     internal.Ensemble.EndCoverage();
+    // Optical depths add along a ray, whichever rank's cells they cross.
+    if (parallel && !internal.Distributed.ReduceCoverage(this->Controller, internal.Ensemble))
+    {
+      vtkErrorMacro("Parallel compositing: the coverage reduction failed.");
+    }
   }
 
-  if (repetitions > 0 && this->NumberOfDrawnCells > 0)
+  if (repetitions > 0 && (this->NumberOfDrawnCells > 0 || parallel))
   {
-    vtkShaderProgram* program = this->ReadyProgram(window, variant);
-    if (!program)
+    if (program)
     {
-      vtkErrorMacro("The stochastic tetrahedra shader did not compile; nothing is drawn.");
-      return;
+      window->GetShaderCache()->ReadyShaderProgram(program);
+      setViewUniforms(program, variant);
     }
-    setViewUniforms(program, variant);
+    if (parallel)
+    {
+      // AllAtOnce: the whole frame in one batch, within a bound on the host
+      // memory it holds (24 bytes per pixel and repetition).
+      const long long perRepetition = 24LL * std::max(1, internal.Ensemble.GetRegionPixels());
+      const int batch = this->ParallelCompositing == AllAtOnce
+        ? static_cast<int>(std::min<long long>(repetitions, std::max(1LL, (256LL << 20) / perRepetition)))
+        : 1;
+      internal.Distributed.BeginFrame(this->Controller, internal.Ensemble.GetRegionPixels(), batch);
+    }
 
     vtkNew<vtkTimerLog> timer;
     timer->StartTimer();
     // 5. The repetitions: one exact sample of the particle model each, all
     //    volumes' particles in the same depth test.
+    bool composited = true;
     for (int r = 0; r < repetitions; ++r)
     {
       internal.Ensemble.BeginRepetition();
-      window->GetShaderCache()->ReadyShaderProgram(program);
-      program->SetUniformi("repetition", this->AccumulatedRepetitionCount + r);
-      drawVolumes(program, variant);
-      internal.Ensemble.EndRepetition(!direct);
+      if (program)
+      {
+        window->GetShaderCache()->ReadyShaderProgram(program);
+        program->SetUniformi("repetition", this->AccumulatedRepetitionCount + r);
+        drawVolumes(program, variant);
+      }
+      if (parallel)
+      {
+        // The ranks' particles meet in the sum (sptDistributedEnsemble.h).
+        composited = internal.Distributed.AddRepetition(internal.Ensemble) && composited;
+        internal.Ensemble.EndRepetition(false);
+      }
+      else
+      {
+        internal.Ensemble.EndRepetition(!direct);
+      }
+    }
+    if (parallel)
+    {
+      composited = internal.Distributed.EndFrame(internal.Ensemble) && composited;
+      this->CompositedBytes = internal.Distributed.GetBytes();
+      if (!composited)
+      {
+        vtkErrorMacro("Parallel compositing: a collective failed; the image is incomplete.");
+      }
     }
     // Wait for the GPU so the time per repetition is real: it budgets the
     // repetitions of interactive renders.
@@ -434,8 +566,12 @@ void vtkOpenGLStochasticTetrahedraMapper::Render(vtkRenderer* renderer, vtkVolum
     this->AccumulatedRepetitionCount += repetitions;
   }
 
-  // 6. The estimator's image over the scene.
-  internal.Ensemble.Composite(x, y, 1.0f / std::max(1, this->AccumulatedRepetitionCount));
+  // 6. The estimator's image over the scene: in parallel on rank 0 only, the
+  // other ranks draw no volume (their compositor must not blend it twice).
+  if (!parallel || this->Controller->GetLocalProcessId() == 0)
+  {
+    internal.Ensemble.Composite(x, y, 1.0f / std::max(1, this->AccumulatedRepetitionCount));
+  }
 }
 
 //------------------------------------------------------------------------------

@@ -1,6 +1,7 @@
 # Unit tests of the non-GL code (model math, transfer functions, the exact ray
 # integral, the scene parser), with GoogleTest.
 add_executable(sptUnitTests
+  TestDepthComposite.cxx
   TestEstimator.cxx
   TestOpticalModel.cxx
   TestRayIntegral.cxx

@@ -53,7 +53,7 @@ void DistributedEnsemble::BeginFrame(
 }
 
 //------------------------------------------------------------------------------
-bool DistributedEnsemble::AddRepetition(EnsembleBuffers& ensemble)
+void DistributedEnsemble::ReadRepetition(EnsembleBuffers& ensemble)
 {
   const std::size_t n = static_cast<std::size_t>(this->Pixels);
   float* colours = this->Colours.data() + 4 * n * this->Batched;
@@ -67,6 +67,11 @@ bool DistributedEnsemble::AddRepetition(EnsembleBuffers& ensemble)
     keys[p] = particleKey(this->Depth[p], this->Rank);
   }
   ++this->Batched;
+}
+
+//------------------------------------------------------------------------------
+bool DistributedEnsemble::CompositeFullBatch(EnsembleBuffers& ensemble)
+{
   return this->Batched < this->BatchSize || this->Composite(ensemble);
 }
 

@@ -54,11 +54,12 @@ public:
   /// Starts a frame of repetitions composited in batches of batchSize.
   void BeginFrame(vtkMultiProcessController* controller, int regionPixels, int batchSize);
 
-  /**
-   * Reads the repetition being drawn from ensemble (between BeginRepetition
-   * and EndRepetition(false)); composites the batch when it is full.
-   */
-  bool AddRepetition(EnsembleBuffers& ensemble);
+  /// Reads the repetition being drawn from ensemble (between BeginRepetition
+  /// and EndRepetition).
+  void ReadRepetition(EnsembleBuffers& ensemble);
+
+  /// After EndRepetition(false): composites the batch if it is full (collective).
+  bool CompositeFullBatch(EnsembleBuffers& ensemble);
 
   /// Composites what is left of the batch (collective); rank 0's sum gets it.
   bool EndFrame(EnsembleBuffers& ensemble);

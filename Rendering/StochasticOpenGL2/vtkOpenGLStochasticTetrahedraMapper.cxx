@@ -541,8 +541,9 @@ void vtkOpenGLStochasticTetrahedraMapper::Render(vtkRenderer* renderer, vtkVolum
       if (parallel)
       {
         // The ranks' particles meet in the sum (sptDistributedEnsemble.h).
-        composited = internal.Distributed.AddRepetition(internal.Ensemble) && composited;
+        internal.Distributed.ReadRepetition(internal.Ensemble);
         internal.Ensemble.EndRepetition(false);
+        composited = internal.Distributed.CompositeFullBatch(internal.Ensemble) && composited;
       }
       else
       {

@@ -11,7 +11,7 @@ void FrameTerms::Pack(long long* values) const
   const long long all[Size] = { this->Failed, this->Width, this->Height, this->Seed,
     this->Estimator, this->DepthMode, this->Compositing, this->Repetitions, this->Keep,
     this->Accumulated, this->Region[0], this->Region[1], this->Region[2], this->Region[3],
-    this->DrawnCells };
+    this->DrawnCells, this->NearBits, this->FarBits };
   std::copy(all, all + Size, values);
 }
 
@@ -31,6 +31,8 @@ FrameTerms FrameTerms::Unpack(const long long* v)
   t.Accumulated = v[9];
   std::copy(v + 10, v + 14, t.Region);
   t.DrawnCells = v[14];
+  t.NearBits = v[15];
+  t.FarBits = v[16];
   return t;
 }
 
@@ -108,6 +110,11 @@ FrameAgreement AgreeOnFrame(const std::vector<long long>& gathered, int ranks, i
     {
       what = "compositing";
       values << first.Compositing << " on rank 0, " << t.Compositing << " on rank " << r;
+    }
+    else if (t.NearBits != first.NearBits || t.FarBits != first.FarBits)
+    {
+      what = "camera's clipping range";
+      values << "rank " << r << " differs from rank 0: render every rank with the same camera";
     }
     if (what)
     {

@@ -34,7 +34,7 @@ static_assert(sizeof(DepthKey) == 8, "depth keys are 64-bit");
 /// The sort key of a rank's nearest particle at depth (1 where there is none).
 inline DepthKey particleKey(float depth, int rank)
 {
-  if (!(depth >= 0.0f))
+  if (!(depth > 0.0f))
   {
     depth = 0.0f; // (a NaN or -0 would order wrongly; window depths are >= 0)
   }
@@ -88,8 +88,12 @@ struct FrameTerms
   long long Accumulated = 0; ///< repetitions in the ensemble so far
   long long Region[4] = { 0, 0, 0, 0 }; ///< pixels its cells can cover (x0, y0, x1, y1)
   long long DrawnCells = 0;
+  /// The camera's clipping range (the bits of the doubles): window depths
+  /// compare across ranks only under the same projection.
+  long long NearBits = 0;
+  long long FarBits = 0;
 
-  static constexpr int Size = 15;
+  static constexpr int Size = 17;
   void Pack(long long* values) const;
   static FrameTerms Unpack(const long long* values);
 };
@@ -110,6 +114,7 @@ struct FrameAgreement
  * Agreement of the frame terms of ranks 0 ... ranks-1 (Size values each, in
  * rank order), seen from rank: the image size, seed, estimator, depth mode
  * and compositing must be the same everywhere and no rank may have failed;
+ * (and so must the camera's clipping range, which window depths depend on);
  * the repetitions are the minimum, progressive refinement continues only if
  * every rank continues with the same count, the region is the union, and the
  * cells are numbered rank after rank so that no two share random numbers.

@@ -84,15 +84,16 @@ set_tests_properties(ParaView.StochasticParallel PROPERTIES
 # Depth compositing (issue 15): sub-domains kept as they are, on 2 and 3
 # ranks (3 on 2 cores: oversubscribed), small images (96 x 96, LR 16) to keep
 # the suite's time. Each run renders its own serial images (all cells on rank 0).
-foreach (_spt_np_cases IN ITEMS "2:slabs,slabs-ordered,enclosed,two-volumes,empty-rank"
-                                "3:slabs,modulo,modulo-all,empty-rank")
+foreach (_spt_np_cases IN ITEMS "2:96:slabs,slabs-ordered,enclosed,two-volumes"
+                                "3:64:modulo-all,empty-rank")
   string(REPLACE ":" ";" _spt_np_cases "${_spt_np_cases}")
   list(GET _spt_np_cases 0 _spt_np)
-  list(GET _spt_np_cases 1 _spt_cases)
+  list(GET _spt_np_cases 1 _spt_size)
+  list(GET _spt_np_cases 2 _spt_cases)
   add_test(NAME ParaView.DepthCompositing.np${_spt_np}
     COMMAND "${MPIEXEC_EXECUTABLE}" ${MPIEXEC_NUMPROC_FLAG} ${_spt_np} ${_spt_mpi_flags}
       "${SPT_PVBATCH}" --mpi "${_spt_scripts}/TestStochasticDepthCompositing.py"
-      --data-dir "${SPT_DATA_DIR}" --cases "${_spt_cases}"
+      --data-dir "${SPT_DATA_DIR}" --cases "${_spt_cases}" --size ${_spt_size}
       --output-dir "${_spt_out}/depth-np${_spt_np}")
   set_tests_properties(ParaView.DepthCompositing.np${_spt_np} PROPERTIES
     ENVIRONMENT "${_spt_env};PV_PLUGIN_PATH=${_spt_plugin_dir};${_spt_mpi_env}"

@@ -105,6 +105,17 @@
           range maps to zero opacity are left out.
         </Documentation>
       </IdTypeVectorProperty>
+      <!-- Issue 15: what depth compositing sends. -->
+      <IdTypeVectorProperty name="CompositedBytes"
+                            command="GetCompositedBytes"
+                            information_only="1">
+        <SimpleIdTypeInformationHelper />
+        <Documentation>
+          Bytes the first rank handed to the depth-compositing collectives in
+          the last render (every rank hands the same); 0 when serial or
+          ordered.
+        </Documentation>
+      </IdTypeVectorProperty>
     </Proxy>
   </ProxyGroup>
 
@@ -169,6 +180,7 @@
           <Property name="MaximumRepetitionCount" />
           <Property name="AccumulatedRepetitionCount" />
           <Property name="NumberOfDrawnCells" />
+          <Property name="CompositedBytes" />
         </ExposedProperties>
       </SubProxy>
     </RepresentationProxy>
@@ -203,6 +215,7 @@
             <Property name="AccumulatedRepetitionCount" panel_visibility="advanced" />
             <Property name="NumberOfDrawnCells" panel_visibility="advanced" />
             <Property name="ParallelCompositing" panel_visibility="advanced" />
+            <Property name="CompositedBytes" panel_visibility="advanced" />
             <Hints>
               <PropertyWidgetDecorator type="GenericDecorator"
                                        mode="visibility"

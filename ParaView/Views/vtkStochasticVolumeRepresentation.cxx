@@ -2,8 +2,11 @@
 
 #include "vtkAutoInit.h"
 #include "vtkColorTransferFunction.h"
+#include "vtkCommunicator.h"
 #include "vtkDataSet.h"
 #include "vtkInformation.h"
+#include "vtkMatrix4x4.h"
+#include "vtkNew.h"
 #include "vtkMultiProcessController.h"
 #include "vtkObjectFactory.h"
 #include "vtkPVLODVolume.h"
@@ -99,6 +102,33 @@ int vtkStochasticVolumeRepresentation::ProcessViewRequest(
     // which have no depth).
     vtkPVRenderView::SetOrderedCompositingConfiguration(
       inInfo, this, vtkPVRenderView::USE_BOUNDS_FOR_REDISTRIBUTION);
+    // Every rank declares the bounds of all ranks' cells: IceT composites a
+    // rank's pixels only inside the screen box of the bounds it declares, and
+    // the one rank that draws the image draws every rank's volume.
+    vtkMultiProcessController* global = vtkMultiProcessController::GetGlobalController();
+    if (global && global->GetNumberOfProcesses() > 1)
+    {
+      double mine[6], all[6];
+      for (int i = 0; i < 3; ++i)
+      {
+        const bool valid = this->DataBounds[2 * i] <= this->DataBounds[2 * i + 1];
+        mine[2 * i] = valid ? this->DataBounds[2 * i] : VTK_DOUBLE_MAX;
+        mine[2 * i + 1] = valid ? -this->DataBounds[2 * i + 1] : VTK_DOUBLE_MAX;
+      }
+      global->AllReduce(mine, all, 6, vtkCommunicator::MIN_OP);
+      double bounds[6];
+      for (int i = 0; i < 3; ++i)
+      {
+        bounds[2 * i] = all[2 * i];
+        bounds[2 * i + 1] = -all[2 * i + 1];
+      }
+      if (bounds[0] <= bounds[1])
+      {
+        vtkNew<vtkMatrix4x4> matrix;
+        this->Actor->GetMatrix(matrix);
+        vtkPVRenderView::SetGeometryBounds(inInfo, this, bounds, matrix);
+      }
+    }
   }
   else if (request_type == vtkPVView::REQUEST_RENDER())
   {

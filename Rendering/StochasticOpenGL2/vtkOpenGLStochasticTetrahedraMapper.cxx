@@ -36,6 +36,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <string>
 
 vtkStandardNewMacro(vtkOpenGLStochasticTetrahedraMapper);
@@ -393,6 +394,9 @@ void vtkOpenGLStochasticTetrahedraMapper::Render(vtkRenderer* renderer, vtkVolum
     terms.Accumulated = this->AccumulatedRepetitionCount;
     std::copy(key.Region, key.Region + 4, terms.Region);
     terms.DrawnCells = this->NumberOfDrawnCells;
+    const double* clipping = camera->GetClippingRange();
+    std::memcpy(&terms.NearBits, clipping, sizeof(terms.NearBits));
+    std::memcpy(&terms.FarBits, clipping + 1, sizeof(terms.FarBits));
     const bool agreed = internal.Distributed.Agree(this->Controller, terms, agreement);
     this->CompositedBytes = internal.Distributed.GetBytes();
     if (!agreed)

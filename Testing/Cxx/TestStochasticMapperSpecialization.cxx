@@ -18,6 +18,9 @@
 // - The GPU and host memory it holds (more for a larger mesh), and the
 //   raster-limit mode (the same geometry with a trivial fragment shader:
 //   constant colour wherever a cell covers the pixel).
+// - Depth compositing (issue 15) only with a controller of several processes:
+//   a one-process controller with PerRepetition set gives the serial variant,
+//   the same image, no bytes composited.
 #include "sptMapperView.h"
 
 #include "sptImageMetrics.h"
@@ -36,6 +39,7 @@
 
 #include "vtkColorTransferFunction.h"
 #include "vtkDoubleArray.h"
+#include "vtkDummyController.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkObjectFactory.h"
 
@@ -204,6 +208,26 @@ void TestMultiVolumeVariant(vtkUnstructuredGrid* grid)
   view.Mapper->RemoveAllInputConnections(1);
   view.Window->Render();
   Expect(!Has(view.Mapper, "SPT_MULTI_VOLUME"), "the one-volume variant once port 1 is gone");
+}
+
+void TestSerialControllerIsSerial(vtkUnstructuredGrid* grid)
+{
+  spt::test::MapperView view(grid, 4, 5);
+  view.Mapper->ProgressiveRefinementOff();
+  view.Window->Render();
+  const std::string serialDefines = OpenGL(view.Mapper)->GetShaderDefines();
+  const std::vector<float> serial = spt::test::EnsembleOf(view.Mapper);
+  vtkNew<vtkDummyController> one;
+  view.Mapper->SetController(one);
+  view.Mapper->SetParallelCompositing(vtkStochasticTetrahedraMapper::PerRepetition);
+  view.Window->Render();
+  Expect(OpenGL(view.Mapper)->GetShaderDefines() == serialDefines &&
+      !Has(view.Mapper, "SPT_MULTI_VOLUME"),
+    "a one-process controller: the serial shader variant");
+  Expect(view.Mapper->GetCompositedBytes() == 0, "a one-process controller composites nothing");
+  Expect(!serial.empty() && spt::test::EnsembleOf(view.Mapper) == serial,
+    "a one-process controller: the serial image");
+  view.Mapper->SetController(nullptr);
 }
 
 /// The window's pixels, from its back buffer, as the last render left them.
@@ -583,5 +607,6 @@ int TestStochasticMapperSpecialization(int argc, char* argv[])
   TestMemory(grid);
   TestRasterLimit(grid);
   TestGeneralPath(grid);
+  TestSerialControllerIsSerial(grid);
   return Expect.Failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
 }

@@ -159,8 +159,9 @@ TEST(DepthComposite, DisagreementsAreNamed)
   EXPECT_FALSE(a.Agreed);
   EXPECT_NE(a.Error.find("seed"), std::string::npos) << a.Error;
 
-  for (long long spt::FrameTerms::*field :
-    { &spt::FrameTerms::Estimator, &spt::FrameTerms::DepthMode, &spt::FrameTerms::Compositing })
+  for (long long spt::FrameTerms::*field : { &spt::FrameTerms::Estimator,
+         &spt::FrameTerms::DepthMode, &spt::FrameTerms::Compositing, &spt::FrameTerms::NearBits,
+         &spt::FrameTerms::FarBits })
   {
     ranks[1] = Terms(10, 0, 8);
     ranks[1].*field += 1;

@@ -117,3 +117,19 @@ set_tests_properties(ParaView.DepthCompositing.RankFails PROPERTIES
   ENVIRONMENT "${_spt_env};PV_PLUGIN_PATH=${_spt_plugin_dir};${_spt_mpi_env}"
   LABELS paraview TIMEOUT 300
   FAIL_REGULAR_EXPRESSION "OpenGL errors detected")
+
+# Client-server (issue 15): pvserver on 2 ranks, a pvpython client over the
+# loopback interface, depth compositing on the server's ranks.
+find_program(SPT_PVSERVER NAMES pvserver)
+if (SPT_PVPYTHON AND SPT_PVSERVER)
+  string(REPLACE ";" " " _spt_mpi_flags_string "${_spt_mpi_flags}")
+  add_test(NAME ParaView.DepthCompositing.ClientServer
+    COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/run-client-server.sh" 2 "${MPIEXEC_EXECUTABLE}"
+      "${SPT_PVSERVER}" "${SPT_PVPYTHON}" "${_spt_scripts}/TestStochasticDepthCompositing.py"
+      --plugin "${_spt_plugin}" --data-dir "${SPT_DATA_DIR}" --cases enclosed --size 64
+      --output-dir "${_spt_out}/depth-client-server")
+  set_tests_properties(ParaView.DepthCompositing.ClientServer PROPERTIES
+    ENVIRONMENT "${_spt_env};SPT_MPI_FLAGS=${_spt_mpi_flags_string};${_spt_mpi_env}"
+    LABELS paraview TIMEOUT 600
+    FAIL_REGULAR_EXPRESSION "${_spt_fail_output}")
+endif ()

@@ -23,6 +23,9 @@ Cases (ranks: N):
   two-volumes     bluntfin on rank 0 and a moved, rotated copy through it on
                   rank 1 (serial: both on rank 0)
   empty-rank      cell id modulo N-1 on ranks 0 ... N-2, nothing on the last
+With --connect HOST:PORT it runs as a pvpython client of a pvserver (the
+plugin loaded on both sides) and the cases run on the server's ranks.
+
   rank-fails      rank 1 holds cells without the colour array: an error on
                   every rank, no volume drawn, and no hang (the test's driver
                   looks for the error in the output)
@@ -34,7 +37,7 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import sptpvtest as t  # noqa: E402
 
 from paraview import servermanager  # noqa: E402
-from paraview.simple import Hide, ProgrammableSource  # noqa: E402
+from paraview.simple import Connect, Hide, LoadPlugin, ProgrammableSource  # noqa: E402
 
 # Every rank builds its own part of the cells; case and view direction are
 # substituted. Cell centres, a depth along the view, ids: numpy only.
@@ -134,6 +137,8 @@ def options(parser):
     parser.add_argument("--cases", default=",".join(CASES))
     parser.add_argument("--repetitions", type=int, default=16)
     parser.add_argument("--size", type=int, default=96)
+    parser.add_argument("--connect", default="",
+                        help="HOST:PORT of a pvserver to run on (client-server mode)")
 
 
 class Scene:
@@ -173,9 +178,18 @@ class Scene:
 
 def main():
     args = t.parse_args(__doc__, options)
-    t.load_plugin(args.plugin)
-    ranks = servermanager.vtkProcessModule.GetProcessModule().GetNumberOfLocalPartitions()
-    t.check(ranks >= 2, "running on %d MPI ranks" % ranks)
+    if args.connect:
+        # Client-server: the plugin on the server (its ranks) and on this client.
+        host, port = args.connect.rsplit(":", 1)
+        Connect(host, int(port))
+        LoadPlugin(args.plugin, remote=True, ns=globals())
+        LoadPlugin(args.plugin, remote=False, ns=globals())
+        ranks = servermanager.ActiveConnection.GetNumberOfDataPartitions()
+        t.check(ranks >= 2, "connected to pvserver on %d ranks" % ranks)
+    else:
+        t.load_plugin(args.plugin)
+        ranks = servermanager.vtkProcessModule.GetProcessModule().GetNumberOfLocalPartitions()
+        t.check(ranks >= 2, "running on %d MPI ranks" % ranks)
     cases = [c for c in args.cases.split(",") if c]
     for case in cases:
         if case not in CASES:

@@ -102,9 +102,10 @@ int vtkStochasticVolumeRepresentation::ProcessViewRequest(
     // which have no depth).
     vtkPVRenderView::SetOrderedCompositingConfiguration(
       inInfo, this, vtkPVRenderView::USE_BOUNDS_FOR_REDISTRIBUTION);
-    // Every rank declares the bounds of all ranks' cells: IceT composites a
-    // rank's pixels only inside the screen box of the bounds it declares, and
-    // the one rank that draws the image draws every rank's volume.
+    // Every rank declares the bounds of all ranks' cells, to the view (the
+    // cuts that order the ranks) and through its mapper's bounds to IceT,
+    // which composites a rank's pixels only inside the screen box of its
+    // props' bounds: the one rank that draws the image draws every volume.
     vtkMultiProcessController* global = vtkMultiProcessController::GetGlobalController();
     if (global && global->GetNumberOfProcesses() > 1)
     {
@@ -121,6 +122,10 @@ int vtkStochasticVolumeRepresentation::ProcessViewRequest(
       {
         bounds[2 * i] = all[2 * i];
         bounds[2 * i + 1] = -all[2 * i + 1];
+      }
+      if (vtkStochasticTetrahedraMapper* mapper = this->GetStochasticMapper())
+      {
+        mapper->SetCompositedBounds(bounds);
       }
       if (bounds[0] <= bounds[1])
       {

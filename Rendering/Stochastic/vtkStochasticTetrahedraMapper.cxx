@@ -142,6 +142,15 @@ bool vtkStochasticTetrahedraMapper::GetInputScalarArray(
 //------------------------------------------------------------------------------
 double* vtkStochasticTetrahedraMapper::GetBounds()
 {
+  // Depth compositing: rank 0 draws every rank's cells, so a compositor that
+  // crops each rank's image to its prop bounds (IceT) must see all of them.
+  if (this->ParallelCompositing != NoCompositing && this->Controller &&
+    this->Controller->GetNumberOfProcesses() > 1 &&
+    this->CompositedBounds[0] <= this->CompositedBounds[1])
+  {
+    std::copy(this->CompositedBounds, this->CompositedBounds + 6, this->Bounds);
+    return this->Bounds;
+  }
   auto* composite = vtkCompositeDataSet::SafeDownCast(this->GetInputDataObject(0, 0));
   if (!composite)
   {
@@ -236,6 +245,10 @@ void vtkStochasticTetrahedraMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ParallelCompositing: " << compositing[this->ParallelCompositing] << "\n";
   os << indent << "Controller: " << this->Controller << "\n";
   os << indent << "CompositedBytes: " << this->CompositedBytes << "\n";
+  os << indent << "CompositedBounds: (" << this->CompositedBounds[0] << ", "
+     << this->CompositedBounds[1] << ", " << this->CompositedBounds[2] << ", "
+     << this->CompositedBounds[3] << ", " << this->CompositedBounds[4] << ", "
+     << this->CompositedBounds[5] << ")\n";
 }
 
 //------------------------------------------------------------------------------

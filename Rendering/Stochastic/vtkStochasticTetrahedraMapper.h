@@ -228,6 +228,18 @@ public:
   vtkGetObjectMacro(Controller, vtkMultiProcessController);
   ///@}
 
+  ///@{
+  /**
+   * With depth compositing on several processes, the bounds of every rank's
+   * cells (the caller's reduction, e.g. an AllReduce of each rank's input
+   * bounds): rank 0 draws all of them, so GetBounds() returns these, for
+   * compositors (IceT) that crop each rank's image to its props' bounds.
+   * Unset (the default, xmin > xmax): the input's bounds.
+   */
+  vtkSetVector6Macro(CompositedBounds, double);
+  vtkGetVector6Macro(CompositedBounds, double);
+  ///@}
+
   /**
    * Bytes this rank handed to the compositing collectives in the last render
    * (depth keys, colours, coverage, the frame agreement); 0 when serial.
@@ -253,6 +265,7 @@ protected:
   int ParallelCompositing = NoCompositing;
   vtkMultiProcessController* Controller = nullptr;
   vtkIdType CompositedBytes = 0;
+  double CompositedBounds[6] = { 1.0, -1.0, 1.0, -1.0, 1.0, -1.0 };
 
   /**
    * The array selected for port by SelectInputScalarArray (or

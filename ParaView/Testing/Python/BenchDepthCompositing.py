@@ -46,6 +46,7 @@ extract.SetCellList(ids)
 extract.Update()
 self.GetOutput().ShallowCopy(extract.GetOutput())
 """
+OUTPUT = "."
 PIECES_INFO = """
 from vtkmodules.vtkCommonExecutionModel import vtkAlgorithm
 self.GetOutputInformation(0).Set(vtkAlgorithm.CAN_HANDLE_PIECE_REQUEST(), 1)
@@ -56,6 +57,7 @@ def options(parser):
     parser.add_argument("--size", type=int, default=128)
     parser.add_argument("--repetitions", default="16,64")
     parser.add_argument("--frames", type=int, default=2)
+    parser.add_argument("--mesh-size", type=int, default=0)
     parser.add_argument("--modes", default="ordered,per-repetition,all-at-once")
 
 
@@ -64,13 +66,15 @@ def frame_times(view, display, frames):
     for f in range(frames):
         display.Seed = 100 + f
         start = time.perf_counter()
-        Render(view)
+        t.screenshot(view, os.path.join(OUTPUT, "bench.png"))
         times.append(time.perf_counter() - start)
     return times
 
 
 def main():
     args = t.parse_args(__doc__, options)
+    global OUTPUT
+    OUTPUT = args.output_dir
     t.load_plugin(args.plugin)
     ranks = servermanager.vtkProcessModule.GetProcessModule().GetNumberOfLocalPartitions()
     scene = t.read_scene("bluntfin.json")
@@ -92,15 +96,16 @@ def main():
             source.UpdatePipeline()
             display = t.show_stochastic(source, view, volume, lr, seed=99)
             display.ParallelCompositing = modes[mode]
+            display.UseDataPartitions = 0 if mode == "ordered" else 1
             t.place_camera(view, scene["camera"])
             start = time.perf_counter()
-            Render(view)  # the first frame: shaders, uploads, (ordered) redistribution
+            t.screenshot(view, os.path.join(OUTPUT, "bench.png"))  # the first frame: shaders, uploads, (ordered) redistribution
             first = time.perf_counter() - start
             times = frame_times(view, display, args.frames)
             steady = min(times)
             display.UpdatePropertyInformation()
             sent = display.GetPropertyValue("CompositedBytes")
-            mesh = source.GetDataInformation().GetMemorySize() * 1024
+            mesh = source.GetDataInformation().GetMemorySize() * 1024 if args.mesh_size else 0
             redistribution = (first - steady) * 1000.0 if mode == "ordered" and ranks > 1 else 0.0
             print("csv,%d,%s,%d,%d,%.1f,%d,%.1f,%d" % (ranks, mode, args.size, lr, steady * 1000.0,
                                                        sent, redistribution, mesh), flush=True)

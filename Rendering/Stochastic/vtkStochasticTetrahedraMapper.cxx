@@ -14,6 +14,7 @@
 #include "vtkFieldData.h"
 #include "vtkInformation.h"
 #include "vtkMath.h"
+#include "vtkMultiProcessController.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkSmartPointer.h"
@@ -58,6 +59,7 @@ vtkStochasticTetrahedraMapper::vtkStochasticTetrahedraMapper()
 //------------------------------------------------------------------------------
 vtkStochasticTetrahedraMapper::~vtkStochasticTetrahedraMapper()
 {
+  this->SetController(nullptr);
   this->TranslucentActors->Delete();
 }
 
@@ -185,6 +187,15 @@ bool vtkStochasticTetrahedraMapper::GetInputScalarArray(
 //------------------------------------------------------------------------------
 double* vtkStochasticTetrahedraMapper::GetBounds()
 {
+  // Depth compositing: rank 0 draws every rank's cells, so a compositor that
+  // crops each rank's image to its prop bounds (IceT) must see all of them.
+  if (this->ParallelCompositing != NoCompositing && this->Controller &&
+    this->Controller->GetNumberOfProcesses() > 1 &&
+    this->CompositedBounds[0] <= this->CompositedBounds[1])
+  {
+    std::copy(this->CompositedBounds, this->CompositedBounds + 6, this->Bounds);
+    return this->Bounds;
+  }
   auto* composite = vtkCompositeDataSet::SafeDownCast(this->GetInputDataObject(0, 0));
   if (!composite)
   {
@@ -276,7 +287,18 @@ void vtkStochasticTetrahedraMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ArrayComponent: " << this->ArrayComponent << "\n";
   os << indent << "NumberOfDrawnCells: " << this->NumberOfDrawnCells << "\n";
   os << indent << "AccumulatedRepetitionCount: " << this->AccumulatedRepetitionCount << "\n";
+  static const char* const compositing[] = { "NoCompositing", "PerRepetition", "AllAtOnce" };
+  os << indent << "ParallelCompositing: " << compositing[this->ParallelCompositing] << "\n";
+  os << indent << "Controller: " << this->Controller << "\n";
+  os << indent << "CompositedBytes: " << this->CompositedBytes << "\n";
+  os << indent << "CompositedBounds: (" << this->CompositedBounds[0] << ", "
+     << this->CompositedBounds[1] << ", " << this->CompositedBounds[2] << ", "
+     << this->CompositedBounds[3] << ", " << this->CompositedBounds[4] << ", "
+     << this->CompositedBounds[5] << ")\n";
 }
+
+//------------------------------------------------------------------------------
+vtkCxxSetObjectMacro(vtkStochasticTetrahedraMapper, Controller, vtkMultiProcessController);
 
 //------------------------------------------------------------------------------
 spt::ScalarSelection vtkStochasticTetrahedraMapper::GetScalarSelection(

@@ -38,6 +38,7 @@ vtk_module_add_module(SPT::RenderingStochasticOpenGL2
     ${factory_source}
     ${shader_sources}
     sptCellBuffers.cxx
+    sptDistributedEnsemble.cxx
     sptEnsembleBuffers.cxx
     sptGPUVolume.cxx
     sptShaderVariant.cxx
@@ -47,6 +48,7 @@ vtk_module_add_module(SPT::RenderingStochasticOpenGL2
     ${factory_header}
     ${shader_headers}
     sptCellBuffers.h
+    sptDistributedEnsemble.h
     sptEnsembleBuffers.h
     sptEnsembleKey.h
     sptGPUVolume.h

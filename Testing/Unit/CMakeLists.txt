@@ -2,6 +2,7 @@
 # integral, the scene parser), with GoogleTest.
 add_executable(sptUnitTests
   TestDisjointRayIntegral.cxx
+  TestDepthComposite.cxx
   TestEstimator.cxx
   TestOpticalModel.cxx
   TestRayIntegral.cxx

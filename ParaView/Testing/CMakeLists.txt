@@ -131,7 +131,10 @@ set_tests_properties(ParaView.ExactParallel PROPERTIES
 # Depth compositing (issue 15): sub-domains kept as they are, on 2 and 3
 # ranks (3 on 2 cores: oversubscribed), small images (96 x 96, LR 16) to keep
 # the suite's time. Each run renders its own serial images (all cells on rank 0).
-foreach (_spt_np_cases IN ITEMS "2:96:slabs,slabs-ordered,two-volumes"
+# The negative control, the same slabs failing in the ordered mode, is
+# ParaView.StochasticParallel's (the same check, t.agreement); the case
+# "slabs-ordered" repeats it here when run by hand.
+foreach (_spt_np_cases IN ITEMS "2:96:slabs,two-volumes"
                                 "3:64:modulo-all,empty-rank")
   string(REPLACE ":" ";" _spt_np_cases "${_spt_np_cases}")
   list(GET _spt_np_cases 0 _spt_np)

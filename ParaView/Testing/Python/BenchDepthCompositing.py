@@ -13,6 +13,7 @@ N); the ordered mode starts from the reader (all cells on rank 0) and lets
 ParaView redistribute them: its first frame, minus a steady frame, is the
 redistribution, reported in its own column with the mesh's size in bytes.
 """
+import builtins
 import os
 import sys
 import time
@@ -102,7 +103,10 @@ def main():
             t.screenshot(view, os.path.join(OUTPUT, "bench.png"))  # the first frame: shaders, uploads, (ordered) redistribution
             first = time.perf_counter() - start
             times = frame_times(view, display, args.frames)
-            steady = min(times)
+            # builtins.min: pvbatch's __main__ has VTK's numpy_interface
+            # algorithms star-imported, whose min() is a collective over every
+            # rank; only rank 0 runs this script, so it would wait forever.
+            steady = builtins.min(times)
             display.UpdatePropertyInformation()
             sent = display.GetPropertyValue("CompositedBytes")
             mesh = source.GetDataInformation().GetMemorySize() * 1024 if args.mesh_size else 0

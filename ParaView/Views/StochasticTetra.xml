@@ -119,9 +119,9 @@
                             information_only="1">
         <SimpleIdTypeInformationHelper />
         <Documentation>
-          Bytes the first rank handed to the depth-compositing collectives in
-          the last render (every rank hands the same); 0 when serial or
-          ordered.
+          Read-only. Bytes the first rank handed to the depth-compositing
+          collectives in the last render (every rank hands the same); 0 when
+          serial or ordered.
         </Documentation>
       </IdTypeVectorProperty>
     </Proxy>
@@ -164,8 +164,8 @@
           <Entry value="2" text="Depth, all repetitions at once" />
         </EnumerationDomain>
         <Documentation>
-          How the ranks of a parallel run are combined. Ordered: ParaView's
-          ordered compositing; the cells are redistributed into convex
+          How the ranks of a parallel run are combined. Ordered (the default):
+          ParaView's ordered compositing; the cells are redistributed into convex
           spatial partitions (unless UseDataPartitions is on, which needs
           partitions separable in depth). Depth: every rank keeps and draws
           the cells it has, in any decomposition, and the nearest particle of

@@ -36,6 +36,11 @@ SETTINGS = [
      "advanced", ["Read-only"]),
     ("NumberOfDrawnCells", "Number Of Drawn Cells", ("information",), None, "advanced",
      ["Read-only"]),
+    ("ParallelCompositing", "Parallel Compositing",
+     ("enum", ["Ordered", "Depth, per repetition", "Depth, all repetitions at once"]), 0,
+     "advanced", ["Ordered (the default)", "any decomposition"]),
+    ("CompositedBytes", "Composited Bytes", ("information",), None, "advanced",
+     ["Read-only", "0 when serial"]),
 ]
 
 
@@ -92,7 +97,9 @@ def main():
         shown = prop.GetPanelVisibility()
         t.check(shown == visibility, "%s is shown as %s (got %s)" % (name, visibility, shown))
         if default is not None:
-            value = mapper.GetProperty(name).GetDefaultValue(0)
+            # (The mapper's default, or the representation's for its own settings.)
+            owner = mapper.GetProperty(name) or prop
+            value = owner.GetDefaultValue(0)
             t.check(value == default, "%s defaults to %s (got %s)" % (name, default, value))
         documentation = prop.GetDocumentation()
         text = re.sub(r"\s+", " ", documentation.GetDescription() if documentation else "").strip()

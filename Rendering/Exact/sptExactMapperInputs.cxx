@@ -8,10 +8,7 @@
 #include "vtkDataSet.h"
 #include "vtkInformation.h"
 #include "vtkPointData.h"
-#include "vtkPropCollection.h"
-#include "vtkRenderer.h"
 #include "vtkSmartPointer.h"
-#include "vtkVolume.h"
 
 namespace spt
 {
@@ -36,28 +33,6 @@ vtkDataSet* FirstDataset(vtkDataObject* input)
   }
   return vtkDataSet::SafeDownCast(input);
 }
-}
-
-//------------------------------------------------------------------------------
-/// Whether anything but volumes may have written depth in this renderer (as
-/// the stochastic mapper decides it): then the depth buffer ends the rays.
-bool RendererHasOpaqueGeometry(vtkRenderer* renderer)
-{
-  if (renderer->GetPreserveDepthBuffer() || !renderer->GetErase())
-  {
-    return true; // depth we did not see drawn
-  }
-  vtkPropCollection* props = renderer->GetViewProps();
-  vtkCollectionSimpleIterator it;
-  props->InitTraversal(it);
-  while (vtkProp* prop = props->GetNextProp(it))
-  {
-    if (prop->GetVisibility() && !vtkVolume::SafeDownCast(prop) && prop->HasOpaqueGeometry())
-    {
-      return true;
-    }
-  }
-  return false;
 }
 
 //------------------------------------------------------------------------------

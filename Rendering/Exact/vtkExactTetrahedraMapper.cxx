@@ -1,6 +1,7 @@
 #include "vtkExactTetrahedraMapper.h"
 
 #include "sptExactMapperInputs.h"
+#include "sptRendererQueries.h"
 #include "sptExactScene.h"
 #include "sptImageWithDepth.h"
 
@@ -405,7 +406,7 @@ void vtkExactTetrahedraMapper::Render(vtkRenderer* renderer, vtkVolume* volume)
 
   // 2. The opaque scene's depth ends the rays (read only where there is one).
   internal.OpaqueDepth.clear();
-  this->LastOpaqueDepthRead = spt::RendererHasOpaqueGeometry(renderer);
+  this->LastOpaqueDepthRead = spt::HasOpaqueGeometry(renderer);
   if (this->LastOpaqueDepthRead &&
     !spt::ImageWithDepth::ReadDepth(x, y, width, height, internal.OpaqueDepth))
   {

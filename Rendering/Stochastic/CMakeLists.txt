@@ -3,4 +3,8 @@
 vtk_module_add_module(SPT::RenderingStochastic
   CLASSES
     vtkStochasticMultiVolume
-    vtkStochasticTetrahedraMapper)
+    vtkStochasticTetrahedraMapper
+  SOURCES
+    sptRendererQueries.cxx
+  HEADERS
+    sptRendererQueries.h)

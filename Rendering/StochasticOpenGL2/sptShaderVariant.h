@@ -18,7 +18,6 @@
 
 #include <string>
 
-class vtkRenderer;
 
 namespace spt
 {
@@ -36,17 +35,6 @@ struct ShaderVariant
   /// The #define lines this variant injects at the shader's //SPT::Defines.
   std::string Defines() const;
 };
-
-/**
- * Whether renderer can hold opaque depth that ends a volume's segments when
- * its volumes are drawn: true when it keeps an earlier layer's depth
- * (PreserveDepthBuffer) or is not erased, or when any visible view prop other
- * than a vtkVolume reports opaque geometry (vtkProp::HasOpaqueGeometry, which
- * VTK's own opaque pass asks every frame anyway). Volumes write no depth,
- * and translucent geometry is drawn without depth writes, so neither can
- * end a segment. The check is one pass over the renderer's props.
- */
-bool HasOpaqueGeometry(vtkRenderer* renderer);
 }
 
 #endif

@@ -5,6 +5,7 @@
 #include "sptEnsembleKey.h"
 #include "sptGPUVolume.h"
 #include "sptScreenBounds.h"
+#include "sptRendererQueries.h"
 #include "sptShaderVariant.h"
 #include "sptTranslucentSurfaces.h"
 

@@ -1,4 +1,4 @@
-# The model's math (SPT-MODEL.md sections 2-5) and the data it works on, with
+# The model's math (docs/model.md sections 2-5) and the data it works on, with
 # no GL: shared by the reference renderer, the mapper's CPU side and the unit
 # tests. The GLSL mirrors sptOpticalModel.h line for line.
 vtk_module_add_module(SPT::StochasticModel

@@ -1,7 +1,7 @@
 /**
  * @file sptDepthComposite.h
  * @brief Depth compositing of SPT repetitions across the ranks of a parallel
- *        run (ParaView/README.md, "Depth compositing"): the nearest particle
+ *        run (docs/depth-compositing.md): the nearest particle
  *        of a pixel wins, whichever rank drew it, so sub-domains in any
  *        decomposition give the serial estimator. No GL, no MPI: the math and
  *        the frame agreement as small pure functions that the unit tests call.

@@ -1,6 +1,6 @@
 /**
  * @file sptEstimator.h
- * @brief The exact-coverage ratio estimator of SPT-MODEL section 6, one
+ * @brief The exact-coverage ratio estimator of docs/model.md section 6, one
  *        pixel at a time: what sptEnsembleCompositeFS.glsl computes, line for
  *        line, and what GetEnsembleImage() downloads.
  *

@@ -1,6 +1,6 @@
 /**
  * @file sptOpticalModel.h
- * @brief The optical model of ../shared/docs/SPT-MODEL.md as small pure functions.
+ * @brief The optical model of docs/model.md as small pure functions.
  *
  * Every renderer in this project (the CPU reference, the mapper's CPU side and,
  * line for line, its GLSL) computes optical depth, opacity and particle depth
@@ -20,7 +20,7 @@ namespace spt
 {
 
 /// Largest transfer-function opacity used in the unit conversion; a -> 1 would
-/// make the extinction infinite (SPT-MODEL section 2).
+/// make the extinction infinite (docs/model.md section 2).
 constexpr double MaximumUnitOpacity = 1.0 - 1e-6;
 
 /**
@@ -63,7 +63,7 @@ inline Real transmittance(Real tau)
 
 /**
  * Optical depth of one ray segment of length L across which the scalar goes
- * linearly from sFront to sBack (SPT-MODEL section 3). cumulativeFront/Back are
+ * linearly from sFront to sBack (docs/model.md section 3). cumulativeFront/Back are
  * the cumulative extinction S at the two scalars, sigmaMiddle the extinction
  * at the middle scalar (sFront + sBack) / 2. When |ds| is below switchWidth
  * (a scalar width: the mapper uses one table entry, LimitSwitchWidth) the

@@ -2,7 +2,7 @@
  * @file sptTransferFunction.h
  * @brief One volume's transfer function as the model reads it: piecewise-linear
  *        opacity a(s) and colour c(s), and the extinction
- *        sigma(s) = -ln(1 - a(s)) / u (SPT-MODEL section 2).
+ *        sigma(s) = -ln(1 - a(s)) / u (docs/model.md section 2).
  *
  * Built from a vtkVolumeProperty (component 0): the nodes of its scalar-opacity
  * vtkPiecewiseFunction and of its vtkColorTransferFunction (or gray

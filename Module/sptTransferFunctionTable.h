@@ -2,7 +2,7 @@
  * @file sptTransferFunctionTable.h
  * @brief The per-transfer-function tables the GPU samples: cumulative
  *        extinction S(s), extinction sigma(s) and colour c(s) at Size evenly
- *        spaced scalars over [ScalarMin, ScalarMax] (SPT-MODEL sections 3-4).
+ *        spaced scalars over [ScalarMin, ScalarMax] (docs/model.md sections 3-4).
  *
  * S is exact at every entry (spt::TransferFunction::CumulativeExtinction) and
  * stored relative to S(ScalarMin), so float keeps its digits where the data
@@ -87,7 +87,7 @@ SPTSTOCHASTICMODEL_EXPORT void BuildInverseGuide(TransferFunctionTable& table);
 /// The guide cell of a float target, as the shader computes it (float arithmetic).
 SPTSTOCHASTICMODEL_EXPORT int TableGuideCell(const TransferFunctionTable& table, float target);
 
-/// Scalar width below which a segment uses the small-ds limit (SPT-MODEL section 5):
+/// Scalar width below which a segment uses the small-ds limit (docs/model.md section 5):
 /// one table entry, where float differences of S still keep their digits.
 SPTSTOCHASTICMODEL_EXPORT double LimitSwitchWidth(const TransferFunctionTable& table);
 
@@ -114,7 +114,7 @@ SPTSTOCHASTICMODEL_EXPORT double TableSegmentOpticalDepth(const TransferFunction
   double length, double sFront, double sBack, double& cumulativeFront);
 
 /**
- * The stochastic rule for one fragment (SPT-MODEL section 4): a segment of
+ * The stochastic rule for one fragment (docs/model.md section 4): a segment of
  * length L whose scalar goes from sFront to sBack gets a particle iff
  * tau* = -ln(1 - u) < tau_seg; then w in [0, 1] is where it lies (fraction of
  * the segment from the front). Returns false when there is no particle.

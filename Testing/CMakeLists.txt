@@ -1,4 +1,4 @@
-# All tests of the project (README: "Tests"). VTK puts tests under each
+# All tests of the project (docs/testing.md). VTK puts tests under each
 # module's folder; here they live in one top-level Testing/ folder, so this file
 # sets up what vtk_module_build would have set for a module's Testing/ folder.
 find_package(GTest REQUIRED)

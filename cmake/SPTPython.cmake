@@ -31,7 +31,7 @@ list(JOIN _spt_python_module_names "\", \"" SPT_PYTHON_MODULES)
 set(SPT_PYTHON_MODULES "\"${SPT_PYTHON_MODULES}\"")
 
 # __init__.py loads the headless library into the global symbol scope before
-# VTK's OpenGL library (README: "Headless rendering"): by its file name (the
+# VTK's OpenGL library (docs/headless.md): by its file name (the
 # soname), relative to the package, as the extension modules' RPATH finds it.
 set(SPT_PYTHON_TO_LIB "${_spt_python_to_lib}")
 _vtk_module_get_module_property(SPT::RenderingHeadless

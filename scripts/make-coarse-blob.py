@@ -5,7 +5,7 @@ over [-1, 1]^3) with the point scalar "r", the distance from the centre.
 
 Why so coarse: the depth artifact of fixed particle depths (Front, Middle,
 Back) grows with the optical depth of single cells, and the real datasets'
-cells are too fine to show it above the noise (see the README). Regenerate
+cells are too fine to show it above the noise (docs/several-volumes.md). Regenerate
 with: /usr/bin/python3 scripts/make-coarse-blob.py"""
 import math
 import os

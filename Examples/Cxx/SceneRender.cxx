@@ -1,4 +1,4 @@
-// spt-render: render a scene file (SCENE-FORMAT.md) with one method and write
+// spt-render: render a scene file (docs/scene-format.md) with one method and write
 // the 8-bit PNG and/or the linear float RGBA image (--raw).
 //
 //   spt-render SCENE.json --method reference|spt|vtk-pt|cpu-exact [--size WxH]

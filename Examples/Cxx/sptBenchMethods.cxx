@@ -291,7 +291,7 @@ bool WriteRowImage(const std::vector<float>& image, int width, int height, const
   return WritePNGFromFloat(out, directory + "/" + name, error);
 }
 
-/// The last frame as the float image SCENE-FORMAT.md's --raw describes.
+/// The last frame as the float image docs/scene-format.md's --raw describes.
 std::vector<float> Capture(Setup& setup, int width, int height)
 {
   if (setup.Stochastic || setup.Exact)

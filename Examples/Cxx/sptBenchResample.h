@@ -9,7 +9,7 @@
  * Fairness choices, printed in spt-bench's note column:
  * - Opacity: the ray caster reads a transfer-function opacity per
  *   ScalarOpacityUnitDistance and corrects it for its step (1 - (1-a)^(d/u)),
- *   the convention of SPT-MODEL section 2 and of the reference, so it gets
+ *   the convention of docs/model.md section 2 and of the reference, so it gets
  *   the scene's property as it is.
  * - Outside the mesh: vtkResampleToImage gives points outside every cell the
  *   value 0 and vtkValidPointMask = 0. Scalar 0 may be opaque (coarse-blobs:

@@ -1,6 +1,6 @@
 /**
  * @file sptImageFiles.h
- * @brief The image files of the command-line tools (SCENE-FORMAT.md, "Outputs"):
+ * @brief The image files of the command-line tools (docs/scene-format.md section 5):
  *        --raw .vti with the linear float "RGBA" point array, and 8-bit PNG.
  */
 #ifndef sptImageFiles_h

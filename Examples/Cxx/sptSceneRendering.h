@@ -8,7 +8,7 @@
  * buffer through vtkStochasticMultiVolume), `vtk-pt` (VTK's
  * vtkProjectedTetrahedraMapper, one vtkVolume per scene volume, composited
  * per prop, as a VTK user would; it reads a transfer-function opacity as an
- * extinction per unit distance, SPT-MODEL section 2, so the scene hands it
+ * extinction per unit distance, docs/model.md section 2, so the scene hands it
  * the opacity converted to that convention: vtkStochasticScene::NewVolume),
  * `cpu-exact` (vtkExactTetrahedraMapper: the exact integral on the CPU, drawn
  * into the window; several volumes share one mapper as for spt).
@@ -51,7 +51,7 @@ struct RenderOptions
 
 struct RenderedImage
 {
-  vtkSmartPointer<vtkImageData> RGBA;  ///< float "RGBA", SCENE-FORMAT.md's --raw
+  vtkSmartPointer<vtkImageData> RGBA;  ///< float "RGBA", docs/scene-format.md's --raw
   vtkSmartPointer<vtkImageData> Bytes; ///< GPU methods: the window as captured (8-bit RGB)
   /// Wall time of the whole rendering the user waits for: for the GPU methods
   /// the window and its context, uploads, every window render (warm-up

@@ -43,7 +43,7 @@ def read_grid(path):
 
 def transfer_functions(low, high, unit_distance):
     """Blue to yellow, opacity rising with the value: the model's colour and
-    the opacity of a slab unit_distance thick (SPT-MODEL section 2)."""
+    the opacity of a slab unit_distance thick (docs/model.md section 2)."""
     color = vtkColorTransferFunction()
     color.AddRGBPoint(low, 0.1, 0.2, 0.8)
     color.AddRGBPoint(0.5 * (low + high), 0.2, 0.8, 0.6)

@@ -94,7 +94,7 @@ set_tests_properties(ParaView.StochasticParallel PROPERTIES
 # python3-paraview, installed or unpacked) that opens bluntfin, switches it to
 # Stochastic Volume, saves a screenshot and compares it with the pvbatch
 # baseline. The GUI exits 0 whatever the script does, so the script's own
-# verdict decides (ParaView/README.md: "Tests").
+# verdict decides (ParaView/docs/testing.md).
 find_program(SPT_PARAVIEW_GUI NAMES paraview)
 if (SPT_PARAVIEW_GUI)
   add_test(NAME ParaView.GUISmoke

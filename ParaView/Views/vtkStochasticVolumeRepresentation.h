@@ -30,7 +30,7 @@
  * repetition (the mapper's PerRepetition or AllAtOnce compositing): the image
  * is then the serial estimator, drawn by one rank; the others draw no volume,
  * and IceT's blend of one image over empty ones returns it unchanged
- * (ParaView/README.md, "Depth compositing").
+ * (docs/depth-compositing.md).
  *
  * @sa vtkStochasticTetrahedraMapper vtkUnstructuredGridVolumeRepresentation
  */

@@ -4,13 +4,13 @@
  *          machines without a GPU.
  *
  * Every pixel's ray is integrated exactly (the emission-absorption integral
- * of SPT-MODEL section 1, to Tolerance per channel) by the project's exact
+ * of docs/model.md section 1, to Tolerance per channel) by the project's exact
  * integrator (spt::ExactScene, the reference renderer's per-ray work), on
  * every core (vtkSMPTools), and the image is drawn into the render window
  * with its depth. Where vtkStochasticTetrahedraMapper needs a GPU to be
  * fast, this mapper needs none: on llvmpipe or OSMesa (pvbatch on a cluster
  * node, CI, a laptop over SSH) it gives the exact image faster than SPT gives
- * a noisy one (README: "Which mapper").
+ * a noisy one (docs/exact-mapper.md).
  *
  * Inputs are those of vtkStochasticTetrahedraMapper: one vtkUnstructuredGrid
  * (any linear 3-D cells), a composite dataset of them shown with one

@@ -1,5 +1,5 @@
-# Offscreen render windows for tests and command-line tools (README: "Headless
-# rendering"). Debian's VTK 9.1 has only a GLX window; vtkOSMesaRenderWindow puts
+# Offscreen render windows for tests and command-line tools (docs/headless.md).
+# Debian's VTK 9.1 has only a GLX window; vtkOSMesaRenderWindow puts
 # an OSMesa core-profile context behind vtkGenericOpenGLRenderWindow.
 vtk_module_find_package(PACKAGE OSMesa)
 

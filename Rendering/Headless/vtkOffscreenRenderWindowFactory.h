@@ -54,7 +54,7 @@ public:
    * Why the backend cannot give a working window in this process, or an empty
    * string when it can (FromEnvironment reads SPT_RENDER_WINDOW). For OSMesa
    * on a VTK without its own: libOSMesa and this library must come before
-   * VTK's OpenGL library in the process (README: "Headless rendering"). The
+   * VTK's OpenGL library in the process (docs/headless.md). The
    * Python package raises this as vtkspt.HeadlessRenderingError.
    */
   static const char* GetBackendProblem(int backend = FromEnvironment);

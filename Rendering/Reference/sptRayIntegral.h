@@ -1,7 +1,7 @@
 /**
  * @file sptRayIntegral.h
  * @brief The exact emission-absorption integral along one ray through any
- *        number of overlapping volumes (SPT-MODEL section 1).
+ *        number of overlapping volumes (docs/model.md section 1).
  *
  * The ray is given as segments, one per cell crossed, each with the scalar
  * linear in t between its ends and the volume it belongs to. The integral is

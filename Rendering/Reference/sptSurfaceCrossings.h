@@ -3,8 +3,8 @@
  * @brief Translucent surfaces on the exact ray integral (issue 16).
  *
  * A surface of opacity a and colour c crossed at t, with transmittance T so
- * far, adds T a c to the pixel and leaves T (1 - a) behind it (SCENE-FORMAT:
- * "opacity"). Between two crossings the volumes' integral is the ordinary
+ * far, adds T a c to the pixel and leaves T (1 - a) behind it (docs/scene-format.md
+ * section 3, "surfaces"). Between two crossings the volumes' integral is the ordinary
  * one (sptRayIntegral.h), so the ray is integrated piece by piece, in order:
  * the one place where surfaces need a sort, which is why the reference, not
  * the stochastic path, is where it lives.

@@ -6,7 +6,7 @@
  * For each pixel it casts the ray VTK's camera gives that pixel's centre (so
  * the image aligns pixel for pixel with a rendered one), from the near
  * clipping plane to the far one or to the first opaque surface, and computes
- * the emission-absorption integral of SPT-MODEL section 1 in double precision:
+ * the emission-absorption integral of docs/model.md section 1 in double precision:
  * extinctions of overlapping volumes add and colours mix by extinction. Each
  * volume has its own grid, scalar array, vtkVolumeProperty and matrix.
  * The integral is split at every cell boundary and transfer-function

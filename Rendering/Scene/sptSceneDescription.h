@@ -1,6 +1,6 @@
 /**
  * @file sptSceneDescription.h
- * @brief A scene file (docs/SCENE-FORMAT.md of the shared brief) parsed into
+ * @brief A scene file (docs/scene-format.md) parsed into
  *        plain values, before any dataset is read.
  *
  * ParseSceneDescription is strict: unknown keys, wrong types and values out of

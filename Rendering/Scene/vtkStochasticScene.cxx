@@ -56,7 +56,7 @@ struct LoadedVolume
  * The same colours, with the opacity a(s) replaced by a'(s) = -ln(1 - a(s)),
  * sampled at every breakpoint and 512 points between: what
  * vtkProjectedTetrahedraMapper needs to give the opacity VTK documents. It
- * reads a as an extinction, alpha = 1 - exp(-a l / u) (SPT-MODEL section 2);
+ * reads a as an extinction, alpha = 1 - exp(-a l / u) (docs/model.md section 2);
  * with a' it gives 1 - (1 - a)^(l / u), as the reference does.
  */
 vtkSmartPointer<vtkVolumeProperty> NewExtinctionProperty(vtkVolumeProperty* property)

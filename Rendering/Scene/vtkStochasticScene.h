@@ -3,8 +3,8 @@
  * @brief   A scene file read into VTK objects: the volumes' grids, properties
  *          and matrices, the opaque surfaces, the camera, size and background.
  *
- * The format is the contract of spt-render and spt-bench (docs/SCENE-FORMAT.md
- * of the shared brief, parsed by spt::ParseSceneDescription). ${DATA} in a path
+ * The format is the contract of spt-render and spt-bench (docs/scene-format.md,
+ * parsed by spt::ParseSceneDescription). ${DATA} in a path
  * expands to DataDirectory if set, else the environment variable SPT_DATA_DIR,
  * else the data folder this build was configured with.
  *
@@ -109,7 +109,7 @@ public:
    * or a vtkExactTetrahedraMapper), the
    * volume the property and the matrix. A vtkProjectedTetrahedraMapper gets
    * the same colours with the opacity turned into its own convention
-   * (a' = -ln(1 - a), SPT-MODEL section 2), so that it draws the opacity VTK
+   * (a' = -ln(1 - a), docs/model.md section 2), so that it draws the opacity VTK
    * documents and its error against the reference is a fair comparison.
    */
   vtkVolume* NewVolume(int index, vtkAbstractVolumeMapper* mapper);

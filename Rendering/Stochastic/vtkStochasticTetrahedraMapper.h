@@ -8,14 +8,14 @@
  * and the depth test keeps the nearest one. The mean of RepetitionCount
  * repetitions converges to the emission-absorption integral with no
  * visibility sort (Sakamoto & Koyamada, PacificVis 2014; the model is written
- * out in docs/SPT-MODEL.md of the shared brief).
+ * out in docs/model.md).
  *
  * DepthMode selects where the particle lies inside its segment: Exact (the
  * default) samples the depth of the nearest particle, which stays correct
  * where several volumes overlap; Front, Middle and Back are the fixed depths
  * of the original SPT, kept for comparison.
  *
- * Estimator selects how the repetitions become the image (SPT-MODEL section
+ * Estimator selects how the repetitions become the image (docs/model.md section
  * 6); every one converges to the same emission-absorption integral. Plain is
  * the paper's: independent random numbers, the mean of the nearest
  * particles' colours, coverage from the particles. Stratified draws each
@@ -23,7 +23,7 @@
  * sequence; Coverage adds one order-free pass per frame that sums the optical
  * depth along every ray, and multiplies the particles' mean colour by the
  * exact coverage 1 - exp(-tau); StratifiedCoverage (the default) does both.
- * The README's benchmark measures them side by side.
+ * docs/benchmark.md measures them side by side.
  *
  * The input is one vtkUnstructuredGrid, or a composite dataset of them
  * (vtkMultiBlockDataSet, vtkPartitionedDataSet(Collection): the sub-domains of
@@ -55,7 +55,7 @@
  * PerRepetition or AllAtOnce, every rank draws its own cells and the nearest
  * particle of each pixel is found across the ranks by depth, so the image on
  * rank 0 (the only rank that draws it) is the serial estimator of the whole
- * mesh (ParaView/README.md, "Depth compositing"). Every rank must render
+ * mesh (docs/depth-compositing.md). Every rank must render
  * every frame; when the ranks disagree on the image size or settings, or one
  * cannot render, every rank reports it with vtkErrorMacro and none draws.
  *
@@ -92,7 +92,7 @@ public:
   /// Where a fragment's particle lies inside its segment.
   enum DepthModes
   {
-    Exact = 0, ///< sampled depth of the nearest particle (SPT-MODEL section 4)
+    Exact = 0, ///< sampled depth of the nearest particle (docs/model.md section 4)
     Front,     ///< segment entry (original SPT)
     Middle,    ///< segment midpoint (original SPT)
     Back       ///< segment exit (original SPT)
@@ -109,7 +109,7 @@ public:
   static const char* GetDepthModeName(int mode);
   ///@}
 
-  /// How the repetitions become the image (SPT-MODEL section 6).
+  /// How the repetitions become the image (docs/model.md section 6).
   enum Estimators
   {
     Plain = 0,          ///< the paper's: independent numbers, coverage from the particles
@@ -120,7 +120,7 @@ public:
   };
 
   ///@{
-  /// The estimator; StratifiedCoverage by default (README: "Estimators").
+  /// The estimator; StratifiedCoverage by default (docs/estimators.md).
   vtkSetClampMacro(Estimator, int, Plain, StratifiedCoverage);
   vtkGetMacro(Estimator, int);
   void SetEstimatorToPlain() { this->SetEstimator(Plain); }

@@ -1,7 +1,7 @@
 /**
  * @file sptDistributedEnsemble.h
  * @brief Depth compositing of the ensemble across the ranks of a
- *        vtkMultiProcessController (ParaView/README.md, "Depth compositing").
+ *        vtkMultiProcessController (docs/depth-compositing.md).
  *
  * Each rank draws its own cells; per repetition, every rank reads back its
  * particles (colour and window depth), and

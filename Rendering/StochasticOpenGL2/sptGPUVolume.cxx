@@ -20,7 +20,7 @@ namespace spt
 {
 namespace
 {
-/// Entries of the transfer-function tables (SPT-MODEL section 4).
+/// Entries of the transfer-function tables (docs/model.md section 4).
 constexpr int TableSize = 4096;
 
 /// The input's datasets: the grid itself, or every leaf of a composite input

@@ -7,7 +7,7 @@
  * per port for a vtkMultiVolume) and draws all of them into the same
  * stochastic buffer in every repetition, so their particles meet in one depth
  * test: that, with exact particle depths, is what makes overlapping volumes
- * right without a visibility sort (SPT-MODEL section 1).
+ * right without a visibility sort (docs/model.md section 1).
  *
  * Each step is cached: the mesh until the input or the array selection
  * changes, the tables until the property changes, the GPU cells until either

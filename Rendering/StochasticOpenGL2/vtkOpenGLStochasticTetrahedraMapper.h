@@ -4,7 +4,7 @@
  *
  * Returned by vtkStochasticTetrahedraMapper::New() through VTK's object
  * factory once SPT::RenderingStochasticOpenGL2 is loaded. Render() runs the
- * algorithm in the order it happens (design note: README, "The mapper"):
+ * algorithm in the order it happens (design note: docs/mapper.md):
  *
  * 1. the input becomes tetrahedra and scalars (spt::BuildTetrahedralMesh,
  *    cached until the input or the array selection changes);
@@ -76,9 +76,10 @@ public:
   vtkGetMacro(NumberOfCellBatches, int);
 
   /**
-   * What the mapper leaves out when a scene does not need it (README, "The
-   * mapper"): each bit on (the default: all) lets it specialize, each bit off
-   * makes it run the general path for that part, with the same image.
+   * What the mapper leaves out when a scene does not need it (docs/mapper.md,
+   * "Leaving out what a scene does not need"): each bit on (the default: all)
+   * lets it specialize, each bit off makes it run the general path for that
+   * part, with the same image.
    */
   enum Specialization
   {

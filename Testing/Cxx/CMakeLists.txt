@@ -148,7 +148,7 @@ endforeach ()
 # 0.5 through post_small inside bluntfin. The default estimator only (each
 # run costs about half a minute on llvmpipe; every estimator is checked on
 # closed forms in TestStochasticTranslucentSurfaces, and the others were run
-# on these scenes by hand: README, "Translucent surfaces").
+# on these scenes by hand: docs/translucent-surfaces.md).
 foreach (case IN ITEMS
     "bluntfin-isosurface|bluntfin-isosurface.json|64|64"
     "bluntfin-post-plane|bluntfin-post-plane.json|64|64")

@@ -24,11 +24,11 @@
 //   sub-domains of a parallel run in no visibility order; the reference keeps
 //   the unsplit grid, so the split must converge to the same image;
 // - with "depth-modes", Front, Middle and Back give the same image as Exact
-//   (one conforming mesh: segments are disjoint, SPT-MODEL section 4), to
+//   (one conforming mesh: segments are disjoint, docs/model.md section 4), to
 //   RMSE 1e-3 at LR = 64;
 // - a scene of several volumes goes through one mapper and a
 //   vtkStochasticMultiVolume (one shared buffer); the reference renders the
-//   mixture of all volumes exactly (SPT-MODEL section 1).
+//   mixture of all volumes exactly (docs/model.md section 1).
 #include "sptImageMetrics.h"
 #include "sptStochasticRun.h"
 #include "sptTestSupport.h"

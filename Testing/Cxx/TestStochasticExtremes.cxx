@@ -167,7 +167,7 @@ void Geometry()
     scene.Add(grid, Property({ { 0.0, 0.75 }, { 1.0, 0.75 } }, spt::test::ColourRamp, 1e-6));
     scene.Camera = spt::test::Camera({ 0.4, 0.3, 2.0 }, { 0.35, 0.35, 0.0 });
     // One pixel at its rim, where it tapers to nothing, is beyond float's
-    // resolution of its thickness (README).
+    // resolution of its thickness (docs/stability.md).
     spt::test::CheckMeasurement(Expect, "sliver 1e-6 of its size thick",
       spt::test::Measure(scene, 256), 2.0 / 255, 1);
   }

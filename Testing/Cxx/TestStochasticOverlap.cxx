@@ -3,7 +3,7 @@
 //   TestStochasticOverlap SCENE.json SIZE LR MODES [artifact | partitions N]
 // MODES: a comma-separated list of exact, front, middle, back.
 // Errors are against vtkStochasticReferenceRenderer's exact mixture
-// (SPT-MODEL section 1), in the overlap region: pixels where at least two
+// (docs/model.md section 1), in the overlap region: pixels where at least two
 // volumes each cover more than 5 % (their own reference alphas); with
 // partitions, every pixel the grid covers by more than 5 %.
 //

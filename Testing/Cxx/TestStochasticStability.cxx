@@ -11,7 +11,7 @@
 //    largest of R, G, B) is below the case's stated tolerance.
 // Cases that compare two mapper images with the same seed (scale invariance,
 // continuity sweeps) assert the difference directly. Every row is printed so
-// the README's table comes from a run: ctest -R Stability -V.
+// docs/stability.md's table comes from a run: ctest -R Stability -V.
 #include "sptStabilityScenes.h"
 
 #include "vtkCellArray.h"
@@ -114,7 +114,7 @@ void ThinThick()
 //    half (so the particle's depth shows in the image, not only tau). With
 //    one seed the random numbers are the same for every d, so neighbouring
 //    images may differ only by the model's own change, O(d): no jump at the
-//    switch between the difference quotient and its limit (SPT-MODEL
+//    switch between the difference quotient and its limit (docs/model.md
 //    section 5).
 void NearConstant()
 {
@@ -189,7 +189,7 @@ void TransferFunctions()
     auto property = Property(shape.Opacity, Ramp, shape.Unit);
     StabilityScene scene = Cube(property, 2);
     // The peak: one pixel, whose ray enters the mesh inside the peak, gets
-    // S interpolated linearly within the peak's entry (README).
+    // S interpolated linearly within the peak's entry (docs/stability.md).
     const bool peak = shape.Unit < 1e-3;
     spt::test::CheckMeasurement(Expect, shape.Name, spt::test::Measure(scene, 256), 2.0 / 255,
       peak ? 1 : 0);

@@ -30,7 +30,7 @@ namespace spt
 {
 namespace test
 {
-/// The float image SCENE-FORMAT.md's --raw describes: the mean over what
+/// The float image docs/scene-format.md's --raw describes: the mean over what
 /// lies behind (background and surfaces, rendered without the volume).
 inline std::vector<float> Compose(vtkImageData* mean, const std::vector<float>& behind)
 {

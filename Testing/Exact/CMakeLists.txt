@@ -1,4 +1,4 @@
-# vtkExactTetrahedraMapper's tests (README: "Tests", "Which mapper"), in their
+# vtkExactTetrahedraMapper's tests (docs/testing.md, docs/exact-mapper.md), in their
 # own VTK test driver linking SPT::RenderingExact and its TEST_DEPENDS.
 set(_vtk_build_test SPT::RenderingExact)
 

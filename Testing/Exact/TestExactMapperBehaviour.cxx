@@ -1,4 +1,4 @@
-// vtkExactTetrahedraMapper's behaviour (README: "Which mapper"): the cells are
+// vtkExactTetrahedraMapper's behaviour (docs/exact-mapper.md): the cells are
 // built once per data change and reused by camera moves; an unchanged frame
 // reuses its image; a composite input gives the single grid's image; coarse
 // pixels while interacting, full resolution when still; the depth read back

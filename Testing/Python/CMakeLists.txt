@@ -6,7 +6,7 @@ set_tests_properties(Python.ImportFromBuildTree PROPERTIES
   ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${SPT_PYTHON_DESTINATION}"
   ENVIRONMENT_MODIFICATION "DISPLAY=unset:;SPT_RENDER_WINDOW=unset:")
 
-# Headless Python (README: "Headless rendering"): with DISPLAY unset and
+# Headless Python (docs/headless.md): with DISPLAY unset and
 # nothing preloaded, the mapper renders spx through `import vtkspt` and a
 # plain vtkRenderWindow and the factory's window, against the C++ baseline
 # of TestStochasticSPX; the ensemble is read into numpy.
@@ -32,7 +32,7 @@ set_tests_properties(Python.HeadlessErrors PROPERTIES
   ENVIRONMENT_MODIFICATION "DISPLAY=unset:;SPT_RENDER_WINDOW=unset:"
   TIMEOUT 300)
 
-# The Python example, run as a user runs it (README: "Using it").
+# The Python example, run as a user runs it (docs/python.md).
 add_test(NAME Python.ExampleRenderVolume
   COMMAND "${SPT_PYTHON_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestExampleRenderVolume.py"
     "${CMAKE_SOURCE_DIR}/Examples/Python/render_volume.py" "${SPT_DATA_DIR}/spx.vtu"

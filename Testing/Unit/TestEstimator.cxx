@@ -1,4 +1,4 @@
-// Unit tests of the estimators' parts (SPT-MODEL section 6): the stratified
+// Unit tests of the estimators' parts (docs/model.md section 6): the stratified
 // random numbers (sptRandom.h) and the exact-coverage ratio estimator
 // (sptEstimator.h), each against what it must guarantee, with fixed seeds and
 // stated tolerances.

@@ -1,4 +1,4 @@
-// Unit tests of sptOpticalModel.h against closed forms (SPT-MODEL sections 2-5).
+// Unit tests of sptOpticalModel.h against closed forms (docs/model.md sections 2-5).
 #include "sptOpticalModel.h"
 #include "sptRandom.h"
 

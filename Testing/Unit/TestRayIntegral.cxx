@@ -1,5 +1,5 @@
 // The exact ray integral of the reference renderer against closed forms and
-// brute-force quadrature (SPT-MODEL section 1).
+// brute-force quadrature (docs/model.md section 1).
 #include "sptRayIntegral.h"
 #include "sptTransferFunction.h"
 

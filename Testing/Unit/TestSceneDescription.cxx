@@ -1,4 +1,4 @@
-// The scene-file parser: the format of SCENE-FORMAT.md, strictly.
+// The scene-file parser: the format of docs/scene-format.md, strictly.
 #include "sptSceneDescription.h"
 
 #include <gtest/gtest.h>

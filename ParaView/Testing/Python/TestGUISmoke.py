@@ -40,7 +40,7 @@ def main():
     # The render window at the baseline's size (synchronously; PreviewMode
     # resizes the widget only once Qt's event loop runs). A screenshot at
     # another resolution than the window's shows no Stochastic Volume in the
-    # GUI (README of ParaView/: "Not done"), so the two must agree.
+    # GUI (ParaView/README.md, "Not done"), so the two must agree.
     GetLayout(view).SetSize(*SIZE)
     view.OrientationAxesVisibility = 0
     view.UseFXAA = 0

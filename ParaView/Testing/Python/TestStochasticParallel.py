@@ -7,7 +7,7 @@ spread over the ranks (RedistributeDataSet: spatial partitions, each cell on
 one rank) and ParaView's ordered compositing, and compares it with the serial
 images that TestStochasticVolume.py left in DIR (seed 1 and seed 2).
 
-The check is statistical (README, "Parallel rendering"). Serial and parallel
+The check is statistical (ParaView/docs/parallel-rendering.md). Serial and parallel
 images are independent estimates of the same expected image (the parallel one
 draws its cells in another order, so its random numbers differ). With P1, P2
 the parallel images of seeds 1 and 2 and S1, S2 the serial ones, per channel,

@@ -3,7 +3,7 @@
 // Stochastic projected tetrahedra, fragment stage: one fragment per cell and
 // pixel. It intersects the pixel's ray with its tetrahedron, clips the segment
 // to the near plane and to the opaque scene, and applies the stochastic rule
-// of SPT-MODEL section 4: a particle exists iff tau* = -ln(1 - u) < tau_seg,
+// of docs/model.md section 4: a particle exists iff tau* = -ln(1 - u) < tau_seg,
 // and lies at the depth selected by SPT_DEPTH_MODE. The functions mirror
 // Module/sptOpticalModel.h, sptRandom.h and sptTransferFunctionTable.cxx
 // line for line, with the same names (TableSegmentOpticalDepth is inlined
@@ -247,7 +247,7 @@ void main()
 
 #ifdef SPT_CELL_SCALARS
   // One scalar per cell: ds = 0, so tau_seg and the particle take the
-  // limits of segmentOpticalDepth and of the inversion (SPT-MODEL section 3).
+  // limits of segmentOpticalDepth and of the inversion (docs/model.md section 3).
   float sParticle = s[0];
   float tauSegment = len * tableExtinction(sParticle);
 #ifdef SPT_COVERAGE_PASS
@@ -296,7 +296,7 @@ void main()
     discard;
   }
 
-  // Where the nearest particle lies (SPT-MODEL section 4): its scalar gives
+  // Where the nearest particle lies (docs/model.md section 4): its scalar gives
   // the colour in every depth mode.
   float w;
   if (limit)

@@ -148,7 +148,7 @@ constexpr std::uint32_t SurfaceStreamBit = 0x80000000u;
 constexpr std::uint32_t SurfaceSeedKey = 0x2545F491u;
 
 /**
- * The "cell" word of a translucent surface's triangle (issue 16): triangles
+ * The "cell" word of a translucent surface's triangle: triangles
  * are numbered over all of a render's surfaces, and the top bit sets their
  * numbers apart from every cell's, so no surface fragment ever draws a
  * cell's number. A difference in the top bit alone is not enough for PCG's

@@ -2,8 +2,8 @@
 """Writes Examples/Scenes/data/bluntfin-density-2.0.vtp: the isosurface
 Density = 2.0 of the shared bluntfin.vtu (vtkContourFilter, no normals, no
 scalars; 8,555 triangles), the translucent surface of the scene
-bluntfin-isosurface.json (issue 16: an isosurface at opacity 0.4 inside the
-volume it comes from). Regenerate with:
+bluntfin-isosurface.json (an isosurface at opacity 0.4 inside the volume it
+comes from). Regenerate with:
 /usr/bin/python3 scripts/make-bluntfin-contour.py [DATA_DIR]  (default ../shared/data)"""
 import os
 import sys

@@ -84,7 +84,7 @@ vtkSmartPointer<vtkUnstructuredGridVolumeMapper> NewUnstructuredMapper(const std
 /// they show without the volumes (spt composes its mean over that). For
 /// spt the translucent surfaces go into the mapper's buffer (BuildStochastic);
 /// for VTK's methods into the renderer, drawn by depth peeling, as a VTK user
-/// would draw them (the side-by-side comparison of issue 16).
+/// would draw them (the side-by-side comparison of docs/translucent-surfaces.md).
 bool BuildWindow(vtkStochasticScene* scene, bool stochastic, Setup& setup, std::string& error)
 {
   setup.Window =

@@ -128,7 +128,7 @@ set_tests_properties(ParaView.ExactParallel PROPERTIES
   FAIL_REGULAR_EXPRESSION "${_spt_fail_output}"
   FIXTURES_REQUIRED SPTParaViewExactImage)
 
-# Depth compositing (issue 15): sub-domains kept as they are, on 2 and 3
+# Depth compositing (docs/depth-compositing.md): sub-domains kept as they are, on 2 and 3
 # ranks (3 on 2 cores: oversubscribed), small images (96 x 96, LR 16) to keep
 # the suite's time. Each run renders its own serial images (all cells on rank 0).
 # The negative control, the same slabs failing in the ordered mode, is
@@ -168,7 +168,7 @@ set_tests_properties(ParaView.DepthCompositing.RankFails PROPERTIES
   LABELS paraview TIMEOUT 300
   FAIL_REGULAR_EXPRESSION "OpenGL errors detected")
 
-# Client-server (issue 15): pvserver on 2 ranks, a pvpython client over the
+# Client-server with depth compositing: pvserver on 2 ranks, a pvpython client over the
 # loopback interface, depth compositing on the server's ranks.
 find_program(SPT_PVSERVER NAMES pvserver)
 if (SPT_PVPYTHON AND SPT_PVSERVER)

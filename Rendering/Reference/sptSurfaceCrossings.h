@@ -1,6 +1,6 @@
 /**
  * @file sptSurfaceCrossings.h
- * @brief Translucent surfaces on the exact ray integral (issue 16).
+ * @brief Translucent surfaces on the exact ray integral.
  *
  * A surface of opacity a and colour c crossed at t, with transmittance T so
  * far, adds T a c to the pixel and leaves T (1 - a) behind it (docs/scene-format.md

@@ -202,7 +202,8 @@ public:
 
   ///@{
   /**
-   * Translucent surfaces drawn in the volumes' stochastic buffer (issue 16).
+   * Translucent surfaces drawn in the volumes' stochastic buffer
+   * (docs/translucent-surfaces.md).
    * The actor's mapper input (vtkPolyData: polygons and strips; points and
    * lines are not drawn), its matrix and its colours as a vtkMapper gives
    * them (scalars through the mapper's lookup table, per point or cell, times

@@ -5,7 +5,7 @@
  *
  * The mapper compiles one variant of sptStochasticTetrahedraFS.glsl per
  * combination in use, so a scene pays for no uniform, texture or branch it
- * does not need (issue 6): the depth rule and the projection; the opaque
+ * does not need: the depth rule and the projection; the opaque
  * scene's depth only when the renderer has opaque geometry; the per-vertex
  * interpolation and table inversion only for point scalars; the per-volume
  * random-number offset only for several volumes (or one volume uploaded in

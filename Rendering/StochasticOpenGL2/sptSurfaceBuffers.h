@@ -1,6 +1,6 @@
 /**
  * @file sptSurfaceBuffers.h
- * @brief One translucent actor's triangles on the GPU (issue 16): positions
+ * @brief One translucent actor's triangles on the GPU: positions
  *        relative to the surface's centre and one RGBA per vertex, the colours
  *        a vtkMapper gives the actor (scalars through its lookup table, per
  *        point or per cell, times the property's opacity, or the property's

@@ -1,7 +1,7 @@
 /**
  * @file sptTranslucentSurfaces.h
  * @brief The translucent actors a stochastic mapper draws in its own buffer
- *        (vtkStochasticTetrahedraMapper::AddTranslucentActor, issue 16): their
+ *        (vtkStochasticTetrahedraMapper::AddTranslucentActor): their
  *        GPU buffers, their shader (sptTranslucentSurfaceFS.glsl), what of
  *        them the ensemble depends on, and the warnings for what the
  *        stochastic path does not reproduce.

@@ -18,7 +18,7 @@
  * 6. the estimator's image (the mean, or the particles' colour times the
  *    exact coverage) is blended over the scene.
  *
- * It specializes to the scene (issue 6): one shader variant per set of
+ * It specializes to the scene (docs/mapper.md): one shader variant per set of
  * features in use (sptShaderVariant.h; GetShaderDefines()), no float sum for
  * a single repetition without progressive refinement, every full-viewport
  * pass scissored to the inputs' screen rectangle (GetScreenRegion()), and no
@@ -144,7 +144,7 @@ public:
   std::string GetShaderDefines();
 
   /**
-   * The translucent actors' shader (AddTranslucentActor; issue 16): the
+   * The translucent actors' shader (AddTranslucentActor): the
    * #define lines of its last program (SPT_STRATIFIED, SPT_OPAQUE_DEPTH,
    * SPT_COVERAGE_PASS as the scene needs), empty while no translucent actor
    * was drawn; the passes that drew them (one per repetition and per

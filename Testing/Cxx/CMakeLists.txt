@@ -143,7 +143,7 @@ foreach (case IN ITEMS
   endforeach ()
 endforeach ()
 
-# Translucent surfaces in the volumes' buffer (issue 16): an isosurface of
+# Translucent surfaces in the volumes' buffer: an isosurface of
 # bluntfin's Density at opacity 0.4 inside bluntfin, and a plane at opacity
 # 0.5 through post_small inside bluntfin. The default estimator only (each
 # run costs about half a minute on llvmpipe; every estimator is checked on
@@ -182,8 +182,9 @@ foreach (case IN ITEMS
 endforeach ()
 
 # Fixed-seed ensembles against the float images of the shader before its
-# optimization (issue 14): what is computed must not change (tolerance in
-# the test's header). "TestStochasticSameImages write DIR SCENES" rewrites them.
+# optimization (docs/mapper.md, "The fragment stage's cost"): what is
+# computed must not change (tolerance in the test's header).
+# "TestStochasticSameImages write DIR SCENES" rewrites them.
 spt_add_driver_test("TestStochasticSameImages" TestStochasticSameImages
   "${CMAKE_CURRENT_SOURCE_DIR}/../Data/SameImages" "${_scenes}")
 

@@ -21,7 +21,7 @@
 // - Translucent surfaces (sptSurfaceSpecialization.h): none of their pass,
 //   shader or upload in a scene without them, the cells' shader the same
 //   with them, and in theirs only what the scene needs.
-// - Depth compositing (issue 15) only with a controller of several processes:
+// - Depth compositing (docs/depth-compositing.md) only with a controller of several processes:
 //   a one-process controller with PerRepetition set gives the serial variant,
 //   the same image, no bytes composited.
 #include "sptMapperView.h"

@@ -1,5 +1,6 @@
 // The mapper's images with fixed seeds, against float images the shader made
-// before it was optimized (issue 14): a change of what is computed, not only
+// before it was optimized (docs/mapper.md, "The fragment stage's cost"): a
+// change of what is computed, not only
 // of how fast, fails here, while the statistical tests would pass it.
 //
 // Each case renders a fixed-seed ensemble (LR 16, 48 x 48) through the mapper

@@ -1,4 +1,4 @@
-// Translucent actors in the mapper's stochastic buffer (issue 16), against
+// Translucent actors in the mapper's stochastic buffer, against
 // the closed forms of the reference's tests (TestReferenceSurfaces.cxx),
 // with every estimator:
 // - a plane of opacity 0.4 in the middle of a homogeneous slab;

@@ -1,6 +1,6 @@
 /**
  * @file sptSurfaceSpecialization.h
- * @brief The specialization test's translucent-surface part (issue 16): a
+ * @brief The specialization test's translucent-surface part: a
  *        scene without translucent actors runs no surface pass and no
  *        surface shader, and the cells' shader is the same with or without
  *        them; with them, no pass of their own (they are drawn in the

@@ -17,7 +17,7 @@ target_compile_definitions(sptReferenceTests PRIVATE "SPT_TEST_DATA_DIR=\"${SPT_
 gtest_discover_tests(sptReferenceTests TEST_PREFIX "Reference." DISCOVERY_TIMEOUT 30
   PROPERTIES LABELS nongl)
 
-# Translucent surfaces (issue 16) against closed forms.
+# Translucent surfaces against closed forms.
 add_executable(sptReferenceSurfaceTests TestReferenceSurfaces.cxx)
 target_link_libraries(sptReferenceSurfaceTests
   PRIVATE

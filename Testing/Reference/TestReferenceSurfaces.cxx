@@ -1,4 +1,4 @@
-// Translucent surfaces in the reference renderer (issue 16) against closed
+// Translucent surfaces in the reference renderer against closed
 // forms: a plane in the middle of a homogeneous slab, two crossed planes, a
 // closed surface around a volume (two crossings per ray), colours through an
 // actor's lookup table, and the merging of one surface's crossings.

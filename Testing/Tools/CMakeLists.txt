@@ -139,7 +139,7 @@ foreach (method IN ITEMS spt vtk-pt)
     OUTPUT "${method} 40x32 in"
     FILES "${_work}/bluntfin-post-${method}.png" "${_work}/bluntfin-post-${method}.vti")
 endforeach ()
-# Translucent surfaces (issue 16): in the mapper's buffer (spt), by VTK's
+# Translucent surfaces: in the mapper's buffer (spt), by VTK's
 # depth peeling next to projected tetrahedra (vtk-pt).
 foreach (method IN ITEMS spt vtk-pt)
   spt_add_cli_test("RenderTranslucentSurface.${method}"

@@ -1,4 +1,4 @@
-// Translucent surfaces in the model (issue 16): a surface's optical depth,
+// Translucent surfaces in the model: a surface's optical depth,
 // and its random numbers, a stream of their own (fixed seeds, stated bounds).
 #include "sptOpticalModel.h"
 #include "sptRandom.h"

@@ -1,6 +1,6 @@
 //VTK::System::Dec
 //VTK::Output::Dec
-// Translucent surfaces in the stochastic buffer, fragment stage (issue 16).
+// Translucent surfaces in the stochastic buffer, fragment stage.
 // A fragment of opacity a is, in each repetition, an opaque particle with
 // probability a at its own depth (u < a), in the same depth test as every
 // volume's particles, so surfaces and volumes need no order between them.

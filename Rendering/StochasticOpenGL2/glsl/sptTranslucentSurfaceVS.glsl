@@ -1,5 +1,5 @@
 //VTK::System::Dec
-// Translucent surfaces in the stochastic buffer, vertex stage (issue 16):
+// Translucent surfaces in the stochastic buffer, vertex stage:
 // triangles with one RGBA per vertex (the actor's colours and opacity).
 
 in vec3 vertexMC;

@@ -10,8 +10,8 @@
  * parallel ParaView redistributes the cells into spatial partitions and
  * composites the ranks' images in visibility order. The integral factors
  * exactly over such consecutive pieces (C = C_1 + T_1 C_2 + ...), so the
- * composite of the ranks' exact images is the exact image (ParaView/docs/
- * parallel-rendering.md).
+ * composite of the ranks' exact images is the exact image
+ * (ParaView/docs/parallel-rendering.md).
  *
  * The mapper is registered under the name "Exact tetra (CPU)" and made the
  * active mapper.

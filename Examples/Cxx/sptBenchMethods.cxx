@@ -84,7 +84,7 @@ vtkSmartPointer<vtkUnstructuredGridVolumeMapper> NewUnstructuredMapper(const std
 /// they show without the volumes (spt composes its mean over that). For
 /// spt the translucent surfaces go into the mapper's buffer (BuildStochastic);
 /// for VTK's methods into the renderer, drawn by depth peeling, as a VTK user
-/// would draw them (the side-by-side comparison of issue 16).
+/// would draw them (the side-by-side comparison of docs/translucent-surfaces.md).
 bool BuildWindow(vtkStochasticScene* scene, bool stochastic, Setup& setup, std::string& error)
 {
   setup.Window =
@@ -291,7 +291,7 @@ bool WriteRowImage(const std::vector<float>& image, int width, int height, const
   return WritePNGFromFloat(out, directory + "/" + name, error);
 }
 
-/// The last frame as the float image SCENE-FORMAT.md's --raw describes.
+/// The last frame as the float image docs/scene-format.md's --raw describes.
 std::vector<float> Capture(Setup& setup, int width, int height)
 {
   if (setup.Stochastic || setup.Exact)

@@ -4,7 +4,7 @@
  *
  * Returned by vtkStochasticTetrahedraMapper::New() through VTK's object
  * factory once SPT::RenderingStochasticOpenGL2 is loaded. Render() runs the
- * algorithm in the order it happens (design note: README, "The mapper"):
+ * algorithm in the order it happens (design note: docs/mapper.md):
  *
  * 1. the input becomes tetrahedra and scalars (spt::BuildTetrahedralMesh,
  *    cached until the input or the array selection changes);
@@ -18,7 +18,7 @@
  * 6. the estimator's image (the mean, or the particles' colour times the
  *    exact coverage) is blended over the scene.
  *
- * It specializes to the scene (issue 6): one shader variant per set of
+ * It specializes to the scene (docs/mapper.md): one shader variant per set of
  * features in use (sptShaderVariant.h; GetShaderDefines()), no float sum for
  * a single repetition without progressive refinement, every full-viewport
  * pass scissored to the inputs' screen rectangle (GetScreenRegion()), and no
@@ -76,9 +76,10 @@ public:
   vtkGetMacro(NumberOfCellBatches, int);
 
   /**
-   * What the mapper leaves out when a scene does not need it (README, "The
-   * mapper"): each bit on (the default: all) lets it specialize, each bit off
-   * makes it run the general path for that part, with the same image.
+   * What the mapper leaves out when a scene does not need it (docs/mapper.md,
+   * "Leaving out what a scene does not need"): each bit on (the default: all)
+   * lets it specialize, each bit off makes it run the general path for that
+   * part, with the same image.
    */
   enum Specialization
   {
@@ -143,7 +144,7 @@ public:
   std::string GetShaderDefines();
 
   /**
-   * The translucent actors' shader (AddTranslucentActor; issue 16): the
+   * The translucent actors' shader (AddTranslucentActor): the
    * #define lines of its last program (SPT_STRATIFIED, SPT_OPAQUE_DEPTH,
    * SPT_COVERAGE_PASS as the scene needs), empty while no translucent actor
    * was drawn; the passes that drew them (one per repetition and per

@@ -143,12 +143,12 @@ foreach (case IN ITEMS
   endforeach ()
 endforeach ()
 
-# Translucent surfaces in the volumes' buffer (issue 16): an isosurface of
+# Translucent surfaces in the volumes' buffer: an isosurface of
 # bluntfin's Density at opacity 0.4 inside bluntfin, and a plane at opacity
 # 0.5 through post_small inside bluntfin. The default estimator only (each
 # run costs about half a minute on llvmpipe; every estimator is checked on
 # closed forms in TestStochasticTranslucentSurfaces, and the others were run
-# on these scenes by hand: README, "Translucent surfaces").
+# on these scenes by hand: docs/translucent-surfaces.md).
 foreach (case IN ITEMS
     "bluntfin-isosurface|bluntfin-isosurface.json|64|64"
     "bluntfin-post-plane|bluntfin-post-plane.json|64|64")
@@ -182,8 +182,9 @@ foreach (case IN ITEMS
 endforeach ()
 
 # Fixed-seed ensembles against the float images of the shader before its
-# optimization (issue 14): what is computed must not change (tolerance in
-# the test's header). "TestStochasticSameImages write DIR SCENES" rewrites them.
+# optimization (docs/mapper.md, "The fragment stage's cost"): what is
+# computed must not change (tolerance in the test's header).
+# "TestStochasticSameImages write DIR SCENES" rewrites them.
 spt_add_driver_test("TestStochasticSameImages" TestStochasticSameImages
   "${CMAKE_CURRENT_SOURCE_DIR}/../Data/SameImages" "${_scenes}")
 

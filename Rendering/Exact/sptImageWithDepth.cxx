@@ -33,13 +33,12 @@ ImageWithDepth::ImageWithDepth() = default;
 ImageWithDepth::~ImageWithDepth() = default;
 
 //------------------------------------------------------------------------------
-bool ImageWithDepth::ReadDepth(int x, int y, int width, int height, std::vector<float>& depth)
+bool ImageWithDepth::ReadDepth(
+  int x, int y, int width, int height, std::vector<float>& depth, unsigned int framebuffer)
 {
-  GLint drawFramebuffer = 0, readFramebuffer = 0, sampleBuffers = 0;
-  glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &drawFramebuffer);
+  GLint readFramebuffer = 0, sampleBuffers = 0;
   glGetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &readFramebuffer);
-  // What the renderer drew into is the draw framebuffer; read from it.
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, static_cast<GLuint>(drawFramebuffer));
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, static_cast<GLuint>(framebuffer));
   glGetIntegerv(GL_SAMPLE_BUFFERS, &sampleBuffers);
   bool read = false;
   if (sampleBuffers == 0)

@@ -29,12 +29,13 @@ public:
   ~ImageWithDepth();
 
   /**
-   * Window depths ([0, 1]) of the bound framebuffer's pixels in the
-   * rectangle (x, y, width, height), row by row from the bottom. False when
-   * they cannot be read (a multisampled framebuffer, whose depth glReadPixels
-   * cannot resolve).
+   * Window depths ([0, 1]) of framebuffer's pixels (the scene's, which the
+   * renderer drew into) in the rectangle (x, y, width, height), row by row
+   * from the bottom. False when they cannot be read (a multisampled
+   * framebuffer, whose depth glReadPixels cannot resolve).
    */
-  static bool ReadDepth(int x, int y, int width, int height, std::vector<float>& depth);
+  static bool ReadDepth(
+    int x, int y, int width, int height, std::vector<float>& depth, unsigned int framebuffer);
 
   /**
    * Draws rgba (premultiplied, imageWidth x imageHeight x 4) at depth (window

@@ -1,5 +1,6 @@
 #include "vtkExactTetrahedraMapper.h"
 
+#include "sptDepthPeelingCall.h"
 #include "sptExactMapperInputs.h"
 #include "sptRendererQueries.h"
 #include "sptExactScene.h"
@@ -82,6 +83,7 @@ struct vtkExactTetrahedraMapper::Internals
   std::vector<float> ImageDepth;  // window depth per image pixel (1: no medium)
   int ImageSize[2] = { 0, 0 };
   FrameKey LastKey;
+  spt::DepthPeelingCall::Record Peel; // the last frame of VTK's depth peeling drawn
   bool Complete = false;        // the last image was not aborted
   double SecondsPerRay = 0.0;   // measured on the last integrated frame
   bool WarnedPlainVolume = false;
@@ -381,6 +383,14 @@ void vtkExactTetrahedraMapper::IntegrateImage(
 void vtkExactTetrahedraMapper::Render(vtkRenderer* renderer, vtkVolume* volume)
 {
   Internals& internal = *this->Internal;
+  // Inside VTK's dual depth peeling of volumes: the image once per frame,
+  // into the peel's front layer (sptDepthPeelingCall.h).
+  spt::DepthPeelingCall peel(
+    this, vtkOpenGLRenderWindow::SafeDownCast(renderer->GetRenderWindow()), volume, internal.Peel);
+  if (!peel.Draws())
+  {
+    return;
+  }
   // 1. Cells and transfer functions of every input (rebuilt only on change).
   if (!this->PrepareVolumes(volume))
   {
@@ -408,7 +418,8 @@ void vtkExactTetrahedraMapper::Render(vtkRenderer* renderer, vtkVolume* volume)
   internal.OpaqueDepth.clear();
   this->LastOpaqueDepthRead = spt::HasOpaqueGeometry(renderer);
   if (this->LastOpaqueDepthRead &&
-    !spt::ImageWithDepth::ReadDepth(x, y, width, height, internal.OpaqueDepth))
+    !spt::ImageWithDepth::ReadDepth(
+      x, y, width, height, internal.OpaqueDepth, peel.SceneFramebuffer()))
   {
     internal.OpaqueDepth.clear();
     if (!internal.WarnedMultisampled)
@@ -444,8 +455,8 @@ void vtkExactTetrahedraMapper::Render(vtkRenderer* renderer, vtkVolume* volume)
   this->LastPixelSize = internal.LastKey.PixelSize;
 
   // 4. The image over the scene, at its depth.
-  if (!internal.Drawer.Draw(window, x, y, width, height, internal.ImageSize[0],
-        internal.ImageSize[1], this->LastPixelSize, internal.Image.data(),
+  if (!internal.Drawer.Draw(window, peel.TargetX(x), peel.TargetY(y), width, height,
+        internal.ImageSize[0], internal.ImageSize[1], this->LastPixelSize, internal.Image.data(),
         internal.ImageDepth.data()))
   {
     vtkErrorMacro("Could not draw the image (" << internal.ImageSize[0] << " x "

@@ -38,12 +38,15 @@ vtk_module_add_module(SPT::RenderingStochasticOpenGL2
     ${factory_source}
     ${shader_sources}
     sptCellBuffers.cxx
+    sptDepthPeelingCall.cxx
     sptDistributedEnsemble.cxx
     sptEnsembleBuffers.cxx
     sptGPUVolume.cxx
     sptShaderVariant.cxx
     sptSurfaceBuffers.cxx
     sptTranslucentSurfaces.cxx
+  HEADERS
+    sptDepthPeelingCall.h
   PRIVATE_HEADERS
     ${factory_header}
     ${shader_headers}

@@ -1,5 +1,6 @@
 #include "vtkOpenGLStochasticTetrahedraMapper.h"
 
+#include "sptDepthPeelingCall.h"
 #include "sptDistributedEnsemble.h"
 #include "sptEnsembleBuffers.h"
 #include "sptEnsembleKey.h"
@@ -78,6 +79,7 @@ struct vtkOpenGLStochasticTetrahedraMapper::Internals
   spt::TranslucentSurfaces Surfaces; // AddTranslucentActor's, in the same buffer
   spt::DistributedEnsemble Distributed; // depth compositing across the Controller's ranks
   spt::EnsembleKey LastKey;
+  spt::DepthPeelingCall::Record Peel; // the last frame of VTK's depth peeling drawn
   vtkOpenGLRenderWindow* Window = nullptr;
   double SecondsPerRepetition = 0.0;
   bool WarnedPlainVolume = false;
@@ -216,6 +218,14 @@ bool vtkOpenGLStochasticTetrahedraMapper::UploadVolumes(vtkOpenGLRenderWindow* w
 void vtkOpenGLStochasticTetrahedraMapper::Render(vtkRenderer* renderer, vtkVolume* volume)
 {
   Internals& internal = *this->Internal;
+  // Inside VTK's dual depth peeling of volumes: the whole image once per
+  // frame, into the peel's front layer (sptDepthPeelingCall.h).
+  spt::DepthPeelingCall peel(
+    this, vtkOpenGLRenderWindow::SafeDownCast(renderer->GetRenderWindow()), volume, internal.Peel);
+  if (!peel.Draws())
+  {
+    return;
+  }
   // Depth compositing across ranks: every rank must reach the frame agreement
   // (below) once per frame, whatever happens to it before, or the others
   // would wait for it in a collective.
@@ -610,7 +620,8 @@ void vtkOpenGLStochasticTetrahedraMapper::Render(vtkRenderer* renderer, vtkVolum
   // other ranks draw no volume (their compositor must not blend it twice).
   if (!parallel || this->Controller->GetLocalProcessId() == 0)
   {
-    internal.Ensemble.Composite(x, y, 1.0f / std::max(1, this->AccumulatedRepetitionCount));
+    internal.Ensemble.Composite(
+      peel.TargetX(x), peel.TargetY(y), 1.0f / std::max(1, this->AccumulatedRepetitionCount));
   }
 }
 

@@ -38,7 +38,8 @@ set(spt_api_tests
   TestStochasticMapperSpecialization.cxx,NO_VALID,NO_OUTPUT
   TestStochasticMultiVolumeAPI.cxx,NO_VALID,NO_OUTPUT
   TestStochasticBadInput.cxx,NO_VALID,NO_OUTPUT
-  TestStochasticTranslucentSurfaces.cxx,NO_VALID,NO_OUTPUT)
+  TestStochasticTranslucentSurfaces.cxx,NO_VALID,NO_OUTPUT
+  TestStochasticDepthPeeling.cxx,NO_VALID)
 
 vtk_add_test_cxx(sptRenderingCxxTests spt_tests ${spt_image_tests} ${spt_api_tests})
 # Registered by hand below, but compiled into the same driver.
@@ -82,6 +83,9 @@ if (SPT_XVFB_RUN)
 else ()
   message(WARNING "xvfb-run not found: the GLX variants of the image tests are not added.")
 endif ()
+
+# Inside VTK's dual depth peeling of volumes, both mappers (OpenGL).
+set_property(TEST "${_spt_test_prefix}TestStochasticDepthPeeling" APPEND PROPERTY LABELS gl)
 
 # A missing dataset must fail, naming the path it looked for.
 add_test(NAME "${_spt_test_prefix}MissingDatasetIsAnError"

@@ -58,6 +58,17 @@ set_tests_properties(ParaView.StochasticVolume PROPERTIES
   FAIL_REGULAR_EXPRESSION "${_spt_fail_output}"
   FIXTURES_SETUP SPTParaViewSerialImages)
 
+# A Stochastic Volume (and an Exact Volume) with a Contour at Opacity 0.4 under
+# ParaView's default depth peeling (for volumes too): the image of the view
+# without depth peeling for volumes (docs/depth-peeling.md).
+add_test(NAME ParaView.DepthPeeling
+  COMMAND "${SPT_PVBATCH}" "${_spt_scripts}/TestStochasticDepthPeeling.py"
+    --plugin "${_spt_plugin}" --data-dir "${SPT_DATA_DIR}" --output-dir "${_spt_out}/peeling")
+set_tests_properties(ParaView.DepthPeeling PROPERTIES
+  ENVIRONMENT "${_spt_env}" LABELS "paraview;gl" TIMEOUT 600
+  PASS_REGULAR_EXPRESSION "TestStochasticDepthPeeling: all checks passed"
+  FAIL_REGULAR_EXPRESSION "FAIL: ;${_spt_fail_output}")
+
 # Two MPI ranks on this machine (shared memory, the launcher on the loopback
 # interface only); the plugin loaded from PV_PLUGIN_PATH on every rank.
 if (NOT MPIEXEC_EXECUTABLE)

@@ -311,8 +311,9 @@ int main(int argc, char* argv[])
     }
   }
 
-  std::printf("scene %s, %dx%d, %d frames each (after one warm-up)\n\n", options.ScenePath.c_str(),
-    scene->GetWidth(), scene->GetHeight(), options.Frames);
+  std::printf("scene %s, %dx%d, %d frames each (after one warm-up); renderer %s\n\n",
+    options.ScenePath.c_str(), scene->GetWidth(), scene->GetHeight(), options.Frames,
+    vtkOffscreenRenderWindowFactory::DescribeRenderer().c_str());
   spt::SetRasterRatios(rows);
   spt::SetSpecializationRatios(rows);
   spt::PrintBenchTable(rows);

@@ -12,6 +12,7 @@
 #include "sptImageFiles.h"
 #include "sptSceneRendering.h"
 
+#include "vtkOffscreenRenderWindowFactory.h"
 #include "vtkStochasticScene.h"
 #include "vtkStochasticTetrahedraMapper.h"
 #include "vtkTimerLog.h"
@@ -182,9 +183,12 @@ int main(int argc, char* argv[])
       std::snprintf(covers, sizeof(covers), "window, uploads, %d window render%s, read-back",
         image.WindowRenders, image.WindowRenders == 1 ? "" : "s");
     }
-    std::fprintf(stderr, "spt-render: %s %dx%d in %.3f s (%s); scene read in %.3f s\n",
+    const std::string renderer = options.Method == spt::Method::Reference
+      ? std::string("CPU ray integration")
+      : vtkOffscreenRenderWindowFactory::DescribeRenderer();
+    std::fprintf(stderr, "spt-render: %s %dx%d in %.3f s (%s); scene read in %.3f s; renderer %s\n",
       spt::MethodName(options.Method), scene->GetWidth(), scene->GetHeight(), image.Seconds,
-      covers, loading->GetElapsedTime());
+      covers, loading->GetElapsedTime(), renderer.c_str());
   }
   return 0;
 }

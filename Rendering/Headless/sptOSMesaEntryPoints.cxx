@@ -30,6 +30,34 @@ std::vector<OSMesaContext>& LiveContexts()
   return contexts;
 }
 
+// EGL contexts of vtkHeadlessEGLRenderWindow, with libEGL's functions.
+struct EGLBridge
+{
+  std::vector<void*> Contexts;
+  spt::EGLCurrentContextFunction CurrentContext = nullptr;
+  spt::EGLProcAddressFunction ProcAddress = nullptr;
+};
+EGLBridge& LiveEGL()
+{
+  static EGLBridge bridge;
+  return bridge;
+}
+
+/// eglGetProcAddress while a registered EGL context is current, else null.
+spt::EGLProcAddressFunction CurrentEGLProcAddress()
+{
+  std::lock_guard<std::mutex> lock(RegistryMutex);
+  const EGLBridge& bridge = LiveEGL();
+  if (bridge.Contexts.empty() || !bridge.CurrentContext)
+  {
+    return nullptr;
+  }
+  void* current = bridge.CurrentContext();
+  const bool ours = current &&
+    std::find(bridge.Contexts.begin(), bridge.Contexts.end(), current) != bridge.Contexts.end();
+  return ours ? bridge.ProcAddress : nullptr;
+}
+
 bool OSMesaContextIsCurrent()
 {
   const OSMesaContext current = OSMesaGetCurrentContext();
@@ -73,8 +101,28 @@ Function NextDefinition(const char* name)
   return reinterpret_cast<Function>(dlsym(RTLD_NEXT, name));
 }
 
+void* NoCurrentDisplay()
+{
+  return nullptr;
+}
+
 void (*LookUp(const char* interposed, const unsigned char* name))()
 {
+  // GLX's own functions come from GLX: GLVND's eglGetProcAddress answers any
+  // "gl..." name with a GL dispatch stub. But while an EGL context is current
+  // GLVND's glXGetCurrentDisplay does not return null, and GLEW would then
+  // query GLX on it (a crash): it gets a function that says "no display".
+  const bool glxFunction = std::strncmp(reinterpret_cast<const char*>(name), "glX", 3) == 0;
+  spt::EGLProcAddressFunction egl = CurrentEGLProcAddress();
+  if (egl && glxFunction &&
+    std::strcmp(reinterpret_cast<const char*>(name), "glXGetCurrentDisplay") == 0)
+  {
+    return reinterpret_cast<void (*)()>(&NoCurrentDisplay);
+  }
+  if (egl && !glxFunction)
+  {
+    return egl(reinterpret_cast<const char*>(name));
+  }
   if (OSMesaContextIsCurrent())
   {
     return reinterpret_cast<void (*)()>(
@@ -107,7 +155,8 @@ extern "C"
     const unsigned int status = realGlewInit();
     // GLEW initializes the GL core and extensions first and the GLX part last;
     // on an OSMesa context only the GLX part can fail, and VTK needs none of it.
-    if (status == GlewErrorNoGLXDisplay && OSMesaContextIsCurrent())
+    if (status == GlewErrorNoGLXDisplay &&
+      (CurrentEGLProcAddress() != nullptr || OSMesaContextIsCurrent()))
     {
       return GlewOk;
     }
@@ -129,6 +178,42 @@ void UnregisterOSMesaContext(void* context)
   auto& contexts = LiveContexts();
   contexts.erase(std::remove(contexts.begin(), contexts.end(), static_cast<OSMesaContext>(context)),
     contexts.end());
+}
+
+void RegisterEGLContext(
+  void* context, EGLCurrentContextFunction currentContext, EGLProcAddressFunction procAddress)
+{
+  std::lock_guard<std::mutex> lock(RegistryMutex);
+  EGLBridge& bridge = LiveEGL();
+  bridge.CurrentContext = currentContext;
+  bridge.ProcAddress = procAddress;
+  bridge.Contexts.push_back(context);
+}
+
+void UnregisterEGLContext(void* context)
+{
+  std::lock_guard<std::mutex> lock(RegistryMutex);
+  auto& contexts = LiveEGL().Contexts;
+  contexts.erase(std::remove(contexts.begin(), contexts.end(), context), contexts.end());
+}
+
+const char* CheckGlewInterposed()
+{
+  const int vtkOpenGL = LoadPosition("libvtkRenderingOpenGL2");
+  const int headless = LoadPosition("libsptRenderingHeadless");
+  if (vtkOpenGL >= 0 && headless >= 0 && vtkOpenGL < headless)
+  {
+    return "VTK's OpenGL library (libvtkRenderingOpenGL2) was loaded before "
+           "sptRenderingHeadless, so GLEW cannot reach the EGL context. In Python, import "
+           "vtkspt before vtk or any vtkmodules rendering module; in C++, link "
+           "SPT::RenderingHeadless before VTK's rendering libraries.";
+  }
+  if (dlsym(RTLD_DEFAULT, "glewInit") != reinterpret_cast<void*>(&glewInit))
+  {
+    return "glewInit resolves to libGLEW before sptRenderingHeadless: link "
+           "SPT::RenderingHeadless directly into the executable.";
+  }
+  return "";
 }
 
 const char* CheckOSMesaEntryPoints()

@@ -29,6 +29,27 @@ void UnregisterOSMesaContext(void* context);
  * well, otherwise a sentence saying what is wrong and how to fix it.
  */
 const char* CheckOSMesaEntryPoints();
+
+///@{
+/**
+ * The same bridging for EGL contexts (vtkHeadlessEGLRenderWindow): while a
+ * registered EGL context is current, the glXGetProcAddress interposers answer
+ * with the eglGetProcAddress given here and glewInit accepts the missing GLX
+ * display. libEGL is loaded at run time, hence the function pointers.
+ */
+using EGLCurrentContextFunction = void* (*)();
+using EGLProcAddressFunction = void (*(*)(const char*))();
+void RegisterEGLContext(
+  void* context, EGLCurrentContextFunction currentContext, EGLProcAddressFunction procAddress);
+void UnregisterEGLContext(void* context);
+///@}
+
+/**
+ * Checks that GLEW's lookups reach the interposers above (sptRenderingHeadless
+ * loaded before VTK's OpenGL library). Empty when all is well, otherwise a
+ * sentence saying what is wrong.
+ */
+const char* CheckGlewInterposed();
 }
 
 #endif

@@ -44,7 +44,7 @@ vtk_add_test_cxx(sptRenderingCxxTests spt_tests ${spt_image_tests} ${spt_api_tes
 # Registered by hand below, but compiled into the same driver.
 list(APPEND spt_tests TestOffscreenBackendsAgree.cxx TestStochasticConvergence.cxx
   TestStochasticOverlap.cxx TestStochasticStability.cxx TestStochasticExtremes.cxx
-  TestStochasticSameImages.cxx)
+  TestStochasticSameImages.cxx TestEGLWindow.cxx)
 list(REMOVE_DUPLICATES spt_tests)
 vtk_test_cxx_executable(sptRenderingCxxTests spt_tests RENDERING_FACTORY)
 
@@ -203,3 +203,5 @@ foreach (case IN ITEMS
   list(GET parts 2 argument)
   spt_add_driver_test("${name}" ${test} ${argument})
 endforeach ()
+
+include("${CMAKE_CURRENT_SOURCE_DIR}/EGLTests.cmake")

@@ -23,6 +23,19 @@ set_tests_properties(Python.HeadlessMapper PROPERTIES
   FAIL_REGULAR_EXPRESSION "(\n|^)ERROR: ;ERR\\|;Segmentation"
   TIMEOUT 300)
 
+# The same through the EGL window (Mesa's llvmpipe here: the same baseline).
+add_test(NAME Python.HeadlessMapperEGL
+  COMMAND "${SPT_PYTHON_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestHeadlessMapper.py"
+    "${CMAKE_SOURCE_DIR}/Examples/Scenes/spx.json"
+    "${CMAKE_CURRENT_SOURCE_DIR}/../Data/Baseline/TestStochasticSPX.png"
+    "${CMAKE_BINARY_DIR}/Testing/Temporary/PythonEGL")
+set_tests_properties(Python.HeadlessMapperEGL PROPERTIES
+  ENVIRONMENT "${_spt_python_env};SPT_RENDER_WINDOW=egl"
+  ENVIRONMENT_MODIFICATION "DISPLAY=unset:"
+  FAIL_REGULAR_EXPRESSION "(\n|^)ERROR: ;ERR\\|;Segmentation"
+  LABELS "gl"
+  TIMEOUT 300)
+
 # Orders and conditions that cannot give a GL context: clear errors, no crash
 # (each case in its own interpreter; the VTK errors are expected there).
 add_test(NAME Python.HeadlessErrors

@@ -1,7 +1,9 @@
 """The mapper renders from Python with no X server and nothing preloaded by the
 user (ctest runs it with DISPLAY unset):
 
-- `import vtkspt` first, then a plain vtkRenderWindow() is the OSMesa window;
+- `import vtkspt` first, then a plain vtkRenderWindow() is the OSMesa window
+  (the EGL window with SPT_RENDER_WINDOW=egl, or on a machine whose EGL has a
+  GPU);
 - spx (Examples/Scenes/spx.json, 200 x 200, LR 16, seed 1: the C++ test
   TestStochasticSPX's settings) matches that test's baseline through VTK's
   image comparison (vtkmodules.test.Testing, vtkImageDifference, threshold
@@ -31,6 +33,9 @@ from vtkmodules.vtkRenderingCore import (vtkCamera, vtkRenderer,  # noqa: E402
                                          vtkRenderWindow, vtkWindowToImageFilter)
 
 scene_file, baseline, output_dir = sys.argv[1:4]
+_factory = vtkspt.vtkOffscreenRenderWindowFactory
+EXPECTED = ("vtkHeadlessEGLRenderWindow"
+            if _factory.GetBackendFromEnvironment() == _factory.EGL else "vtkOSMesaRenderWindow")
 os.makedirs(output_dir, exist_ok=True)
 Testing.VTK_TEMP_DIR = output_dir
 SIZE, REPETITIONS, THRESHOLD = 200, 16, 0.15
@@ -83,8 +88,8 @@ def matches(window, name):
 
 # A plain vtkRenderWindow, as a VTK user would write it.
 window = vtkRenderWindow()
-check(window.GetClassName() == "vtkOSMesaRenderWindow",
-      "vtkRenderWindow() is the OSMesa window with no DISPLAY (got %s)" % window.GetClassName())
+check(window.GetClassName() == EXPECTED,
+      "vtkRenderWindow() is %s with no DISPLAY (got %s)" % (EXPECTED, window.GetClassName()))
 window.SetMultiSamples(0)  # one sample per pixel, as the baseline's window
 mapper = render(window)
 check(mapper.GetAccumulatedRepetitionCount() == REPETITIONS,
@@ -117,8 +122,8 @@ print("      mean RGBA over the covered pixels:", rgba[covered].mean(axis=0))
 
 # The factory's window gives the same image; four times the extinction does not.
 factory_window = vtkspt.NewRenderWindow()
-check(factory_window.GetClassName() == "vtkOSMesaRenderWindow",
-      "vtkspt.NewRenderWindow() is the OSMesa window")
+check(factory_window.GetClassName() == EXPECTED,
+      "vtkspt.NewRenderWindow() is %s" % EXPECTED)
 render(factory_window)
 check(matches(factory_window, "NewRenderWindow"), "the factory's image matches it too")
 denser = vtkspt.vtkOffscreenRenderWindowFactory.NewRenderWindow()

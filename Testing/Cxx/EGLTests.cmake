@@ -1,0 +1,72 @@
+# The EGL window (vtkHeadlessEGLRenderWindow) on Mesa's EGL (llvmpipe), with no
+# X server: image baselines and convergence of one scene per feature, the
+# pixels against OSMesa's in one process, and the error paths. Label "gl"
+# (these need libEGL and libegl-mesa0); "fast" where a run takes seconds.
+# Included by Testing/Cxx/CMakeLists.txt (spt_add_driver_test, _spt_test_prefix).
+
+function (spt_add_egl_test name labels)
+  add_test(NAME "${_spt_test_prefix}EGL-${name}"
+    COMMAND "$<TARGET_FILE:sptRenderingCxxTests>" ${ARGN})
+  set_tests_properties("${_spt_test_prefix}EGL-${name}" PROPERTIES
+    ENVIRONMENT "SPT_RENDER_WINDOW=egl;SPT_DATA_DIR=${SPT_DATA_DIR}"
+    ENVIRONMENT_MODIFICATION "DISPLAY=unset:"
+    FAIL_REGULAR_EXPRESSION "(\n|^)ERROR: ;ERR\\|;Failed Image Test;instance(s)? still around"
+    LABELS "${labels}"
+    TIMEOUT 600)
+endfunction ()
+
+# Baselines through the EGL window: VTK's projected tetrahedra, and the mapper
+# on one volume, an opaque surface, a camera inside, a parallel projection,
+# two volumes, a translucent surface.
+set(_spt_baselines "${CMAKE_CURRENT_SOURCE_DIR}/../Data/Baseline")
+spt_add_egl_test(TestProjectedTetrahedraSPX "gl;fast" TestProjectedTetrahedraSPX
+  -D "${SPT_DATA_DIR}" -T "${_vtk_build_TEST_OUTPUT_DIRECTORY}"
+  -V "${_spt_baselines}/TestProjectedTetrahedraSPX.png")
+foreach (test_name IN ITEMS TestStochasticSPX TestStochasticOpaqueSurface
+    TestStochasticCameraInside TestStochasticParallel TestStochasticTwoVolumes
+    TestStochasticTranslucentPlane)
+  spt_add_egl_test(${test_name} "gl;fast" TestStochasticMapperScene ${${test_name}_ARGS}
+    -D "${SPT_DATA_DIR}" -T "${_vtk_build_TEST_OUTPUT_DIRECTORY}"
+    -V "${_spt_baselines}/${test_name}.png")
+endforeach ()
+
+# The same pixels as OSMesa's at the same seed (stricter than a baseline).
+foreach (case IN ITEMS
+    "spx|spx.json|200|16"
+    "bluntfin-surface|bluntfin-surface.json|200|16"
+    "bluntfin-density-pressure|bluntfin-density-pressure.json|200|16"
+    "post_small-plane|post_small-plane.json|200|16")
+  string(REPLACE "|" ";" parts "${case}")
+  list(GET parts 0 name)
+  list(GET parts 1 scene)
+  list(GET parts 2 size)
+  list(GET parts 3 repetitions)
+  spt_add_egl_test("SameAsOSMesa-${name}" "gl;fast" TestEGLWindow agree
+    "${_scenes}/${scene}" ${size} ${repetitions})
+endforeach ()
+
+# Convergence to the exact reference through the EGL window: depth modes (spx),
+# an opaque surface, two volumes, a translucent surface (default estimator).
+foreach (case IN ITEMS
+    "spx|spx.json|96|256|depth-modes"
+    "bluntfin-surface|bluntfin-surface.json|64|128|"
+    "bluntfin-density-pressure|bluntfin-density-pressure.json|64|128|"
+    "bluntfin-post-plane|bluntfin-post-plane.json|64|64|")
+  string(REPLACE "|" ";" parts "${case}")
+  list(GET parts 0 name)
+  list(GET parts 1 scene)
+  list(GET parts 2 size)
+  list(GET parts 3 repetitions)
+  list(SUBLIST parts 4 -1 modes)
+  spt_add_egl_test("Convergence-${name}" "gl" TestStochasticConvergence
+    "${_scenes}/${scene}" ${size} ${repetitions} ${modes} estimator stratified-coverage)
+endforeach ()
+
+# Error paths: a device index beyond EGL's list, and no libEGL at all. The
+# expected vtkErrorMacro is caught by the test, so any other ERROR still fails.
+spt_add_egl_test(BadDevice "gl;fast" TestEGLWindow bad-device)
+set_property(TEST "${_spt_test_prefix}EGL-BadDevice" APPEND PROPERTY ENVIRONMENT
+  "SPT_EGL_DEVICE=99")
+spt_add_egl_test(NoLibrary "gl;fast" TestEGLWindow no-library)
+set_property(TEST "${_spt_test_prefix}EGL-NoLibrary" APPEND PROPERTY ENVIRONMENT
+  "SPT_EGL_LIBRARY=${CMAKE_CURRENT_BINARY_DIR}/no-such-libEGL.so.1")

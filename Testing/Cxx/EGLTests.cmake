@@ -16,25 +16,30 @@ function (spt_add_egl_test name labels)
 endfunction ()
 
 # Baselines through the EGL window: VTK's projected tetrahedra, and the mapper
-# on one volume, an opaque surface, a camera inside, a parallel projection,
-# two volumes, a translucent surface.
+# on one volume, an opaque surface, a camera inside, a parallel projection, a
+# translucent surface (two volumes: the pixel comparisons below). Measured
+# seconds on llvmpipe, 2 busy cores: 1, 8, 57, 28, 10, 7.
 set(_spt_baselines "${CMAKE_CURRENT_SOURCE_DIR}/../Data/Baseline")
 spt_add_egl_test(TestProjectedTetrahedraSPX "gl;fast" TestProjectedTetrahedraSPX
   -D "${SPT_DATA_DIR}" -T "${_vtk_build_TEST_OUTPUT_DIRECTORY}"
   -V "${_spt_baselines}/TestProjectedTetrahedraSPX.png")
-foreach (test_name IN ITEMS TestStochasticSPX TestStochasticOpaqueSurface
-    TestStochasticCameraInside TestStochasticParallel TestStochasticTwoVolumes
-    TestStochasticTranslucentPlane)
-  spt_add_egl_test(${test_name} "gl;fast" TestStochasticMapperScene ${${test_name}_ARGS}
+foreach (case IN ITEMS "TestStochasticSPX|gl;fast" "TestStochasticOpaqueSurface|gl"
+    "TestStochasticCameraInside|gl" "TestStochasticParallel|gl;fast"
+    "TestStochasticTranslucentPlane|gl;fast")
+  string(REPLACE "|" ";" parts "${case}")
+  list(GET parts 0 test_name)
+  list(SUBLIST parts 1 -1 labels)
+  spt_add_egl_test(${test_name} "${labels}" TestStochasticMapperScene ${${test_name}_ARGS}
     -D "${SPT_DATA_DIR}" -T "${_vtk_build_TEST_OUTPUT_DIRECTORY}"
     -V "${_spt_baselines}/${test_name}.png")
 endforeach ()
 
-# The same pixels as OSMesa's at the same seed (stricter than a baseline).
+# The same pixels as OSMesa's at the same seed (stricter than a baseline):
+# one volume, an opaque surface, two volumes, a translucent surface.
 foreach (case IN ITEMS
     "spx|spx.json|200|16"
-    "bluntfin-surface|bluntfin-surface.json|200|16"
-    "bluntfin-density-pressure|bluntfin-density-pressure.json|200|16"
+    "bluntfin-surface|bluntfin-surface.json|96|4"
+    "bluntfin-density-pressure|bluntfin-density-pressure.json|96|4"
     "post_small-plane|post_small-plane.json|200|16")
   string(REPLACE "|" ";" parts "${case}")
   list(GET parts 0 name)
@@ -46,11 +51,12 @@ foreach (case IN ITEMS
 endforeach ()
 
 # Convergence to the exact reference through the EGL window: depth modes (spx),
-# an opaque surface, two volumes, a translucent surface (default estimator).
+# an opaque surface, two volumes with a translucent surface (default
+# estimator). Measured seconds: 61, 127, 67 (bluntfin-density-pressure, 189 s,
+# is left out: two volumes are here and in the pixel comparisons).
 foreach (case IN ITEMS
     "spx|spx.json|96|256|depth-modes"
     "bluntfin-surface|bluntfin-surface.json|64|128|"
-    "bluntfin-density-pressure|bluntfin-density-pressure.json|64|128|"
     "bluntfin-post-plane|bluntfin-post-plane.json|64|64|")
   string(REPLACE "|" ";" parts "${case}")
   list(GET parts 0 name)

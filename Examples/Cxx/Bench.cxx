@@ -63,6 +63,8 @@
 #include "vtkUnstructuredGrid.h"
 #include "vtksys/SystemTools.hxx"
 
+#include <malloc.h> // mallopt
+
 #include <algorithm>
 #include <cstdio>
 #include <fstream>
@@ -172,8 +174,29 @@ bool WritePlot(const std::vector<spt::BenchRow>& rows, const spt::BenchOptions& 
 }
 }
 
+namespace
+{
+/**
+ * Keeps freed heap memory in the process. A software GL (llvmpipe) allocates
+ * its binned scene, hundreds of MB for a frame of 187k cells at LR 4, with
+ * malloc and frees it at the end of the frame. With glibc's defaults that
+ * memory goes back to the kernel (mmap'd chunks, trimmed heaps, the dynamic
+ * mmap threshold deciding which per run) and the next frame page-faults it in
+ * again: measured on bluntfin 256x256, spt-raster LR 4, 428k minor faults and
+ * a median of 2964 ms against 49k faults and 805 ms with this, in the same
+ * minute; whether glibc's threshold adapted early made the 286 against 740 ms
+ * of earlier runs. Frame times then measure rendering, not the allocator.
+ */
+void KeepFreedMemory()
+{
+  mallopt(M_MMAP_THRESHOLD, 32 << 20); // the largest; fixed, so not adapted per run
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);  // freed memory stays for the next frame
+}
+}
+
 int main(int argc, char* argv[])
 {
+  KeepFreedMemory();
   spt::BenchOptions options;
   const int status = spt::ParseBenchOptions(argc, argv, options);
   if (status >= 0)

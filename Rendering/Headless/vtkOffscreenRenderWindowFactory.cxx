@@ -194,9 +194,19 @@ int vtkOffscreenRenderWindowFactory::GetDefaultBackend()
     // libOSMesa's gl* dispatch through Mesa's libglapi, which only Mesa's own
     // EGL driver (AMD, Intel, ... through DRM) sets; a vendor driver such as
     // NVIDIA's would get none of VTK's direct GL calls.
-    if (CoreGLFromOSMesa() && spt::QueryEGLDeviceVendor(device).find("Mesa") == std::string::npos)
+    if (CoreGLFromOSMesa())
     {
-      return;
+      const std::string vendor = spt::QueryEGLDeviceVendor(device);
+      if (vendor.find("Mesa") == std::string::npos)
+      {
+        vtkGenericWarningMacro("EGL has a GPU (device "
+          << device << ", " << (vendor.empty() ? "vendor unknown" : vendor)
+          << "), but this process binds core GL calls to libOSMesa, which cannot reach its "
+             "driver: rendering with OSMesa on the CPU. For the GPU, start the program with "
+             "LD_PRELOAD=libOpenGL.so.0 (in Python: SPT_RENDER_WINDOW=egl), or run the "
+             "benchmark bundle (docs/headless-egl.md).");
+        return;
+      }
     }
     backend = EGL;
   });

@@ -256,18 +256,20 @@ spt_add_cli_test(BenchGpu.NoGPU FAIL
   COMMAND "${CMAKE_COMMAND}" -E env "SPT_BENCH_GPU_NVIDIA_SMI=${_work}/no-such-nvidia-smi"
           "${_bench_gpu}" --check-only
   OUTPUT "bench-gpu: missing: no NVIDIA GPU: .*no-such-nvidia-smi not found")
+# No display: EGL, whose renderer here is llvmpipe, a software one: refused.
 spt_add_cli_test(BenchGpu.NoDisplay FAIL
   COMMAND "${CMAKE_COMMAND}" -E env --unset=DISPLAY
           "SPT_BENCH_GPU_NVIDIA_SMI=${CMAKE_CURRENT_SOURCE_DIR}/FakeNvidiaSmi.sh"
+          "SPT_BUILD_DIR=${CMAKE_BINARY_DIR}" "SPT_DATA_DIR=${SPT_DATA_DIR}"
           "${_bench_gpu}" --check-only
-  OUTPUT "bench-gpu: missing: an X display on the GPU: DISPLAY is not set")
+  OUTPUT "bench-gpu: missing: EGL on the NVIDIA GPU: EGL's renderer is 'llvmpipe")
 set(_bench_gpu_quick SPT_BENCH_GPU_ALLOW_SOFTWARE=1 SPT_BENCH_GPU_QUICK=1
   "SPT_BUILD_DIR=${CMAKE_BINARY_DIR}")
 set(_bench_gpu_table "NOT GPU numbers.*\\| \\(i\\) one repetition against the raster limit, 96x96 \\| spt Exact LR 1 [0-9.]+ ms.*\\| \\(ii\\) error against time, 32x32, against vtk-resample \\|.*\\| \\(iii\\) progressive spt to vtk-pt's error, 32x32 \\|.*\\| \\(iv\\) cost exponent, 32x32, spt \\| cells 12936 / 103488, .*wall time")
 spt_add_cli_test(BenchGpu.SoftwareQuick
   COMMAND "${CMAKE_COMMAND}" -E env --unset=DISPLAY ${_bench_gpu_quick}
-          "SPT_BENCH_GPU_OUT=${_work}/bench-gpu-osmesa" "${_bench_gpu}" --no-build
-  OUTPUT "SPT_RENDER_WINDOW=osmesa.*${_bench_gpu_table}")
+          "SPT_BENCH_GPU_OUT=${_work}/bench-gpu-egl" "${_bench_gpu}" --no-build
+  OUTPUT "SPT_RENDER_WINDOW=egl.*${_bench_gpu_table}")
 set(_bench_gpu_tests Tools.BenchGpu.SoftwareQuick)
 if (SPT_XVFB_RUN)
   spt_add_cli_test(BenchGpu.SoftwareQuickGLX

@@ -4,6 +4,7 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 include(ExternalData)
+include("${CMAKE_SOURCE_DIR}/cmake/SPTTestTiers.cmake")
 
 # Baselines are real PNGs in Testing/Data/Baseline; ExternalData resolves the
 # DATA{} references vtk_add_test_cxx makes to them in place.

@@ -1,6 +1,7 @@
 # The plugin's tests: Python scripts run by pvpython, pvbatch and
 # `mpiexec -np 2 pvbatch --mpi`. They need an X server (Debian's ParaView has
 # no OSMesa): scripts/test-paraview runs ctest under one xvfb-run.
+include("${CMAKE_CURRENT_SOURCE_DIR}/../../cmake/SPTTestTiers.cmake")
 find_program(SPT_PVBATCH NAMES pvbatch REQUIRED)
 
 # pvbatch's Python modules: installed (python3-paraview), or unpacked in
@@ -46,6 +47,10 @@ if (SPT_PVPYTHON)
   set_tests_properties(ParaView.PropertyPanel.pvpython PROPERTIES
     ENVIRONMENT "${_spt_env}" LABELS paraview TIMEOUT 300
     FAIL_REGULAR_EXPRESSION "${_spt_fail_output}")
+else ()
+  spt_add_missing_test(ParaView.Missing.pvpython
+    "pvpython (package python3-paraview), for ParaView.LoadPlugin and ParaView.PropertyPanel"
+    SPT_SKIP_PVPYTHON)
 endif ()
 
 # LoadPlugin in pvbatch; the baselines; its seed-1 and seed-2 images are the
@@ -106,6 +111,8 @@ if (SPT_PARAVIEW_GUI)
     FAIL_REGULAR_EXPRESSION "FAIL: ;${_spt_fail_output}")
 else ()
   message(WARNING "paraview (the GUI) not found: ParaView.GUISmoke is not added.")
+  spt_add_missing_test(ParaView.Missing.paraview-gui
+    "paraview (the GUI, package paraview), for ParaView.GUISmoke" SPT_SKIP_PARAVIEW_GUI)
 endif ()
 
 # "Exact Volume (CPU)": serially (its baseline; it leaves the serial image),
@@ -183,3 +190,10 @@ if (SPT_PVPYTHON AND SPT_PVSERVER)
     LABELS paraview TIMEOUT 600
     FAIL_REGULAR_EXPRESSION "${_spt_fail_output}")
 endif ()
+if (NOT SPT_PVSERVER)
+  spt_add_missing_test(ParaView.Missing.pvserver
+    "pvserver (package paraview), for ParaView.DepthCompositing.ClientServer" SPT_SKIP_PVSERVER)
+endif ()
+
+# Tiers (fast, slow, statistical, gl, paraview): cmake/SPTTestTiers.cmake.
+spt_label_tests(paraview)

@@ -80,7 +80,10 @@ if (SPT_XVFB_RUN)
   set_tests_properties("${_spt_test_prefix}TestOffscreenBackendsAgree" PROPERTIES
     FAIL_REGULAR_EXPRESSION "(\n|^)ERROR: ;ERR\\|")
 else ()
+  # Not silently: the test stands for the GLX variants (here and in Tools/).
   message(WARNING "xvfb-run not found: the GLX variants of the image tests are not added.")
+  spt_add_missing_test("Missing.xvfb-run"
+    "xvfb-run (package xvfb), for the GLX variants of the image tests" SPT_SKIP_GLX)
 endif ()
 
 # A missing dataset must fail, naming the path it looked for.
@@ -203,3 +206,6 @@ foreach (case IN ITEMS
   list(GET parts 2 argument)
   spt_add_driver_test("${name}" ${test} ${argument})
 endforeach ()
+
+# Tiers (fast, slow, statistical, gl): cmake/SPTTestTiers.cmake.
+spt_label_tests()

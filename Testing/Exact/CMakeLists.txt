@@ -29,3 +29,6 @@ foreach (test_spec IN LISTS spt_exact_image_tests spt_exact_api_tests)
   set_property(TEST "${_spt_test_prefix}${test_name}" APPEND PROPERTY
     ENVIRONMENT "SPT_DATA_DIR=${SPT_DATA_DIR}")
 endforeach ()
+
+# Tiers (fast, slow, statistical, gl): cmake/SPTTestTiers.cmake.
+spt_label_tests()

@@ -12,3 +12,6 @@ add_test(NAME Install.ConsumeInstalledPackage
     -DCONFIG=$<CONFIG>
     -P "${CMAKE_CURRENT_SOURCE_DIR}/ConsumeInstalledPackage.cmake")
 set_tests_properties(Install.ConsumeInstalledPackage PROPERTIES TIMEOUT 600)
+
+# Tiers (fast, slow, statistical, gl): cmake/SPTTestTiers.cmake.
+spt_label_tests()

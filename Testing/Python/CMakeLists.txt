@@ -59,3 +59,6 @@ set_tests_properties(Python.MapperResize PROPERTIES
   ENVIRONMENT "${_spt_python_env}"
   ENVIRONMENT_MODIFICATION "DISPLAY=unset:;SPT_RENDER_WINDOW=unset:"
   FAIL_REGULAR_EXPRESSION "(\n|^)ERROR;ERR\\|;Segmentation")
+
+# Tiers (fast, slow, statistical, gl): cmake/SPTTestTiers.cmake.
+spt_label_tests()

@@ -16,6 +16,7 @@ target_link_libraries(sptReferenceTests
 target_compile_definitions(sptReferenceTests PRIVATE "SPT_TEST_DATA_DIR=\"${SPT_DATA_DIR}\"")
 gtest_discover_tests(sptReferenceTests TEST_PREFIX "Reference." DISCOVERY_TIMEOUT 30
   PROPERTIES LABELS nongl)
+spt_label_discovered_tests(sptReferenceTests nongl fast)
 
 # Translucent surfaces (issue 16) against closed forms.
 add_executable(sptReferenceSurfaceTests TestReferenceSurfaces.cxx)
@@ -29,3 +30,4 @@ target_link_libraries(sptReferenceSurfaceTests
     GTest::gtest_main)
 gtest_discover_tests(sptReferenceSurfaceTests TEST_PREFIX "Reference." DISCOVERY_TIMEOUT 30
   PROPERTIES LABELS nongl)
+spt_label_discovered_tests(sptReferenceSurfaceTests nongl fast)

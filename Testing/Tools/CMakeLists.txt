@@ -279,3 +279,6 @@ if (SPT_XVFB_RUN)
 endif ()
 # Both write the reference cache in build/spt-bench-cache.
 set_tests_properties(${_bench_gpu_tests} PROPERTIES RESOURCE_LOCK spt-bench-cache)
+
+# Tiers (fast, slow, statistical, gl): cmake/SPTTestTiers.cmake.
+spt_label_tests()

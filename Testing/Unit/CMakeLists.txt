@@ -24,6 +24,7 @@ target_compile_definitions(sptUnitTests PRIVATE "SPT_SOURCE_DIR=\"${CMAKE_SOURCE
 # Label "nongl": also run under AddressSanitizer/UBSan by scripts/sanitize.
 gtest_discover_tests(sptUnitTests TEST_PREFIX "Unit." DISCOVERY_TIMEOUT 30
   PROPERTIES LABELS nongl)
+spt_label_discovered_tests(sptUnitTests nongl fast)
 
 # spt-bench's pure parts (Examples/Cxx): the mesh refinement and the report's
 # fits. Their own executable, without the "nongl" label: scripts/sanitize
@@ -31,5 +32,6 @@ gtest_discover_tests(sptUnitTests TEST_PREFIX "Unit." DISCOVERY_TIMEOUT 30
 if (TARGET sptBenchMesh AND TARGET sptBenchReport)
   add_executable(sptBenchTests TestTetrahedraSubdivision.cxx TestBenchReport.cxx)
   target_link_libraries(sptBenchTests PRIVATE sptBenchMesh sptBenchReport GTest::gtest_main)
-  gtest_discover_tests(sptBenchTests TEST_PREFIX "Unit." DISCOVERY_TIMEOUT 30)
+  gtest_discover_tests(sptBenchTests TEST_PREFIX "Unit." DISCOVERY_TIMEOUT 30
+    PROPERTIES LABELS fast)
 endif ()

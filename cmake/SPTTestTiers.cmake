@@ -17,6 +17,7 @@
 set(SPT_SLOW_TESTS
   "Cxx-Convergence-"
   "Cxx-Overlap-"
+  "Cxx-TestStochasticStratification$"
   "^Install\\."
   "^ParaView\\.(Stochastic|DepthCompositing\\.np|DepthCompositing\\.Client|GUISmoke|Exact)"
   CACHE INTERNAL "")
@@ -27,7 +28,8 @@ set(SPT_STATISTICAL_TESTS
   "Cxx-Stability-"
   "Cxx-TestStochasticEstimators$"
   "Cxx-TestStochasticTranslucentSurfaces$"
-  "Cxx-TestStochasticStratification"
+  "Cxx-TestStochasticStratification$"
+  "Cxx-BiasNegativeControl-"
   "^ParaView\\.(StochasticVolume|StochasticParallel|DepthCompositing\\.np)"
   CACHE INTERNAL "")
 # Tests without the nongl label that open no GL context either.

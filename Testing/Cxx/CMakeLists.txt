@@ -44,7 +44,7 @@ vtk_add_test_cxx(sptRenderingCxxTests spt_tests ${spt_image_tests} ${spt_api_tes
 # Registered by hand below, but compiled into the same driver.
 list(APPEND spt_tests TestOffscreenBackendsAgree.cxx TestStochasticConvergence.cxx
   TestStochasticOverlap.cxx TestStochasticStability.cxx TestStochasticExtremes.cxx
-  TestStochasticSameImages.cxx)
+  TestStochasticSameImages.cxx TestStochasticStratification.cxx)
 list(REMOVE_DUPLICATES spt_tests)
 vtk_test_cxx_executable(sptRenderingCxxTests spt_tests RENDERING_FACTORY)
 
@@ -115,6 +115,11 @@ endfunction ()
 # the default was tried: its bias floor estimate resolves only about 0.007 on
 # the bright scenes, and one pair of seeds put stratified's on bluntfin-inside
 # at 0.0075 while eight seeds put it at 0 +- 0.003.)
+# The four-partition case runs at bluntfin's LR 128 (it was 256, the
+# suite's largest at about 140 s each): the split is the same estimator in
+# expectation, and at LR 128 the unsplit bluntfin's floor estimate resolves
+# about 0.001 (2-sigma upper), a quarter of the 1/255 limit, while the
+# covered-pixel signed bias resolves about 1e-4 (docs/testing-tiers.md).
 set(_scenes "${CMAKE_SOURCE_DIR}/Examples/Scenes")
 set(spt_estimators "stratified-coverage" plain stratified coverage)
 foreach (case IN ITEMS
@@ -126,7 +131,7 @@ foreach (case IN ITEMS
     "spx-parallel|spx-parallel.json|96|256|"
     "notch_stress|notch_stress.json|64|128|"
     "disk_out_ref|disk_out_ref.json|64|256|"
-    "bluntfin-4-partitions|bluntfin.json|64|256|partitions;4"
+    "bluntfin-4-partitions|bluntfin.json|64|128|partitions;4"
     "bluntfin-density-pressure|bluntfin-density-pressure.json|64|128|"
     "bluntfin-post|bluntfin-post.json|64|128|"
     "coarse-blobs-inside|coarse-blobs-inside.json|64|256|")
@@ -144,6 +149,23 @@ foreach (case IN ITEMS
     spt_add_driver_test("Convergence-${name}${suffix}" TestStochasticConvergence
       "${_scenes}/${scene}" ${size} ${repetitions} ${modes} estimator ${estimator})
   endforeach ()
+endforeach ()
+
+# Stratified numbers must lower the noise at the same LR, one scene per
+# family (tetrahedra of three meshes, hexahedra and wedges, hexahedra, the
+# coarse blobs): each estimator with stratified numbers against the same one
+# without (the test's header; measured ratios in docs/testing-tiers.md).
+spt_add_driver_test("TestStochasticStratification" TestStochasticStratification
+  "${_scenes}" 32 64 0.9 spx.json post_small.json bluntfin.json notch_stress.json
+  disk_out_ref.json coarse-blobs.json)
+
+# Negative controls of the covered-pixel bias check: the mapper's extinction
+# alone x 0.97 (the unit distance / 0.97 once the reference is rendered) must
+# fail it, with every estimator, on a scene of moderate thickness (post_small:
+# 8,750 cells, cheap). Measured margins (worst |bias| / limit): docs/testing-tiers.md.
+foreach (estimator IN LISTS spt_estimators)
+  spt_add_driver_test("BiasNegativeControl-post_small-${estimator}" TestStochasticConvergence
+    "${_scenes}/post_small.json" 64 128 negative-control 0.97 estimator ${estimator})
 endforeach ()
 
 # Translucent surfaces in the volumes' buffer (issue 16): an isosurface of

@@ -19,6 +19,16 @@
 //   sigma^2 / LR = MSE(A - B) / 2, and the bias
 //   b^2 = MSE((A + B) / 2 - reference) - sigma^2 / (2 LR), an unbiased
 //   estimate (RMSE at LR = MAX_LR is printed too);
+// - where the volume is (the reference's alpha > 0): the signed bias of
+//   (A + B) / 2 over all covered pixels and in each tile of a 4 x 4 grid must
+//   lie within 0.5/255 + 4 standard errors (sptCoveredBias.h; the worst tile
+//   is printed), which an RMS over the whole image, background included,
+//   would dilute;
+// - with "negative-control K", the mapper's extinction alone is scaled by K
+//   (its properties' unit distance divided by K once the reference is
+//   rendered): the covered-pixel check above must then fail, at MAX_LR only
+//   (the slope is not checked); the test passes when it does, and prints
+//   the margin (the worst |bias| / limit);
 // - with "partitions N", the mapper gets the grid split into N interleaved
 //   partitions (cell id modulo N) as one vtkPartitionedDataSet, the
 //   sub-domains of a parallel run in no visibility order; the reference keeps
@@ -29,6 +39,7 @@
 // - a scene of several volumes goes through one mapper and a
 //   vtkStochasticMultiVolume (one shared buffer); the reference renders the
 //   mixture of all volumes exactly (SPT-MODEL section 1).
+#include "sptCoveredBias.h"
 #include "sptImageMetrics.h"
 #include "sptStochasticRun.h"
 #include "sptTestSupport.h"
@@ -42,6 +53,7 @@
 #include "vtkStochasticScene.h"
 #include "vtkStochasticTetrahedraMapper.h"
 #include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
 
 #include <algorithm>
 #include <cmath>
@@ -99,6 +111,7 @@ int TestStochasticConvergence(int argc, char* argv[])
   bool allModes = false;
   int partitions = 1;
   int estimator = -1; // the mapper's default
+  double extinctionScale = 1.0; // "negative-control K": the mapper's extinction x K
   for (int i = 4; i < argc; ++i)
   {
     const std::string option = argv[i];
@@ -109,6 +122,15 @@ int TestStochasticConvergence(int argc, char* argv[])
     else if (option == "partitions" && i + 1 < argc)
     {
       partitions = std::atoi(argv[++i]);
+    }
+    else if (option == "negative-control" && i + 1 < argc)
+    {
+      extinctionScale = std::atof(argv[++i]);
+      if (!(extinctionScale > 0.0) || extinctionScale == 1.0)
+      {
+        std::cerr << "ERROR: negative-control needs a factor K > 0 other than 1\n";
+        return EXIT_FAILURE;
+      }
     }
     else if (option == "estimator" && i + 1 < argc)
     {
@@ -153,6 +175,21 @@ int TestStochasticConvergence(int argc, char* argv[])
 
   const std::size_t pixels = std::size_t(size) * size;
   int failures = 0;
+  const bool negativeControl = extinctionScale != 1.0;
+  if (negativeControl)
+  {
+    // The reference is rendered: from here on the properties are the mapper's.
+    for (int v = 0; v < scene->GetNumberOfVolumes(); ++v)
+    {
+      vtkVolumeProperty* property = scene->GetVolumeProperty(v);
+      for (int component = 0; component < 4; ++component)
+      {
+        property->SetScalarOpacityUnitDistance(
+          component, property->GetScalarOpacityUnitDistance(component) / extinctionScale);
+      }
+    }
+    std::printf("negative control: the mapper's extinction x %g\n", extinctionScale);
+  }
   spt::test::StochasticRun a(scene, camera, size, background, 0, 2014, maximum, partitions);
   spt::test::StochasticRun b(scene, camera, size, background, 0, 7, maximum, partitions);
   if (estimator < 0)
@@ -201,7 +238,7 @@ int TestStochasticConvergence(int argc, char* argv[])
   std::vector<int> counts;
   std::vector<spt::ImageError> errors;
   std::vector<double> noises;
-  for (int target = 4; target <= maximum; target *= 2)
+  for (int target = negativeControl ? maximum : 4; target <= maximum; target *= 2)
   {
     if (!a.Render(target) || !b.Render(target))
     {
@@ -218,6 +255,32 @@ int TestStochasticConvergence(int argc, char* argv[])
   // bias, which the floor below bounds; where an estimator's noise comes down
   // to a bias of a few 1e-4 (exact coverage on notch_stress: 0.0011 in blue,
   // as plain's), the RMSE's slope flattens for that reason alone.
+  const std::vector<unsigned char> covered = spt::test::CoveredPixels(exact, mask);
+  const spt::test::CoveredBias coveredBias =
+    spt::test::MeasureCoveredBias(a.Image, b.Image, exact, covered, size);
+  std::printf("covered pixels (reference alpha > 0): %zu of %zu; %d tiles of at least %d\n",
+    coveredBias.Covered, pixels, coveredBias.Regions, spt::test::MinimumRegionPixels);
+  spt::test::PrintRegion("covered bias, all", coveredBias.Whole);
+  spt::test::PrintRegion("covered bias, worst tile", coveredBias.Worst);
+  const double coveredRatio = std::max(coveredBias.Whole.Ratio(), coveredBias.Worst.Ratio());
+  if (negativeControl)
+  {
+    std::printf("negative control margin (worst |bias| / limit, must exceed 1): %.3f\n",
+      coveredRatio);
+    if (!(coveredRatio > 1.0))
+    {
+      std::cerr << "ERROR: the extinction x " << extinctionScale
+                << " escaped the covered-pixel bias check\n";
+      return EXIT_FAILURE;
+    }
+    return EXIT_SUCCESS;
+  }
+  if (!(coveredRatio <= 1.0))
+  {
+    std::cerr << "ERROR: bias over the covered pixels above its limit\n";
+    ++failures;
+  }
+
   const double slope = FitSlope(counts, noises);
   std::vector<double> rmse;
   for (const spt::ImageError& error : errors)

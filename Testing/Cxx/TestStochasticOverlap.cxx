@@ -18,13 +18,17 @@
 // class) does. Its error is deterministic: all bias.
 //
 // Asserted always: Exact's bias, even at its 2-sigma upper bound, is below
-// VTK's error in the overlap. With "artifact" (the coarse scenes, cheap
+// VTK's error in the overlap, and Exact's signed bias in the overlap, as a
+// whole and in its worst tile of a 4 x 4 grid, within 0.5/255 + 4 standard
+// errors (sptCoveredBias.h: a regression of the shared buffer shifts these
+// pixels one way, which the floor's RMS resolves far less well). With "artifact" (the coarse scenes, cheap
 // enough for LR = 512): Exact's floor is at most 1/255, and every fixed
 // mode's floor is above 2/255 and above three times Exact's upper bound (the
 // bias the 2014 paper removes, which does not shrink with LR). On the real,
 // finely meshed scenes the fixed modes' bias is below what LR = 64 resolves
 // (it grows with the optical depth of single cells); their table rows are
 // reported, and Exact's floor there is the convergence tests' job.
+#include "sptCoveredBias.h"
 #include "sptImageMetrics.h"
 #include "sptStochasticRun.h"
 #include "sptTestSupport.h"
@@ -199,6 +203,15 @@ int TestStochasticOverlap(int argc, char* argv[])
       return EXIT_FAILURE;
     }
     const spt::test::BiasEstimate bias = spt::test::EstimateBias(a.Image, b.Image, exact.data(), overlap);
+    if (mode == 0)
+    {
+      const spt::test::CoveredBias signedBias =
+        spt::test::MeasureCoveredBias(a.Image, b.Image, exact.data(), overlap, size);
+      spt::test::PrintRegion("Exact's signed bias, overlap", signedBias.Whole);
+      spt::test::PrintRegion("Exact's signed bias, worst tile", signedBias.Worst);
+      expect(signedBias.Whole.Ratio() <= 1.0 && signedBias.Worst.Ratio() <= 1.0,
+        "Exact's signed bias in the overlap within its limit, as a whole and per tile");
+    }
     floors.push_back(largest(bias.Floor));
     uppers.push_back(largest(bias.Upper));
     std::printf("| spt %s | %.5f | %.5f | %.5f (2-sigma upper %.5f) | %.5f |\n",

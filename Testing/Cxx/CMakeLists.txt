@@ -86,14 +86,16 @@ else ()
     "xvfb-run (package xvfb), for the GLX variants of the image tests" SPT_SKIP_GLX)
 endif ()
 
-# A missing dataset must fail, naming the path it looked for.
+# A missing dataset must fail, naming the path it looked for: a non-zero
+# exit and the message (ExpectRun.cmake checks both; a PASS_REGULAR_EXPRESSION
+# alone would pass on exit 0).
 add_test(NAME "${_spt_test_prefix}MissingDatasetIsAnError"
-  COMMAND "$<TARGET_FILE:sptRenderingCxxTests>" TestProjectedTetrahedraSPX
-          -D "${CMAKE_CURRENT_BINARY_DIR}/no-such-data-dir"
-          -T "${_vtk_build_TEST_OUTPUT_DIRECTORY}")
+  COMMAND "${CMAKE_COMMAND}"
+          "-DCOMMAND=$<TARGET_FILE:sptRenderingCxxTests>;TestProjectedTetrahedraSPX;-D;${CMAKE_CURRENT_BINARY_DIR}/no-such-data-dir;-T;${_vtk_build_TEST_OUTPUT_DIRECTORY}"
+          -DEXPECT_SUCCESS=OFF "-DEXPECT_OUTPUT=no-such-data-dir/spx.vtu"
+          -P "${CMAKE_CURRENT_SOURCE_DIR}/../Tools/ExpectRun.cmake")
 set_tests_properties("${_spt_test_prefix}MissingDatasetIsAnError" PROPERTIES
-  ENVIRONMENT "SPT_RENDER_WINDOW=osmesa"
-  PASS_REGULAR_EXPRESSION "no-such-data-dir/spx.vtu")
+  ENVIRONMENT "SPT_RENDER_WINDOW=osmesa")
 
 # A statistical or stability test of the driver, run through OSMesa with no X
 # server: name, then the driver's test function and its arguments.

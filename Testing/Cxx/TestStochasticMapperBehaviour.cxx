@@ -163,6 +163,7 @@ int TestStochasticMapperBehaviour(int argc, char* argv[])
   const std::vector<float> culledImage = Ensemble(culled);
   auto* gapExact =
     vtkFloatArray::SafeDownCast(gapReference->GetOutput()->GetPointData()->GetArray("RGBA"));
+  Expect(!culledImage.empty() && gapExact, "an ensemble and a reference of the culled grid");
   if (!culledImage.empty() && gapExact)
   {
     const double rmse =

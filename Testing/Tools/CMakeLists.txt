@@ -42,7 +42,8 @@ spt_add_cli_test(CompareWithItself NONGL
   OUTPUT "colour RMSE \\(R, G, B together\\): 0\n" FIXTURES raw-spx)
 spt_add_cli_test(CompareDifferentImages NONGL
   COMMAND $<TARGET_FILE:spt-compare> "${_work}/spx.vti" "${_work}/post_small.vti"
-  OUTPUT "all pixels \\(1280 pixels\\)" FIXTURES raw-spx raw-post_small)
+  OUTPUT "all pixels \\(1280 pixels\\).*colour RMSE \\(R, G, B together\\): ([1-9]|0\\.0*[1-9])"
+  FIXTURES raw-spx raw-post_small)
 spt_add_cli_test(CompareMaskRegion NONGL
   COMMAND $<TARGET_FILE:spt-compare> "${_work}/spx.vti" "${_work}/post_small.vti"
           --mask "${_work}/spx.vti"

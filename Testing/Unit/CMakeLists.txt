@@ -10,6 +10,7 @@ add_executable(sptUnitTests
   TestSceneParserFuzz.cxx
   TestScreenBounds.cxx
   TestSurfaceModel.cxx
+  TestTetrahedralMesh.cxx
   TestTransferFunction.cxx)
 target_link_libraries(sptUnitTests
   PRIVATE
@@ -17,6 +18,7 @@ target_link_libraries(sptUnitTests
     SPT::RenderingReference
     SPT::RenderingScene
     VTK::CommonCore
+    VTK::CommonDataModel
     VTK::RenderingCore
     GTest::gtest_main)
 # The fuzz test mutates the example scenes in the source tree.

@@ -18,13 +18,16 @@ set(SPT_SLOW_TESTS
   "Cxx-Convergence-"
   "Cxx-Overlap-"
   "Cxx-TestStochasticStratification$"
+  "Cxx-TestStochasticDepthPeeling$"
+  "Cxx-EGL-(Convergence-|TestStochasticOpaqueSurface$|TestStochasticCameraInside$)"
   "^Install\\."
-  "^ParaView\\.(Stochastic|DepthCompositing\\.np|DepthCompositing\\.Client|GUISmoke|Exact)"
+  "^ParaView\\.(Stochastic|DepthPeeling|DepthCompositing\\.np|DepthCompositing\\.Client|GUISmoke|Exact)"
   CACHE INTERNAL "")
 # Fixed-seed statistical checks (a tolerance from a noise estimate).
 set(SPT_STATISTICAL_TESTS
   "Cxx-Convergence-"
   "Cxx-Overlap-"
+  "Cxx-EGL-Convergence-"
   "Cxx-Stability-"
   "Cxx-TestStochasticEstimators$"
   "Cxx-TestStochasticTranslucentSurfaces$"

@@ -40,6 +40,13 @@ vtk_module_add_module(SPT::RenderingStochasticOpenGL2
     sptCellBuffers.cxx
     sptDistributedEnsemble.cxx
     sptEnsembleBuffers.cxx
+    sptEnsembleCoverage.cxx
+    sptEnsembleDownload.cxx
+    sptEnsembleOpaqueDepth.cxx
+    sptEnsemblePasses.cxx
+    sptEnsembleReadBack.cxx
+    sptEnsembleTextures.cxx
+    sptFramePlan.cxx
     sptGPUVolume.cxx
     sptShaderVariant.cxx
     sptSurfaceBuffers.cxx
@@ -51,6 +58,9 @@ vtk_module_add_module(SPT::RenderingStochasticOpenGL2
     sptDistributedEnsemble.h
     sptEnsembleBuffers.h
     sptEnsembleKey.h
+    sptEnsemblePasses.h
+    sptEnsembleTextures.h
+    sptFramePlan.h
     sptGPUVolume.h
     sptShaderVariant.h
     sptSurfaceBuffers.h

@@ -14,8 +14,8 @@
  * is neither cleared nor accumulated and Composite() and DownloadMean() read
  * the particle buffer instead.
  *
- * The exact-coverage estimators add a coverage sum (allocated on first use
- * only): BeginCoverage() clears it and sets additive blending with no depth
+ * The exact-coverage estimators add a coverage sum (AllocateCoverage(), on
+ * first use only): BeginCoverage() clears it and sets additive blending with no depth
  * test, the caller draws every cell with the coverage program, and
  * EndCoverage() keeps it for the frame's composite. With
  * SetExactCoverage(true), Composite() and DownloadMean() give the ratio
@@ -30,6 +30,12 @@
  * scissored to SetRegion()'s rectangle: the pixels the volumes can cover
  * (sptScreenBounds.h). Outside it the ensemble is zero, which DownloadMean()
  * writes there.
+ *
+ * One file per job: the particle and sum passes and the composite
+ * (sptEnsembleBuffers.cxx), the opaque depth (sptEnsembleOpaqueDepth.cxx),
+ * the coverage sum (sptEnsembleCoverage.cxx), the host read-back of parallel
+ * compositing (sptEnsembleReadBack.cxx) and the estimator's image on the CPU
+ * (sptEnsembleDownload.cxx).
  */
 #ifndef sptEnsembleBuffers_h
 #define sptEnsembleBuffers_h
@@ -95,8 +101,10 @@ public:
   /// Accumulation passes run since construction (a test's evidence of what was skipped).
   long long GetNumberOfAccumulationPasses() const { return this->AccumulationPasses; }
 
-  /// Clears the coverage sum and binds it for additive drawing (allocated on first use).
-  bool BeginCoverage();
+  /// Allocates the coverage sum for the current size (once: a no-op while it fits).
+  bool AllocateCoverage();
+  /// Clears the coverage sum (AllocateCoverage first) and binds it for additive drawing.
+  void BeginCoverage();
   void EndCoverage();
 
   /// Whether the image is the exact-coverage ratio estimator (else sum / count).

@@ -2,7 +2,8 @@
 
 #include "sptDistributedEnsemble.h"
 #include "sptEnsembleBuffers.h"
-#include "sptEnsembleKey.h"
+#include "sptEnsemblePasses.h"
+#include "sptFramePlan.h"
 #include "sptGPUVolume.h"
 #include "sptScreenBounds.h"
 #include "sptRendererQueries.h"
@@ -12,25 +13,16 @@
 #include "vtkCamera.h"
 #include "vtkCompositeDataSet.h"
 #include "vtkDataSet.h"
-#include "vtkImageData.h"
 #include "vtkMatrix4x4.h"
-#include "vtkMultiProcessController.h"
 #include "vtkMultiVolume.h"
 #include "vtkStochasticMultiVolume.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLShaderCache.h"
-#include "vtkOpenGLState.h"
 #include "vtkRenderer.h"
-#include "vtkShaderProgram.h"
-#include "vtkTextureObject.h"
-#include "vtkTimerLog.h"
-#include "vtkUnstructuredGridBase.h"
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
-#include "vtkSmartPointer.h"
-#include "vtk_glew.h"
 
 #include "sptRandomNumbers.h"
 #include "sptRasterLimitFS.h"
@@ -38,8 +30,6 @@
 #include "sptStochasticTetrahedraVS.h"
 
 #include <algorithm>
-#include <cmath>
-#include <cstring>
 #include <string>
 
 vtkStandardNewMacro(vtkOpenGLStochasticTetrahedraMapper);
@@ -60,14 +50,6 @@ bool HasNoCells(vtkDataObject* data)
   return data == nullptr;
 }
 
-/// Row-major VTK matrix -> the column-major floats GLSL expects.
-void UploadMatrix(vtkShaderProgram* program, const char* name, vtkMatrix4x4* matrix)
-{
-  vtkNew<vtkMatrix4x4> transposed;
-  vtkMatrix4x4::Transpose(matrix, transposed);
-  program->SetUniformMatrix(name, transposed);
-}
-
 }
 
 //------------------------------------------------------------------------------
@@ -77,6 +59,7 @@ struct vtkOpenGLStochasticTetrahedraMapper::Internals
   spt::EnsembleBuffers Ensemble;
   spt::TranslucentSurfaces Surfaces; // AddTranslucentActor's, in the same buffer
   spt::DistributedEnsemble Distributed; // depth compositing across the Controller's ranks
+  spt::EnsemblePasses Passes{ Ensemble, Surfaces, Distributed };
   spt::EnsembleKey LastKey;
   vtkOpenGLRenderWindow* Window = nullptr;
   double SecondsPerRepetition = 0.0;
@@ -217,24 +200,48 @@ void vtkOpenGLStochasticTetrahedraMapper::Render(vtkRenderer* renderer, vtkVolum
 {
   Internals& internal = *this->Internal;
   // Depth compositing across ranks: every rank must reach the frame agreement
-  // (below) once per frame, whatever happens to it before, or the others
-  // would wait for it in a collective.
+  // once per frame, whatever happens to it before, or the others would wait
+  // for it in a collective; after it, every rank runs every collective.
   const bool parallel = this->ParallelCompositing != NoCompositing &&
     spt::DistributedEnsemble::IsParallel(this->Controller);
   this->CompositedBytes = 0;
   internal.Distributed.ResetBytes();
-  spt::FrameTerms terms;
-  spt::FrameAgreement agreement;
-  auto abortFrame = [&]() {
-    if (parallel)
-    {
-      terms.Failed = 1;
-      internal.Distributed.Agree(this->Controller, terms, agreement);
-      this->CompositedBytes = internal.Distributed.GetBytes();
-    }
-  };
+  spt::EnsembleFrame frame;
+  frame.Controller = parallel ? this->Controller : nullptr;
+  // 1.-3. The inputs, their cells on the GPU, the frame's plan and programs:
+  // nothing a collective waits for.
+  const bool ready = this->PrepareFrame(renderer, volume, frame);
+  if (parallel && !this->AgreeOnFrame(ready, frame))
+  {
+    return;
+  }
+  if (!ready)
+  {
+    return;
+  }
+  // 4.-6. The passes (sptEnsemblePasses.h).
+  std::vector<std::string> errors;
+  double secondsPerRepetition = 0.0;
+  const bool drawn = internal.Passes.Run(frame, errors, secondsPerRepetition);
+  for (const std::string& error : errors)
+  {
+    vtkErrorMacro(<< error << ".");
+  }
+  if (frame.DrawsRepetitions() && (drawn || parallel))
+  {
+    internal.SecondsPerRepetition = secondsPerRepetition;
+    this->AccumulatedRepetitionCount += frame.Plan.Repetitions;
+  }
+  this->CompositedBytes = internal.Distributed.GetBytes();
+}
+
+//------------------------------------------------------------------------------
+bool vtkOpenGLStochasticTetrahedraMapper::PrepareFrame(
+  vtkRenderer* renderer, vtkVolume* volume, spt::EnsembleFrame& frame)
+{
+  Internals& internal = *this->Internal;
   // A rank that owns no cells draws nothing but takes part.
-  const bool emptyRank = parallel && HasNoCells(this->GetInputDataObject(0, 0));
+  const bool emptyRank = frame.Controller && HasNoCells(this->GetInputDataObject(0, 0));
   // 1. Tetrahedra and scalars of every input (no GL needed: bad input is
   //    reported first).
   if (emptyRank)
@@ -243,15 +250,13 @@ void vtkOpenGLStochasticTetrahedraMapper::Render(vtkRenderer* renderer, vtkVolum
   }
   else if (!this->PrepareVolumes(volume))
   {
-    abortFrame();
-    return;
+    return false;
   }
   auto* window = vtkOpenGLRenderWindow::SafeDownCast(renderer->GetRenderWindow());
   if (!window)
   {
     vtkErrorMacro("Needs an OpenGL render window.");
-    abortFrame();
-    return;
+    return false;
   }
   if (internal.Window && internal.Window != window)
   {
@@ -263,355 +268,177 @@ void vtkOpenGLStochasticTetrahedraMapper::Render(vtkRenderer* renderer, vtkVolum
   //    translucent actors' triangles, if any.
   if (!emptyRank && !this->UploadVolumes(window))
   {
-    abortFrame();
-    return;
+    return false;
   }
-  const bool surfaces =
-    internal.Surfaces.Prepare(window, renderer, this->TranslucentActors, this);
-  bool rebuilt = false;
+  frame.Surfaces = internal.Surfaces.Prepare(window, renderer, this->TranslucentActors, this);
+  renderer->GetTiledSizeAndOrigin(frame.Size, frame.Size + 1, frame.Origin, frame.Origin + 1);
+  if (frame.Size[0] <= 0 || frame.Size[1] <= 0 ||
+    !internal.Ensemble.Resize(window, frame.Size[0], frame.Size[1]))
+  {
+    vtkErrorMacro("Could not allocate the ensemble buffers (" << frame.Size[0] << " x "
+                                                              << frame.Size[1] << ").");
+    return false;
+  }
+  frame.Window = window;
+  frame.Camera = renderer->GetActiveCamera();
+  frame.AspectRatio = renderer->GetTiledAspectRatio();
+  frame.Seed = this->Seed;
+  frame.Compositing = this->ParallelCompositing;
+
+  // 3. The frame's plan (sptFramePlan.h) and its programs.
+  this->PlanThisFrame(renderer, volume, frame);
+  return this->ReadyPrograms(frame);
+}
+
+//------------------------------------------------------------------------------
+spt::FrameSettings vtkOpenGLStochasticTetrahedraMapper::GetFrameSettings() const
+{
+  spt::FrameSettings settings;
+  settings.DepthMode = this->DepthMode;
+  settings.Estimator = this->Estimator;
+  settings.Seed = this->Seed;
+  settings.RasterLimit = this->RasterLimitMode;
+  settings.ShaderVariants = (this->Specializations & ShaderVariants) != 0;
+  settings.DirectSingleRepetition = (this->Specializations & DirectSingleRepetition) != 0;
+  settings.ProgressiveRefinement = this->ProgressiveRefinement;
+  settings.RepetitionCount = this->RepetitionCount;
+  settings.MaximumRepetitionCount = this->MaximumRepetitionCount;
+  settings.AccumulatedRepetitionCount = this->AccumulatedRepetitionCount;
+  return settings;
+}
+
+//------------------------------------------------------------------------------
+void vtkOpenGLStochasticTetrahedraMapper::PlanThisFrame(
+  vtkRenderer* renderer, vtkVolume* volume, spt::EnsembleFrame& frame)
+{
+  Internals& internal = *this->Internal;
+  spt::FrameScene scene;
   this->NumberOfDrawnCells = 0;
   this->NumberOfCellBatches = 0;
   for (const Internals::DrawnInput& input : internal.Inputs)
   {
-    rebuilt = internal.Volume(input.Port).TakeChanged() || rebuilt;
-    this->NumberOfDrawnCells += internal.Volume(input.Port).GetNumberOfDrawnCells();
-    this->NumberOfCellBatches += internal.Volume(input.Port).GetNumberOfCellBatches();
+    spt::GPUVolume& gpu = internal.Volume(input.Port);
+    scene.Rebuilt = gpu.TakeChanged() || scene.Rebuilt;
+    this->NumberOfDrawnCells += gpu.GetNumberOfDrawnCells();
+    this->NumberOfCellBatches += gpu.GetNumberOfCellBatches();
+    spt::PlannedInput planned;
+    planned.Port = input.Port;
+    planned.SelectionKey = gpu.GetSelectionKey();
+    planned.PropertyTime = input.Volume->GetProperty()->GetMTime();
+    std::copy_n(input.Volume->GetMatrix()->GetData(), 16, planned.Matrix);
+    planned.CellScalars = gpu.HasCellScalars();
+    scene.Inputs.push_back(planned);
+    frame.Volumes.push_back({ &gpu, input.Volume->GetMatrix() });
   }
-
-  int width, height, x, y;
-  renderer->GetTiledSizeAndOrigin(&width, &height, &x, &y);
-  if (width <= 0 || height <= 0 || !internal.Ensemble.Resize(window, width, height))
-  {
-    vtkErrorMacro("Could not allocate the ensemble buffers (" << width << " x " << height << ").");
-    abortFrame();
-    return;
-  }
-
-  // The shader variant: only what this scene uses (sptShaderVariant.h).
-  vtkCamera* camera = renderer->GetActiveCamera();
-  spt::ShaderVariant variant;
-  variant.DepthMode = this->DepthMode;
-  variant.ParallelProjection = camera->GetParallelProjection() != 0;
-  variant.OpaqueDepth = spt::HasOpaqueGeometry(renderer);
-  variant.CellScalars = true;
-  for (const Internals::DrawnInput& input : internal.Inputs)
-  {
-    // One program draws every volume: the cell variant only when all are.
-    variant.CellScalars = variant.CellScalars && internal.Volume(input.Port).HasCellScalars();
-  }
-  // Cells numbered from an offset: several volumes, or one in several batches.
-  // In parallel every rank numbers its cells after the lower ranks' (the
-  // agreement's offset), so that no two ranks share random numbers.
-  variant.MultiVolume = internal.Inputs.size() > 1 || this->NumberOfCellBatches > 1 || parallel;
-  variant.RasterLimit = this->RasterLimitMode;
-  variant.Stratified = IsStratified(this->Estimator);
-  // The raster limit measures rasterization alone: no coverage pass.
-  const bool exactCoverage = UsesExactCoverage(this->Estimator) && !this->RasterLimitMode;
-  if (!(this->Specializations & ShaderVariants))
-  {
-    variant.OpaqueDepth = true; // the most general program
-    variant.CellScalars = false;
-    variant.MultiVolume = true;
-  }
-
-  // Restart the ensemble when anything it depends on changed.
-  spt::EnsembleKey key;
-  key.Settings = variant.Defines() + "/" + std::to_string(this->Seed) + "/" +
-    GetEstimatorName(this->Estimator);
-  key.Times = { camera->GetMTime() };
-  for (const Internals::DrawnInput& input : internal.Inputs)
-  {
-    key.Settings += "|" + std::to_string(input.Port) + ":" +
-      internal.Volume(input.Port).GetSelectionKey();
-    key.Times.push_back(input.Volume->GetProperty()->GetMTime());
-    // The matrix by value, not by time: ParaView's LOD prop (vtkLODProp3D)
-    // sets the same matrix on its inner volume, modifying both, every render.
-    const double* matrix = input.Volume->GetMatrix()->GetData();
-    key.Matrices.insert(key.Matrices.end(), matrix, matrix + 16);
-  }
-  internal.Surfaces.AddToKey(key);
-  const int viewport[4] = { x, y, width, height };
-  std::copy(viewport, viewport + 4, key.Viewport);
+  scene.DrawnCells = this->NumberOfDrawnCells;
+  scene.CellBatches = this->NumberOfCellBatches;
+  scene.Surfaces = frame.Surfaces;
+  scene.ParallelProjection = frame.Camera->GetParallelProjection() != 0;
+  scene.OpaqueGeometry = spt::HasOpaqueGeometry(renderer);
+  scene.Parallel = frame.Controller != nullptr;
+  scene.MeanInParticles = internal.Ensemble.IsMeanInParticles();
+  scene.CameraTime = frame.Camera->GetMTime();
+  scene.AllocatedRenderTime = volume->GetAllocatedRenderTime();
+  scene.SecondsPerRepetition = internal.SecondsPerRepetition;
+  internal.Surfaces.AddToKey(scene.Key);
+  const int viewport[4] = { frame.Origin[0], frame.Origin[1], frame.Size[0], frame.Size[1] };
+  std::copy(viewport, viewport + 4, scene.Key.Viewport);
   // Where the volumes can show: every pass is scissored to it.
+  const int whole[4] = { 0, 0, frame.Size[0], frame.Size[1] };
+  std::copy(whole, whole + 4, scene.Key.Region);
   if (this->Specializations & ScreenRegion)
   {
-    this->ComputeScreenRegion(renderer, width, height, key.Region);
+    this->ComputeScreenRegion(renderer, frame.Size[0], frame.Size[1], scene.Key.Region);
   }
-  else
-  {
-    key.Region[0] = key.Region[1] = 0;
-    key.Region[2] = width;
-    key.Region[3] = height;
-  }
-  internal.Ensemble.SetRegion(key.Region);
-  key.Window = window;
-  // (A single repetition kept without a sum, below, cannot be added to.)
-  bool keep = this->ProgressiveRefinement && !rebuilt && key == internal.LastKey &&
-    this->AccumulatedRepetitionCount > 0 && !internal.Ensemble.IsMeanInParticles();
-  if (!keep)
+  scene.Key.Window = frame.Window;
+
+  frame.Plan = spt::PlanFrame(this->GetFrameSettings(), scene, internal.LastKey);
+  internal.Ensemble.SetRegion(frame.Plan.Key.Region);
+  if (!frame.Plan.Keep)
   {
     this->AccumulatedRepetitionCount = 0;
   }
-  internal.LastKey = key;
+  frame.FirstRepetition = this->AccumulatedRepetitionCount;
+  internal.LastKey = frame.Plan.Key;
+}
 
-  // While interacting, VTK allots a time per prop: fit the repetitions to it.
-  int repetitions = this->RepetitionCount;
-  if (internal.SecondsPerRepetition > 0.0)
+//------------------------------------------------------------------------------
+bool vtkOpenGLStochasticTetrahedraMapper::ReadyPrograms(spt::EnsembleFrame& frame)
+{
+  // Before the agreement: a rank whose shader fails, or whose coverage
+  // buffer cannot be allocated, says so there and every rank aborts. (In
+  // parallel the agreement may restart a kept ensemble: the coverage pass is
+  // readied whenever the estimator has one.)
+  const spt::FramePlan& plan = frame.Plan;
+  if (plan.ExactCoverage && plan.Repetitions > 0 && (!plan.Keep || frame.Controller))
   {
-    const double affordable = volume->GetAllocatedRenderTime() / internal.SecondsPerRepetition;
-    repetitions = std::max(1, std::min(repetitions, static_cast<int>(affordable)));
+    if (plan.Anything)
+    {
+      spt::ShaderVariant coverage = plan.Variant;
+      coverage.CoveragePass = true;
+      frame.Coverage = this->ReadyCoverageProgram(frame.Window, coverage);
+      if (!frame.Coverage)
+      {
+        vtkErrorMacro("The coverage pass's shader did not compile; nothing is drawn.");
+        return false;
+      }
+    }
+    if (!this->Internal->Ensemble.AllocateCoverage())
+    {
+      vtkErrorMacro("Could not allocate the coverage buffer (" << frame.Size[0] << " x "
+                                                               << frame.Size[1] << ").");
+      return false;
+    }
   }
-  if (keep)
+  if (this->NumberOfDrawnCells > 0 && plan.Repetitions > 0)
   {
-    repetitions = std::min(repetitions,
-      this->MaximumRepetitionCount - this->AccumulatedRepetitionCount);
-  }
-  // One repetition that nothing will add to is the mean itself: no sum to
-  // clear, no accumulation pass (EnsembleBuffers, "When one repetition...").
-  // (In parallel the ranks' particles meet in the sum: never direct.)
-  const bool anything = this->NumberOfDrawnCells > 0 || surfaces;
-  const bool direct = (this->Specializations & DirectSingleRepetition) &&
-    !this->ProgressiveRefinement && repetitions == 1 && anything && !parallel;
-
-  // The programs, before the agreement: a rank whose shader fails says so there.
-  vtkShaderProgram* program = nullptr;
-  if (this->NumberOfDrawnCells > 0 && repetitions > 0)
-  {
-    program = this->ReadyProgram(window, variant);
-    if (!program)
+    frame.Program = this->ReadyProgram(frame.Window, plan.Variant);
+    if (!frame.Program)
     {
       vtkErrorMacro("The stochastic tetrahedra shader did not compile; nothing is drawn.");
-      abortFrame();
-      return;
+      return false;
     }
   }
+  return true;
+}
 
-  // The frame agreement (parallel only): the same size, settings and
-  // repetitions on every rank, the union of their regions, this rank's first
-  // cell number; or every rank aborts the frame.
-  int cellNumberOffset = 0;
-  if (parallel)
+//------------------------------------------------------------------------------
+bool vtkOpenGLStochasticTetrahedraMapper::AgreeOnFrame(bool ready, spt::EnsembleFrame& frame)
+{
+  // The same size, settings and repetitions on every rank, the union of
+  // their regions, this rank's first cell number; or every rank aborts the
+  // frame. A rank that is not ready only says so.
+  Internals& internal = *this->Internal;
+  spt::FrameTerms terms;
+  if (ready)
   {
-    terms.Width = width;
-    terms.Height = height;
-    terms.Seed = this->Seed;
-    terms.Estimator = this->Estimator;
-    terms.DepthMode = this->DepthMode;
-    terms.Compositing = this->ParallelCompositing;
-    terms.Repetitions = repetitions;
-    terms.Keep = keep;
-    terms.Accumulated = this->AccumulatedRepetitionCount;
-    std::copy(key.Region, key.Region + 4, terms.Region);
-    terms.DrawnCells = this->NumberOfDrawnCells;
-    const double* clipping = camera->GetClippingRange();
-    std::memcpy(&terms.NearBits, clipping, sizeof(terms.NearBits));
-    std::memcpy(&terms.FarBits, clipping + 1, sizeof(terms.FarBits));
-    const bool agreed = internal.Distributed.Agree(this->Controller, terms, agreement);
-    this->CompositedBytes = internal.Distributed.GetBytes();
-    if (!agreed)
-    {
-      vtkErrorMacro("Parallel compositing: " << agreement.Error << ".");
-      this->AccumulatedRepetitionCount = 0;
-      internal.LastKey = spt::EnsembleKey(); // the next frame starts afresh
-      return;
-    }
-    internal.Ensemble.SetRegion(agreement.Region);
-    repetitions = agreement.Repetitions;
-    cellNumberOffset = static_cast<int>(agreement.CellOffset);
-    if (keep && !agreement.Keep)
-    {
-      this->AccumulatedRepetitionCount = 0;
-      repetitions = std::min(this->RepetitionCount, agreement.Repetitions);
-    }
-    keep = agreement.Keep;
+    terms = spt::MakeFrameTerms(frame.Plan, this->GetFrameSettings(), this->NumberOfDrawnCells,
+      frame.Size[0], frame.Size[1], this->ParallelCompositing, frame.Camera->GetClippingRange());
   }
-
-  // The ensemble's passes set these; VTK's state comes back afterwards.
-  vtkOpenGLState* state = window->GetState();
-  vtkOpenGLState::ScopedglViewport savedViewport(state);
-  vtkOpenGLState::ScopedglScissor savedScissor(state);
-  vtkOpenGLState::ScopedglBlendFuncSeparate savedBlend(state);
-  vtkOpenGLState::ScopedglDepthMask savedDepthMask(state);
-  vtkOpenGLState::ScopedglDepthFunc savedDepthFunc(state);
-  vtkOpenGLState::ScopedglEnableDisable savedDepthTest(state, GL_DEPTH_TEST);
-  vtkOpenGLState::ScopedglEnableDisable savedBlending(state, GL_BLEND);
-  vtkOpenGLState::ScopedglEnableDisable savedCulling(state, GL_CULL_FACE);
-  vtkOpenGLState::ScopedglEnableDisable savedScissorTest(state, GL_SCISSOR_TEST);
-  if (!keep && !direct)
+  terms.Failed = ready ? 0 : 1;
+  spt::FrameAgreement agreement;
+  const bool agreed = internal.Distributed.Agree(this->Controller, terms, agreement);
+  this->CompositedBytes = internal.Distributed.GetBytes();
+  if (!ready)
   {
-    internal.Ensemble.ClearSum();
+    return false;
   }
-
-  // 3. The opaque scene's depth, under this viewport, if it has any.
-  if (variant.OpaqueDepth)
+  if (!agreed)
   {
-    internal.Ensemble.CaptureOpaqueDepth(x, y);
+    vtkErrorMacro("Parallel compositing: " << agreement.Error << ".");
+    this->AccumulatedRepetitionCount = 0;
+    internal.LastKey = spt::EnsembleKey(); // the next frame starts afresh
+    return false;
   }
-
-  // What all volumes share: the camera and the viewport.
-  vtkNew<vtkMatrix4x4> eyeToClip, clipToEye;
-  eyeToClip->DeepCopy(
-    camera->GetProjectionTransformMatrix(renderer->GetTiledAspectRatio(), -1.0, 1.0));
-  vtkMatrix4x4::Invert(eyeToClip, clipToEye);
-  vtkMatrix4x4* worldToEye = camera->GetViewTransformMatrix();
-  auto setViewUniforms = [&](vtkShaderProgram* program, const spt::ShaderVariant& of) {
-    UploadMatrix(program, "eyeToClip", eyeToClip);
-    if (of.OpaqueDepth)
-    {
-      UploadMatrix(program, "clipToEye", clipToEye);
-      const float size[2] = { float(width), float(height) };
-      program->SetUniform2f("viewportSize", size);
-    }
-    program->SetUniformf("nearDistance", static_cast<float>(camera->GetClippingRange()[0]));
-    program->SetUniformi("seed", static_cast<int>(this->Seed));
-  };
-  // Every volume's cells, with program (already bound and set up).
-  auto drawVolumes = [&](vtkShaderProgram* program, const spt::ShaderVariant& of) {
-    vtkTextureObject* opaqueDepth = of.OpaqueDepth ? internal.Ensemble.GetOpaqueDepth() : nullptr;
-    if (opaqueDepth)
-    {
-      opaqueDepth->Activate();
-      program->SetUniformi("opaqueDepth", opaqueDepth->GetTextureUnit());
-    }
-    int cellOffset = cellNumberOffset; // no two volumes (or ranks) share random numbers
-    for (const Internals::DrawnInput& input : internal.Inputs)
-    {
-      spt::GPUVolume& gpu = internal.Volume(input.Port);
-      gpu.Draw(state, program, of, worldToEye, input.Volume->GetMatrix(), cellOffset);
-      cellOffset += static_cast<int>(gpu.GetNumberOfDrawnCells());
-    }
-    if (opaqueDepth)
-    {
-      opaqueDepth->Deactivate();
-    }
-  };
-  // The translucent actors, into the same buffer (their own program; none
-  // without them).
-  auto drawSurfaces = [&](const spt::ShaderVariant& of, int repetition) {
-    return !surfaces ||
-      internal.Surfaces.Draw(window, of, eyeToClip, worldToEye,
-        of.OpaqueDepth ? internal.Ensemble.GetOpaqueDepth() : nullptr, repetition, this->Seed);
-  };
-
-  // 4. The exact-coverage estimators: once per ensemble, the optical depth of
-  // every segment summed along each ray (sptEstimator.h). Kept while
-  // progressive refinement adds repetitions: it does not depend on them.
-  internal.Ensemble.SetExactCoverage(exactCoverage);
-  if (exactCoverage && !keep && repetitions > 0)
+  internal.Ensemble.SetRegion(agreement.Region);
+  frame.CellOffset = static_cast<int>(agreement.CellOffset);
+  spt::ApplyAgreement(frame.Plan, agreement, this->RepetitionCount);
+  if (!frame.Plan.Keep)
   {
-    spt::ShaderVariant coverageVariant = variant;
-    coverageVariant.CoveragePass = true;
-    vtkShaderProgram* coverage =
-      anything ? this->ReadyProgram(window, coverageVariant) : nullptr;
-    if (anything && !coverage)
-    {
-      vtkErrorMacro("The coverage pass's shader did not compile; nothing is drawn.");
-      return;
-    }
-    if (!internal.Ensemble.BeginCoverage())
-    {
-      vtkErrorMacro("Could not allocate the coverage buffer (" << width << " x " << height << ").");
-      return;
-    }
-    if (coverage)
-    {
-      setViewUniforms(coverage, coverageVariant);
-      drawVolumes(coverage, coverageVariant);
-    }
-    const bool drawn = drawSurfaces(coverageVariant, 0);
-    internal.Ensemble.EndCoverage();
-    // Optical depths add along a ray, whichever rank's cells they cross.
-    if (parallel && !internal.Distributed.ReduceCoverage(this->Controller, internal.Ensemble))
-    {
-      vtkErrorMacro("Parallel compositing: the coverage reduction failed.");
-    }
-    if (!drawn)
-    {
-      vtkErrorMacro("The translucent surfaces' shader did not compile; nothing is drawn.");
-      if (!parallel) // (in parallel the other ranks wait in the collectives below)
-      {
-        return;
-      }
-    }
+    this->AccumulatedRepetitionCount = 0;
   }
-
-  if (repetitions > 0 && (anything || parallel))
-  {
-    if (program)
-    {
-      window->GetShaderCache()->ReadyShaderProgram(program);
-      setViewUniforms(program, variant);
-    }
-    if (parallel)
-    {
-      // AllAtOnce: the whole frame in one batch, within a bound on the host
-      // memory it holds (24 bytes per pixel and repetition).
-      const long long perRepetition = 24LL * std::max(1, internal.Ensemble.GetRegionPixels());
-      const int batch = this->ParallelCompositing == AllAtOnce
-        ? static_cast<int>(std::min<long long>(repetitions, std::max(1LL, (256LL << 20) / perRepetition)))
-        : 1;
-      internal.Distributed.BeginFrame(this->Controller, internal.Ensemble.GetRegionPixels(), batch);
-    }
-
-    vtkNew<vtkTimerLog> timer;
-    timer->StartTimer();
-    // 5. The repetitions: one exact sample of the particle model each, all
-    //    volumes' particles in the same depth test.
-    bool composited = true;
-    for (int r = 0; r < repetitions; ++r)
-    {
-      internal.Ensemble.BeginRepetition();
-      if (program)
-      {
-        window->GetShaderCache()->ReadyShaderProgram(program);
-        program->SetUniformi("repetition", this->AccumulatedRepetitionCount + r);
-        drawVolumes(program, variant);
-      }
-      const bool surfacesDrawn = drawSurfaces(variant, this->AccumulatedRepetitionCount + r);
-      if (parallel)
-      {
-        // The ranks' particles meet in the sum (sptDistributedEnsemble.h).
-        internal.Distributed.ReadRepetition(internal.Ensemble);
-        internal.Ensemble.EndRepetition(false);
-        composited = internal.Distributed.CompositeFullBatch(internal.Ensemble) && composited;
-      }
-      else
-      {
-        internal.Ensemble.EndRepetition(!direct);
-      }
-      if (!surfacesDrawn)
-      {
-        vtkErrorMacro("The translucent surfaces' shader did not compile; nothing is drawn.");
-        if (!parallel) // (in parallel the other ranks wait in the collectives)
-        {
-          return;
-        }
-        composited = false;
-      }
-    }
-    if (parallel)
-    {
-      composited = internal.Distributed.EndFrame(internal.Ensemble) && composited;
-      this->CompositedBytes = internal.Distributed.GetBytes();
-      if (!composited)
-      {
-        vtkErrorMacro("Parallel compositing: a collective failed; the image is incomplete.");
-      }
-    }
-    // Wait for the GPU so the time per repetition is real: it budgets the
-    // repetitions of interactive renders.
-    glFinish();
-    timer->StopTimer();
-    internal.SecondsPerRepetition = timer->GetElapsedTime() / repetitions;
-    this->AccumulatedRepetitionCount += repetitions;
-  }
-
-  // 6. The estimator's image over the scene: in parallel on rank 0 only, the
-  // other ranks draw no volume (their compositor must not blend it twice).
-  if (!parallel || this->Controller->GetLocalProcessId() == 0)
-  {
-    internal.Ensemble.Composite(x, y, 1.0f / std::max(1, this->AccumulatedRepetitionCount));
-  }
+  frame.FirstRepetition = this->AccumulatedRepetitionCount;
+  return true;
 }
 
 //------------------------------------------------------------------------------
@@ -673,6 +500,13 @@ vtkShaderProgram* vtkOpenGLStochasticTetrahedraMapper::ReadyProgram(
   }
   return window->GetShaderCache()->ReadyShaderProgram(
     sptStochasticTetrahedraVS, fragment.c_str(), "");
+}
+
+//------------------------------------------------------------------------------
+vtkShaderProgram* vtkOpenGLStochasticTetrahedraMapper::ReadyCoverageProgram(
+  vtkOpenGLRenderWindow* window, const spt::ShaderVariant& variant)
+{
+  return this->ReadyProgram(window, variant);
 }
 
 //------------------------------------------------------------------------------

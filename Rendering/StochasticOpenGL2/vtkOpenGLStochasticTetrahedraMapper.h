@@ -9,9 +9,13 @@
  * 1. the input becomes tetrahedra and scalars (spt::BuildTetrahedralMesh,
  *    cached until the input or the array selection changes);
  * 2. the property becomes tables of S(s), sigma(s), c(s) (cached per property);
- * 3. the scene's opaque depth is captured, if the renderer has opaque geometry;
- * 4. with an exact-coverage estimator, once per ensemble: every cell's
- *    optical depth along each ray is summed in one additive pass;
+ * 3. the frame is planned without GL (sptFramePlan.h: the shader variant,
+ *    whether the ensemble is kept, the repetitions) and its programs readied;
+ *    in parallel the ranks agree on it (sptDistributedEnsemble.h);
+ * then the passes (sptEnsemblePasses.h):
+ * 4. the scene's opaque depth is captured, if the renderer has opaque
+ *    geometry, and with an exact-coverage estimator, once per ensemble,
+ *    every cell's optical depth along each ray is summed in one additive pass;
  * 5. per repetition: every cell's back faces are rasterized, each fragment
  *    intersects its own ray with its cell and becomes a particle or not
  *    (sptStochasticTetrahedraFS.glsl), and the particles are added to a float sum;
@@ -44,7 +48,8 @@ class vtkOpenGLRenderWindow;
 class vtkShaderProgram;
 namespace spt
 {
-struct ScalarSelection;
+struct EnsembleFrame;
+struct FrameSettings;
 struct ShaderVariant;
 }
 
@@ -136,8 +141,8 @@ public:
    * volumes), SPT_CELL_SCALARS (every drawn input has cell scalars),
    * SPT_MULTI_VOLUME (several inputs drawn, or one in several batches),
    * SPT_STRATIFIED (a stratified Estimator), SPT_RASTER_LIMIT where they
-   * apply. (The exact-coverage pass compiles the same shader with
-   * SPT_COVERAGE_PASS as well.) Each feature costs only the scenes that use it; this tells a test
+   * apply: the particle program's (the exact-coverage pass compiles the same
+   * shader with SPT_COVERAGE_PASS as well). Each feature costs only the scenes that use it; this tells a test
    * or a user which one ran. Empty before the first drawn repetition.
    */
   std::string GetShaderDefines();
@@ -207,6 +212,17 @@ protected:
    */
   virtual void ComputeScreenRegion(vtkRenderer* renderer, int width, int height, int region[4]);
 
+  /**
+   * Test hook: the exact-coverage pass's program (ReadyProgram of variant).
+   * Virtual only so that a test can make it fail on one rank and check that
+   * every rank aborts the frame with an error instead of waiting.
+   */
+  virtual vtkShaderProgram* ReadyCoverageProgram(
+    vtkOpenGLRenderWindow* window, const spt::ShaderVariant& variant);
+
+  /// The program of variant (compiled once per variant by the shader cache).
+  vtkShaderProgram* ReadyProgram(vtkOpenGLRenderWindow* window, const spt::ShaderVariant& variant);
+
 private:
   vtkOpenGLStochasticTetrahedraMapper(const vtkOpenGLStochasticTetrahedraMapper&) = delete;
   void operator=(const vtkOpenGLStochasticTetrahedraMapper&) = delete;
@@ -221,8 +237,23 @@ private:
   /// Tables and cells of the prepared inputs on the GPU (cached); false when none is left.
   bool UploadVolumes(vtkOpenGLRenderWindow* window);
 
-  /// The program of variant (compiled once per variant by the shader cache).
-  vtkShaderProgram* ReadyProgram(vtkOpenGLRenderWindow* window, const spt::ShaderVariant& variant);
+  /**
+   * Render()'s steps before the ranks' agreement: the inputs prepared and
+   * uploaded, the ensemble buffers sized, the plan made and its programs
+   * readied, in frame. False (the error reported) when nothing can be drawn.
+   */
+  bool PrepareFrame(vtkRenderer* renderer, vtkVolume* volume, spt::EnsembleFrame& frame);
+  /// The frame's plan (sptFramePlan.h) from the settings and the prepared inputs.
+  void PlanThisFrame(vtkRenderer* renderer, vtkVolume* volume, spt::EnsembleFrame& frame);
+  spt::FrameSettings GetFrameSettings() const;
+  /// The plan's programs and the coverage buffer; false (reported) when one fails.
+  bool ReadyPrograms(spt::EnsembleFrame& frame);
+  /**
+   * The frame agreement of the ranks (collective; ready false: this rank
+   * only tells the others it cannot render). False when the frame is aborted
+   * everywhere; else the plan becomes what the ranks agreed on.
+   */
+  bool AgreeOnFrame(bool ready, spt::EnsembleFrame& frame);
 
   bool RasterLimitMode = false;
 

@@ -1,19 +1,27 @@
 # Unit tests of the non-GL code (model math, transfer functions, the exact ray
-# integral, the scene parser), with GoogleTest.
+# integral, the scene parser, the OpenGL mapper's frame plan), with GoogleTest.
+# The frame plan is pure code of the OpenGL module: its sources are compiled
+# in, so that the tests need no GL library.
+set(_spt_gl_dir "${CMAKE_SOURCE_DIR}/Rendering/StochasticOpenGL2")
 add_executable(sptUnitTests
   TestDisjointRayIntegral.cxx
   TestDepthComposite.cxx
   TestEstimator.cxx
+  TestFramePlan.cxx
   TestOpticalModel.cxx
   TestRayIntegral.cxx
   TestSceneDescription.cxx
   TestSceneParserFuzz.cxx
   TestScreenBounds.cxx
   TestSurfaceModel.cxx
-  TestTransferFunction.cxx)
+  TestTransferFunction.cxx
+  "${_spt_gl_dir}/sptFramePlan.cxx"
+  "${_spt_gl_dir}/sptShaderVariant.cxx")
+target_include_directories(sptUnitTests PRIVATE "${_spt_gl_dir}")
 target_link_libraries(sptUnitTests
   PRIVATE
     SPT::StochasticModel
+    SPT::RenderingStochastic
     SPT::RenderingReference
     SPT::RenderingScene
     VTK::CommonCore

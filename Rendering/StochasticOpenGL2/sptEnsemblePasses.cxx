@@ -1,0 +1,260 @@
+#include "sptEnsemblePasses.h"
+
+#include "sptDistributedEnsemble.h"
+#include "sptEnsembleBuffers.h"
+#include "sptGPUVolume.h"
+#include "sptTranslucentSurfaces.h"
+
+#include "vtkCamera.h"
+#include "vtkMatrix4x4.h"
+#include "vtkMultiProcessController.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLShaderCache.h"
+#include "vtkOpenGLState.h"
+#include "vtkShaderProgram.h"
+#include "vtkStochasticTetrahedraMapper.h"
+#include "vtkTextureObject.h"
+#include "vtkTimerLog.h"
+#include "vtk_glew.h"
+
+#include <algorithm>
+
+namespace spt
+{
+namespace
+{
+/// Row-major VTK matrix -> the column-major floats GLSL expects.
+void UploadMatrix(vtkShaderProgram* program, const char* name, vtkMatrix4x4* matrix)
+{
+  vtkNew<vtkMatrix4x4> transposed;
+  vtkMatrix4x4::Transpose(matrix, transposed);
+  program->SetUniformMatrix(name, transposed);
+}
+
+const char* const SurfacesFailed =
+  "The translucent surfaces' shader did not compile; nothing is drawn";
+}
+
+//------------------------------------------------------------------------------
+EnsemblePasses::EnsemblePasses(
+  EnsembleBuffers& ensemble, TranslucentSurfaces& surfaces, DistributedEnsemble& distributed)
+  : Ensemble(ensemble)
+  , Surfaces(surfaces)
+  , Distributed(distributed)
+{
+}
+
+//------------------------------------------------------------------------------
+EnsemblePasses::~EnsemblePasses() = default;
+
+//------------------------------------------------------------------------------
+bool EnsemblePasses::Run(
+  const EnsembleFrame& frame, std::vector<std::string>& errors, double& secondsPerRepetition)
+{
+  const bool parallel = frame.Controller != nullptr;
+  secondsPerRepetition = 0.0;
+  // The passes set these; VTK's state comes back afterwards.
+  vtkOpenGLState* state = frame.Window->GetState();
+  vtkOpenGLState::ScopedglViewport savedViewport(state);
+  vtkOpenGLState::ScopedglScissor savedScissor(state);
+  vtkOpenGLState::ScopedglBlendFuncSeparate savedBlend(state);
+  vtkOpenGLState::ScopedglDepthMask savedDepthMask(state);
+  vtkOpenGLState::ScopedglDepthFunc savedDepthFunc(state);
+  vtkOpenGLState::ScopedglEnableDisable savedDepthTest(state, GL_DEPTH_TEST);
+  vtkOpenGLState::ScopedglEnableDisable savedBlending(state, GL_BLEND);
+  vtkOpenGLState::ScopedglEnableDisable savedCulling(state, GL_CULL_FACE);
+  vtkOpenGLState::ScopedglEnableDisable savedScissorTest(state, GL_SCISSOR_TEST);
+  if (frame.Plan.ClearSum())
+  {
+    this->Ensemble.ClearSum();
+  }
+  // The opaque scene's depth, under this viewport, if it has any.
+  if (frame.Plan.Variant.OpaqueDepth)
+  {
+    this->Ensemble.CaptureOpaqueDepth(frame.Origin[0], frame.Origin[1]);
+  }
+  // What all volumes share: the camera and the viewport.
+  this->EyeToClip->DeepCopy(
+    frame.Camera->GetProjectionTransformMatrix(frame.AspectRatio, -1.0, 1.0));
+  vtkMatrix4x4::Invert(this->EyeToClip, this->ClipToEye);
+
+  this->Ensemble.SetExactCoverage(frame.Plan.ExactCoverage);
+  bool ok = true;
+  if (frame.Plan.CoveragePass())
+  {
+    ok = this->DrawCoverage(frame, errors);
+    if (!ok && !parallel)
+    {
+      return false;
+    }
+  }
+  if (frame.DrawsRepetitions())
+  {
+    ok = this->DrawRepetitions(frame, errors, secondsPerRepetition) && ok;
+    if (!ok && !parallel)
+    {
+      return false;
+    }
+  }
+  // The estimator's image over the scene: in parallel on rank 0 only, the
+  // other ranks draw no volume (their compositor must not blend it twice).
+  if (!parallel || frame.Controller->GetLocalProcessId() == 0)
+  {
+    const int count = frame.FirstRepetition + (frame.DrawsRepetitions() ? frame.Plan.Repetitions : 0);
+    this->Ensemble.Composite(frame.Origin[0], frame.Origin[1], 1.0f / std::max(1, count));
+  }
+  return ok;
+}
+
+//------------------------------------------------------------------------------
+bool EnsemblePasses::DrawCoverage(const EnsembleFrame& frame, std::vector<std::string>& errors)
+{
+  // The exact-coverage estimators: once per ensemble, the optical depth of
+  // every segment summed along each ray (sptEstimator.h). Kept while
+  // progressive refinement adds repetitions: it does not depend on them.
+  // (Its program and buffer were readied before the ranks' agreement.)
+  ShaderVariant variant = frame.Plan.Variant;
+  variant.CoveragePass = true;
+  this->Ensemble.BeginCoverage();
+  if (frame.Coverage)
+  {
+    frame.Window->GetShaderCache()->ReadyShaderProgram(frame.Coverage);
+    this->SetViewUniforms(frame, frame.Coverage, variant);
+    this->DrawVolumes(frame, frame.Coverage, variant);
+  }
+  bool ok = this->DrawSurfaces(frame, variant, 0);
+  if (!ok)
+  {
+    errors.push_back(SurfacesFailed);
+  }
+  this->Ensemble.EndCoverage();
+  // Optical depths add along a ray, whichever rank's cells they cross.
+  if (frame.Controller && !this->Distributed.ReduceCoverage(frame.Controller, this->Ensemble))
+  {
+    errors.push_back("Parallel compositing: the coverage reduction failed");
+    ok = false;
+  }
+  return ok;
+}
+
+//------------------------------------------------------------------------------
+bool EnsemblePasses::DrawRepetitions(
+  const EnsembleFrame& frame, std::vector<std::string>& errors, double& secondsPerRepetition)
+{
+  const bool parallel = frame.Controller != nullptr;
+  const int repetitions = frame.Plan.Repetitions;
+  if (frame.Program)
+  {
+    frame.Window->GetShaderCache()->ReadyShaderProgram(frame.Program);
+    this->SetViewUniforms(frame, frame.Program, frame.Plan.Variant);
+  }
+  if (parallel)
+  {
+    this->Distributed.BeginFrame(frame.Controller, this->Ensemble.GetRegionPixels(),
+      CompositingBatch(frame.Compositing == vtkStochasticTetrahedraMapper::AllAtOnce, repetitions,
+        this->Ensemble.GetRegionPixels()));
+  }
+
+  vtkNew<vtkTimerLog> timer;
+  timer->StartTimer();
+  // One exact sample of the particle model each, all volumes' particles in
+  // the same depth test.
+  bool surfacesDrawn = true, composited = true;
+  for (int r = 0; r < repetitions; ++r)
+  {
+    const int repetition = frame.FirstRepetition + r;
+    this->Ensemble.BeginRepetition();
+    if (frame.Program)
+    {
+      frame.Window->GetShaderCache()->ReadyShaderProgram(frame.Program);
+      frame.Program->SetUniformi("repetition", repetition);
+      this->DrawVolumes(frame, frame.Program, frame.Plan.Variant);
+    }
+    const bool drawn = this->DrawSurfaces(frame, frame.Plan.Variant, repetition);
+    if (parallel)
+    {
+      // The ranks' particles meet in the sum (sptDistributedEnsemble.h).
+      this->Distributed.ReadRepetition(this->Ensemble);
+      this->Ensemble.EndRepetition(false);
+      composited = this->Distributed.CompositeFullBatch(this->Ensemble) && composited;
+    }
+    else
+    {
+      this->Ensemble.EndRepetition(!frame.Plan.Direct);
+    }
+    if (!drawn)
+    {
+      if (surfacesDrawn)
+      {
+        errors.push_back(SurfacesFailed);
+      }
+      surfacesDrawn = false;
+      if (!parallel) // (in parallel the other ranks wait in the collectives)
+      {
+        return false;
+      }
+    }
+  }
+  if (parallel)
+  {
+    composited = this->Distributed.EndFrame(this->Ensemble) && composited;
+    if (!composited)
+    {
+      errors.push_back("Parallel compositing: a collective failed; the image is incomplete");
+    }
+  }
+  // Wait for the GPU so the time per repetition is real: it budgets the
+  // repetitions of interactive renders.
+  glFinish();
+  timer->StopTimer();
+  secondsPerRepetition = timer->GetElapsedTime() / repetitions;
+  return surfacesDrawn && composited;
+}
+
+//------------------------------------------------------------------------------
+void EnsemblePasses::SetViewUniforms(
+  const EnsembleFrame& frame, vtkShaderProgram* program, const ShaderVariant& of)
+{
+  UploadMatrix(program, "eyeToClip", this->EyeToClip);
+  if (of.OpaqueDepth)
+  {
+    UploadMatrix(program, "clipToEye", this->ClipToEye);
+    const float size[2] = { float(frame.Size[0]), float(frame.Size[1]) };
+    program->SetUniform2f("viewportSize", size);
+  }
+  program->SetUniformf("nearDistance", static_cast<float>(frame.Camera->GetClippingRange()[0]));
+  program->SetUniformi("seed", static_cast<int>(frame.Seed));
+}
+
+//------------------------------------------------------------------------------
+void EnsemblePasses::DrawVolumes(
+  const EnsembleFrame& frame, vtkShaderProgram* program, const ShaderVariant& of)
+{
+  vtkTextureObject* opaqueDepth = of.OpaqueDepth ? this->Ensemble.GetOpaqueDepth() : nullptr;
+  if (opaqueDepth)
+  {
+    opaqueDepth->Activate();
+    program->SetUniformi("opaqueDepth", opaqueDepth->GetTextureUnit());
+  }
+  vtkOpenGLState* state = frame.Window->GetState();
+  vtkMatrix4x4* worldToEye = frame.Camera->GetViewTransformMatrix();
+  int cellOffset = frame.CellOffset; // no two volumes (or ranks) share random numbers
+  for (const EnsembleFrame::Volume& volume : frame.Volumes)
+  {
+    volume.Cells->Draw(state, program, of, worldToEye, volume.Matrix, cellOffset);
+    cellOffset += static_cast<int>(volume.Cells->GetNumberOfDrawnCells());
+  }
+  if (opaqueDepth)
+  {
+    opaqueDepth->Deactivate();
+  }
+}
+
+//------------------------------------------------------------------------------
+bool EnsemblePasses::DrawSurfaces(const EnsembleFrame& frame, const ShaderVariant& of, int repetition)
+{
+  return !frame.Surfaces ||
+    this->Surfaces.Draw(frame.Window, of, this->EyeToClip, frame.Camera->GetViewTransformMatrix(),
+      of.OpaqueDepth ? this->Ensemble.GetOpaqueDepth() : nullptr, repetition, frame.Seed);
+}
+}

@@ -1,0 +1,112 @@
+/**
+ * @file sptEnsemblePasses.h
+ * @brief The GL passes of one frame of vtkOpenGLStochasticTetrahedraMapper,
+ *        in their order, once the frame is planned (sptFramePlan.h) and, in
+ *        parallel, agreed on by the ranks:
+ *
+ * 1. the float sum cleared and the opaque scene's depth captured (if needed);
+ * 2. the exact-coverage pass (once per ensemble): every segment's optical
+ *    depth summed along each ray, reduced across the ranks in parallel;
+ * 3. the repetitions: one sample of the particle model each, every volume's
+ *    cells and the translucent surfaces in the same depth test, added to the
+ *    sum (or composited across the ranks first);
+ * 4. the estimator's image blended over the scene (rank 0 only in parallel).
+ *
+ * Once the ranks agreed, every rank runs every collective of the frame
+ * whatever fails on it (a failure only makes its image incomplete and is
+ * reported); serial frames stop at the first failure.
+ *
+ * GL state: the passes set viewport, scissor, blending, depth and culling;
+ * Run() restores VTK's state before it returns.
+ */
+#ifndef sptEnsemblePasses_h
+#define sptEnsemblePasses_h
+
+#include "sptFramePlan.h"
+
+#include "vtkNew.h"
+
+#include <string>
+#include <vector>
+
+class vtkCamera;
+class vtkMatrix4x4;
+class vtkMultiProcessController;
+class vtkOpenGLRenderWindow;
+class vtkShaderProgram;
+
+namespace spt
+{
+class DistributedEnsemble;
+class EnsembleBuffers;
+class GPUVolume;
+class TranslucentSurfaces;
+
+/// Everything one frame's passes need.
+struct EnsembleFrame
+{
+  /// One drawn volume: its cells on the GPU and its matrix (model to world).
+  struct Volume
+  {
+    GPUVolume* Cells;
+    vtkMatrix4x4* Matrix;
+  };
+
+  FramePlan Plan;
+  vtkOpenGLRenderWindow* Window = nullptr;
+  vtkCamera* Camera = nullptr;
+  double AspectRatio = 1.0; ///< the renderer's tiled aspect ratio
+  int Origin[2] = { 0, 0 }; ///< the viewport's lower left corner in the window
+  int Size[2] = { 0, 0 };   ///< the viewport's size
+  unsigned int Seed = 0;
+  std::vector<Volume> Volumes;
+  bool Surfaces = false;                ///< translucent actors to draw
+  vtkShaderProgram* Program = nullptr;  ///< the particle program (nullptr: no cells)
+  vtkShaderProgram* Coverage = nullptr; ///< the coverage program, when the plan has the pass
+  int FirstRepetition = 0;              ///< the ensemble's count before this frame
+  int CellOffset = 0;                   ///< this rank's first cell number
+  vtkMultiProcessController* Controller = nullptr; ///< non-null in parallel
+  int Compositing = 0; ///< vtkStochasticTetrahedraMapper::ParallelCompositingModes
+
+  /// Whether the frame draws (or, in parallel, takes part in) repetitions.
+  bool DrawsRepetitions() const
+  {
+    return this->Plan.Repetitions > 0 && (this->Plan.Anything || this->Controller);
+  }
+};
+
+class EnsemblePasses
+{
+public:
+  EnsemblePasses(
+    EnsembleBuffers& ensemble, TranslucentSurfaces& surfaces, DistributedEnsemble& distributed);
+  ~EnsemblePasses();
+
+  /**
+   * Runs the frame's passes; false, with the errors in errors (one sentence
+   * each), when something failed (serial: nothing more is drawn; parallel:
+   * the collectives still run). secondsPerRepetition: the measured time of
+   * a repetition (0 when none ran).
+   */
+  bool Run(const EnsembleFrame& frame, std::vector<std::string>& errors, double& secondsPerRepetition);
+
+private:
+  bool DrawCoverage(const EnsembleFrame& frame, std::vector<std::string>& errors);
+  bool DrawRepetitions(
+    const EnsembleFrame& frame, std::vector<std::string>& errors, double& secondsPerRepetition);
+  /// The camera's and viewport's uniforms of program (bound).
+  void SetViewUniforms(const EnsembleFrame& frame, vtkShaderProgram* program, const ShaderVariant& of);
+  /// Every volume's cells with program (bound and set up).
+  void DrawVolumes(const EnsembleFrame& frame, vtkShaderProgram* program, const ShaderVariant& of);
+  /// The translucent actors, into the same buffer; false when their shader failed.
+  bool DrawSurfaces(const EnsembleFrame& frame, const ShaderVariant& of, int repetition);
+
+  EnsembleBuffers& Ensemble;
+  TranslucentSurfaces& Surfaces;
+  DistributedEnsemble& Distributed;
+  vtkNew<vtkMatrix4x4> EyeToClip; // of the frame being run
+  vtkNew<vtkMatrix4x4> ClipToEye;
+};
+}
+
+#endif

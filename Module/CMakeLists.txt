@@ -3,6 +3,7 @@
 # tests. The GLSL mirrors sptOpticalModel.h line for line.
 vtk_module_add_module(SPT::StochasticModel
   SOURCES
+    sptCompositeLeaves.cxx
     sptDepthComposite.cxx
     sptImageMetrics.cxx
     sptScreenBounds.cxx
@@ -10,6 +11,7 @@ vtk_module_add_module(SPT::StochasticModel
     sptTransferFunction.cxx
     sptTransferFunctionTable.cxx
   HEADERS
+    sptCompositeLeaves.h
     sptDepthComposite.h
     sptEstimator.h
     sptImageMetrics.h

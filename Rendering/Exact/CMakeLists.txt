@@ -21,9 +21,7 @@ vtk_module_add_module(SPT::RenderingExact
     vtkExactTetrahedraMapper
   SOURCES
     ${shader_sources}
-    sptExactMapperInputs.cxx
     sptImageWithDepth.cxx
   PRIVATE_HEADERS
     ${shader_headers}
-    sptExactMapperInputs.h
     sptImageWithDepth.h)

@@ -1,32 +1,20 @@
 #include "vtkExactTetrahedraMapper.h"
 
-#include "sptExactMapperInputs.h"
 #include "sptRendererQueries.h"
 #include "sptExactScene.h"
 #include "sptImageWithDepth.h"
 
-#include "vtkAlgorithm.h"
 #include "vtkCamera.h"
-#include "vtkCellData.h"
 #include "vtkCommand.h"
-#include "vtkCompositeDataIterator.h"
-#include "vtkCompositeDataSet.h"
-#include "vtkDataSet.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
-#include "vtkInformation.h"
-#include "vtkMath.h"
 #include "vtkMatrix4x4.h"
-#include "vtkMultiVolume.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkPointData.h"
-#include "vtkPropCollection.h"
 #include "vtkRenderer.h"
 #include "vtkSMPTools.h"
-#include "vtkSmartPointer.h"
-#include "vtkStochasticMultiVolume.h"
 #include "vtkTimerLog.h"
 #include "vtkVolume.h"
 
@@ -84,7 +72,6 @@ struct vtkExactTetrahedraMapper::Internals
   FrameKey LastKey;
   bool Complete = false;        // the last image was not aborted
   double SecondsPerRay = 0.0;   // measured on the last integrated frame
-  bool WarnedPlainVolume = false;
   bool WarnedMultisampled = false;
 };
 
@@ -92,147 +79,38 @@ struct vtkExactTetrahedraMapper::Internals
 vtkExactTetrahedraMapper::vtkExactTetrahedraMapper()
   : Internal(new Internals)
 {
-  // Port 0 is the one volume; ports 1... are the further volumes of a vtkMultiVolume.
-  this->SetNumberOfInputPorts(MaximumNumberOfInputs);
-  std::fill(this->InputComponents, this->InputComponents + MaximumNumberOfInputs, -1);
 }
 
 //------------------------------------------------------------------------------
 vtkExactTetrahedraMapper::~vtkExactTetrahedraMapper() = default;
 
 //------------------------------------------------------------------------------
-int vtkExactTetrahedraMapper::FillInputPortInformation(int port, vtkInformation* info)
-{
-  this->Superclass::FillInputPortInformation(port, info);
-  info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkCompositeDataSet");
-  if (port > 0)
-  {
-    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
-  }
-  return 1;
-}
-
-//------------------------------------------------------------------------------
-bool vtkExactTetrahedraMapper::GetInputBounds(int port, double bounds[6])
-{
-  if (port < 0 || port >= this->GetNumberOfInputPorts() ||
-    this->GetNumberOfInputConnections(port) == 0)
-  {
-    return false;
-  }
-  vtkDataObject* input = this->GetInputDataObject(port, 0);
-  if (auto* composite = vtkCompositeDataSet::SafeDownCast(input))
-  {
-    composite->GetBounds(bounds);
-  }
-  else if (auto* dataset = vtkDataSet::SafeDownCast(input))
-  {
-    dataset->GetBounds(bounds);
-  }
-  else
-  {
-    return false;
-  }
-  return vtkMath::AreBoundsInitialized(bounds);
-}
-
-//------------------------------------------------------------------------------
-double* vtkExactTetrahedraMapper::GetBounds()
-{
-  auto* composite = vtkCompositeDataSet::SafeDownCast(this->GetInputDataObject(0, 0));
-  if (!composite)
-  {
-    return this->Superclass::GetBounds();
-  }
-  composite->GetBounds(this->Bounds);
-  return this->Bounds;
-}
-
-//------------------------------------------------------------------------------
-void vtkExactTetrahedraMapper::SelectInputScalarArray(
-  int port, const char* name, int association, int component)
-{
-  if (port < 0 || port >= MaximumNumberOfInputs || !name)
-  {
-    vtkErrorMacro("SelectInputScalarArray: port " << port << " is not one of 0.."
-                                                  << MaximumNumberOfInputs - 1
-                                                  << " or the name is empty.");
-    return;
-  }
-  if (association != vtkDataObject::FIELD_ASSOCIATION_POINTS &&
-    association != vtkDataObject::FIELD_ASSOCIATION_CELLS)
-  {
-    vtkErrorMacro("SelectInputScalarArray: the association must be points or cells.");
-    return;
-  }
-  this->SetInputArrayToProcess(port, port, 0, association, name);
-  this->InputComponents[port] = component < 0 ? -1 : component;
-  this->Modified();
-}
-
-//------------------------------------------------------------------------------
 bool vtkExactTetrahedraMapper::PrepareVolumes(vtkVolume* volume)
 {
   Internals& internal = *this->Internal;
-  auto* multiVolume = vtkMultiVolume::SafeDownCast(volume);
-  auto* ours = vtkStochasticMultiVolume::SafeDownCast(multiVolume);
-  bool any = false;
   internal.Scene.SetTolerance(this->Tolerance);
   internal.Scene.SetNumberOfVolumes(MaximumNumberOfInputs);
-  for (int port = 0; port < MaximumNumberOfInputs; ++port)
+  bool drawn[MaximumNumberOfInputs] = {};
+  for (const DrawnInput& input : this->ResolveDrawnInputs(volume))
   {
-    if (this->GetNumberOfInputConnections(port) == 0)
-    {
-      internal.Scene.ClearVolume(port);
-      continue;
-    }
-    if (!multiVolume && port > 0)
-    {
-      if (!internal.WarnedPlainVolume)
-      {
-        vtkWarningMacro("Input port " << port << " is connected, but a plain vtkVolume shows "
-                                      << "port 0 only; use a vtkStochasticMultiVolume.");
-        internal.WarnedPlainVolume = true;
-      }
-      internal.Scene.ClearVolume(port);
-      continue;
-    }
-    vtkVolume* shownBy =
-      ours ? ours->FindVolumeOfPort(port) : (multiVolume ? multiVolume->GetVolume(port) : volume);
-    if (!shownBy)
-    {
-      vtkErrorMacro("Input port " << port << " has no vtkVolume in the vtkMultiVolume "
-                                  << "(SetVolume(volume, " << port << ")); it is not drawn.");
-      internal.Scene.ClearVolume(port);
-      continue;
-    }
-    if (port > 0)
-    {
-      this->GetInputAlgorithm(port, 0)->Update(); // vtkVolume::Update updates port 0
-    }
-    vtkDataObject* data = this->GetInputDataObject(port, 0);
+    vtkDataObject* data = this->GetInputDataObject(input.Port, 0);
     spt::ExactVolumeSource source;
     source.Data = data;
-    source.Selection = spt::ReadSelection(this, this->GetInputArrayInformation(port), port,
-      this->InputComponents[port], this->ArrayComponent, data);
-    source.Property = shownBy->GetProperty();
-    source.Matrix = shownBy->GetMatrix()->GetData(); // by value: see sptExactScene
+    source.Selection = this->GetScalarSelection(input.Port, data);
+    source.Property = input.Volume->GetProperty();
+    source.Matrix = input.Volume->GetMatrix()->GetData(); // by value: see sptExactScene
     std::string error, warning;
-    const bool ready = internal.Scene.Prepare(port, source, error, warning);
-    const std::string where = multiVolume ? "port " + std::to_string(port) : "this volume";
-    if (!warning.empty())
-    {
-      vtkWarningMacro(<< (multiVolume ? where + ": " : "") << warning << ".");
-    }
-    if (!ready)
-    {
-      vtkErrorMacro("Nothing is drawn for " << where << ": " << error << ".");
-      internal.Scene.ClearVolume(port);
-      continue;
-    }
-    any = true;
+    drawn[input.Port] = internal.Scene.Prepare(input.Port, source, error, warning);
+    this->ReportInput(input, drawn[input.Port], error, warning.empty() ? "" : warning + ".");
   }
-  return any;
+  for (int port = 0; port < MaximumNumberOfInputs; ++port)
+  {
+    if (!drawn[port])
+    {
+      internal.Scene.ClearVolume(port);
+    }
+  }
+  return std::find(drawn, drawn + MaximumNumberOfInputs, true) != drawn + MaximumNumberOfInputs;
 }
 
 //------------------------------------------------------------------------------
@@ -510,7 +388,6 @@ void vtkExactTetrahedraMapper::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Tolerance: " << this->Tolerance << "\n";
   os << indent << "InteractivePixelSize: " << this->InteractivePixelSize << "\n";
-  os << indent << "ArrayComponent: " << this->ArrayComponent << "\n";
   os << indent << "LastPixelSize: " << this->LastPixelSize << "\n";
   os << indent << "LastIntegrationSeconds: " << this->LastIntegrationSeconds << "\n";
   os << indent << "LastOpaqueDepthRead: " << (this->LastOpaqueDepthRead ? "yes" : "no") << "\n";

@@ -40,18 +40,18 @@
 #define vtkExactTetrahedraMapper_h
 
 #include "sptRenderingExactModule.h" // For export macro
-#include "vtkUnstructuredGridVolumeMapper.h"
+#include "vtkTetrahedraVolumeMapper.h"
 
 #include <memory> // For the internals
 
 class vtkImageData;
 class vtkWindow;
 
-class SPTRENDERINGEXACT_EXPORT vtkExactTetrahedraMapper : public vtkUnstructuredGridVolumeMapper
+class SPTRENDERINGEXACT_EXPORT vtkExactTetrahedraMapper : public vtkTetrahedraVolumeMapper
 {
 public:
   static vtkExactTetrahedraMapper* New();
-  vtkTypeMacro(vtkExactTetrahedraMapper, vtkUnstructuredGridVolumeMapper);
+  vtkTypeMacro(vtkExactTetrahedraMapper, vtkTetrahedraVolumeMapper);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   void Render(vtkRenderer* renderer, vtkVolume* volume) override;
@@ -70,27 +70,6 @@ public:
   vtkSetClampMacro(InteractivePixelSize, int, 1, 64);
   vtkGetMacro(InteractivePixelSize, int);
   ///@}
-
-  ///@{
-  /// Component of a vector array to show; -1 (the default) shows the magnitude.
-  vtkSetClampMacro(ArrayComponent, int, -1, VTK_INT_MAX);
-  vtkGetMacro(ArrayComponent, int);
-  ///@}
-
-  /// Input ports: the most volumes one vtkMultiVolume can show.
-  enum
-  {
-    MaximumNumberOfInputs = 16
-  };
-
-  /// As vtkStochasticTetrahedraMapper::SelectInputScalarArray.
-  void SelectInputScalarArray(int port, const char* name, int association, int component = -1);
-
-  /// Bounds of the input on port 0, composite inputs included.
-  double* GetBounds() VTK_SIZEHINT(6) override;
-  using Superclass::GetBounds;
-  /// Bounds of the input on port (data coordinates); false when it has none.
-  bool GetInputBounds(int port, double bounds[6]);
 
   /**
    * The last image as a float RGBA vtkImageData of its pixels (point array
@@ -119,12 +98,8 @@ protected:
   vtkExactTetrahedraMapper();
   ~vtkExactTetrahedraMapper() override;
 
-  /// Accepts vtkUnstructuredGridBase and composite datasets of them.
-  int FillInputPortInformation(int port, vtkInformation* info) override;
-
   double Tolerance = 1e-5;
   int InteractivePixelSize = 2;
-  int ArrayComponent = -1;
   int LastPixelSize = 1;
   double LastIntegrationSeconds = 0.0;
   bool LastOpaqueDepthRead = false;
@@ -135,7 +110,6 @@ private:
 
   struct Internals;
   std::unique_ptr<Internals> Internal;
-  int InputComponents[MaximumNumberOfInputs];
 
   bool PrepareVolumes(vtkVolume* volume);
   int ChoosePixelSize(vtkRenderer* renderer, vtkVolume* volume, int width, int height);

@@ -4,7 +4,9 @@ vtk_module_add_module(SPT::RenderingStochastic
   CLASSES
     vtkStochasticMultiVolume
     vtkStochasticTetrahedraMapper
+    vtkTetrahedraVolumeMapper
   SOURCES
     sptRendererQueries.cxx
   HEADERS
+    sptDrawnInput.h
     sptRendererQueries.h)

@@ -2,41 +2,11 @@
 
 #include "vtkMath.h"
 #include "vtkObjectFactory.h"
-#include "vtkCompositeDataSet.h"
-#include "vtkDataSet.h"
-#include "vtkStochasticTetrahedraMapper.h"
+#include "vtkTetrahedraVolumeMapper.h"
 
 #include <algorithm>
 
 vtkStandardNewMacro(vtkStochasticMultiVolume);
-
-namespace
-{
-/// Bounds of the input on port of another unstructured-grid mapper with one
-/// input per port (vtkExactTetrahedraMapper): false when it has none.
-bool InputBounds(vtkAbstractVolumeMapper* mapper, int port, double bounds[6])
-{
-  if (port < 0 || port >= mapper->GetNumberOfInputPorts() ||
-    mapper->GetNumberOfInputConnections(port) == 0)
-  {
-    return false;
-  }
-  vtkDataObject* input = mapper->GetInputDataObject(port, 0);
-  if (auto* composite = vtkCompositeDataSet::SafeDownCast(input))
-  {
-    composite->GetBounds(bounds);
-  }
-  else if (auto* dataset = vtkDataSet::SafeDownCast(input))
-  {
-    dataset->GetBounds(bounds);
-  }
-  else
-  {
-    return false;
-  }
-  return vtkMath::AreBoundsInitialized(bounds);
-}
-}
 
 //------------------------------------------------------------------------------
 vtkStochasticMultiVolume::vtkStochasticMultiVolume() = default;
@@ -46,7 +16,6 @@ vtkStochasticMultiVolume::~vtkStochasticMultiVolume() = default;
 double* vtkStochasticMultiVolume::GetBounds()
 {
   vtkMath::UninitializeBounds(this->Bounds);
-  auto* mapper = vtkStochasticTetrahedraMapper::SafeDownCast(this->Mapper);
   auto* unstructured = vtkUnstructuredGridVolumeMapper::SafeDownCast(this->Mapper);
   if (!unstructured)
   {
@@ -58,8 +27,7 @@ double* vtkStochasticMultiVolume::GetBounds()
   for (const auto& entry : this->Volumes)
   {
     double data[6];
-    const bool has = mapper ? mapper->GetInputBounds(entry.first, data)
-                            : InputBounds(unstructured, entry.first, data);
+    const bool has = vtkTetrahedraVolumeMapper::ComputeInputBounds(unstructured, entry.first, data);
     if (!entry.second || !has)
     {
       continue;

@@ -70,23 +70,18 @@
 #define vtkStochasticTetrahedraMapper_h
 
 #include "sptRenderingStochasticModule.h" // For export macro
-#include "vtkUnstructuredGridVolumeMapper.h"
+#include "vtkTetrahedraVolumeMapper.h"
 
 class vtkActor;
 class vtkActorCollection;
 class vtkImageData;
 class vtkMultiProcessController;
-namespace spt
-{
-struct ScalarSelection;
-}
 
-class SPTRENDERINGSTOCHASTIC_EXPORT vtkStochasticTetrahedraMapper
-  : public vtkUnstructuredGridVolumeMapper
+class SPTRENDERINGSTOCHASTIC_EXPORT vtkStochasticTetrahedraMapper : public vtkTetrahedraVolumeMapper
 {
 public:
   static vtkStochasticTetrahedraMapper* New();
-  vtkTypeMacro(vtkStochasticTetrahedraMapper, vtkUnstructuredGridVolumeMapper);
+  vtkTypeMacro(vtkStochasticTetrahedraMapper, vtkTetrahedraVolumeMapper);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   /// Where a fragment's particle lies inside its segment.
@@ -156,12 +151,6 @@ public:
   vtkBooleanMacro(ProgressiveRefinement, bool);
   ///@}
 
-  ///@{
-  /// Component of a vector array to show; -1 (the default) shows the magnitude.
-  vtkSetClampMacro(ArrayComponent, int, -1, VTK_INT_MAX);
-  vtkGetMacro(ArrayComponent, int);
-  ///@}
-
   /**
    * The last rendered ensemble mean as a float RGBA image of the renderer's
    * viewport (point array "RGBA"): premultiplied particle colour, and alpha
@@ -174,28 +163,10 @@ public:
   /// opacity under the current transfer function are left out.
   vtkGetMacro(NumberOfDrawnCells, vtkIdType);
 
-  /// Bounds of the input on port 0, composite inputs included.
+  /// Bounds of the input on port 0 (composite inputs included), or
+  /// CompositedBounds with depth compositing on several processes.
   double* GetBounds() VTK_SIZEHINT(6) override;
   using Superclass::GetBounds;
-
-  /// Input ports: the most volumes one vtkMultiVolume can show.
-  enum
-  {
-    MaximumNumberOfInputs = 16
-  };
-
-  /// Bounds of the input on port (data coordinates); false when it has none.
-  bool GetInputBounds(int port, double bounds[6]);
-
-  /**
-   * The array the input on port shows, when the ports of a vtkMultiVolume
-   * differ: name, vtkDataObject::FIELD_ASSOCIATION_POINTS or _CELLS, and the
-   * component of a vector array (-1: magnitude). The same as
-   * SetInputArrayToProcess(port, port, 0, association, name), plus the
-   * component. Ports without one use ScalarMode, the array selection and
-   * ArrayComponent.
-   */
-  void SelectInputScalarArray(int port, const char* name, int association, int component = -1);
 
   /// Repetitions in the last rendered image (progressive refinement adds up).
   vtkGetMacro(AccumulatedRepetitionCount, int);
@@ -283,9 +254,6 @@ public:
 
 protected:
   vtkStochasticTetrahedraMapper();
-
-  /// Accepts vtkUnstructuredGridBase and composite datasets of them.
-  int FillInputPortInformation(int port, vtkInformation* info) override;
   ~vtkStochasticTetrahedraMapper() override;
 
   int DepthMode = Exact;
@@ -294,30 +262,12 @@ protected:
   int MaximumRepetitionCount = 1024;
   bool ProgressiveRefinement = true;
   unsigned int Seed = 0;
-  int ArrayComponent = -1;
   int AccumulatedRepetitionCount = 0;
   vtkIdType NumberOfDrawnCells = 0;
   int ParallelCompositing = NoCompositing;
   vtkMultiProcessController* Controller = nullptr;
   vtkIdType CompositedBytes = 0;
   double CompositedBounds[6] = { 1.0, -1.0, 1.0, -1.0, 1.0, -1.0 };
-
-  /**
-   * The array selected for port by SelectInputScalarArray (or
-   * SetInputArrayToProcess(port, port, ...)): false when there is none.
-   */
-  bool GetInputScalarArray(int port, const char*& name, int& association, int& component);
-
-  /**
-   * The array port shows: SelectInputScalarArray's, else the mapper's own
-   * selection read as VTK's mappers read it (ScalarMode, ArrayAccessMode,
-   * ArrayName/ArrayId, ArrayComponent; point scalars if any, else cell
-   * scalars). An array chosen by id is looked up on input's first dataset.
-   */
-  spt::ScalarSelection GetScalarSelection(int port, vtkDataObject* input);
-
-  /// Components set by SelectInputScalarArray; -1 (magnitude) by default.
-  int InputComponents[MaximumNumberOfInputs];
 
   /// The actors of AddTranslucentActor, in order.
   vtkActorCollection* TranslucentActors;

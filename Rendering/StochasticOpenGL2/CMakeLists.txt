@@ -48,6 +48,7 @@ vtk_module_add_module(SPT::RenderingStochasticOpenGL2
     sptEnsembleTextures.cxx
     sptFramePlan.cxx
     sptGPUVolume.cxx
+    sptGPUVolumes.cxx
     sptShaderVariant.cxx
     sptSurfaceBuffers.cxx
     sptTranslucentSurfaces.cxx
@@ -62,6 +63,7 @@ vtk_module_add_module(SPT::RenderingStochasticOpenGL2
     sptEnsembleTextures.h
     sptFramePlan.h
     sptGPUVolume.h
+    sptGPUVolumes.h
     sptShaderVariant.h
     sptSurfaceBuffers.h
     sptTranslucentSurfaces.h)

@@ -17,6 +17,11 @@
 #include "vtkTimerLog.h"
 #include "vtk_glew.h"
 
+#include "sptRandomNumbers.h"
+#include "sptRasterLimitFS.h"
+#include "sptStochasticTetrahedraFS.h"
+#include "sptStochasticTetrahedraVS.h"
+
 #include <algorithm>
 
 namespace spt
@@ -46,6 +51,67 @@ EnsemblePasses::EnsemblePasses(
 
 //------------------------------------------------------------------------------
 EnsemblePasses::~EnsemblePasses() = default;
+
+//------------------------------------------------------------------------------
+bool EnsemblePasses::Ready(
+  EnsembleFrame& frame, const ProgramSource& coverageProgram, std::string& error)
+{
+  const FramePlan& plan = frame.Plan;
+  if (plan.ExactCoverage && plan.Repetitions > 0 && (!plan.Keep || frame.Controller))
+  {
+    if (plan.Anything)
+    {
+      ShaderVariant coverage = plan.Variant;
+      coverage.CoveragePass = true;
+      frame.Coverage = coverageProgram(frame.Window, coverage);
+      if (!frame.Coverage)
+      {
+        error = "The coverage pass's shader did not compile; nothing is drawn";
+        return false;
+      }
+    }
+    if (!this->Ensemble.AllocateCoverage())
+    {
+      error = "Could not allocate the coverage buffer (" + std::to_string(frame.Size[0]) + " x " +
+        std::to_string(frame.Size[1]) + ")";
+      return false;
+    }
+  }
+  // (Readied last: GetShaderDefines() is the particle program's where there is one.)
+  if (plan.Cells && plan.Repetitions > 0)
+  {
+    frame.Program = this->ReadyProgram(frame.Window, plan.Variant);
+    if (!frame.Program)
+    {
+      error = "The stochastic tetrahedra shader did not compile; nothing is drawn";
+      return false;
+    }
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+vtkShaderProgram* EnsemblePasses::ReadyProgram(
+  vtkOpenGLRenderWindow* window, const ShaderVariant& variant)
+{
+  // Only the variant this scene needs is compiled; the shader cache keeps
+  // one program per variant.
+  const std::string defines = variant.Defines();
+  this->ShaderDefines = defines;
+  // The benchmark's raster limit: the same vertex stage, no fragment work.
+  std::string fragment = variant.RasterLimit ? sptRasterLimitFS : sptStochasticTetrahedraFS;
+  for (const auto& splice : { std::make_pair(std::string("//SPT::Defines"), defines),
+         std::make_pair(std::string("//SPT::Random"), std::string(sptRandomNumbers)) })
+  {
+    const std::size_t at = fragment.find(splice.first);
+    if (at != std::string::npos)
+    {
+      fragment.replace(at, splice.first.size(), splice.second);
+    }
+  }
+  return window->GetShaderCache()->ReadyShaderProgram(
+    sptStochasticTetrahedraVS, fragment.c_str(), "");
+}
 
 //------------------------------------------------------------------------------
 bool EnsemblePasses::Run(

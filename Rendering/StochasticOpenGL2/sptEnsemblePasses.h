@@ -26,6 +26,7 @@
 
 #include "vtkNew.h"
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -82,6 +83,29 @@ public:
     EnsembleBuffers& ensemble, TranslucentSurfaces& surfaces, DistributedEnsemble& distributed);
   ~EnsemblePasses();
 
+  /// Gives the program of a variant (the mapper's test hook for the coverage pass).
+  using ProgramSource =
+    std::function<vtkShaderProgram*(vtkOpenGLRenderWindow*, const ShaderVariant&)>;
+
+  /**
+   * Readies what frame's passes need and could fail to get, before the ranks
+   * agree: the particle program, and the coverage pass's program (from
+   * coverageProgram) and buffer. In parallel the agreement may restart a
+   * kept ensemble, so the coverage pass is readied whenever the estimator
+   * has one. False, with the error (one sentence), when one fails.
+   */
+  bool Ready(EnsembleFrame& frame, const ProgramSource& coverageProgram, std::string& error);
+
+  /**
+   * The program of variant, bound: sptStochasticTetrahedraFS.glsl (or the
+   * raster limit's) with the variant's #defines, compiled once per variant
+   * by the window's shader cache; nullptr when it does not compile.
+   */
+  vtkShaderProgram* ReadyProgram(vtkOpenGLRenderWindow* window, const ShaderVariant& variant);
+
+  /// The #define lines of the last program readied (empty before).
+  const std::string& GetShaderDefines() const { return this->ShaderDefines; }
+
   /**
    * Runs the frame's passes; false, with the errors in errors (one sentence
    * each), when something failed (serial: nothing more is drawn; parallel:
@@ -104,6 +128,7 @@ private:
   EnsembleBuffers& Ensemble;
   TranslucentSurfaces& Surfaces;
   DistributedEnsemble& Distributed;
+  std::string ShaderDefines;
   vtkNew<vtkMatrix4x4> EyeToClip; // of the frame being run
   vtkNew<vtkMatrix4x4> ClipToEye;
 };

@@ -86,7 +86,8 @@ FramePlan PlanFrame(
   // One repetition that nothing will add to is the mean itself: no sum to
   // clear, no accumulation pass (EnsembleBuffers, "When one repetition...").
   // (In parallel the ranks' particles meet in the sum: never direct.)
-  plan.Anything = scene.DrawnCells > 0 || scene.Surfaces;
+  plan.Cells = scene.DrawnCells > 0;
+  plan.Anything = plan.Cells || scene.Surfaces;
   plan.Direct = settings.DirectSingleRepetition && !settings.ProgressiveRefinement &&
     plan.Repetitions == 1 && plan.Anything && !scene.Parallel;
   return plan;

@@ -77,6 +77,7 @@ struct FramePlan
   bool ExactCoverage = false; ///< an exact-coverage estimator (not in raster-limit mode)
   bool Keep = false;          ///< add to the ensemble rather than restart it
   int Repetitions = 0;        ///< repetitions this frame adds
+  bool Cells = false;         ///< cells to draw
   bool Anything = false;      ///< cells or surfaces to draw
   bool Direct = false;        ///< one repetition that is the image: no sum, no accumulation
 

@@ -1,15 +1,13 @@
 #include "sptGPUVolume.h"
 
+#include "sptCompositeLeaves.h"
 #include "sptTransferFunction.h"
 
-#include "vtkCompositeDataIterator.h"
-#include "vtkCompositeDataSet.h"
 #include "vtkDataSet.h"
 #include "vtkMatrix4x4.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLState.h"
 #include "vtkShaderProgram.h"
-#include "vtkSmartPointer.h"
 #include "vtkTextureObject.h"
 #include "vtkVolumeProperty.h"
 #include "vtk_glew.h"
@@ -23,35 +21,11 @@ namespace
 /// Entries of the transfer-function tables (SPT-MODEL section 4).
 constexpr int TableSize = 4096;
 
-/// The input's datasets: the grid itself, or every leaf of a composite input
-/// (the sub-domains of a parallel simulation, drawn into one shared buffer).
-std::vector<vtkDataSet*> InputDatasets(vtkDataObject* input)
-{
-  std::vector<vtkDataSet*> datasets;
-  if (auto* composite = vtkCompositeDataSet::SafeDownCast(input))
-  {
-    vtkSmartPointer<vtkCompositeDataIterator> it;
-    it.TakeReference(composite->NewIterator());
-    for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
-    {
-      if (auto* leaf = vtkDataSet::SafeDownCast(it->GetCurrentDataObject()))
-      {
-        datasets.push_back(leaf);
-      }
-    }
-  }
-  else if (auto* dataset = vtkDataSet::SafeDownCast(input))
-  {
-    datasets.push_back(dataset);
-  }
-  return datasets;
-}
-
 /// Latest modification of the input, leaves of a composite included.
 vtkMTimeType InputTime(vtkDataObject* input)
 {
   vtkMTimeType time = input ? input->GetMTime() : 0;
-  for (vtkDataSet* dataset : InputDatasets(input))
+  for (vtkDataSet* dataset : DatasetLeaves(input))
   {
     time = std::max(time, dataset->GetMTime());
   }
@@ -107,7 +81,7 @@ bool GPUVolume::PrepareMesh(vtkDataObject* input, const ScalarSelection& selecti
   this->CellsUploaded = false;
   this->TablesValid = false; // the tables span the scalar range
   this->Changed = true;
-  const std::vector<vtkDataSet*> datasets = InputDatasets(input);
+  const std::vector<vtkDataSet*> datasets = DatasetLeaves(input);
   if (datasets.size() <= 1)
   {
     this->MeshValid = BuildTetrahedralMesh(

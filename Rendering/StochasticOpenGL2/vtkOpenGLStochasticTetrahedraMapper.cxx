@@ -1,61 +1,34 @@
 #include "vtkOpenGLStochasticTetrahedraMapper.h"
 
+#include "sptCompositeLeaves.h"
 #include "sptDistributedEnsemble.h"
 #include "sptEnsembleBuffers.h"
 #include "sptEnsemblePasses.h"
 #include "sptFramePlan.h"
-#include "sptGPUVolume.h"
+#include "sptGPUVolumes.h"
 #include "sptScreenBounds.h"
 #include "sptRendererQueries.h"
 #include "sptShaderVariant.h"
 #include "sptTranslucentSurfaces.h"
 
 #include "vtkCamera.h"
-#include "vtkCompositeDataSet.h"
-#include "vtkDataSet.h"
 #include "vtkMatrix4x4.h"
-#include "vtkMultiVolume.h"
-#include "vtkStochasticMultiVolume.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLRenderWindow.h"
-#include "vtkOpenGLShaderCache.h"
 #include "vtkRenderer.h"
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
-
-#include "sptRandomNumbers.h"
-#include "sptRasterLimitFS.h"
-#include "sptStochasticTetrahedraFS.h"
-#include "sptStochasticTetrahedraVS.h"
 
 #include <algorithm>
 #include <string>
 
 vtkStandardNewMacro(vtkOpenGLStochasticTetrahedraMapper);
 
-namespace
-{
-/// Whether data (a dataset or a composite of them) holds no cell at all.
-bool HasNoCells(vtkDataObject* data)
-{
-  if (auto* dataset = vtkDataSet::SafeDownCast(data))
-  {
-    return dataset->GetNumberOfCells() == 0;
-  }
-  if (auto* composite = vtkCompositeDataSet::SafeDownCast(data))
-  {
-    return composite->GetNumberOfCells() == 0;
-  }
-  return data == nullptr;
-}
-
-}
-
 //------------------------------------------------------------------------------
 struct vtkOpenGLStochasticTetrahedraMapper::Internals
 {
-  std::unique_ptr<spt::GPUVolume> Volumes[MaximumNumberOfInputs]; // by input port
+  spt::GPUVolumes Volumes; // by input port
   spt::EnsembleBuffers Ensemble;
   spt::TranslucentSurfaces Surfaces; // AddTranslucentActor's, in the same buffer
   spt::DistributedEnsemble Distributed; // depth compositing across the Controller's ranks
@@ -63,37 +36,7 @@ struct vtkOpenGLStochasticTetrahedraMapper::Internals
   spt::EnsembleKey LastKey;
   vtkOpenGLRenderWindow* Window = nullptr;
   double SecondsPerRepetition = 0.0;
-  bool WarnedPlainVolume = false;
-  std::string ShaderDefines; // of the last program readied
-
-  /// An input that is drawn this frame.
-  struct DrawnInput
-  {
-    int Port;
-    vtkVolume* Volume; // gives the property and the matrix
-  };
-  std::vector<DrawnInput> Inputs;
-
-  /// of(volume) summed over every input's volume (the counters and sizes).
-  template <typename Of>
-  vtkIdType Sum(Of of) const
-  {
-    vtkIdType total = 0;
-    for (const auto& gpu : this->Volumes)
-    {
-      total += gpu ? static_cast<vtkIdType>(of(*gpu)) : 0;
-    }
-    return total;
-  }
-
-  spt::GPUVolume& Volume(int port)
-  {
-    if (!this->Volumes[port])
-    {
-      this->Volumes[port].reset(new spt::GPUVolume);
-    }
-    return *this->Volumes[port];
-  }
+  std::vector<DrawnInput> Inputs; // drawn this frame
 };
 
 //------------------------------------------------------------------------------
@@ -110,53 +53,16 @@ bool vtkOpenGLStochasticTetrahedraMapper::PrepareVolumes(vtkVolume* volume)
 {
   Internals& internal = *this->Internal;
   internal.Inputs.clear();
-  auto* multiVolume = vtkMultiVolume::SafeDownCast(volume);
-  for (int port = 0; port < this->GetNumberOfInputPorts(); ++port)
+  for (const DrawnInput& input : this->ResolveDrawnInputs(volume))
   {
-    if (this->GetNumberOfInputConnections(port) == 0)
-    {
-      continue;
-    }
-    if (!multiVolume && port > 0)
-    {
-      if (!internal.WarnedPlainVolume)
-      {
-        vtkWarningMacro("Input port " << port << " is connected, but a plain vtkVolume shows "
-                                      << "port 0 only; use a vtkStochasticMultiVolume.");
-        internal.WarnedPlainVolume = true;
-      }
-      continue;
-    }
-    // (vtkMultiVolume::GetVolume reports an error itself for a missing port.)
-    auto* ours = vtkStochasticMultiVolume::SafeDownCast(multiVolume);
-    vtkVolume* shownBy =
-      ours ? ours->FindVolumeOfPort(port) : (multiVolume ? multiVolume->GetVolume(port) : volume);
-    if (!shownBy)
-    {
-      vtkErrorMacro("Input port " << port << " has no vtkVolume in the vtkMultiVolume "
-                                  << "(SetVolume(volume, " << port << ")); it is not drawn.");
-      continue;
-    }
-    if (port > 0)
-    {
-      this->GetInputAlgorithm(port, 0)->Update(); // vtkVolume::Update updates port 0
-    }
-    vtkDataObject* data = this->GetInputDataObject(port, 0);
+    vtkDataObject* data = this->GetInputDataObject(input.Port, 0);
     std::string error, warning;
-    const bool ready =
-      internal.Volume(port).PrepareMesh(data, this->GetScalarSelection(port, data), error, warning);
-    const std::string where = multiVolume ? "port " + std::to_string(port) : "this volume";
-    if (!warning.empty())
-    {
-      vtkWarningMacro(<< (multiVolume ? where + ": " : "") << warning);
-    }
-    if (!ready && !error.empty())
-    {
-      vtkErrorMacro("Nothing is drawn for " << where << ": " << error << ".");
-    }
+    const bool ready = internal.Volumes[input.Port].PrepareMesh(
+      data, this->GetScalarSelection(input.Port, data), error, warning);
+    this->ReportInput(input, ready, error, warning);
     if (ready)
     {
-      internal.Inputs.push_back({ port, shownBy });
+      internal.Inputs.push_back(input);
     }
   }
   return !internal.Inputs.empty();
@@ -166,10 +72,10 @@ bool vtkOpenGLStochasticTetrahedraMapper::PrepareVolumes(vtkVolume* volume)
 bool vtkOpenGLStochasticTetrahedraMapper::UploadVolumes(vtkOpenGLRenderWindow* window)
 {
   Internals& internal = *this->Internal;
-  std::vector<Internals::DrawnInput> uploaded;
-  for (const Internals::DrawnInput& input : internal.Inputs)
+  std::vector<DrawnInput> uploaded;
+  for (const DrawnInput& input : internal.Inputs)
   {
-    spt::GPUVolume& gpu = internal.Volume(input.Port);
+    spt::GPUVolume& gpu = internal.Volumes[input.Port];
     if (!(this->Specializations & UploadCache))
     {
       gpu.Invalidate();
@@ -178,18 +84,11 @@ bool vtkOpenGLStochasticTetrahedraMapper::UploadVolumes(vtkOpenGLRenderWindow* w
     const bool ready = gpu.PrepareTables(input.Volume->GetProperty(), window,
                          (this->Specializations & CullTransparentCells) != 0, error, warning) &&
       gpu.UploadCells(window, this->MaximumCellsPerBatch, error);
-    const bool multi = internal.Inputs.size() > 1 || input.Port > 0;
-    if (!warning.empty())
+    this->ReportInput(input, ready, error, warning);
+    if (ready)
     {
-      vtkWarningMacro(<< (multi ? "port " + std::to_string(input.Port) + ": " : "") << warning);
+      uploaded.push_back(input);
     }
-    if (!ready)
-    {
-      vtkErrorMacro("Nothing is drawn for "
-        << (multi ? "port " + std::to_string(input.Port) : "this volume") << ": " << error << ".");
-      continue;
-    }
-    uploaded.push_back(input);
   }
   internal.Inputs = uploaded;
   return !internal.Inputs.empty();
@@ -241,7 +140,7 @@ bool vtkOpenGLStochasticTetrahedraMapper::PrepareFrame(
 {
   Internals& internal = *this->Internal;
   // A rank that owns no cells draws nothing but takes part.
-  const bool emptyRank = frame.Controller && HasNoCells(this->GetInputDataObject(0, 0));
+  const bool emptyRank = frame.Controller && spt::HasNoCells(this->GetInputDataObject(0, 0));
   // 1. Tetrahedra and scalars of every input (no GL needed: bad input is
   //    reported first).
   if (emptyRank)
@@ -287,7 +186,19 @@ bool vtkOpenGLStochasticTetrahedraMapper::PrepareFrame(
 
   // 3. The frame's plan (sptFramePlan.h) and its programs.
   this->PlanThisFrame(renderer, volume, frame);
-  return this->ReadyPrograms(frame);
+  // Before the agreement: a rank whose shader fails, or whose coverage
+  // buffer cannot be allocated, says so there and every rank aborts.
+  std::string error;
+  const bool ready = internal.Passes.Ready(frame,
+    [this](vtkOpenGLRenderWindow* w, const spt::ShaderVariant& variant) {
+      return this->ReadyCoverageProgram(w, variant);
+    },
+    error);
+  if (!ready)
+  {
+    vtkErrorMacro(<< error << ".");
+  }
+  return ready;
 }
 
 //------------------------------------------------------------------------------
@@ -313,25 +224,9 @@ void vtkOpenGLStochasticTetrahedraMapper::PlanThisFrame(
 {
   Internals& internal = *this->Internal;
   spt::FrameScene scene;
-  this->NumberOfDrawnCells = 0;
-  this->NumberOfCellBatches = 0;
-  for (const Internals::DrawnInput& input : internal.Inputs)
-  {
-    spt::GPUVolume& gpu = internal.Volume(input.Port);
-    scene.Rebuilt = gpu.TakeChanged() || scene.Rebuilt;
-    this->NumberOfDrawnCells += gpu.GetNumberOfDrawnCells();
-    this->NumberOfCellBatches += gpu.GetNumberOfCellBatches();
-    spt::PlannedInput planned;
-    planned.Port = input.Port;
-    planned.SelectionKey = gpu.GetSelectionKey();
-    planned.PropertyTime = input.Volume->GetProperty()->GetMTime();
-    std::copy_n(input.Volume->GetMatrix()->GetData(), 16, planned.Matrix);
-    planned.CellScalars = gpu.HasCellScalars();
-    scene.Inputs.push_back(planned);
-    frame.Volumes.push_back({ &gpu, input.Volume->GetMatrix() });
-  }
-  scene.DrawnCells = this->NumberOfDrawnCells;
-  scene.CellBatches = this->NumberOfCellBatches;
+  internal.Volumes.Describe(internal.Inputs, scene, frame.Volumes);
+  this->NumberOfDrawnCells = scene.DrawnCells;
+  this->NumberOfCellBatches = scene.CellBatches;
   scene.Surfaces = frame.Surfaces;
   scene.ParallelProjection = frame.Camera->GetParallelProjection() != 0;
   scene.OpaqueGeometry = spt::HasOpaqueGeometry(renderer);
@@ -360,46 +255,6 @@ void vtkOpenGLStochasticTetrahedraMapper::PlanThisFrame(
   }
   frame.FirstRepetition = this->AccumulatedRepetitionCount;
   internal.LastKey = frame.Plan.Key;
-}
-
-//------------------------------------------------------------------------------
-bool vtkOpenGLStochasticTetrahedraMapper::ReadyPrograms(spt::EnsembleFrame& frame)
-{
-  // Before the agreement: a rank whose shader fails, or whose coverage
-  // buffer cannot be allocated, says so there and every rank aborts. (In
-  // parallel the agreement may restart a kept ensemble: the coverage pass is
-  // readied whenever the estimator has one.)
-  const spt::FramePlan& plan = frame.Plan;
-  if (plan.ExactCoverage && plan.Repetitions > 0 && (!plan.Keep || frame.Controller))
-  {
-    if (plan.Anything)
-    {
-      spt::ShaderVariant coverage = plan.Variant;
-      coverage.CoveragePass = true;
-      frame.Coverage = this->ReadyCoverageProgram(frame.Window, coverage);
-      if (!frame.Coverage)
-      {
-        vtkErrorMacro("The coverage pass's shader did not compile; nothing is drawn.");
-        return false;
-      }
-    }
-    if (!this->Internal->Ensemble.AllocateCoverage())
-    {
-      vtkErrorMacro("Could not allocate the coverage buffer (" << frame.Size[0] << " x "
-                                                               << frame.Size[1] << ").");
-      return false;
-    }
-  }
-  if (this->NumberOfDrawnCells > 0 && plan.Repetitions > 0)
-  {
-    frame.Program = this->ReadyProgram(frame.Window, plan.Variant);
-    if (!frame.Program)
-    {
-      vtkErrorMacro("The stochastic tetrahedra shader did not compile; nothing is drawn.");
-      return false;
-    }
-  }
-  return true;
 }
 
 //------------------------------------------------------------------------------
@@ -447,21 +302,12 @@ void vtkOpenGLStochasticTetrahedraMapper::ComputeScreenRegion(
 {
   Internals& internal = *this->Internal;
   vtkCamera* camera = renderer->GetActiveCamera();
-  vtkNew<vtkMatrix4x4> worldToClip, modelToClip;
+  vtkNew<vtkMatrix4x4> worldToClip;
   worldToClip->DeepCopy(
     camera->GetProjectionTransformMatrix(renderer->GetTiledAspectRatio(), -1.0, 1.0));
   vtkMatrix4x4::Multiply4x4(worldToClip, camera->GetViewTransformMatrix(), worldToClip);
-  spt::PixelRectangle covered;
-  for (const Internals::DrawnInput& input : internal.Inputs)
-  {
-    const spt::GPUVolume& gpu = internal.Volume(input.Port);
-    if (gpu.GetNumberOfDrawnCells() > 0)
-    {
-      vtkMatrix4x4::Multiply4x4(worldToClip, input.Volume->GetMatrix(), modelToClip);
-      covered = spt::Union(
-        covered, spt::ScreenRectangle(gpu.GetBounds(), modelToClip->GetData(), width, height));
-    }
-  }
+  spt::PixelRectangle covered =
+    internal.Volumes.ScreenRectangle(internal.Inputs, worldToClip, width, height);
   double surfaceBounds[6];
   if (internal.Surfaces.GetBounds(surfaceBounds))
   {
@@ -481,32 +327,10 @@ void vtkOpenGLStochasticTetrahedraMapper::GetScreenRegion(int region[4])
 }
 
 //------------------------------------------------------------------------------
-vtkShaderProgram* vtkOpenGLStochasticTetrahedraMapper::ReadyProgram(
-  vtkOpenGLRenderWindow* window, const spt::ShaderVariant& variant)
-{
-  // Only the variant this scene needs is compiled; the shader cache keeps
-  // one program per variant.
-  this->Internal->ShaderDefines = variant.Defines();
-  // The benchmark's raster limit: the same vertex stage, no fragment work.
-  std::string fragment = variant.RasterLimit ? sptRasterLimitFS : sptStochasticTetrahedraFS;
-  for (const auto& splice : { std::make_pair(std::string("//SPT::Defines"), this->Internal->ShaderDefines),
-         std::make_pair(std::string("//SPT::Random"), std::string(sptRandomNumbers)) })
-  {
-    const std::size_t at = fragment.find(splice.first);
-    if (at != std::string::npos)
-    {
-      fragment.replace(at, splice.first.size(), splice.second);
-    }
-  }
-  return window->GetShaderCache()->ReadyShaderProgram(
-    sptStochasticTetrahedraVS, fragment.c_str(), "");
-}
-
-//------------------------------------------------------------------------------
 vtkShaderProgram* vtkOpenGLStochasticTetrahedraMapper::ReadyCoverageProgram(
   vtkOpenGLRenderWindow* window, const spt::ShaderVariant& variant)
 {
-  return this->ReadyProgram(window, variant);
+  return this->Internal->Passes.ReadyProgram(window, variant);
 }
 
 //------------------------------------------------------------------------------
@@ -525,13 +349,7 @@ bool vtkOpenGLStochasticTetrahedraMapper::GetEnsembleImage(vtkImageData* image)
 void vtkOpenGLStochasticTetrahedraMapper::ReleaseGraphicsResources(vtkWindow* window)
 {
   Internals& internal = *this->Internal;
-  for (auto& gpu : internal.Volumes)
-  {
-    if (gpu)
-    {
-      gpu->ReleaseGraphicsResources(window);
-    }
-  }
+  internal.Volumes.ReleaseGraphicsResources(window);
   internal.Ensemble.ReleaseGraphicsResources(window);
   internal.Surfaces.ReleaseGraphicsResources(window);
   internal.LastKey = spt::EnsembleKey();
@@ -542,7 +360,7 @@ void vtkOpenGLStochasticTetrahedraMapper::ReleaseGraphicsResources(vtkWindow* wi
 //------------------------------------------------------------------------------
 std::string vtkOpenGLStochasticTetrahedraMapper::GetShaderDefines()
 {
-  return this->Internal->ShaderDefines;
+  return this->Internal->Passes.GetShaderDefines();
 }
 
 //------------------------------------------------------------------------------
@@ -584,13 +402,13 @@ vtkIdType vtkOpenGLStochasticTetrahedraMapper::GetNumberOfCoveragePasses()
 //------------------------------------------------------------------------------
 vtkIdType vtkOpenGLStochasticTetrahedraMapper::GetNumberOfCellUploads()
 {
-  return this->Internal->Sum([](const spt::GPUVolume& v) { return v.GetNumberOfCellUploads(); });
+  return this->Internal->Volumes.Sum([](const spt::GPUVolume& v) { return v.GetNumberOfCellUploads(); });
 }
 
 //------------------------------------------------------------------------------
 vtkIdType vtkOpenGLStochasticTetrahedraMapper::GetNumberOfTableUploads()
 {
-  return this->Internal->Sum([](const spt::GPUVolume& v) { return v.GetNumberOfTableUploads(); });
+  return this->Internal->Volumes.Sum([](const spt::GPUVolume& v) { return v.GetNumberOfTableUploads(); });
 }
 
 //------------------------------------------------------------------------------
@@ -598,13 +416,13 @@ vtkIdType vtkOpenGLStochasticTetrahedraMapper::GetGPUMemoryInBytes()
 {
   return static_cast<vtkIdType>(this->Internal->Ensemble.GetGPUBytes()) +
     static_cast<vtkIdType>(this->Internal->Surfaces.GetGPUBytes()) +
-    this->Internal->Sum([](const spt::GPUVolume& v) { return v.GetGPUBytes(); });
+    this->Internal->Volumes.Sum([](const spt::GPUVolume& v) { return v.GetGPUBytes(); });
 }
 
 //------------------------------------------------------------------------------
 vtkIdType vtkOpenGLStochasticTetrahedraMapper::GetHostMemoryInBytes()
 {
-  return this->Internal->Sum([](const spt::GPUVolume& v) { return v.GetHostBytes(); });
+  return this->Internal->Volumes.Sum([](const spt::GPUVolume& v) { return v.GetHostBytes(); });
 }
 
 //------------------------------------------------------------------------------
@@ -630,12 +448,5 @@ void vtkOpenGLStochasticTetrahedraMapper::PrintSelf(ostream& os, vtkIndent inden
   os << indent << "NumberOfTableUploads: " << this->GetNumberOfTableUploads() << "\n";
   os << indent << "GPUMemoryInBytes: " << this->GetGPUMemoryInBytes() << "\n";
   os << indent << "HostMemoryInBytes: " << this->GetHostMemoryInBytes() << "\n";
-  for (int port = 0; port < MaximumNumberOfInputs; ++port)
-  {
-    if (this->Internal->Volumes[port])
-    {
-      os << indent << "Port " << port << ": " << this->Internal->Volumes[port]->GetNumberOfDrawnCells()
-         << " cells on the GPU\n";
-    }
-  }
+  this->Internal->Volumes.PrintSelf(os, indent);
 }

@@ -213,15 +213,12 @@ protected:
   virtual void ComputeScreenRegion(vtkRenderer* renderer, int width, int height, int region[4]);
 
   /**
-   * Test hook: the exact-coverage pass's program (ReadyProgram of variant).
+   * Test hook: the exact-coverage pass's program (compiled like the others).
    * Virtual only so that a test can make it fail on one rank and check that
    * every rank aborts the frame with an error instead of waiting.
    */
   virtual vtkShaderProgram* ReadyCoverageProgram(
     vtkOpenGLRenderWindow* window, const spt::ShaderVariant& variant);
-
-  /// The program of variant (compiled once per variant by the shader cache).
-  vtkShaderProgram* ReadyProgram(vtkOpenGLRenderWindow* window, const spt::ShaderVariant& variant);
 
 private:
   vtkOpenGLStochasticTetrahedraMapper(const vtkOpenGLStochasticTetrahedraMapper&) = delete;
@@ -239,15 +236,13 @@ private:
 
   /**
    * Render()'s steps before the ranks' agreement: the inputs prepared and
-   * uploaded, the ensemble buffers sized, the plan made and its programs
-   * readied, in frame. False (the error reported) when nothing can be drawn.
+   * uploaded, the ensemble buffers sized, the plan made and its programs and
+   * buffers readied (EnsemblePasses::Ready), in frame. False (the error reported) when nothing can be drawn.
    */
   bool PrepareFrame(vtkRenderer* renderer, vtkVolume* volume, spt::EnsembleFrame& frame);
   /// The frame's plan (sptFramePlan.h) from the settings and the prepared inputs.
   void PlanThisFrame(vtkRenderer* renderer, vtkVolume* volume, spt::EnsembleFrame& frame);
   spt::FrameSettings GetFrameSettings() const;
-  /// The plan's programs and the coverage buffer; false (reported) when one fails.
-  bool ReadyPrograms(spt::EnsembleFrame& frame);
   /**
    * The frame agreement of the ranks (collective; ready false: this rank
    * only tells the others it cannot render). False when the frame is aborted

@@ -1,0 +1,133 @@
+/**
+ * @class   vtkTetrahedraVolumeMapper
+ * @brief   The inputs of the project's unstructured-grid volume mappers
+ *          (vtkStochasticTetrahedraMapper, vtkExactTetrahedraMapper): up to
+ *          16 volumes, each with its own array.
+ *
+ * Port 0 is the one volume a vtkVolume shows; ports 1... are the further
+ * volumes of a vtkMultiVolume (use vtkStochasticMultiVolume, whose bounds
+ * know these mappers): the volume on port p gives that input's property and
+ * matrix. Every port accepts a vtkUnstructuredGridBase or a composite
+ * dataset of them (vtkMultiBlockDataSet, vtkPartitionedDataSet(Collection))
+ * shown with one property. Each port may show its own array
+ * (SelectInputScalarArray); otherwise the mapper's ScalarMode, array
+ * selection and ArrayComponent apply to every port.
+ *
+ * For subclasses: ResolveDrawnInputs() turns the vtkVolume being rendered
+ * into the (port, vtkVolume) pairs to draw, GetScalarSelection() gives the
+ * array each port shows, and ReportInput() reports what an input's
+ * preparation found, in the same words for both mappers.
+ *
+ * @sa vtkStochasticTetrahedraMapper vtkExactTetrahedraMapper
+ * vtkStochasticMultiVolume vtkUnstructuredGridVolumeMapper
+ */
+#ifndef vtkTetrahedraVolumeMapper_h
+#define vtkTetrahedraVolumeMapper_h
+
+#include "sptDrawnInput.h"                // For ResolveDrawnInputs
+#include "sptRenderingStochasticModule.h" // For export macro
+#include "vtkUnstructuredGridVolumeMapper.h"
+
+#include <string> // For ReportInput
+#include <vector> // For ResolveDrawnInputs
+
+class vtkAlgorithm;
+namespace spt
+{
+struct ScalarSelection;
+}
+
+class SPTRENDERINGSTOCHASTIC_EXPORT vtkTetrahedraVolumeMapper
+  : public vtkUnstructuredGridVolumeMapper
+{
+public:
+  vtkTypeMacro(vtkTetrahedraVolumeMapper, vtkUnstructuredGridVolumeMapper);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /// Input ports: the most volumes one vtkMultiVolume can show.
+  enum
+  {
+    MaximumNumberOfInputs = 16
+  };
+
+  ///@{
+  /// Component of a vector array to show; -1 (the default) shows the magnitude.
+  vtkSetClampMacro(ArrayComponent, int, -1, VTK_INT_MAX);
+  vtkGetMacro(ArrayComponent, int);
+  ///@}
+
+  /**
+   * The array the input on port shows, when the ports of a vtkMultiVolume
+   * differ: name, vtkDataObject::FIELD_ASSOCIATION_POINTS or _CELLS, and the
+   * component of a vector array (-1: magnitude). The same as
+   * SetInputArrayToProcess(port, port, 0, association, name), plus the
+   * component. Ports without one use ScalarMode, the array selection and
+   * ArrayComponent.
+   */
+  void SelectInputScalarArray(int port, const char* name, int association, int component = -1);
+
+  /// Bounds of the input on port 0, composite inputs included.
+  double* GetBounds() VTK_SIZEHINT(6) override;
+  using Superclass::GetBounds;
+
+  /// Bounds of the input on port (data coordinates); false when it has none.
+  bool GetInputBounds(int port, double bounds[6]);
+
+  /**
+   * Bounds of the input on port of any algorithm (a dataset or a composite
+   * of them); false when it has none. GetInputBounds for mappers that are
+   * not of this class.
+   */
+  static bool ComputeInputBounds(vtkAlgorithm* algorithm, int port, double bounds[6]);
+
+protected:
+  vtkTetrahedraVolumeMapper();
+  ~vtkTetrahedraVolumeMapper() override;
+
+  /// Accepts vtkUnstructuredGridBase and composite datasets of them; ports > 0 optional.
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+
+  /**
+   * The array selected for port by SelectInputScalarArray (or
+   * SetInputArrayToProcess(port, port, ...)): false when there is none.
+   */
+  bool GetInputScalarArray(int port, const char*& name, int& association, int& component);
+
+  /**
+   * The array port shows: SelectInputScalarArray's, else the mapper's own
+   * selection read as VTK's mappers read it (ScalarMode, ArrayAccessMode,
+   * ArrayName/ArrayId, ArrayComponent; point scalars if any, else cell
+   * scalars). An array chosen by id is looked up on input's first dataset.
+   */
+  spt::ScalarSelection GetScalarSelection(int port, vtkDataObject* input);
+
+  /// An input drawn this frame: its port and the vtkVolume that shows it.
+  using DrawnInput = spt::DrawnInput;
+
+  /**
+   * The inputs volume shows: port 0 of a plain vtkVolume (a warning, once,
+   * when other ports are connected), every connected port of a
+   * vtkMultiVolume that has a volume for it (an error names a port without
+   * one). The inputs of ports > 0 are updated (vtkVolume updates port 0).
+   */
+  std::vector<DrawnInput> ResolveDrawnInputs(vtkVolume* volume);
+
+  /**
+   * Reports what preparing input found: the warning, if any, and when it is
+   * not ready, "Nothing is drawn for <port p | this volume>: <error>."
+   */
+  void ReportInput(
+    const DrawnInput& input, bool ready, const std::string& error, const std::string& warning);
+
+  int ArrayComponent = -1;
+  /// Components set by SelectInputScalarArray; -1 (magnitude) by default.
+  int InputComponents[MaximumNumberOfInputs];
+
+private:
+  vtkTetrahedraVolumeMapper(const vtkTetrahedraVolumeMapper&) = delete;
+  void operator=(const vtkTetrahedraVolumeMapper&) = delete;
+
+  bool WarnedPlainVolume = false;
+};
+
+#endif

@@ -1,0 +1,70 @@
+/**
+ * @file sptGPUVolumes.h
+ * @brief The OpenGL mapper's inputs on the GPU: one spt::GPUVolume per input
+ *        port (made on first use), what the frame's plan needs to know of the
+ *        drawn ones, and their screen rectangle.
+ */
+#ifndef sptGPUVolumes_h
+#define sptGPUVolumes_h
+
+#include "sptDrawnInput.h"
+#include "sptEnsemblePasses.h"
+#include "sptGPUVolume.h"
+#include "sptScreenBounds.h"
+
+#include "vtkIndent.h"
+#include "vtkType.h"
+
+#include <memory>
+#include <ostream>
+#include <vector>
+
+class vtkMatrix4x4;
+class vtkWindow;
+
+namespace spt
+{
+class GPUVolumes
+{
+public:
+  /// The most input ports (vtkTetrahedraVolumeMapper::MaximumNumberOfInputs).
+  static constexpr int MaximumNumberOfPorts = 16;
+
+  /// The volume of port, made on first use.
+  GPUVolume& operator[](int port);
+
+  /// of(volume) summed over every port's volume (the counters and sizes).
+  template <typename Of>
+  vtkIdType Sum(Of of) const
+  {
+    vtkIdType total = 0;
+    for (const auto& gpu : this->Volumes)
+    {
+      total += gpu ? static_cast<vtkIdType>(of(*gpu)) : 0;
+    }
+    return total;
+  }
+
+  /**
+   * What the plan needs of the drawn inputs (scene.Inputs, DrawnCells,
+   * CellBatches, and Rebuilt: taken from each volume, so it is reported
+   * once) and the volumes the passes draw.
+   */
+  void Describe(const std::vector<DrawnInput>& drawn, FrameScene& scene,
+    std::vector<EnsembleFrame::Volume>& volumes);
+
+  /// The union of the drawn inputs' screen rectangles (sptScreenBounds.h)
+  /// under worldToClip and each volume's matrix, in a width x height viewport.
+  PixelRectangle ScreenRectangle(
+    const std::vector<DrawnInput>& drawn, vtkMatrix4x4* worldToClip, int width, int height);
+
+  void ReleaseGraphicsResources(vtkWindow* window);
+  /// One line per port that has a volume: its cells on the GPU.
+  void PrintSelf(std::ostream& os, vtkIndent indent) const;
+
+private:
+  std::unique_ptr<GPUVolume> Volumes[MaximumNumberOfPorts];
+};
+}
+
+#endif

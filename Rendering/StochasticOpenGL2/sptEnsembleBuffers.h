@@ -109,7 +109,6 @@ public:
 
   /// Whether the image is the exact-coverage ratio estimator (else sum / count).
   void SetExactCoverage(bool exact) { this->ExactCoverage = exact; }
-  bool GetExactCoverage() const { return this->ExactCoverage; }
 
   /// Coverage passes run since construction (once per restarted ensemble).
   long long GetNumberOfCoveragePasses() const { return this->CoveragePasses; }

@@ -20,6 +20,55 @@ GPUVolume& GPUVolumes::operator[](int port)
 }
 
 //------------------------------------------------------------------------------
+bool GPUVolumes::Upload(const DrawnInput& input, vtkOpenGLRenderWindow* window, bool cache,
+  bool cull, vtkIdType maximumCellsPerBatch, std::string& error, std::string& warning)
+{
+  GPUVolume& gpu = (*this)[input.Port];
+  if (!cache)
+  {
+    gpu.Invalidate();
+  }
+  return gpu.PrepareTables(input.Volume->GetProperty(), window, cull, error, warning) &&
+    gpu.UploadCells(window, maximumCellsPerBatch, error);
+}
+
+//------------------------------------------------------------------------------
+template <typename Of>
+vtkIdType GPUVolumes::Sum(Of of) const
+{
+  vtkIdType total = 0;
+  for (const auto& gpu : this->Volumes)
+  {
+    total += gpu ? static_cast<vtkIdType>(of(*gpu)) : 0;
+  }
+  return total;
+}
+
+//------------------------------------------------------------------------------
+vtkIdType GPUVolumes::GetNumberOfCellUploads() const
+{
+  return this->Sum([](const GPUVolume& v) { return v.GetNumberOfCellUploads(); });
+}
+
+//------------------------------------------------------------------------------
+vtkIdType GPUVolumes::GetNumberOfTableUploads() const
+{
+  return this->Sum([](const GPUVolume& v) { return v.GetNumberOfTableUploads(); });
+}
+
+//------------------------------------------------------------------------------
+vtkIdType GPUVolumes::GetGPUBytes() const
+{
+  return this->Sum([](const GPUVolume& v) { return v.GetGPUBytes(); });
+}
+
+//------------------------------------------------------------------------------
+vtkIdType GPUVolumes::GetHostBytes() const
+{
+  return this->Sum([](const GPUVolume& v) { return v.GetHostBytes(); });
+}
+
+//------------------------------------------------------------------------------
 void GPUVolumes::Describe(const std::vector<DrawnInput>& drawn, FrameScene& scene,
   std::vector<EnsembleFrame::Volume>& volumes)
 {

@@ -17,9 +17,11 @@
 
 #include <memory>
 #include <ostream>
+#include <string>
 #include <vector>
 
 class vtkMatrix4x4;
+class vtkOpenGLRenderWindow;
 class vtkWindow;
 
 namespace spt
@@ -33,17 +35,22 @@ public:
   /// The volume of port, made on first use.
   GPUVolume& operator[](int port);
 
-  /// of(volume) summed over every port's volume (the counters and sizes).
-  template <typename Of>
-  vtkIdType Sum(Of of) const
-  {
-    vtkIdType total = 0;
-    for (const auto& gpu : this->Volumes)
-    {
-      total += gpu ? static_cast<vtkIdType>(of(*gpu)) : 0;
-    }
-    return total;
-  }
+  /**
+   * The tables and cells of input on the GPU (cached unless cache is off;
+   * cull: leave out the cells that cannot hold a particle), at most
+   * maximumCellsPerBatch cells a batch (0: as many as fit). False, with the
+   * error, when it cannot be drawn.
+   */
+  bool Upload(const DrawnInput& input, vtkOpenGLRenderWindow* window, bool cache, bool cull,
+    vtkIdType maximumCellsPerBatch, std::string& error, std::string& warning);
+
+  ///@{
+  /// Over every port's volume: uploads since construction, and the bytes held.
+  vtkIdType GetNumberOfCellUploads() const;
+  vtkIdType GetNumberOfTableUploads() const;
+  vtkIdType GetGPUBytes() const;
+  vtkIdType GetHostBytes() const;
+  ///@}
 
   /**
    * What the plan needs of the drawn inputs (scene.Inputs, DrawnCells,
@@ -63,6 +70,10 @@ public:
   void PrintSelf(std::ostream& os, vtkIndent indent) const;
 
 private:
+  /// of(volume) summed over every port's volume.
+  template <typename Of>
+  vtkIdType Sum(Of of) const;
+
   std::unique_ptr<GPUVolume> Volumes[MaximumNumberOfPorts];
 };
 }

@@ -75,15 +75,11 @@ bool vtkOpenGLStochasticTetrahedraMapper::UploadVolumes(vtkOpenGLRenderWindow* w
   std::vector<DrawnInput> uploaded;
   for (const DrawnInput& input : internal.Inputs)
   {
-    spt::GPUVolume& gpu = internal.Volumes[input.Port];
-    if (!(this->Specializations & UploadCache))
-    {
-      gpu.Invalidate();
-    }
     std::string error, warning;
-    const bool ready = gpu.PrepareTables(input.Volume->GetProperty(), window,
-                         (this->Specializations & CullTransparentCells) != 0, error, warning) &&
-      gpu.UploadCells(window, this->MaximumCellsPerBatch, error);
+    const bool ready = internal.Volumes.Upload(input, window,
+      (this->Specializations & UploadCache) != 0,
+      (this->Specializations & CullTransparentCells) != 0, this->MaximumCellsPerBatch, error,
+      warning);
     this->ReportInput(input, ready, error, warning);
     if (ready)
     {
@@ -402,13 +398,13 @@ vtkIdType vtkOpenGLStochasticTetrahedraMapper::GetNumberOfCoveragePasses()
 //------------------------------------------------------------------------------
 vtkIdType vtkOpenGLStochasticTetrahedraMapper::GetNumberOfCellUploads()
 {
-  return this->Internal->Volumes.Sum([](const spt::GPUVolume& v) { return v.GetNumberOfCellUploads(); });
+  return this->Internal->Volumes.GetNumberOfCellUploads();
 }
 
 //------------------------------------------------------------------------------
 vtkIdType vtkOpenGLStochasticTetrahedraMapper::GetNumberOfTableUploads()
 {
-  return this->Internal->Volumes.Sum([](const spt::GPUVolume& v) { return v.GetNumberOfTableUploads(); });
+  return this->Internal->Volumes.GetNumberOfTableUploads();
 }
 
 //------------------------------------------------------------------------------
@@ -416,13 +412,13 @@ vtkIdType vtkOpenGLStochasticTetrahedraMapper::GetGPUMemoryInBytes()
 {
   return static_cast<vtkIdType>(this->Internal->Ensemble.GetGPUBytes()) +
     static_cast<vtkIdType>(this->Internal->Surfaces.GetGPUBytes()) +
-    this->Internal->Volumes.Sum([](const spt::GPUVolume& v) { return v.GetGPUBytes(); });
+    this->Internal->Volumes.GetGPUBytes();
 }
 
 //------------------------------------------------------------------------------
 vtkIdType vtkOpenGLStochasticTetrahedraMapper::GetHostMemoryInBytes()
 {
-  return this->Internal->Volumes.Sum([](const spt::GPUVolume& v) { return v.GetHostBytes(); });
+  return this->Internal->Volumes.GetHostBytes();
 }
 
 //------------------------------------------------------------------------------

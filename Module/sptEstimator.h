@@ -1,8 +1,8 @@
 /**
  * @file sptEstimator.h
- * @brief The exact-coverage ratio estimator of SPT-MODEL section 6, one
+ * @brief The analytic-coverage ratio estimator of SPT-MODEL section 6, one
  *        pixel at a time: what sptEnsembleCompositeFS.glsl computes, line for
- *        line, and what GetEnsembleImage() downloads.
+ *        line, and what GetLastImage() downloads.
  *
  * Inputs per pixel, after LR repetitions:
  * - the particle sum: RGB the sum of the nearest particles' colours, A the
@@ -13,7 +13,7 @@
  *   segment's middle.
  *
  * The estimate is (1 - T) * (RGB / m) with T = exp(-tau) exact: the colour
- * of the particles, normalized by their count, times the exact coverage. It
+ * of the particles, normalized by their count, times the analytic coverage. It
  * is consistent (its bias is O(1/LR)) and has no coverage noise. Where no
  * repetition had a particle (m = 0, probability T^LR) but 1 - T > 0, the
  * colour is the coverage pass's optical-depth-weighted mean colour

@@ -86,12 +86,12 @@ def main():
     if spt and raster:
         ratio = number(spt["median ms"]) / number(raster["median ms"])
         out.append(("(i) one repetition against the raster limit, %s" % sizes["raster"],
-            "spt Exact LR 1 %s ms / spt-raster %s ms" % (spt["median ms"], raster["median ms"]),
+            "spt Sampled LR 1 %s ms / spt-raster %s ms" % (spt["median ms"], raster["median ms"]),
             "%.2fx" % ratio, "<= 1.5x", verdict(ratio, 1.5)))
     # (ii) spt's curve against vtk-pt's and vtk-resample's points.
     rows = table_with(path["curve"], "spt curve below")
     for method in ("vtk-pt", "vtk-resample"):
-        row = first(rows, **{"spt depth": "Exact", "method": method})
+        row = first(rows, **{"spt depth": "Sampled", "method": method})
         if row:
             out.append(("(ii) error against time, %s, against %s" % (sizes["curve"], method),
                 "%s: %s ms at RMSE %s; spt to that RMSE: %s ms" % (method, row["its ms"],

@@ -3,7 +3,7 @@
 // writes a CSV.
 //
 //   spt-bench SCENE.json [--methods spt,spt-raster,vtk-pt,vtk-zsweep,vtk-raycast,vtk-resample]
-//             [--repetitions 1,4,16,64] [--depth-modes exact,front,middle,back]
+//             [--repetitions 1,4,16,64] [--depth-modes sampled,front,middle,back]
 //             [--frames N] [--size WxH] [--split 1,2,4,8] [--subdivide 0,1]
 //             [--resample-dims N|NxNxN] [--csv out.csv] [--plot out.png]
 //             [--progressive] [--images DIR] [--cache DIR] [--data-dir DIR]
@@ -41,7 +41,7 @@
 //
 // --plot draws error (log) against median frame time (log): one line per SPT
 // depth mode over LR, one point per other method (VTK's charts, offscreen).
-// --progressive also measures, for spt Exact with the camera still, the time
+// --progressive also measures, for spt Sampled with the camera still, the time
 // until the accumulated image reaches RMSE 0.02, 0.01 and 0.005 (4
 // repetitions per frame, up to 4096), to set against one frame of each VTK
 // method in the table.
@@ -130,7 +130,7 @@ bool RunProgressive(const spt::BenchInput& input, const std::vector<float>& exac
   {
     return false;
   }
-  std::printf("\nprogressive spt Exact, camera still (4 repetitions per frame; stops at LR "
+  std::printf("\nprogressive spt Sampled, camera still (4 repetitions per frame; stops at LR "
               "4096 or 600 s):\n\n"
               "| target RMSE | time to reach it (ms) | LR then | x that method's frame time |\n"
               "|---|---|---|---|\n");

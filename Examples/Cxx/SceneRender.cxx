@@ -32,7 +32,7 @@ int Usage(const char* message)
   std::fprintf(stderr,
     "usage: spt-render SCENE.json --method reference|spt|vtk-pt|cpu-exact [--size WxH]\n"
     "                  [-o out.png] [--raw out.vti] [--data-dir DIR] [--tolerance T]\n"
-    "                  [--repetitions N] [--depth-mode exact|front|middle|back] [--seed S]\n"
+    "                  [--repetitions N] [--depth-mode sampled|front|middle|back] [--seed S]\n"
     "                  [--estimator %s]\n"
     "                  [--quiet]\n",
     spt::EstimatorNames().c_str());
@@ -97,7 +97,7 @@ int main(int argc, char* argv[])
     {
       if (!spt::ParseDepthMode(argv[++i], options.DepthMode))
       {
-        return Usage("--depth-mode must be exact, front, middle or back");
+        return Usage("--depth-mode must be sampled, front, middle or back");
       }
     }
     else if (argument == "--estimator" && hasValue)

@@ -298,7 +298,7 @@ std::vector<float> Capture(Setup& setup, int width, int height)
   {
     vtkNew<vtkImageData> mean;
     std::vector<float> out(setup.Behind.size(), 0.0f);
-    if (setup.Stochastic ? !setup.Stochastic->GetEnsembleImage(mean)
+    if (setup.Stochastic ? !setup.Stochastic->GetLastImage(mean)
                          : !setup.Exact->GetLastImage(mean))
     {
       return out;
@@ -397,7 +397,7 @@ bool MeasureRow(const BenchInput& input, int depthMode, const std::vector<float>
   if (setup.Exact)
   {
     // Cells, hierarchies and the images (which scale with the image, not the cells).
-    row.HostBytesPerCell = double(setup.Exact->GetHostMemoryBytes()) / row.Cells;
+    row.HostBytesPerCell = double(setup.Exact->GetHostMemoryInBytes()) / row.Cells;
   }
   if (row.Method == "spt-raster")
   {

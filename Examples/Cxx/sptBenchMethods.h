@@ -80,7 +80,7 @@ void SetRasterRatios(std::vector<BenchRow>& rows);
 void SetSpecializationRatios(std::vector<BenchRow>& rows);
 
 /**
- * Progressive refinement of spt Exact with the camera still: frames of 4
+ * Progressive refinement of spt Sampled with the camera still: frames of 4
  * repetitions each accumulate (up to 4096); the time (all frames so far,
  * warm-up excluded) at which the image first reaches each target RMSE, and
  * the LR then; -1 where not reached.

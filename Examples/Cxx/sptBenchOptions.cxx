@@ -22,7 +22,7 @@ int Usage(const std::string& message)
   std::fprintf(stderr,
     "usage: spt-bench SCENE.json [--methods spt,spt-raster,vtk-pt,vtk-zsweep,vtk-raycast,"
     "vtk-resample]\n"
-    "                 [--repetitions 1,4,16,64] [--depth-modes exact,front,middle,back]\n"
+    "                 [--repetitions 1,4,16,64] [--depth-modes sampled,front,middle,back]\n"
     "                 [--estimators plain,stratified,coverage,stratified-coverage]\n"
     "                 [--frames N] [--size WxH] [--split 1,2,4,8] [--subdivide 0,1]\n"
     "                 [--resample-dims N|NxNxN] [--csv out.csv] [--plot out.png]\n"
@@ -122,11 +122,11 @@ int ParseBenchOptions(int argc, char* argv[], BenchOptions& options)
       options.DepthModes.clear();
       for (const std::string& item : SplitList(argv[++i]))
       {
-        const char* names[] = { "exact", "front", "middle", "back" };
+        const char* names[] = { "sampled", "front", "middle", "back" };
         const auto found = std::find(names, names + 4, item);
         if (found == names + 4)
         {
-          return Usage("--depth-modes takes exact, front, middle, back");
+          return Usage("--depth-modes takes sampled, front, middle, back");
         }
         options.DepthModes.push_back(static_cast<int>(found - names));
       }

@@ -127,7 +127,7 @@ bool ComposeStochasticImage(vtkRenderWindow* window, vtkRenderer* renderer, Rend
   vtkVolume* volume = vtkVolume::SafeDownCast(renderer->GetVolumes()->GetItemAsObject(0));
   auto* mapper = volume ? vtkStochasticTetrahedraMapper::SafeDownCast(volume->GetMapper()) : nullptr;
   auto* exact = volume ? vtkExactTetrahedraMapper::SafeDownCast(volume->GetMapper()) : nullptr;
-  if (!(mapper && mapper->GetEnsembleImage(mean)) && !(exact && exact->GetLastImage(mean)))
+  if (!(mapper && mapper->GetLastImage(mean)) && !(exact && exact->GetLastImage(mean)))
   {
     error = "the mapper produced no float image";
     return false;
@@ -369,7 +369,7 @@ std::string EstimatorNames()
 //------------------------------------------------------------------------------
 bool ParseDepthMode(const std::string& name, int& mode)
 {
-  const char* names[] = { "exact", "front", "middle", "back" };
+  const char* names[] = { "sampled", "front", "middle", "back" };
   for (int m = 0; m < 4; ++m)
   {
     if (name == names[m])

@@ -116,7 +116,7 @@ def main():
     writer.Write()
 
     ensemble = vtkImageData()
-    if not mapper.GetEnsembleImage(ensemble):
+    if not mapper.GetLastImage(ensemble):
         raise SystemExit("the mapper has not rendered")
     if mapper.GetAccumulatedRepetitionCount() != args.renders * args.repetitions:
         raise SystemExit("the ensemble was restarted: %d repetitions"

@@ -28,13 +28,13 @@
                          number_of_elements="1"
                          default_values="0">
         <EnumerationDomain name="enum">
-          <Entry value="0" text="Exact" />
+          <Entry value="0" text="Sampled" />
           <Entry value="1" text="Front" />
           <Entry value="2" text="Middle" />
           <Entry value="3" text="Back" />
         </EnumerationDomain>
         <Documentation>
-          Where a particle lies inside its cell. Exact (the default) samples
+          Where a particle lies inside its cell. Sampled (the default) samples
           the depth of the nearest particle and stays correct where volumes
           overlap; Front, Middle and Back are the fixed depths of the
           original SPT, kept for comparison.

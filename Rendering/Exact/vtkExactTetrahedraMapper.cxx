@@ -373,7 +373,7 @@ int vtkExactTetrahedraMapper::GetNumberOfCellBuilds()
 }
 
 //------------------------------------------------------------------------------
-std::size_t vtkExactTetrahedraMapper::GetHostMemoryBytes()
+std::size_t vtkExactTetrahedraMapper::GetHostMemoryInBytes()
 {
   const Internals& internal = *this->Internal;
   return internal.Scene.GetMemoryBytes() +

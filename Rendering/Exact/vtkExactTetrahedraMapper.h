@@ -92,7 +92,7 @@ public:
   /// moves do not add to it.
   int GetNumberOfCellBuilds();
   /// Host memory of the prepared cells, hierarchies and images, in bytes.
-  std::size_t GetHostMemoryBytes();
+  std::size_t GetHostMemoryInBytes();
 
 protected:
   vtkExactTetrahedraMapper();

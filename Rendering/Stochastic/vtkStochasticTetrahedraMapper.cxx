@@ -80,7 +80,7 @@ double* vtkStochasticTetrahedraMapper::GetBounds()
 }
 
 //------------------------------------------------------------------------------
-bool vtkStochasticTetrahedraMapper::GetEnsembleImage(vtkImageData*)
+bool vtkStochasticTetrahedraMapper::GetLastImage(vtkImageData*)
 {
   return false;
 }
@@ -90,8 +90,8 @@ const char* vtkStochasticTetrahedraMapper::GetDepthModeName(int mode)
 {
   switch (mode)
   {
-    case Exact:
-      return "Exact";
+    case Sampled:
+      return "Sampled";
     case Front:
       return "Front";
     case Middle:
@@ -141,7 +141,7 @@ bool vtkStochasticTetrahedraMapper::IsStratified(int estimator)
 }
 
 //------------------------------------------------------------------------------
-bool vtkStochasticTetrahedraMapper::UsesExactCoverage(int estimator)
+bool vtkStochasticTetrahedraMapper::UsesAnalyticCoverage(int estimator)
 {
   return estimator == Coverage || estimator == StratifiedCoverage;
 }

@@ -10,7 +10,7 @@
  * visibility sort (Sakamoto & Koyamada, PacificVis 2014; the model is written
  * out in docs/SPT-MODEL.md of the shared brief).
  *
- * DepthMode selects where the particle lies inside its segment: Exact (the
+ * DepthMode selects where the particle lies inside its segment: Sampled (the
  * default) samples the depth of the nearest particle, which stays correct
  * where several volumes overlap; Front, Middle and Back are the fixed depths
  * of the original SPT, kept for comparison.
@@ -22,7 +22,7 @@
  * fragment's numbers over the repetitions from a scrambled low-discrepancy
  * sequence; Coverage adds one order-free pass per frame that sums the optical
  * depth along every ray, and multiplies the particles' mean colour by the
- * exact coverage 1 - exp(-tau); StratifiedCoverage (the default) does both.
+ * analytic coverage 1 - exp(-tau); StratifiedCoverage (the default) does both.
  * The README's benchmark measures them side by side.
  *
  * The input is one vtkUnstructuredGrid, or a composite dataset of them
@@ -87,17 +87,17 @@ public:
   /// Where a fragment's particle lies inside its segment.
   enum DepthModes
   {
-    Exact = 0, ///< sampled depth of the nearest particle (SPT-MODEL section 4)
+    Sampled = 0, ///< sampled depth of the nearest particle (SPT-MODEL section 4)
     Front,     ///< segment entry (original SPT)
     Middle,    ///< segment midpoint (original SPT)
     Back       ///< segment exit (original SPT)
   };
 
   ///@{
-  /// Particle depth rule; Exact by default.
-  vtkSetClampMacro(DepthMode, int, Exact, Back);
+  /// Particle depth rule; Sampled by default.
+  vtkSetClampMacro(DepthMode, int, Sampled, Back);
   vtkGetMacro(DepthMode, int);
-  void SetDepthModeToExact() { this->SetDepthMode(Exact); }
+  void SetDepthModeToSampled() { this->SetDepthMode(Sampled); }
   void SetDepthModeToFront() { this->SetDepthMode(Front); }
   void SetDepthModeToMiddle() { this->SetDepthMode(Middle); }
   void SetDepthModeToBack() { this->SetDepthMode(Back); }
@@ -109,7 +109,7 @@ public:
   {
     Plain = 0,          ///< the paper's: independent numbers, coverage from the particles
     Stratified,         ///< scrambled radical inverse over the repetitions per (pixel, cell)
-    Coverage,           ///< exact coverage from one additive pass, particle colour over count
+    Coverage,           ///< analytic coverage from one additive pass, particle colour over count
     StratifiedCoverage, ///< both (the default)
     NumberOfEstimators
   };
@@ -128,7 +128,7 @@ public:
   static int GetEstimatorFromName(const char* name);
   /// Whether estimator draws stratified numbers / runs the coverage pass.
   static bool IsStratified(int estimator);
-  static bool UsesExactCoverage(int estimator);
+  static bool UsesAnalyticCoverage(int estimator);
   ///@}
 
   ///@{
@@ -157,7 +157,7 @@ public:
    * the coverage 1 - transmittance, as the Estimator forms them (the image
    * that is blended over the scene). Returns false before the first render.
    */
-  virtual bool GetEnsembleImage(vtkImageData* image);
+  virtual bool GetLastImage(vtkImageData* image);
 
   /// Cells drawn per repetition: cells whose scalar range maps to zero
   /// opacity under the current transfer function are left out.
@@ -179,7 +179,7 @@ public:
    * them (scalars through the mapper's lookup table, per point or cell, times
    * the property's opacity; without scalar colouring the property's colour
    * and opacity) are drawn flat and unlit: a fragment of opacity a is a
-   * particle with probability a, in every estimator (the exact-coverage pass
+   * particle with probability a, in every estimator (the analytic-coverage pass
    * adds -ln(1 - a) of optical depth). What the stochastic path does not
    * reproduce, lighting (the ambient and diffuse colours are ignored) and
    * textures, is named in one warning per actor, and drawn flat. Give the
@@ -256,7 +256,7 @@ protected:
   vtkStochasticTetrahedraMapper();
   ~vtkStochasticTetrahedraMapper() override;
 
-  int DepthMode = Exact;
+  int DepthMode = Sampled;
   int Estimator = StratifiedCoverage;
   int RepetitionCount = 32;
   int MaximumRepetitionCount = 1024;

@@ -16,7 +16,7 @@
  * A batch is one repetition (PerRepetition: 8 + 16 bytes per pixel and
  * repetition) or all repetitions of the frame (AllAtOnce: their keys in one
  * AllReduce, 8 bytes per pixel and repetition, and one colour Reduce of 16
- * bytes per pixel per frame). The exact-coverage sum is a plain SUM Reduce
+ * bytes per pixel per frame). The analytic-coverage sum is a plain SUM Reduce
  * (16 bytes per pixel, once per ensemble). Only rank 0 composites the image.
  *
  * Every collective is preceded by Agree(): one AllGather of the ranks'
@@ -64,7 +64,7 @@ public:
   /// Composites what is left of the batch (collective); rank 0's sum gets it.
   bool EndFrame(EnsembleBuffers& ensemble);
 
-  /// The exact-coverage sums of the ranks, added on rank 0 (collective).
+  /// The analytic-coverage sums of the ranks, added on rank 0 (collective).
   bool ReduceCoverage(vtkMultiProcessController* controller, EnsembleBuffers& ensemble);
 
   /// Bytes this rank handed to collectives since ResetBytes().

@@ -203,13 +203,13 @@ void EnsembleBuffers::Composite(int x, int y, float inverseCount)
   // Premultiplied "over": the mean particle colour already carries its coverage.
   state->vtkglBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
   // One program per estimator family; only the one in use is compiled.
-  std::unique_ptr<vtkOpenGLQuadHelper>& over = this->ExactCoverage ? this->OverCoverage : this->Over;
+  std::unique_ptr<vtkOpenGLQuadHelper>& over = this->AnalyticCoverage ? this->OverCoverage : this->Over;
   if (!over)
   {
     std::string source = sptEnsembleCompositeFS;
     const std::string marker = "//SPT::Defines";
     source.replace(source.find(marker), marker.size(),
-      this->ExactCoverage ? "#define SPT_EXACT_COVERAGE\n" : "");
+      this->AnalyticCoverage ? "#define SPT_ANALYTIC_COVERAGE\n" : "");
     over.reset(new vtkOpenGLQuadHelper(this->Window, nullptr, source.c_str(), ""));
   }
   else
@@ -219,7 +219,7 @@ void EnsembleBuffers::Composite(int x, int y, float inverseCount)
   vtkTextureObject* mean = this->Mean();
   mean->Activate();
   over->Program->SetUniformi("ensembleSum", mean->GetTextureUnit());
-  if (this->ExactCoverage)
+  if (this->AnalyticCoverage)
   {
     this->CoverageSum->Activate();
     over->Program->SetUniformi("coverageSum", this->CoverageSum->GetTextureUnit());
@@ -229,7 +229,7 @@ void EnsembleBuffers::Composite(int x, int y, float inverseCount)
     over->Program->SetUniformf("inverseCount", inverseCount);
   }
   over->Render();
-  if (this->ExactCoverage)
+  if (this->AnalyticCoverage)
   {
     this->CoverageSum->Deactivate();
   }
@@ -241,7 +241,7 @@ void EnsembleBuffers::Composite(int x, int y, float inverseCount)
 std::size_t EnsembleBuffers::GetGPUBytes() const
 {
   // Two depth (4 B) and two RGBA32F (16 B) textures per pixel, and the
-  // coverage sum (16 B) once an exact-coverage estimator has used it.
+  // coverage sum (16 B) once an analytic-coverage estimator has used it.
   const int floatTextures = this->CoverageSum->GetHandle() ? 3 : 2;
   return std::size_t(this->Size[0]) * this->Size[1] * (2 * 4 + floatTextures * 16);
 }

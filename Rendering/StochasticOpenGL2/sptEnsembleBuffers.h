@@ -14,11 +14,11 @@
  * is neither cleared nor accumulated and Composite() and DownloadMean() read
  * the particle buffer instead.
  *
- * The exact-coverage estimators add a coverage sum (AllocateCoverage(), on
+ * The analytic-coverage estimators add a coverage sum (AllocateCoverage(), on
  * first use only): BeginCoverage() clears it and sets additive blending with no depth
  * test, the caller draws every cell with the coverage program, and
  * EndCoverage() keeps it for the frame's composite. With
- * SetExactCoverage(true), Composite() and DownloadMean() give the ratio
+ * SetAnalyticCoverage(true), Composite() and DownloadMean() give the ratio
  * estimator of sptEstimator.h instead of sum / count.
  *
  * Parallel depth compositing (sptDistributedEnsemble.h) reads each
@@ -107,8 +107,8 @@ public:
   void BeginCoverage();
   void EndCoverage();
 
-  /// Whether the image is the exact-coverage ratio estimator (else sum / count).
-  void SetExactCoverage(bool exact) { this->ExactCoverage = exact; }
+  /// Whether the image is the analytic-coverage ratio estimator (else sum / count).
+  void SetAnalyticCoverage(bool exact) { this->AnalyticCoverage = exact; }
 
   /// Coverage passes run since construction (once per restarted ensemble).
   long long GetNumberOfCoveragePasses() const { return this->CoveragePasses; }
@@ -141,7 +141,7 @@ private:
   int Size[2] = { 0, 0 };
   int Region[4] = { 0, 0, 0, 0 };
   bool MeanInParticles = false;
-  bool ExactCoverage = false;
+  bool AnalyticCoverage = false;
   long long AccumulationPasses = 0;
   long long CoveragePasses = 0;
   vtkNew<vtkTextureObject> OpaqueDepth;

@@ -1,4 +1,4 @@
-// The exact-coverage sum of spt::EnsembleBuffers: its allocation (on first
+// The analytic-coverage sum of spt::EnsembleBuffers: its allocation (on first
 // use) and the additive pass's framebuffer state.
 #include "sptEnsembleBuffers.h"
 

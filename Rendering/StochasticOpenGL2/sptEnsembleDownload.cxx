@@ -51,7 +51,7 @@ bool EnsembleBuffers::DownloadMean(vtkImageData* image, float inverseCount)
     return false;
   }
   std::vector<float> coverage;
-  if (this->ExactCoverage)
+  if (this->AnalyticCoverage)
   {
     coverage.resize(4 * count);
     if (!DownloadRGBA(this->CoverageSum, this->Size, coverage.data()))
@@ -68,7 +68,7 @@ bool EnsembleBuffers::DownloadMean(vtkImageData* image, float inverseCount)
       const bool inside = x >= r[0] && x < r[2] && y >= r[1] && y < r[3];
       const vtkIdType index = 4 * (vtkIdType(y) * this->Size[0] + x);
       float* pixel = values + index;
-      if (inside && this->ExactCoverage)
+      if (inside && this->AnalyticCoverage)
       {
         const float sum[4] = { pixel[0], pixel[1], pixel[2], pixel[3] };
         coverageRatioEstimate(sum, coverage.data() + index, pixel);

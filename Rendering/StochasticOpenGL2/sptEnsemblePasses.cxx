@@ -57,7 +57,7 @@ bool EnsemblePasses::Ready(
   EnsembleFrame& frame, const ProgramSource& coverageProgram, std::string& error)
 {
   const FramePlan& plan = frame.Plan;
-  if (plan.ExactCoverage && plan.Repetitions > 0 && (!plan.Keep || frame.Controller))
+  if (plan.AnalyticCoverage && plan.Repetitions > 0 && (!plan.Keep || frame.Controller))
   {
     if (plan.Anything)
     {
@@ -144,7 +144,7 @@ bool EnsemblePasses::Run(
     frame.Camera->GetProjectionTransformMatrix(frame.AspectRatio, -1.0, 1.0));
   vtkMatrix4x4::Invert(this->EyeToClip, this->ClipToEye);
 
-  this->Ensemble.SetExactCoverage(frame.Plan.ExactCoverage);
+  this->Ensemble.SetAnalyticCoverage(frame.Plan.AnalyticCoverage);
   bool ok = true;
   if (frame.Plan.CoveragePass())
   {
@@ -175,7 +175,7 @@ bool EnsemblePasses::Run(
 //------------------------------------------------------------------------------
 bool EnsemblePasses::DrawCoverage(const EnsembleFrame& frame, std::vector<std::string>& errors)
 {
-  // The exact-coverage estimators: once per ensemble, the optical depth of
+  // The analytic-coverage estimators: once per ensemble, the optical depth of
   // every segment summed along each ray (sptEstimator.h). Kept while
   // progressive refinement adds repetitions: it does not depend on them.
   // (Its program and buffer were readied before the ranks' agreement.)

@@ -5,7 +5,7 @@
  *        parallel, agreed on by the ranks:
  *
  * 1. the float sum cleared and the opaque scene's depth captured (if needed);
- * 2. the exact-coverage pass (once per ensemble): every segment's optical
+ * 2. the analytic-coverage pass (once per ensemble): every segment's optical
  *    depth summed along each ray, reduced across the ranks in parallel;
  * 3. the repetitions: one sample of the particle model each, every volume's
  *    cells and the translucent surfaces in the same depth test, added to the

@@ -64,8 +64,8 @@ FramePlan PlanFrame(
   FramePlan plan;
   plan.Variant = PlanVariant(settings, scene);
   // The raster limit measures rasterization alone: no coverage pass.
-  plan.ExactCoverage =
-    vtkStochasticTetrahedraMapper::UsesExactCoverage(settings.Estimator) && !settings.RasterLimit;
+  plan.AnalyticCoverage =
+    vtkStochasticTetrahedraMapper::UsesAnalyticCoverage(settings.Estimator) && !settings.RasterLimit;
   plan.Key = PlanKey(settings, scene, plan.Variant);
   // (A single repetition kept without a sum cannot be added to.)
   plan.Keep = settings.ProgressiveRefinement && !scene.Rebuilt && plan.Key == lastKey &&

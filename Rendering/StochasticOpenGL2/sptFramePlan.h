@@ -74,7 +74,7 @@ struct FramePlan
 {
   ShaderVariant Variant;
   EnsembleKey Key;
-  bool ExactCoverage = false; ///< an exact-coverage estimator (not in raster-limit mode)
+  bool AnalyticCoverage = false; ///< an analytic-coverage estimator (not in raster-limit mode)
   bool Keep = false;          ///< add to the ensemble rather than restart it
   int Repetitions = 0;        ///< repetitions this frame adds
   bool Cells = false;         ///< cells to draw
@@ -82,7 +82,7 @@ struct FramePlan
   bool Direct = false;        ///< one repetition that is the image: no sum, no accumulation
 
   /// Whether the frame draws the coverage pass (once per ensemble).
-  bool CoveragePass() const { return this->ExactCoverage && !this->Keep && this->Repetitions > 0; }
+  bool CoveragePass() const { return this->AnalyticCoverage && !this->Keep && this->Repetitions > 0; }
   /// Whether the float sum is cleared before the repetitions.
   bool ClearSum() const { return !this->Keep && !this->Direct; }
 };

@@ -10,7 +10,7 @@
  * interpolation and table inversion only for point scalars; the per-volume
  * random-number offset only for several volumes (or one volume uploaded in
  * several batches); the stratified numbers only for the estimators that use
- * them. The exact-coverage pass is a variant of the same shader (the same
+ * them. The analytic-coverage pass is a variant of the same shader (the same
  * segment, no random number, no particle).
  */
 #ifndef sptShaderVariant_h
@@ -30,7 +30,7 @@ struct ShaderVariant
   bool MultiVolume = false;        ///< several inputs or batches: cells numbered from an offset
   bool RasterLimit = false;        ///< the benchmark's trivial fragment shader
   bool Stratified = false;         ///< stratified numbers over the repetitions (the estimator)
-  bool CoveragePass = false;       ///< the exact-coverage pass: optical depth sums, no particles
+  bool CoveragePass = false;       ///< the analytic-coverage pass: optical depth sums, no particles
 
   /// The #define lines this variant injects at the shader's //SPT::Defines.
   std::string Defines() const;

@@ -8,7 +8,7 @@
  *
  * The mapper calls Prepare() once per render, then draws the surfaces in
  * each repetition after the cells, into the same particle buffer and depth
- * test, and in the exact-coverage pass after the cells' optical depths. A
+ * test, and in the analytic-coverage pass after the cells' optical depths. A
  * scene without translucent actors runs none of it: no program, no pass,
  * no upload (GetShaderDefines() stays empty, GetNumberOfDraws() 0).
  */

@@ -330,7 +330,7 @@ vtkShaderProgram* vtkOpenGLStochasticTetrahedraMapper::ReadyCoverageProgram(
 }
 
 //------------------------------------------------------------------------------
-bool vtkOpenGLStochasticTetrahedraMapper::GetEnsembleImage(vtkImageData* image)
+bool vtkOpenGLStochasticTetrahedraMapper::GetLastImage(vtkImageData* image)
 {
   if (!image || this->AccumulatedRepetitionCount == 0 || !this->Internal->Window)
   {

@@ -14,13 +14,13 @@
  *    in parallel the ranks agree on it (sptDistributedEnsemble.h);
  * then the passes (sptEnsemblePasses.h):
  * 4. the scene's opaque depth is captured, if the renderer has opaque
- *    geometry, and with an exact-coverage estimator, once per ensemble,
+ *    geometry, and with an analytic-coverage estimator, once per ensemble,
  *    every cell's optical depth along each ray is summed in one additive pass;
  * 5. per repetition: every cell's back faces are rasterized, each fragment
  *    intersects its own ray with its cell and becomes a particle or not
  *    (sptStochasticTetrahedraFS.glsl), and the particles are added to a float sum;
  * 6. the estimator's image (the mean, or the particles' colour times the
- *    exact coverage) is blended over the scene.
+ *    analytic coverage) is blended over the scene.
  *
  * It specializes to the scene (issue 6): one shader variant per set of
  * features in use (sptShaderVariant.h; GetShaderDefines()), no float sum for
@@ -63,7 +63,7 @@ public:
 
   void Render(vtkRenderer* renderer, vtkVolume* volume) override;
   void ReleaseGraphicsResources(vtkWindow* window) override;
-  bool GetEnsembleImage(vtkImageData* image) override;
+  bool GetLastImage(vtkImageData* image) override;
 
   ///@{
   /**
@@ -141,7 +141,7 @@ public:
    * volumes), SPT_CELL_SCALARS (every drawn input has cell scalars),
    * SPT_MULTI_VOLUME (several inputs drawn, or one in several batches),
    * SPT_STRATIFIED (a stratified Estimator), SPT_RASTER_LIMIT where they
-   * apply: the particle program's (the exact-coverage pass compiles the same
+   * apply: the particle program's (the analytic-coverage pass compiles the same
    * shader with SPT_COVERAGE_PASS as well). Each feature costs only the scenes that use it; this tells a test
    * or a user which one ran. Empty before the first drawn repetition.
    */
@@ -169,7 +169,7 @@ public:
   vtkIdType GetNumberOfAccumulationPasses();
 
   /**
-   * Exact-coverage passes (one additive pass over every cell, summing the
+   * Analytic-coverage passes (one additive pass over every cell, summing the
    * optical depth along each ray) since construction: one per restarted
    * ensemble with a Coverage estimator, none otherwise; progressive
    * refinement keeps the one it has.
@@ -213,7 +213,7 @@ protected:
   virtual void ComputeScreenRegion(vtkRenderer* renderer, int width, int height, int region[4]);
 
   /**
-   * Test hook: the exact-coverage pass's program (compiled like the others).
+   * Test hook: the analytic-coverage pass's program (compiled like the others).
    * Virtual only so that a test can make it fail on one rank and check that
    * every rank aborts the frame with an error instead of waiting.
    */

@@ -74,7 +74,7 @@ struct Observed
   {
     this->Window->Render();
     vtkNew<vtkImageData> mean;
-    if (!this->Mapper->GetEnsembleImage(mean))
+    if (!this->Mapper->GetLastImage(mean))
     {
       return {};
     }

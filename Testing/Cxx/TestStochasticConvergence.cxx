@@ -216,7 +216,7 @@ int TestStochasticConvergence(int argc, char* argv[])
   // The slope is the noise's, from the two independent runs at each LR: what
   // 1/sqrt(LR) (or faster, stratified) describes. The RMSE also holds the
   // bias, which the floor below bounds; where an estimator's noise comes down
-  // to a bias of a few 1e-4 (exact coverage on notch_stress: 0.0011 in blue,
+  // to a bias of a few 1e-4 (analytic coverage on notch_stress: 0.0011 in blue,
   // as plain's), the RMSE's slope flattens for that reason alone.
   const double slope = FitSlope(counts, noises);
   std::vector<double> rmse;

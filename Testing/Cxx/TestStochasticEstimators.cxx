@@ -4,8 +4,8 @@
 // that use it, and progressive refinement keeps it; stratified numbers come
 // only with the estimators that ask for them (the shader variant); changing
 // the estimator restarts the ensemble; a fixed seed gives the same image; the
-// image blended into the window is the image GetEnsembleImage() gives (the
-// composite shader and sptEstimator.h agree); and exact coverage gives the
+// image blended into the window is the image GetLastImage() gives (the
+// composite shader and sptEstimator.h agree); and analytic coverage gives the
 // reference's alpha after any number of repetitions.
 #include "sptMapperView.h"
 
@@ -66,7 +66,7 @@ int TestStochasticEstimators(int argc, char* argv[])
   }
 
   // The coverage pass: once per ensemble, kept by progressive refinement,
-  // none for the estimators without exact coverage; the stratified variant
+  // none for the estimators without analytic coverage; the stratified variant
   // only where asked for.
   for (int e = 0; e < Mapper::NumberOfEstimators; ++e)
   {
@@ -76,14 +76,14 @@ int TestStochasticEstimators(int argc, char* argv[])
     view.Window->Render();
     view.Window->Render();
     view.Window->Render(); // progressive refinement: 6 repetitions, one ensemble
-    const vtkIdType expected = Mapper::UsesExactCoverage(e) ? 1 : 0;
+    const vtkIdType expected = Mapper::UsesAnalyticCoverage(e) ? 1 : 0;
     const std::string name = Mapper::GetEstimatorName(e);
     std::printf("%s: %lld coverage passes after 3 renders, accumulated %d, defines %s\n",
       name.c_str(), static_cast<long long>(gl->GetNumberOfCoveragePasses()),
       view.Mapper->GetAccumulatedRepetitionCount(), gl->GetShaderDefines().c_str());
     Expect(view.Mapper->GetAccumulatedRepetitionCount() == 6, "refinement to accumulate");
     Expect(gl->GetNumberOfCoveragePasses() == expected,
-      "one coverage pass per ensemble with exact coverage, none without");
+      "one coverage pass per ensemble with analytic coverage, none without");
     const bool stratifiedVariant = gl->GetShaderDefines().find("SPT_STRATIFIED") != std::string::npos;
     Expect(stratifiedVariant == Mapper::IsStratified(e),
       "the stratified numbers compiled in only for the stratified estimators");
@@ -110,7 +110,7 @@ int TestStochasticEstimators(int argc, char* argv[])
     Expect(!images[0].empty() && images[0] == images[1], "the same image for the same seed");
   }
 
-  // What the window shows is GetEnsembleImage() over the black background,
+  // What the window shows is GetLastImage() over the black background,
   // for each estimator (8-bit window: 1.5/255 allowed), in the single
   // repetition path (no float sum) and in the accumulating one.
   for (int e = 0; e < Mapper::NumberOfEstimators; ++e)
@@ -130,13 +130,13 @@ int TestStochasticEstimators(int argc, char* argv[])
       {
         largest = std::max(largest, LargestDifference(ensemble, window, c));
       }
-      std::printf("%s, %s: window vs GetEnsembleImage, largest difference %.4f\n",
+      std::printf("%s, %s: window vs GetLastImage, largest difference %.4f\n",
         Mapper::GetEstimatorName(e), progressive ? "LR 4, summed" : "LR 1, direct", largest);
-      Expect(largest <= 1.5 / 255.0, "the composite to show GetEnsembleImage's image");
+      Expect(largest <= 1.5 / 255.0, "the composite to show GetLastImage's image");
     }
   }
 
-  // Exact coverage: alpha is the reference's after any LR, even LR 1.
+  // Analytic coverage: alpha is the reference's after any LR, even LR 1.
   {
     View view(grid, 1, 3);
     view.Window->Render(); // sets the camera's clipping range for the reference too
@@ -156,7 +156,7 @@ int TestStochasticEstimators(int argc, char* argv[])
       const double largest = LargestDifference(spt::test::EnsembleOf(view.Mapper), exact, 3);
       std::printf("%s at LR 1: alpha vs the reference, largest difference %.2e\n",
         Mapper::GetEstimatorName(e), largest);
-      Expect(largest <= 1e-4, "exact coverage to give the reference's alpha at LR 1");
+      Expect(largest <= 1e-4, "analytic coverage to give the reference's alpha at LR 1");
     }
   }
   return Expect.Failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;

@@ -267,7 +267,7 @@ void Scale()
     // deviations.
     const std::vector<float> reference = spt::test::ReferenceImage(cube);
     const std::vector<float> once = spt::test::StochasticImage(cube, 1, 7,
-      vtkStochasticTetrahedraMapper::Exact,
+      vtkStochasticTetrahedraMapper::Sampled,
       [](vtkStochasticTetrahedraMapper* mapper) { mapper->SetEstimatorToPlain(); });
     double expected = 0.0, variance = 0.0, observed = 0.0;
     bool binary = spt::test::AllFiniteInUnitRange(once);
@@ -283,14 +283,14 @@ void Scale()
     Expect(binary, "LR = 1: every pixel a particle or nothing (alpha 0 or 1)");
     Expect(std::abs(observed - expected) <= 4.0 * std::sqrt(variance) + 1.0,
       "LR = 1: the covered pixels to match the reference's alpha sum within 4 sigma");
-    // The exact-coverage estimators at LR = 1: alpha is 1 - exp(-tau) of the
+    // The analytic-coverage estimators at LR = 1: alpha is 1 - exp(-tau) of the
     // coverage pass, exact with no repetition at all, so every pixel's alpha
     // equals the reference's to float rounding (1e-4 allowed).
     for (int estimator : { vtkStochasticTetrahedraMapper::Coverage,
            vtkStochasticTetrahedraMapper::StratifiedCoverage })
     {
       const std::vector<float> exactAlpha = spt::test::StochasticImage(cube, 1, 7,
-        vtkStochasticTetrahedraMapper::Exact,
+        vtkStochasticTetrahedraMapper::Sampled,
         [estimator](vtkStochasticTetrahedraMapper* mapper) { mapper->SetEstimator(estimator); });
       double largest = exactAlpha.size() == reference.size() ? 0.0 : 1.0;
       for (std::size_t p = 3; p < reference.size() && p < exactAlpha.size(); p += 4)
@@ -301,7 +301,7 @@ void Scale()
         vtkStochasticTetrahedraMapper::GetEstimatorName(estimator) + ": alpha vs reference";
       std::printf("| %-48s | largest difference %.2e (accepted 1e-4) |\n", name.c_str(), largest);
       Expect(spt::test::AllFiniteInUnitRange(exactAlpha) && largest <= 1e-4,
-        "LR = 1: exact coverage to give the reference's alpha in every pixel");
+        "LR = 1: analytic coverage to give the reference's alpha in every pixel");
     }
   }
   {

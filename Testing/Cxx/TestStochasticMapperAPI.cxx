@@ -30,7 +30,7 @@ int TestStochasticMapperAPI(int, char*[])
     "New() to return vtkOpenGLStochasticTetrahedraMapper");
   Expect(mapper->IsA("vtkUnstructuredGridVolumeMapper"), "a vtkUnstructuredGridVolumeMapper");
 
-  Expect(mapper->GetDepthMode() == vtkStochasticTetrahedraMapper::Exact, "DepthMode Exact");
+  Expect(mapper->GetDepthMode() == vtkStochasticTetrahedraMapper::Sampled, "DepthMode Sampled");
   Expect(mapper->GetRepetitionCount() == 32, "RepetitionCount 32");
   mapper->SetRepetitionCount(0);
   Expect(mapper->GetRepetitionCount() == 1, "RepetitionCount clamped to 1");

@@ -129,7 +129,7 @@ vtkStandardNewMacro(CoverageFailsMapper);
 bool AnythingDrawn(vtkStochasticTetrahedraMapper* mapper)
 {
   vtkNew<vtkImageData> mean;
-  if (!mapper->GetEnsembleImage(mean))
+  if (!mapper->GetLastImage(mean))
   {
     return false;
   }

@@ -82,7 +82,7 @@ std::vector<float> SceneImage(const std::string& path, int estimator, int depthM
 std::vector<float> SyntheticImage(const spt::test::StabilityScene& scene, int estimator)
 {
   return spt::test::StochasticImage(scene, Repetitions, Seed,
-    vtkStochasticTetrahedraMapper::Exact,
+    vtkStochasticTetrahedraMapper::Sampled,
     [estimator](vtkStochasticTetrahedraMapper* mapper) { mapper->SetEstimator(estimator); });
 }
 
@@ -229,18 +229,18 @@ int TestStochasticSameImages(int argc, char* argv[])
   const std::string scenes = args[1];
   using Mapper = vtkStochasticTetrahedraMapper;
   const std::vector<Case> cases = {
-    { "spx", [&] { return SceneImage(scenes + "/spx.json", -1, Mapper::Exact); } },
-    { "spx-plain", [&] { return SceneImage(scenes + "/spx.json", Mapper::Plain, Mapper::Exact); } },
+    { "spx", [&] { return SceneImage(scenes + "/spx.json", -1, Mapper::Sampled); } },
+    { "spx-plain", [&] { return SceneImage(scenes + "/spx.json", Mapper::Plain, Mapper::Sampled); } },
     { "spx-plain-front",
       [&] { return SceneImage(scenes + "/spx.json", Mapper::Plain, Mapper::Front); } },
-    { "spx-parallel", [&] { return SceneImage(scenes + "/spx-parallel.json", -1, Mapper::Exact); } },
+    { "spx-parallel", [&] { return SceneImage(scenes + "/spx-parallel.json", -1, Mapper::Sampled); } },
     { "bluntfin-coverage",
-      [&] { return SceneImage(scenes + "/bluntfin.json", Mapper::Coverage, Mapper::Exact); } },
+      [&] { return SceneImage(scenes + "/bluntfin.json", Mapper::Coverage, Mapper::Sampled); } },
     { "bluntfin-surface",
-      [&] { return SceneImage(scenes + "/bluntfin-surface.json", -1, Mapper::Exact); } },
-    { "bluntfin-post", [&] { return SceneImage(scenes + "/bluntfin-post.json", -1, Mapper::Exact); } },
+      [&] { return SceneImage(scenes + "/bluntfin-surface.json", -1, Mapper::Sampled); } },
+    { "bluntfin-post", [&] { return SceneImage(scenes + "/bluntfin-post.json", -1, Mapper::Sampled); } },
     { "bluntfin-post-plain",
-      [&] { return SceneImage(scenes + "/bluntfin-post.json", Mapper::Plain, Mapper::Exact); } },
+      [&] { return SceneImage(scenes + "/bluntfin-post.json", Mapper::Plain, Mapper::Sampled); } },
     { "thin-slabs", [] { return SyntheticImage(ThinSlabs(false), Mapper::Plain); } },
     { "thin-slabs-cell-scalars", [] { return SyntheticImage(ThinSlabs(true), Mapper::Plain); } },
     { "near-constant-1e-3", [] { return SyntheticImage(NearConstant(1e-3), Mapper::Plain); } },

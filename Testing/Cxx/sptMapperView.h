@@ -90,7 +90,7 @@ struct SideBySideViews
 inline std::vector<float> EnsembleOf(vtkStochasticTetrahedraMapper* mapper)
 {
   vtkNew<vtkImageData> image;
-  if (!mapper->GetEnsembleImage(image))
+  if (!mapper->GetLastImage(image))
   {
     return {};
   }

@@ -223,7 +223,7 @@ inline std::vector<float> ReferenceImage(const StabilityScene& scene)
 /// The mapper's mean image (float RGBA over black) after LR repetitions;
 /// configure, if given, sees the mapper before the render, inspect after it.
 inline std::vector<float> StochasticImage(const StabilityScene& scene, int repetitions,
-  unsigned int seed, int depthMode = vtkStochasticTetrahedraMapper::Exact,
+  unsigned int seed, int depthMode = vtkStochasticTetrahedraMapper::Sampled,
   const std::function<void(vtkStochasticTetrahedraMapper*)>& configure = nullptr,
   const std::function<void(vtkStochasticTetrahedraMapper*)>& inspect = nullptr)
 {
@@ -270,7 +270,7 @@ inline std::vector<float> StochasticImage(const StabilityScene& scene, int repet
     inspect(mapper); // while the context is current
   }
   vtkNew<vtkImageData> mean;
-  if (!mapper->GetEnsembleImage(mean))
+  if (!mapper->GetLastImage(mean))
   {
     return {};
   }

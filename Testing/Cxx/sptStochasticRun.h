@@ -218,7 +218,7 @@ struct StochasticRun
     this->Window->Render();
     vtkNew<vtkImageData> mean;
     if (this->Mapper->GetAccumulatedRepetitionCount() != target ||
-      !this->Mapper->GetEnsembleImage(mean))
+      !this->Mapper->GetLastImage(mean))
     {
       std::cerr << "ERROR: expected " << target << " accumulated repetitions, got "
                 << this->Mapper->GetAccumulatedRepetitionCount() << "\n";

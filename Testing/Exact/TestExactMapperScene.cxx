@@ -96,7 +96,7 @@ int TestExactMapperScene(int argc, char* argv[])
   std::cout << "exact mapper vs reference: largest difference " << largest << ", RMSE " << rmse
             << ", covered pixels " << covered << ", cells " << mapper->GetNumberOfCells()
             << ", host bytes per cell "
-            << double(mapper->GetHostMemoryBytes()) / std::max<vtkIdType>(1, mapper->GetNumberOfCells())
+            << double(mapper->GetHostMemoryInBytes()) / std::max<vtkIdType>(1, mapper->GetNumberOfCells())
             << "\n";
   expect(covered > size * size / 20, "the volume to cover at least 5 % of the pixels");
   expect(largest < 1e-4, "every pixel within 1e-4 of the reference");

@@ -94,7 +94,7 @@ check(matches(window, "vtkRenderWindow"), "the image matches TestStochasticSPX.p
 
 # The ensemble as numpy: the window shows it over black.
 ensemble = vtkImageData()
-check(mapper.GetEnsembleImage(ensemble), "GetEnsembleImage gives the last ensemble")
+check(mapper.GetLastImage(ensemble), "GetLastImage gives the last ensemble")
 rgba = vtk_to_numpy(ensemble.GetPointData().GetArray("RGBA"))
 dims = ensemble.GetDimensions()
 grab = vtkWindowToImageFilter()

@@ -32,7 +32,7 @@ def title(name):
 
 
 ENUMERATIONS = {
-    "DepthMode": [title(Mapper.GetDepthModeName(m)) for m in range(Mapper.Exact, Mapper.Back + 1)],
+    "DepthMode": [title(Mapper.GetDepthModeName(m)) for m in range(Mapper.Sampled, Mapper.Back + 1)],
     "Estimator": [title(Mapper.GetEstimatorName(e)) for e in range(Mapper.NumberOfEstimators)],
 }
 

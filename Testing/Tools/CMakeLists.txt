@@ -188,29 +188,29 @@ string(REPEAT " [0-9.]+ \\|" 9 _nine_numbers)
 spt_add_cli_test(Bench
   COMMAND $<TARGET_FILE:spt-bench> "${CMAKE_SOURCE_DIR}/Examples/Scenes/coarse-blobs.json"
           --size 32x32 --methods spt,spt-raster,vtk-pt,vtk-zsweep,vtk-raycast,vtk-resample
-          --repetitions 1,4 --resample-dims 24 --depth-modes exact,front --frames 1
+          --repetitions 1,4 --resample-dims 24 --depth-modes sampled,front --frames 1
           --cache "${_work}/bench-cache" --csv "${_work}/bench.csv" --plot "${_work}/bench.png"
           --images "${_work}/bench-images" --progressive
-  OUTPUT "\\| spt \\| Front \\| stratified-coverage \\| 4 \\| 2 \\| 640 \\|${_nine_numbers} - \\|.*\\| spt-raster \\| - \\| - \\| 4 \\| 2 \\| 640 \\|.*\\| vtk-raycast \\| - \\| - \\| - \\| 2 \\|.*\\| vtk-resample \\| - \\| - \\| - \\| 2 \\| 640 \\| [0-9.]+ \\|.*24x24x24 images, vtkMultiVolume.*spt curve against.*\\| Exact \\| stratified-coverage \\| vtk-resample \\|.*\\| 0.0050 \\| "
+  OUTPUT "\\| spt \\| Front \\| stratified-coverage \\| 4 \\| 2 \\| 640 \\|${_nine_numbers} - \\|.*\\| spt-raster \\| - \\| - \\| 4 \\| 2 \\| 640 \\|.*\\| vtk-raycast \\| - \\| - \\| - \\| 2 \\|.*\\| vtk-resample \\| - \\| - \\| - \\| 2 \\| 640 \\| [0-9.]+ \\|.*24x24x24 images, vtkMultiVolume.*spt curve against.*\\| Sampled \\| stratified-coverage \\| vtk-resample \\|.*\\| 0.0050 \\| "
   FILES "${_work}/bench.csv" "${_work}/bench.png" "${_work}/bench-images/vtk-resample-v2-640.png")
 set_tests_properties(Tools.Bench PROPERTIES FIXTURES_SETUP bench-cache)
 # The rows read back from that CSV: the same table, and the plot redrawn.
 spt_add_cli_test(BenchFromCsv
   COMMAND $<TARGET_FILE:spt-bench> "${CMAKE_SOURCE_DIR}/Examples/Scenes/coarse-blobs.json"
           --size 32x32 --from-csv "${_work}/bench.csv" --plot "${_work}/bench-replot.png"
-  OUTPUT "\\| spt \\| Exact \\| stratified-coverage \\| 1 \\|.*\\| spt-raster \\| - \\| - \\| 4 \\| 2 \\| 640 \\|.*\\| vtk-resample \\| - \\| - \\| - \\| 2 \\| 640 \\|.*vtkMultiVolume"
+  OUTPUT "\\| spt \\| Sampled \\| stratified-coverage \\| 1 \\|.*\\| spt-raster \\| - \\| - \\| 4 \\| 2 \\| 640 \\|.*\\| vtk-resample \\| - \\| - \\| - \\| 2 \\| 640 \\|.*vtkMultiVolume"
   FILES "${_work}/bench-replot.png" FIXTURES bench-cache)
 spt_add_cli_test(BenchSplit
   COMMAND $<TARGET_FILE:spt-bench> "${CMAKE_SOURCE_DIR}/Examples/Scenes/spx.json"
           --size 32x32 --methods spt,vtk-pt,vtk-resample --resample-dims 16 --repetitions 2
           --split 1,3 --frames 1 --cache "${_work}/bench-cache"
-  OUTPUT "\\| spt \\| Exact \\| stratified-coverage \\| 2 \\| 3 \\|.*\\| vtk-pt \\| - \\| - \\| - \\| 3 \\|.*vtk-resample is not split \\(--split 3\\)")
+  OUTPUT "\\| spt \\| Sampled \\| stratified-coverage \\| 2 \\| 3 \\|.*\\| vtk-pt \\| - \\| - \\| - \\| 3 \\|.*vtk-resample is not split \\(--split 3\\)")
 # Cell-count growth: spx's tetrahedra refined once (x 8), the exponent per method.
 spt_add_cli_test(BenchSubdivide
   COMMAND $<TARGET_FILE:spt-bench> "${CMAKE_SOURCE_DIR}/Examples/Scenes/spx.json"
           --size 32x32 --methods spt,vtk-pt,vtk-resample --resample-dims 16 --repetitions 2
           --subdivide 0,1 --frames 1 --cache "${_work}/bench-cache"
-  OUTPUT "\\| spt \\| Exact \\| stratified-coverage \\| 2 \\| 1 \\| 103488 \\|.*fitted exponent.*\\| spt \\| Exact \\| 2 \\| 12936 / 103488 \\| [0-9.]+ / [0-9.]+ \\| [0-9.-]+ \\|.*\\| vtk-resample \\| - \\| - \\| 12936 / 103488 \\|")
+  OUTPUT "\\| spt \\| Sampled \\| stratified-coverage \\| 2 \\| 1 \\| 103488 \\|.*fitted exponent.*\\| spt \\| Sampled \\| 2 \\| 12936 / 103488 \\| [0-9.]+ / [0-9.]+ \\| [0-9.-]+ \\|.*\\| vtk-resample \\| - \\| - \\| 12936 / 103488 \\|")
 spt_add_cli_test(BenchBadResampleDimensions FAIL
   COMMAND $<TARGET_FILE:spt-bench> "${CMAKE_SOURCE_DIR}/Examples/Scenes/spx.json"
           --methods vtk-resample --resample-dims 1x2
@@ -225,7 +225,7 @@ spt_add_cli_test(BenchSpecializations
           --size 32x32
           --methods spt,spt-no-culling,spt-no-variants,spt-no-direct,spt-no-region,spt-no-cache,spt-general
           --repetitions 1 --frames 1 --cache "${_work}/bench-cache"
-  OUTPUT "\\| spt-no-cache \\| Exact \\| stratified-coverage \\| 1 \\|.*x spt's time.*\\| spt-general \\| Exact \\| stratified-coverage \\| 1 \\|.*x spt's time"
+  OUTPUT "\\| spt-no-cache \\| Sampled \\| stratified-coverage \\| 1 \\|.*x spt's time.*\\| spt-general \\| Sampled \\| stratified-coverage \\| 1 \\|.*x spt's time"
   FIXTURES bench-cache)
 # The estimators side by side: a row each, and each one's RMSE and time as
 # ratios to plain's (at the same LR, and at the same time on plain's curve).
@@ -233,7 +233,7 @@ spt_add_cli_test(BenchEstimators
   COMMAND $<TARGET_FILE:spt-bench> "${CMAKE_SOURCE_DIR}/Examples/Scenes/coarse-blobs.json"
           --size 32x32 --methods spt --repetitions 1,4,16 --frames 1
           --estimators plain,stratified,coverage,stratified-coverage --cache "${_work}/bench-cache"
-  OUTPUT "\\| spt \\| Exact \\| plain \\| 16 \\|.*\\| spt \\| Exact \\| stratified-coverage \\| 16 \\|.*estimators against plain.*\\| stratified \\| Exact \\| 4 \\|.*\\| stratified-coverage \\| Exact \\| 16 \\| [0-9.]+ \\| [0-9.]+ \\| [0-9.]+ \\| [0-9.]+ \\| [0-9.]+ \\| [0-9.*]+ \\|"
+  OUTPUT "\\| spt \\| Sampled \\| plain \\| 16 \\|.*\\| spt \\| Sampled \\| stratified-coverage \\| 16 \\|.*estimators against plain.*\\| stratified \\| Sampled \\| 4 \\|.*\\| stratified-coverage \\| Sampled \\| 16 \\| [0-9.]+ \\| [0-9.]+ \\| [0-9.]+ \\| [0-9.]+ \\| [0-9.]+ \\| [0-9.*]+ \\|"
   FIXTURES bench-cache)
 spt_add_cli_test(BenchBadEstimator FAIL
   COMMAND $<TARGET_FILE:spt-bench> "${CMAKE_SOURCE_DIR}/Examples/Scenes/spx.json" --estimators plain,magic
@@ -263,7 +263,7 @@ spt_add_cli_test(BenchGpu.NoDisplay FAIL
   OUTPUT "bench-gpu: missing: an X display on the GPU: DISPLAY is not set")
 set(_bench_gpu_quick SPT_BENCH_GPU_ALLOW_SOFTWARE=1 SPT_BENCH_GPU_QUICK=1
   "SPT_BUILD_DIR=${CMAKE_BINARY_DIR}")
-set(_bench_gpu_table "NOT GPU numbers.*\\| \\(i\\) one repetition against the raster limit, 96x96 \\| spt Exact LR 1 [0-9.]+ ms.*\\| \\(ii\\) error against time, 32x32, against vtk-resample \\|.*\\| \\(iii\\) progressive spt to vtk-pt's error, 32x32 \\|.*\\| \\(iv\\) cost exponent, 32x32, spt \\| cells 12936 / 103488, .*wall time")
+set(_bench_gpu_table "NOT GPU numbers.*\\| \\(i\\) one repetition against the raster limit, 96x96 \\| spt Sampled LR 1 [0-9.]+ ms.*\\| \\(ii\\) error against time, 32x32, against vtk-resample \\|.*\\| \\(iii\\) progressive spt to vtk-pt's error, 32x32 \\|.*\\| \\(iv\\) cost exponent, 32x32, spt \\| cells 12936 / 103488, .*wall time")
 spt_add_cli_test(BenchGpu.SoftwareQuick
   COMMAND "${CMAKE_COMMAND}" -E env --unset=DISPLAY ${_bench_gpu_quick}
           "SPT_BENCH_GPU_OUT=${_work}/bench-gpu-osmesa" "${_bench_gpu}" --no-build

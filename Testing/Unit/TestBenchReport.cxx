@@ -36,7 +36,7 @@ TEST(BenchReport, CsvRoundTrip)
 {
   spt::BenchRow stochastic;
   stochastic.Method = "spt";
-  stochastic.Depth = "Exact";
+  stochastic.Depth = "Sampled";
   stochastic.Estimator = "stratified-coverage";
   stochastic.Repetitions = 16;
   stochastic.Volumes = 2;
@@ -64,7 +64,7 @@ TEST(BenchReport, CsvRoundTrip)
   std::remove(path.c_str());
   ASSERT_EQ(rows.size(), 2u);
   EXPECT_EQ(rows[0].Method, "spt");
-  EXPECT_EQ(rows[0].Depth, "Exact");
+  EXPECT_EQ(rows[0].Depth, "Sampled");
   EXPECT_EQ(rows[0].Estimator, "stratified-coverage");
   EXPECT_EQ(rows[1].Estimator, "-");
   EXPECT_EQ(rows[0].Repetitions, 16);

@@ -1,5 +1,5 @@
 // Unit tests of the estimators' parts (SPT-MODEL section 6): the stratified
-// random numbers (sptRandom.h) and the exact-coverage ratio estimator
+// random numbers (sptRandom.h) and the analytic-coverage ratio estimator
 // (sptEstimator.h), each against what it must guarantee, with fixed seeds and
 // stated tolerances.
 #include "sptEstimator.h"
@@ -75,7 +75,7 @@ Ray MakeRay(std::uint32_t which)
 }
 
 /// LR repetitions of the particle model on ray (pixel index `pixel`, seed):
-/// the plain estimate and the ratio estimate with exact coverage.
+/// the plain estimate and the ratio estimate with analytic coverage.
 void Estimate(const Ray& ray, std::uint32_t pixel, std::uint32_t seed, int repetitions,
   bool stratified, double& plain, double& ratio)
 {

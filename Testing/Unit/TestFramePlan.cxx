@@ -65,7 +65,7 @@ TEST(FramePlan, VariantHoldsOnlyWhatTheSceneUses)
   EXPECT_FALSE(plan.Variant.MultiVolume);
   EXPECT_TRUE(plan.Variant.Stratified);
   EXPECT_FALSE(plan.Variant.CoveragePass); // the pass's own variant is made when it is drawn
-  EXPECT_TRUE(plan.ExactCoverage);
+  EXPECT_TRUE(plan.AnalyticCoverage);
 
   scene.OpaqueGeometry = true;
   scene.ParallelProjection = true;
@@ -107,8 +107,8 @@ TEST(FramePlan, EstimatorChoosesStratifiedAndCoverage)
     settings.Estimator = e;
     const spt::FramePlan plan = spt::PlanFrame(settings, Scene(), spt::EnsembleKey());
     EXPECT_EQ(plan.Variant.Stratified, Mapper::IsStratified(e)) << e;
-    EXPECT_EQ(plan.ExactCoverage, Mapper::UsesExactCoverage(e)) << e;
-    EXPECT_EQ(plan.CoveragePass(), Mapper::UsesExactCoverage(e)) << e;
+    EXPECT_EQ(plan.AnalyticCoverage, Mapper::UsesAnalyticCoverage(e)) << e;
+    EXPECT_EQ(plan.CoveragePass(), Mapper::UsesAnalyticCoverage(e)) << e;
     // The raster limit measures rasterization alone: no coverage pass.
     settings.RasterLimit = true;
     EXPECT_FALSE(spt::PlanFrame(settings, Scene(), spt::EnsembleKey()).CoveragePass()) << e;

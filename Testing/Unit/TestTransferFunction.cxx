@@ -122,7 +122,7 @@ TEST(TransferFunction, RejectsWhatCannotBeRendered)
   EXPECT_NE(error.find("finite"), std::string::npos);
 }
 
-TEST(TransferFunctionTable, ExactDepthSamplesTheNearestParticle)
+TEST(TransferFunctionTable, SampledDepthIsTheNearestParticle)
 {
   // Opacity ramp over s in [0, 1], a segment with s going 0 -> 1 (and back):
   // the sampled fraction w must follow P(w* <= x) = 1 - exp(-tau(0, x)),

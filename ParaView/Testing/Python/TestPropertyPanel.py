@@ -22,8 +22,8 @@ from paraview import servermanager  # noqa: E402
 SETTINGS = [
     ("RepetitionCount", "Repetition Count", ("range", 1, 65536), 32, "default",
      ["default 32", "1 to 65536", "1/sqrt(LR)"]),
-    ("DepthMode", "Depth Mode", ("enum", ["Exact", "Front", "Middle", "Back"]), 0, "default",
-     ["Exact (the default)", "overlap"]),
+    ("DepthMode", "Depth Mode", ("enum", ["Sampled", "Front", "Middle", "Back"]), 0, "default",
+     ["Sampled (the default)", "overlap"]),
     ("Estimator", "Estimator",
      ("enum", ["Plain", "Stratified", "Coverage", "Stratified Coverage"]), 3, "default",
      ["Stratified Coverage (the default)", "Plain"]),

@@ -73,8 +73,8 @@ def main():
     t.check("Stochastic Volume" in available and "Volume" in available,
             "an unstructured grid offers 'Stochastic Volume' next to 'Volume'")
     t.check(display.Representation == "Stochastic Volume", "Representation = 'Stochastic Volume'")
-    t.check(display.GetProperty("DepthMode").Available == ["Exact", "Front", "Middle", "Back"],
-            "DepthMode offers Exact, Front, Middle, Back")
+    t.check(display.GetProperty("DepthMode").Available == ["Sampled", "Front", "Middle", "Back"],
+            "DepthMode offers Sampled, Front, Middle, Back")
     t.check(display.GetProperty("Estimator").Available
             == ["Plain", "Stratified", "Coverage", "Stratified Coverage"]
             and display.Estimator == "Stratified Coverage",

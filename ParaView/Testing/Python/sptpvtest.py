@@ -125,7 +125,7 @@ def show_stochastic(source, view, volume, repetitions=16, seed=1, unit_scale=1.0
     display.RepetitionCount = repetitions
     display.Seed = seed
     display.ProgressiveRefinement = 0
-    display.DepthMode = "Exact"
+    display.DepthMode = "Sampled"
     return display
 
 

@@ -3,19 +3,19 @@
 // The ensemble's image, premultiplied (alpha is the coverage), over what the
 // renderer already drew: blended with ONE, ONE_MINUS_SRC_ALPHA.
 // Plain and Stratified: the mean of the repetitions' particles.
-// SPT_EXACT_COVERAGE (Coverage, StratifiedCoverage): the ratio estimator of
+// SPT_ANALYTIC_COVERAGE (Coverage, StratifiedCoverage): the ratio estimator of
 // Module/sptEstimator.h, line for line: the particles' colour over their
-// count, times the exact coverage 1 - exp(-tau) of the coverage pass.
+// count, times the analytic coverage 1 - exp(-tau) of the coverage pass.
 //SPT::Defines
 uniform sampler2D ensembleSum;
-#ifdef SPT_EXACT_COVERAGE
+#ifdef SPT_ANALYTIC_COVERAGE
 uniform sampler2D coverageSum;
 #else
 uniform float inverseCount;
 #endif
 in vec2 texCoord;
 
-#ifdef SPT_EXACT_COVERAGE
+#ifdef SPT_ANALYTIC_COVERAGE
 float coverageOpacity(float tau)
 {
   if (!(tau > 0.0))
@@ -28,7 +28,7 @@ float coverageOpacity(float tau)
 
 void main()
 {
-#ifdef SPT_EXACT_COVERAGE
+#ifdef SPT_ANALYTIC_COVERAGE
   vec4 particles = texture(ensembleSum, texCoord); // nearest filtering
   vec4 coverage = texture(coverageSum, texCoord);
   float tau = coverage.a;

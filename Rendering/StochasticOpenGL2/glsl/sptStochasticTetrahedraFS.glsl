@@ -17,7 +17,7 @@
 // share the repetition or one is drawn in several batches (each volume and
 // batch numbers its cells from cellOffset); SPT_STRATIFIED when the
 // estimator stratifies each fragment's numbers over the repetitions;
-// SPT_COVERAGE_PASS for the exact-coverage estimators' one additive pass per
+// SPT_COVERAGE_PASS for the analytic-coverage estimators' one additive pass per
 // frame, which writes (tau_seg * colour at the segment's middle, tau_seg)
 // for every segment, with no random number and no particle (sptEstimator.h).
 //SPT::Defines

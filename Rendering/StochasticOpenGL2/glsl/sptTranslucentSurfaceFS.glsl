@@ -8,7 +8,7 @@
 // never a cell's numbers, and uncorrelated with them), plain or, with
 // SPT_STRATIFIED, stratified over the repetitions.
 // SPT_OPAQUE_DEPTH: the opaque scene hides what lies behind it, as it ends
-// the cells' segments. SPT_COVERAGE_PASS: the exact-coverage pass adds the
+// the cells' segments. SPT_COVERAGE_PASS: the analytic-coverage pass adds the
 // crossing's optical depth -ln(1 - a) (sptOpticalModel.h,
 // surfaceOpticalDepth) and that times its colour, as a segment adds
 // (tau_seg c, tau_seg).

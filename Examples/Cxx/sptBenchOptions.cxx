@@ -123,7 +123,12 @@ int ParseBenchOptions(int argc, char* argv[], BenchOptions& options)
       for (const std::string& item : SplitList(argv[++i]))
       {
         const char* names[] = { "sampled", "front", "middle", "back" };
-        const auto found = std::find(names, names + 4, item);
+        if (item == "exact") // the depth mode's old name
+        {
+          std::fprintf(stderr, "warning: depth mode \"exact\" is deprecated; it is called "
+                               "\"sampled\" now.\n");
+        }
+        const auto found = std::find(names, names + 4, item == "exact" ? "sampled" : item);
         if (found == names + 4)
         {
           return Usage("--depth-modes takes sampled, front, middle, back");

@@ -7,6 +7,7 @@
 #include "vtkStochasticReferenceRenderer.h"
 #include "vtkStochasticScene.h"
 #include "vtkStochasticTetrahedraMapper.h"
+#include "vtkTetrahedraVolumeMapper.h"
 
 #include "vtkActor.h"
 #include "vtkCallbackCommand.h"
@@ -125,9 +126,8 @@ bool ComposeStochasticImage(vtkRenderWindow* window, vtkRenderer* renderer, Rend
 {
   vtkNew<vtkImageData> mean;
   vtkVolume* volume = vtkVolume::SafeDownCast(renderer->GetVolumes()->GetItemAsObject(0));
-  auto* mapper = volume ? vtkStochasticTetrahedraMapper::SafeDownCast(volume->GetMapper()) : nullptr;
-  auto* exact = volume ? vtkExactTetrahedraMapper::SafeDownCast(volume->GetMapper()) : nullptr;
-  if (!(mapper && mapper->GetLastImage(mean)) && !(exact && exact->GetLastImage(mean)))
+  auto* mapper = volume ? vtkTetrahedraVolumeMapper::SafeDownCast(volume->GetMapper()) : nullptr;
+  if (!(mapper && mapper->GetLastImage(mean)))
   {
     error = "the mapper produced no float image";
     return false;
@@ -377,6 +377,12 @@ bool ParseDepthMode(const std::string& name, int& mode)
       mode = m;
       return true;
     }
+  }
+  if (name == "exact") // the depth mode's old name
+  {
+    std::fprintf(stderr, "warning: depth mode \"exact\" is deprecated; it is called \"sampled\" now.\n");
+    mode = 0;
+    return true;
   }
   return false;
 }

@@ -373,13 +373,13 @@ int vtkExactTetrahedraMapper::GetNumberOfCellBuilds()
 }
 
 //------------------------------------------------------------------------------
-std::size_t vtkExactTetrahedraMapper::GetHostMemoryInBytes()
+vtkIdType vtkExactTetrahedraMapper::GetHostMemoryInBytes()
 {
   const Internals& internal = *this->Internal;
-  return internal.Scene.GetMemoryBytes() +
+  return static_cast<vtkIdType>(internal.Scene.GetMemoryBytes() +
     sizeof(float) *
-    (internal.Image.capacity() + internal.ImageDepth.capacity() +
-      internal.OpaqueDepth.capacity() + internal.LastKey.OpaqueDepth.capacity());
+      (internal.Image.capacity() + internal.ImageDepth.capacity() +
+        internal.OpaqueDepth.capacity() + internal.LastKey.OpaqueDepth.capacity()));
 }
 
 //------------------------------------------------------------------------------

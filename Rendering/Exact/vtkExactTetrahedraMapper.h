@@ -71,13 +71,8 @@ public:
   vtkGetMacro(InteractivePixelSize, int);
   ///@}
 
-  /**
-   * The last image as a float RGBA vtkImageData of its pixels (point array
-   * "RGBA"): premultiplied colour, alpha the coverage 1 - transmittance (what
-   * is blended over the scene). Coarse frames give the coarse image. Returns
-   * false before the first render.
-   */
-  bool GetLastImage(vtkImageData* image);
+  /// The last image (see vtkTetrahedraVolumeMapper): coarse frames give the coarse image.
+  bool GetLastImage(vtkImageData* image) override;
 
   /// Side of the pixel blocks of the last frame (1: full resolution).
   vtkGetMacro(LastPixelSize, int);
@@ -92,7 +87,7 @@ public:
   /// moves do not add to it.
   int GetNumberOfCellBuilds();
   /// Host memory of the prepared cells, hierarchies and images, in bytes.
-  std::size_t GetHostMemoryInBytes();
+  vtkIdType GetHostMemoryInBytes();
 
 protected:
   vtkExactTetrahedraMapper();

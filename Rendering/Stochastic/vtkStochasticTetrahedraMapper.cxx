@@ -80,12 +80,6 @@ double* vtkStochasticTetrahedraMapper::GetBounds()
 }
 
 //------------------------------------------------------------------------------
-bool vtkStochasticTetrahedraMapper::GetLastImage(vtkImageData*)
-{
-  return false;
-}
-
-//------------------------------------------------------------------------------
 const char* vtkStochasticTetrahedraMapper::GetDepthModeName(int mode)
 {
   switch (mode)

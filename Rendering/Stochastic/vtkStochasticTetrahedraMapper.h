@@ -151,14 +151,6 @@ public:
   vtkBooleanMacro(ProgressiveRefinement, bool);
   ///@}
 
-  /**
-   * The last rendered ensemble mean as a float RGBA image of the renderer's
-   * viewport (point array "RGBA"): premultiplied particle colour, and alpha
-   * the coverage 1 - transmittance, as the Estimator forms them (the image
-   * that is blended over the scene). Returns false before the first render.
-   */
-  virtual bool GetLastImage(vtkImageData* image);
-
   /// Cells drawn per repetition: cells whose scalar range maps to zero
   /// opacity under the current transfer function are left out.
   vtkGetMacro(NumberOfDrawnCells, vtkIdType);

@@ -73,6 +73,12 @@ bool vtkTetrahedraVolumeMapper::GetInputBounds(int port, double bounds[6])
 }
 
 //------------------------------------------------------------------------------
+bool vtkTetrahedraVolumeMapper::GetLastImage(vtkImageData*)
+{
+  return false;
+}
+
+//------------------------------------------------------------------------------
 double* vtkTetrahedraVolumeMapper::GetBounds()
 {
   auto* composite = vtkCompositeDataSet::SafeDownCast(this->GetInputDataObject(0, 0));

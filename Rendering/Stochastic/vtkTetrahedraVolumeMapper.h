@@ -32,6 +32,7 @@
 #include <vector> // For ResolveDrawnInputs
 
 class vtkAlgorithm;
+class vtkImageData;
 namespace spt
 {
 struct ScalarSelection;
@@ -65,6 +66,16 @@ public:
    * ArrayComponent.
    */
   void SelectInputScalarArray(int port, const char* name, int association, int component = -1);
+
+  /**
+   * The last rendered image as a float RGBA vtkImageData (point array
+   * "RGBA"): premultiplied colour, and alpha the coverage 1 - transmittance
+   * (what was blended over the scene). False before the first render. The
+   * stochastic mapper's is the ensemble's estimate over the renderer's
+   * viewport, as its Estimator forms it; the exact mapper's the integral,
+   * one pixel per block of a coarse interactive frame.
+   */
+  virtual bool GetLastImage(vtkImageData* image);
 
   /// Bounds of the input on port 0, composite inputs included.
   double* GetBounds() VTK_SIZEHINT(6) override;

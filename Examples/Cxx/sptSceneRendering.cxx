@@ -7,6 +7,7 @@
 #include "vtkStochasticReferenceRenderer.h"
 #include "vtkStochasticScene.h"
 #include "vtkStochasticTetrahedraMapper.h"
+#include "vtkTetrahedraVolumeMapper.h"
 
 #include "vtkActor.h"
 #include "vtkCallbackCommand.h"
@@ -125,9 +126,8 @@ bool ComposeStochasticImage(vtkRenderWindow* window, vtkRenderer* renderer, Rend
 {
   vtkNew<vtkImageData> mean;
   vtkVolume* volume = vtkVolume::SafeDownCast(renderer->GetVolumes()->GetItemAsObject(0));
-  auto* mapper = volume ? vtkStochasticTetrahedraMapper::SafeDownCast(volume->GetMapper()) : nullptr;
-  auto* exact = volume ? vtkExactTetrahedraMapper::SafeDownCast(volume->GetMapper()) : nullptr;
-  if (!(mapper && mapper->GetEnsembleImage(mean)) && !(exact && exact->GetLastImage(mean)))
+  auto* mapper = volume ? vtkTetrahedraVolumeMapper::SafeDownCast(volume->GetMapper()) : nullptr;
+  if (!(mapper && mapper->GetLastImage(mean)))
   {
     error = "the mapper produced no float image";
     return false;
@@ -369,7 +369,7 @@ std::string EstimatorNames()
 //------------------------------------------------------------------------------
 bool ParseDepthMode(const std::string& name, int& mode)
 {
-  const char* names[] = { "exact", "front", "middle", "back" };
+  const char* names[] = { "sampled", "front", "middle", "back" };
   for (int m = 0; m < 4; ++m)
   {
     if (name == names[m])
@@ -377,6 +377,12 @@ bool ParseDepthMode(const std::string& name, int& mode)
       mode = m;
       return true;
     }
+  }
+  if (name == "exact") // the depth mode's old name
+  {
+    std::fprintf(stderr, "warning: depth mode \"exact\" is deprecated; it is called \"sampled\" now.\n");
+    mode = 0;
+    return true;
   }
   return false;
 }

@@ -40,18 +40,18 @@
 #define vtkExactTetrahedraMapper_h
 
 #include "sptRenderingExactModule.h" // For export macro
-#include "vtkUnstructuredGridVolumeMapper.h"
+#include "vtkTetrahedraVolumeMapper.h"
 
 #include <memory> // For the internals
 
 class vtkImageData;
 class vtkWindow;
 
-class SPTRENDERINGEXACT_EXPORT vtkExactTetrahedraMapper : public vtkUnstructuredGridVolumeMapper
+class SPTRENDERINGEXACT_EXPORT vtkExactTetrahedraMapper : public vtkTetrahedraVolumeMapper
 {
 public:
   static vtkExactTetrahedraMapper* New();
-  vtkTypeMacro(vtkExactTetrahedraMapper, vtkUnstructuredGridVolumeMapper);
+  vtkTypeMacro(vtkExactTetrahedraMapper, vtkTetrahedraVolumeMapper);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   void Render(vtkRenderer* renderer, vtkVolume* volume) override;
@@ -71,34 +71,8 @@ public:
   vtkGetMacro(InteractivePixelSize, int);
   ///@}
 
-  ///@{
-  /// Component of a vector array to show; -1 (the default) shows the magnitude.
-  vtkSetClampMacro(ArrayComponent, int, -1, VTK_INT_MAX);
-  vtkGetMacro(ArrayComponent, int);
-  ///@}
-
-  /// Input ports: the most volumes one vtkMultiVolume can show.
-  enum
-  {
-    MaximumNumberOfInputs = 16
-  };
-
-  /// As vtkStochasticTetrahedraMapper::SelectInputScalarArray.
-  void SelectInputScalarArray(int port, const char* name, int association, int component = -1);
-
-  /// Bounds of the input on port 0, composite inputs included.
-  double* GetBounds() VTK_SIZEHINT(6) override;
-  using Superclass::GetBounds;
-  /// Bounds of the input on port (data coordinates); false when it has none.
-  bool GetInputBounds(int port, double bounds[6]);
-
-  /**
-   * The last image as a float RGBA vtkImageData of its pixels (point array
-   * "RGBA"): premultiplied colour, alpha the coverage 1 - transmittance (what
-   * is blended over the scene). Coarse frames give the coarse image. Returns
-   * false before the first render.
-   */
-  bool GetLastImage(vtkImageData* image);
+  /// The last image (see vtkTetrahedraVolumeMapper): coarse frames give the coarse image.
+  bool GetLastImage(vtkImageData* image) override;
 
   /// Side of the pixel blocks of the last frame (1: full resolution).
   vtkGetMacro(LastPixelSize, int);
@@ -113,18 +87,14 @@ public:
   /// moves do not add to it.
   int GetNumberOfCellBuilds();
   /// Host memory of the prepared cells, hierarchies and images, in bytes.
-  std::size_t GetHostMemoryBytes();
+  vtkIdType GetHostMemoryInBytes();
 
 protected:
   vtkExactTetrahedraMapper();
   ~vtkExactTetrahedraMapper() override;
 
-  /// Accepts vtkUnstructuredGridBase and composite datasets of them.
-  int FillInputPortInformation(int port, vtkInformation* info) override;
-
   double Tolerance = 1e-5;
   int InteractivePixelSize = 2;
-  int ArrayComponent = -1;
   int LastPixelSize = 1;
   double LastIntegrationSeconds = 0.0;
   bool LastOpaqueDepthRead = false;
@@ -135,7 +105,6 @@ private:
 
   struct Internals;
   std::unique_ptr<Internals> Internal;
-  int InputComponents[MaximumNumberOfInputs];
 
   bool PrepareVolumes(vtkVolume* volume);
   int ChoosePixelSize(vtkRenderer* renderer, vtkVolume* volume, int width, int height);

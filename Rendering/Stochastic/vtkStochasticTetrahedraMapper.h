@@ -10,7 +10,7 @@
  * visibility sort (Sakamoto & Koyamada, PacificVis 2014; the model is written
  * out in docs/model.md).
  *
- * DepthMode selects where the particle lies inside its segment: Exact (the
+ * DepthMode selects where the particle lies inside its segment: Sampled (the
  * default) samples the depth of the nearest particle, which stays correct
  * where several volumes overlap; Front, Middle and Back are the fixed depths
  * of the original SPT, kept for comparison.
@@ -22,7 +22,7 @@
  * fragment's numbers over the repetitions from a scrambled low-discrepancy
  * sequence; Coverage adds one order-free pass per frame that sums the optical
  * depth along every ray, and multiplies the particles' mean colour by the
- * exact coverage 1 - exp(-tau); StratifiedCoverage (the default) does both.
+ * analytic coverage 1 - exp(-tau); StratifiedCoverage (the default) does both.
  * docs/benchmark.md measures them side by side.
  *
  * The input is one vtkUnstructuredGrid, or a composite dataset of them
@@ -70,39 +70,34 @@
 #define vtkStochasticTetrahedraMapper_h
 
 #include "sptRenderingStochasticModule.h" // For export macro
-#include "vtkUnstructuredGridVolumeMapper.h"
+#include "vtkTetrahedraVolumeMapper.h"
 
 class vtkActor;
 class vtkActorCollection;
 class vtkImageData;
 class vtkMultiProcessController;
-namespace spt
-{
-struct ScalarSelection;
-}
 
-class SPTRENDERINGSTOCHASTIC_EXPORT vtkStochasticTetrahedraMapper
-  : public vtkUnstructuredGridVolumeMapper
+class SPTRENDERINGSTOCHASTIC_EXPORT vtkStochasticTetrahedraMapper : public vtkTetrahedraVolumeMapper
 {
 public:
   static vtkStochasticTetrahedraMapper* New();
-  vtkTypeMacro(vtkStochasticTetrahedraMapper, vtkUnstructuredGridVolumeMapper);
+  vtkTypeMacro(vtkStochasticTetrahedraMapper, vtkTetrahedraVolumeMapper);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   /// Where a fragment's particle lies inside its segment.
   enum DepthModes
   {
-    Exact = 0, ///< sampled depth of the nearest particle (docs/model.md section 4)
+    Sampled = 0, ///< sampled depth of the nearest particle (docs/model.md section 4)
     Front,     ///< segment entry (original SPT)
     Middle,    ///< segment midpoint (original SPT)
     Back       ///< segment exit (original SPT)
   };
 
   ///@{
-  /// Particle depth rule; Exact by default.
-  vtkSetClampMacro(DepthMode, int, Exact, Back);
+  /// Particle depth rule; Sampled by default.
+  vtkSetClampMacro(DepthMode, int, Sampled, Back);
   vtkGetMacro(DepthMode, int);
-  void SetDepthModeToExact() { this->SetDepthMode(Exact); }
+  void SetDepthModeToSampled() { this->SetDepthMode(Sampled); }
   void SetDepthModeToFront() { this->SetDepthMode(Front); }
   void SetDepthModeToMiddle() { this->SetDepthMode(Middle); }
   void SetDepthModeToBack() { this->SetDepthMode(Back); }
@@ -114,7 +109,7 @@ public:
   {
     Plain = 0,          ///< the paper's: independent numbers, coverage from the particles
     Stratified,         ///< scrambled radical inverse over the repetitions per (pixel, cell)
-    Coverage,           ///< exact coverage from one additive pass, particle colour over count
+    Coverage,           ///< analytic coverage from one additive pass, particle colour over count
     StratifiedCoverage, ///< both (the default)
     NumberOfEstimators
   };
@@ -133,7 +128,7 @@ public:
   static int GetEstimatorFromName(const char* name);
   /// Whether estimator draws stratified numbers / runs the coverage pass.
   static bool IsStratified(int estimator);
-  static bool UsesExactCoverage(int estimator);
+  static bool UsesAnalyticCoverage(int estimator);
   ///@}
 
   ///@{
@@ -156,46 +151,14 @@ public:
   vtkBooleanMacro(ProgressiveRefinement, bool);
   ///@}
 
-  ///@{
-  /// Component of a vector array to show; -1 (the default) shows the magnitude.
-  vtkSetClampMacro(ArrayComponent, int, -1, VTK_INT_MAX);
-  vtkGetMacro(ArrayComponent, int);
-  ///@}
-
-  /**
-   * The last rendered ensemble mean as a float RGBA image of the renderer's
-   * viewport (point array "RGBA"): premultiplied particle colour, and alpha
-   * the coverage 1 - transmittance, as the Estimator forms them (the image
-   * that is blended over the scene). Returns false before the first render.
-   */
-  virtual bool GetEnsembleImage(vtkImageData* image);
-
   /// Cells drawn per repetition: cells whose scalar range maps to zero
   /// opacity under the current transfer function are left out.
   vtkGetMacro(NumberOfDrawnCells, vtkIdType);
 
-  /// Bounds of the input on port 0, composite inputs included.
+  /// Bounds of the input on port 0 (composite inputs included), or
+  /// CompositedBounds with depth compositing on several processes.
   double* GetBounds() VTK_SIZEHINT(6) override;
   using Superclass::GetBounds;
-
-  /// Input ports: the most volumes one vtkMultiVolume can show.
-  enum
-  {
-    MaximumNumberOfInputs = 16
-  };
-
-  /// Bounds of the input on port (data coordinates); false when it has none.
-  bool GetInputBounds(int port, double bounds[6]);
-
-  /**
-   * The array the input on port shows, when the ports of a vtkMultiVolume
-   * differ: name, vtkDataObject::FIELD_ASSOCIATION_POINTS or _CELLS, and the
-   * component of a vector array (-1: magnitude). The same as
-   * SetInputArrayToProcess(port, port, 0, association, name), plus the
-   * component. Ports without one use ScalarMode, the array selection and
-   * ArrayComponent.
-   */
-  void SelectInputScalarArray(int port, const char* name, int association, int component = -1);
 
   /// Repetitions in the last rendered image (progressive refinement adds up).
   vtkGetMacro(AccumulatedRepetitionCount, int);
@@ -209,7 +172,7 @@ public:
    * them (scalars through the mapper's lookup table, per point or cell, times
    * the property's opacity; without scalar colouring the property's colour
    * and opacity) are drawn flat and unlit: a fragment of opacity a is a
-   * particle with probability a, in every estimator (the exact-coverage pass
+   * particle with probability a, in every estimator (the analytic-coverage pass
    * adds -ln(1 - a) of optical depth). What the stochastic path does not
    * reproduce, lighting (the ambient and diffuse colours are ignored) and
    * textures, is named in one warning per actor, and drawn flat. Give the
@@ -284,41 +247,20 @@ public:
 
 protected:
   vtkStochasticTetrahedraMapper();
-
-  /// Accepts vtkUnstructuredGridBase and composite datasets of them.
-  int FillInputPortInformation(int port, vtkInformation* info) override;
   ~vtkStochasticTetrahedraMapper() override;
 
-  int DepthMode = Exact;
+  int DepthMode = Sampled;
   int Estimator = StratifiedCoverage;
   int RepetitionCount = 32;
   int MaximumRepetitionCount = 1024;
   bool ProgressiveRefinement = true;
   unsigned int Seed = 0;
-  int ArrayComponent = -1;
   int AccumulatedRepetitionCount = 0;
   vtkIdType NumberOfDrawnCells = 0;
   int ParallelCompositing = NoCompositing;
   vtkMultiProcessController* Controller = nullptr;
   vtkIdType CompositedBytes = 0;
   double CompositedBounds[6] = { 1.0, -1.0, 1.0, -1.0, 1.0, -1.0 };
-
-  /**
-   * The array selected for port by SelectInputScalarArray (or
-   * SetInputArrayToProcess(port, port, ...)): false when there is none.
-   */
-  bool GetInputScalarArray(int port, const char*& name, int& association, int& component);
-
-  /**
-   * The array port shows: SelectInputScalarArray's, else the mapper's own
-   * selection read as VTK's mappers read it (ScalarMode, ArrayAccessMode,
-   * ArrayName/ArrayId, ArrayComponent; point scalars if any, else cell
-   * scalars). An array chosen by id is looked up on input's first dataset.
-   */
-  spt::ScalarSelection GetScalarSelection(int port, vtkDataObject* input);
-
-  /// Components set by SelectInputScalarArray; -1 (magnitude) by default.
-  int InputComponents[MaximumNumberOfInputs];
 
   /// The actors of AddTranslucentActor, in order.
   vtkActorCollection* TranslucentActors;

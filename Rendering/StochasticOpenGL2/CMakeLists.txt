@@ -41,7 +41,15 @@ vtk_module_add_module(SPT::RenderingStochasticOpenGL2
     sptDepthPeelingCall.cxx
     sptDistributedEnsemble.cxx
     sptEnsembleBuffers.cxx
+    sptEnsembleCoverage.cxx
+    sptEnsembleDownload.cxx
+    sptEnsembleOpaqueDepth.cxx
+    sptEnsemblePasses.cxx
+    sptEnsembleReadBack.cxx
+    sptEnsembleTextures.cxx
+    sptFramePlan.cxx
     sptGPUVolume.cxx
+    sptGPUVolumes.cxx
     sptShaderVariant.cxx
     sptSurfaceBuffers.cxx
     sptTranslucentSurfaces.cxx
@@ -54,7 +62,11 @@ vtk_module_add_module(SPT::RenderingStochasticOpenGL2
     sptDistributedEnsemble.h
     sptEnsembleBuffers.h
     sptEnsembleKey.h
+    sptEnsemblePasses.h
+    sptEnsembleTextures.h
+    sptFramePlan.h
     sptGPUVolume.h
+    sptGPUVolumes.h
     sptShaderVariant.h
     sptSurfaceBuffers.h
     sptTranslucentSurfaces.h)

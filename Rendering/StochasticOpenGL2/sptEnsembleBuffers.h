@@ -14,11 +14,11 @@
  * is neither cleared nor accumulated and Composite() and DownloadMean() read
  * the particle buffer instead.
  *
- * The exact-coverage estimators add a coverage sum (allocated on first use
- * only): BeginCoverage() clears it and sets additive blending with no depth
+ * The analytic-coverage estimators add a coverage sum (AllocateCoverage(), on
+ * first use only): BeginCoverage() clears it and sets additive blending with no depth
  * test, the caller draws every cell with the coverage program, and
  * EndCoverage() keeps it for the frame's composite. With
- * SetExactCoverage(true), Composite() and DownloadMean() give the ratio
+ * SetAnalyticCoverage(true), Composite() and DownloadMean() give the ratio
  * estimator of sptEstimator.h instead of sum / count.
  *
  * Parallel depth compositing (sptDistributedEnsemble.h) reads each
@@ -30,6 +30,12 @@
  * scissored to SetRegion()'s rectangle: the pixels the volumes can cover
  * (sptScreenBounds.h). Outside it the ensemble is zero, which DownloadMean()
  * writes there.
+ *
+ * One file per job: the particle and sum passes and the composite
+ * (sptEnsembleBuffers.cxx), the opaque depth (sptEnsembleOpaqueDepth.cxx),
+ * the coverage sum (sptEnsembleCoverage.cxx), the host read-back of parallel
+ * compositing (sptEnsembleReadBack.cxx) and the estimator's image on the CPU
+ * (sptEnsembleDownload.cxx).
  */
 #ifndef sptEnsembleBuffers_h
 #define sptEnsembleBuffers_h
@@ -95,13 +101,14 @@ public:
   /// Accumulation passes run since construction (a test's evidence of what was skipped).
   long long GetNumberOfAccumulationPasses() const { return this->AccumulationPasses; }
 
-  /// Clears the coverage sum and binds it for additive drawing (allocated on first use).
-  bool BeginCoverage();
+  /// Allocates the coverage sum for the current size (once: a no-op while it fits).
+  bool AllocateCoverage();
+  /// Clears the coverage sum (AllocateCoverage first) and binds it for additive drawing.
+  void BeginCoverage();
   void EndCoverage();
 
-  /// Whether the image is the exact-coverage ratio estimator (else sum / count).
-  void SetExactCoverage(bool exact) { this->ExactCoverage = exact; }
-  bool GetExactCoverage() const { return this->ExactCoverage; }
+  /// Whether the image is the analytic-coverage ratio estimator (else sum / count).
+  void SetAnalyticCoverage(bool exact) { this->AnalyticCoverage = exact; }
 
   /// Coverage passes run since construction (once per restarted ensemble).
   long long GetNumberOfCoveragePasses() const { return this->CoveragePasses; }
@@ -134,7 +141,7 @@ private:
   int Size[2] = { 0, 0 };
   int Region[4] = { 0, 0, 0, 0 };
   bool MeanInParticles = false;
-  bool ExactCoverage = false;
+  bool AnalyticCoverage = false;
   long long AccumulationPasses = 0;
   long long CoveragePasses = 0;
   vtkNew<vtkTextureObject> OpaqueDepth;

@@ -9,12 +9,14 @@ vtk_module_add_module(SPT::RenderingReference
     sptExactScene.cxx
     sptRayIntegral.cxx
     sptSurfaceCrossings.cxx
+    sptTetrahedronCells.cxx
   HEADERS
     sptBoundingVolumeHierarchy.h
     sptDisjointRayIntegral.h
     sptExactScene.h
     sptRayIntegral.h
     sptSurfaceCrossings.h
+    sptTetrahedronCells.h
   TEMPLATES
     sptDisjointRayIntegral.txx
     sptRayIntegral.txx)

@@ -3,6 +3,7 @@
 #include "sptBoundingVolumeHierarchy.h"
 #include "sptRayIntegral.h"
 #include "sptSurfaceCrossings.h"
+#include "sptTetrahedronCells.h"
 #include "sptTetrahedralMesh.h"
 #include "sptTransferFunction.h"
 
@@ -42,20 +43,10 @@ vtkStandardNewMacro(vtkStochasticReferenceRenderer);
 
 namespace
 {
-using Vec3 = std::array<double, 3>;
-
-Vec3 Subtract(const Vec3& a, const Vec3& b)
-{
-  return { a[0] - b[0], a[1] - b[1], a[2] - b[2] };
-}
-double Dot(const Vec3& a, const Vec3& b)
-{
-  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
-Vec3 Cross(const Vec3& a, const Vec3& b)
-{
-  return { a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0] };
-}
+using spt::Cross;
+using spt::Dot;
+using spt::Subtract;
+using spt::Vec3;
 
 /// p' = M p - origin, in double; the origin (the camera position) keeps the
 /// numbers small where the rays are, whatever offset the mesh has.
@@ -99,14 +90,12 @@ struct SurfaceInput
 /// The name the mapped colours travel under through the triangle filter.
 const char* const SurfaceColorsName = "sptSurfaceColors";
 
-/// A volume ready for rays: each tetrahedron as four inward face planes and
-/// its scalar as a linear function anchored at its first vertex.
+/// A volume ready for rays: its tetrahedra (spt::PrepareTetrahedronCells)
+/// and a hierarchy over their boxes.
 struct PreparedVolume
 {
   spt::TransferFunction Transfer;
-  std::vector<std::array<double, 16>> Planes; // (n, d) per face, n.x + d >= 0 inside
-  std::vector<std::array<double, 7>> Field;   // anchor x, y, z, scalar there, gradient
-  std::vector<unsigned char> CanonicalInward; // bit f: face f's canonical normal points in
+  std::vector<spt::PreparedTetrahedron> Cells;
   spt::BoundingVolumeHierarchy Hierarchy;
 };
 
@@ -135,86 +124,11 @@ bool PrepareVolume(const VolumeInput& input, const Vec3& origin, PreparedVolume&
     return false;
   }
   skipped += mesh.SkippedNonFinite;
-  const vtkIdType count = mesh.GetNumberOfTetrahedra();
-  prepared.Planes.clear();
-  prepared.Field.clear();
-  prepared.CanonicalInward.clear();
-  prepared.Planes.reserve(count);
-  prepared.Field.reserve(count);
+  std::vector<vtkIdType> source;
   std::vector<spt::BoundingVolumeHierarchy::Box> boxes;
-  boxes.reserve(count);
-  for (vtkIdType t = 0; t < count; ++t)
-  {
-    Vec3 p[4];
-    double s[4];
-    for (int v = 0; v < 4; ++v)
-    {
-      const vtkIdType id = mesh.Tetrahedra[4 * t + v];
-      p[v] = ToEyeCentered(input.Matrix, &mesh.Points[3 * id], origin);
-      s[v] = mesh.CellScalars ? mesh.Scalars[t] : mesh.Scalars[id];
-    }
-    const Vec3 e1 = Subtract(p[1], p[0]), e2 = Subtract(p[2], p[0]), e3 = Subtract(p[3], p[0]);
-    // Zero-volume cells (repeated or coplanar nodes) hold no medium.
-    if (!spt::TetrahedronHasVolume(e1.data(), e2.data(), e3.data()))
-    {
-      continue;
-    }
-    const double det = Dot(e1, Cross(e2, e3));
-    // Each face's plane is computed from its vertices in global-id order, so
-    // the two cells sharing it get bitwise opposite planes; a ray lying in the
-    // face then belongs to exactly one of them (the one the canonical normal
-    // points into), as a rasterizer's fill rule would decide.
-    std::array<double, 16> planes;
-    unsigned char canonicalInward = 0;
-    static const int faces[4][4] = { { 1, 2, 3, 0 }, { 0, 3, 2, 1 }, { 0, 1, 3, 2 },
-      { 0, 2, 1, 3 } };
-    bool flat = false;
-    for (int f = 0; f < 4; ++f)
-    {
-      int v[3] = { faces[f][0], faces[f][1], faces[f][2] };
-      std::sort(v, v + 3, [&](int x, int y) {
-        return mesh.Tetrahedra[4 * t + x] < mesh.Tetrahedra[4 * t + y];
-      });
-      const Vec3& a = p[v[0]];
-      Vec3 n = Cross(Subtract(p[v[1]], a), Subtract(p[v[2]], a));
-      double d = -Dot(n, a);
-      const double opposite = Dot(n, p[faces[f][3]]) + d;
-      flat |= opposite == 0.0;
-      if (opposite < 0.0)
-      {
-        n = { -n[0], -n[1], -n[2] };
-        d = -d;
-      }
-      else
-      {
-        canonicalInward |= static_cast<unsigned char>(1u << f);
-      }
-      std::copy(n.begin(), n.end(), planes.begin() + 4 * f);
-      planes[4 * f + 3] = d;
-    }
-    if (flat)
-    {
-      continue;
-    }
-    // Scalar gradient: g = (ds1 e2 x e3 + ds2 e3 x e1 + ds3 e1 x e2) / det.
-    const Vec3 c23 = Cross(e2, e3), c31 = Cross(e3, e1), c12 = Cross(e1, e2);
-    std::array<double, 7> field = { p[0][0], p[0][1], p[0][2], s[0], 0.0, 0.0, 0.0 };
-    for (int i = 0; i < 3; ++i)
-    {
-      field[4 + i] =
-        ((s[1] - s[0]) * c23[i] + (s[2] - s[0]) * c31[i] + (s[3] - s[0]) * c12[i]) / det;
-    }
-    spt::BoundingVolumeHierarchy::Box box;
-    for (int axis = 0; axis < 3; ++axis)
-    {
-      box[2 * axis] = std::min({ p[0][axis], p[1][axis], p[2][axis], p[3][axis] });
-      box[2 * axis + 1] = std::max({ p[0][axis], p[1][axis], p[2][axis], p[3][axis] });
-    }
-    prepared.Planes.push_back(planes);
-    prepared.CanonicalInward.push_back(canonicalInward);
-    prepared.Field.push_back(field);
-    boxes.push_back(box);
-  }
+  spt::PrepareTetrahedronCells(mesh,
+    [&](const double* point) { return ToEyeCentered(input.Matrix, point, origin); },
+    prepared.Cells, source, boxes);
   prepared.Hierarchy.Build(boxes);
   return true;
 }
@@ -651,42 +565,16 @@ int vtkStochasticReferenceRenderer::RequestData(
         {
           const PreparedVolume& volume = volumes[m];
           volume.Hierarchy.Traverse(rayOrigin.data(), inverse, 0.0, tEnd, [&](std::uint32_t t) {
-            const std::array<double, 16>& planes = volume.Planes[t];
-            double tIn = 0.0, tOut = tEnd;
-            for (int f = 0; f < 4 && tIn < tOut; ++f)
+            const spt::PreparedTetrahedron& cell = volume.Cells[t];
+            spt::CellCrossing crossing;
+            if (spt::ClipRayToTetrahedron(
+                  cell, rayOrigin.data(), direction.data(), 0.0, tEnd, crossing))
             {
-              const double* plane = &planes[4 * f];
-              const double inside = plane[0] * rayOrigin[0] + plane[1] * rayOrigin[1] +
-                plane[2] * rayOrigin[2] + plane[3];
-              const double rate =
-                plane[0] * direction[0] + plane[1] * direction[1] + plane[2] * direction[2];
-              if (rate > 0.0)
-              {
-                tIn = std::max(tIn, -inside / rate);
-              }
-              else if (rate < 0.0)
-              {
-                tOut = std::min(tOut, -inside / rate);
-              }
-              else if (inside < 0.0 || (inside == 0.0 && !(volume.CanonicalInward[t] & (1u << f))))
-              {
-                tOut = -1.0; // parallel outside, or in the face but not ours
-              }
+              segments.push_back({ crossing.TIn, crossing.TOut,
+                spt::ScalarAlongRay(cell, rayOrigin.data(), direction.data(), crossing.TIn),
+                spt::ScalarAlongRay(cell, rayOrigin.data(), direction.data(), crossing.TOut),
+                static_cast<int>(m) });
             }
-            if (!(tOut > tIn))
-            {
-              return;
-            }
-            const std::array<double, 7>& field = volume.Field[t];
-            auto scalarAt = [&](double tRay) {
-              double s = field[3];
-              for (int i = 0; i < 3; ++i)
-              {
-                s += field[4 + i] * (rayOrigin[i] + tRay * direction[i] - field[i]);
-              }
-              return s;
-            };
-            segments.push_back({ tIn, tOut, scalarAt(tIn), scalarAt(tOut), static_cast<int>(m) });
           });
         }
 

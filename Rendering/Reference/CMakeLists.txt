@@ -9,6 +9,7 @@ vtk_module_add_module(SPT::RenderingReference
     sptExactScene.cxx
     sptRayIntegral.cxx
     sptSurfaceCrossings.cxx
+    sptTetrahedralWalk.cxx
     sptTetrahedronCells.cxx
   HEADERS
     sptBoundingVolumeHierarchy.h
@@ -16,6 +17,7 @@ vtk_module_add_module(SPT::RenderingReference
     sptExactScene.h
     sptRayIntegral.h
     sptSurfaceCrossings.h
+    sptTetrahedralWalk.h
     sptTetrahedronCells.h
   TEMPLATES
     sptDisjointRayIntegral.txx

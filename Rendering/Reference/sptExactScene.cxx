@@ -1,6 +1,7 @@
 #include "sptExactScene.h"
 
 #include "sptDisjointRayIntegral.h"
+#include "sptTetrahedralWalk.h"
 
 #include "vtkCompositeDataIterator.h"
 #include "vtkCompositeDataSet.h"
@@ -16,21 +17,6 @@ namespace spt
 {
 namespace
 {
-using Vec3 = std::array<double, 3>;
-
-Vec3 Subtract(const Vec3& a, const Vec3& b)
-{
-  return { a[0] - b[0], a[1] - b[1], a[2] - b[2] };
-}
-double Dot(const Vec3& a, const Vec3& b)
-{
-  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
-Vec3 Cross(const Vec3& a, const Vec3& b)
-{
-  return { a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0] };
-}
-
 /// M p (row-major M, or identity when null), in world coordinates.
 Vec3 ToWorld(const double* matrix, const double* p)
 {
@@ -77,15 +63,11 @@ std::string SelectionKey(const ScalarSelection& selection)
 }
 
 //------------------------------------------------------------------------------
-/// One leaf dataset's tetrahedra, relative to the volume's anchor: four inward
-/// face planes each (n, d), n.x + d >= 0 inside) and the scalar as a linear
-/// function anchored at the first vertex, as the reference prepares them.
+/// One leaf dataset's tetrahedra, relative to the volume's anchor, ready for
+/// rays that walk them (spt::TetrahedralWalk).
 struct ExactScene::Cells
 {
-  std::vector<std::array<double, 16>> Planes;
-  std::vector<std::array<double, 7>> Field;   // vertex 0, scalar there, gradient
-  std::vector<unsigned char> CanonicalInward; // bit f: face f's canonical normal points in
-  BoundingVolumeHierarchy Hierarchy;
+  TetrahedralWalk Walk;
 };
 
 struct ExactScene::Volume
@@ -113,83 +95,9 @@ namespace
 void PrepareCells(const TetrahedralMesh& mesh, const double* matrix, const Vec3& anchor,
   ExactScene::Cells& cells, double bounds[6])
 {
-  const vtkIdType count = mesh.GetNumberOfTetrahedra();
-  cells.Planes.reserve(count);
-  cells.Field.reserve(count);
-  cells.CanonicalInward.reserve(count);
-  std::vector<BoundingVolumeHierarchy::Box> boxes;
-  boxes.reserve(count);
-  for (vtkIdType t = 0; t < count; ++t)
-  {
-    Vec3 p[4];
-    double s[4];
-    for (int v = 0; v < 4; ++v)
-    {
-      const vtkIdType id = mesh.Tetrahedra[4 * t + v];
-      p[v] = Subtract(ToWorld(matrix, &mesh.Points[3 * id]), anchor);
-      s[v] = mesh.CellScalars ? mesh.Scalars[t] : mesh.Scalars[id];
-    }
-    const Vec3 e1 = Subtract(p[1], p[0]), e2 = Subtract(p[2], p[0]), e3 = Subtract(p[3], p[0]);
-    if (!TetrahedronHasVolume(e1.data(), e2.data(), e3.data()))
-    {
-      continue; // repeated or coplanar nodes hold no medium
-    }
-    const double det = Dot(e1, Cross(e2, e3));
-    // Planes from the vertices in global-id order: the two cells sharing a
-    // face get bitwise opposite planes, so a ray lying in the face belongs to
-    // exactly one of them (the reference's rule, see its PrepareVolume).
-    std::array<double, 16> planes;
-    unsigned char canonicalInward = 0;
-    static const int faces[4][4] = { { 1, 2, 3, 0 }, { 0, 3, 2, 1 }, { 0, 1, 3, 2 },
-      { 0, 2, 1, 3 } };
-    bool flat = false;
-    for (int f = 0; f < 4; ++f)
-    {
-      int v[3] = { faces[f][0], faces[f][1], faces[f][2] };
-      std::sort(v, v + 3,
-        [&](int x, int y) { return mesh.Tetrahedra[4 * t + x] < mesh.Tetrahedra[4 * t + y]; });
-      const Vec3& a = p[v[0]];
-      Vec3 n = Cross(Subtract(p[v[1]], a), Subtract(p[v[2]], a));
-      double d = -Dot(n, a);
-      const double opposite = Dot(n, p[faces[f][3]]) + d;
-      flat |= opposite == 0.0;
-      if (opposite < 0.0)
-      {
-        n = { -n[0], -n[1], -n[2] };
-        d = -d;
-      }
-      else
-      {
-        canonicalInward |= static_cast<unsigned char>(1u << f);
-      }
-      std::copy(n.begin(), n.end(), planes.begin() + 4 * f);
-      planes[4 * f + 3] = d;
-    }
-    if (flat)
-    {
-      continue;
-    }
-    const Vec3 c23 = Cross(e2, e3), c31 = Cross(e3, e1), c12 = Cross(e1, e2);
-    std::array<double, 7> field = { p[0][0], p[0][1], p[0][2], s[0], 0.0, 0.0, 0.0 };
-    for (int i = 0; i < 3; ++i)
-    {
-      field[4 + i] =
-        ((s[1] - s[0]) * c23[i] + (s[2] - s[0]) * c31[i] + (s[3] - s[0]) * c12[i]) / det;
-    }
-    BoundingVolumeHierarchy::Box box;
-    for (int axis = 0; axis < 3; ++axis)
-    {
-      box[2 * axis] = std::min({ p[0][axis], p[1][axis], p[2][axis], p[3][axis] });
-      box[2 * axis + 1] = std::max({ p[0][axis], p[1][axis], p[2][axis], p[3][axis] });
-      bounds[2 * axis] = std::min(bounds[2 * axis], box[2 * axis] + anchor[axis]);
-      bounds[2 * axis + 1] = std::max(bounds[2 * axis + 1], box[2 * axis + 1] + anchor[axis]);
-    }
-    cells.Planes.push_back(planes);
-    cells.CanonicalInward.push_back(canonicalInward);
-    cells.Field.push_back(field);
-    boxes.push_back(box);
-  }
-  cells.Hierarchy.Build(boxes);
+  cells.Walk.Build(mesh,
+    [&](const double* point) { return Subtract(ToWorld(matrix, point), anchor); }, anchor,
+    bounds);
 }
 }
 
@@ -361,51 +269,23 @@ ExactRayResult ExactScene::Integrate(const ExactRay& ray, Workspace& workspace) 
       ray.Origin[2] - volume->Anchor[2] };
     for (const Cells& cells : volume->Parts)
     {
-      cells.Hierarchy.Traverse(origin.data(), inverse, 0.0, tEnd, [&](std::uint32_t t) {
-        const std::array<double, 16>& planes = cells.Planes[t];
-        double tIn = 0.0, tOut = tEnd;
-        for (int f = 0; f < 4 && tIn < tOut; ++f)
-        {
-          const double* plane = &planes[4 * f];
-          const double inside =
-            plane[0] * origin[0] + plane[1] * origin[1] + plane[2] * origin[2] + plane[3];
-          const double rate =
-            plane[0] * direction[0] + plane[1] * direction[1] + plane[2] * direction[2];
-          if (rate > 0.0)
+      const std::size_t start = segments.size();
+      cells.Walk.Trace(
+        origin.data(), direction.data(), inverse, tEnd, workspace.Walk,
+        [&](const TetrahedralWalk::Crossing& crossing) {
+          if (!volume->Transfer.IsTransparentOn(crossing.SIn, crossing.SOut))
           {
-            tIn = std::max(tIn, -inside / rate);
+            segments.push_back(
+              { crossing.TIn, crossing.TOut, crossing.SIn, crossing.SOut, static_cast<int>(m) });
           }
-          else if (rate < 0.0)
-          {
-            tOut = std::min(tOut, -inside / rate);
-          }
-          else if (inside < 0.0 || (inside == 0.0 && !(cells.CanonicalInward[t] & (1u << f))))
-          {
-            tOut = -1.0; // parallel outside, or in the face but not ours
-          }
-        }
-        if (!(tOut > tIn))
-        {
-          return;
-        }
-        const std::array<double, 7>& field = cells.Field[t];
-        auto scalarAt = [&](double tRay) {
-          double s = field[3];
-          for (int i = 0; i < 3; ++i)
-          {
-            s += field[4 + i] * (origin[i] + tRay * direction[i] - field[i]);
-          }
-          return s;
-        };
-        const double sIn = scalarAt(tIn), sOut = scalarAt(tOut);
-        if (volume->Transfer.IsTransparentOn(sIn, sOut))
-        {
-          return; // holds nothing; also keeps TFirst at the first medium
-        }
-        result.TFirst = std::min(result.TFirst, tIn);
-        segments.push_back({ tIn, tOut, sIn, sOut, static_cast<int>(m) });
-      });
+        },
+        [&]() { segments.resize(start); });
     }
+  }
+  // Where the first medium is (cells that hold nothing were left out).
+  for (const RaySegment& segment : segments)
+  {
+    result.TFirst = std::min(result.TFirst, segment.TFront);
   }
   // Most rays cross cells that do not overlap: the cheaper exact integral;
   // where volumes overlap, the general mixture.
@@ -447,7 +327,7 @@ vtkIdType ExactScene::GetNumberOfCells() const
   {
     for (std::size_t p = 0; volume && p < volume->Parts.size(); ++p)
     {
-      count += static_cast<vtkIdType>(volume->Parts[p].Planes.size());
+      count += static_cast<vtkIdType>(volume->Parts[p].Walk.GetNumberOfCells());
     }
   }
   return count;
@@ -472,10 +352,7 @@ std::size_t ExactScene::GetMemoryBytes() const
   {
     for (std::size_t p = 0; volume && p < volume->Parts.size(); ++p)
     {
-      const Cells& cells = volume->Parts[p];
-      bytes += cells.Planes.capacity() * sizeof(cells.Planes[0]) +
-        cells.Field.capacity() * sizeof(cells.Field[0]) + cells.CanonicalInward.capacity() +
-        cells.Hierarchy.GetMemoryBytes();
+      bytes += volume->Parts[p].Walk.GetMemoryBytes();
     }
   }
   return bytes;

@@ -24,8 +24,8 @@
 
 #include "sptRenderingReferenceModule.h" // For export macro
 
-#include "sptBoundingVolumeHierarchy.h"
 #include "sptRayIntegral.h"
+#include "sptTetrahedralWalk.h"
 #include "sptTetrahedralMesh.h"
 #include "sptTransferFunction.h"
 
@@ -105,6 +105,7 @@ public:
   {
     std::vector<RaySegment> Segments;
     std::vector<const TransferFunction*> Transfers;
+    TetrahedralWalk::Workspace Walk;
   };
 
   /// The integral along ray through every volume.

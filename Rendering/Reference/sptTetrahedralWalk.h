@@ -1,0 +1,338 @@
+/**
+ * @file sptTetrahedralWalk.h
+ * @brief One tetrahedral mesh made ready for rays that walk it cell to cell
+ *        through shared faces: what spt::ExactScene integrates along.
+ *
+ * A ray enters the mesh through a boundary face, found with a hierarchy over
+ * the boundary faces only; from there each cell's exit face names the next
+ * cell (Garrity 1990), until the ray leaves through a boundary face again or
+ * ends. Every boundary crossing of the ray is listed once, so a mesh that is
+ * not convex (holes, several components) is re-entered where the ray comes
+ * back. A boundary face is a face no other kept cell shares: the mesh's
+ * surface, the faces of dropped (flat) cells, a face shared by three or more
+ * cells, and the hanging faces of a non-conforming mesh (a face matched on
+ * the other side by smaller faces): the walk leaves there and re-enters at
+ * the same t through the smaller face, so those meshes need no special case.
+ *
+ * The cells are the ones spt::PrepareTetrahedronCells makes, with the same
+ * planes (one per face, shared bitwise by the face's two cells) and the same
+ * fill rule, so the walk finds exactly the cells, and the crossings, that a
+ * test of every cell would. Where it could not be sure of that (a ray that
+ * starts inside the mesh, leaves a cell through an edge or a vertex, or meets
+ * a crossing that does not continue where the last one ended), it falls back
+ * to that test, through a hierarchy over every cell: same segments, slower.
+ *
+ * Host memory: about 64 bytes per cell (four face references, four
+ * neighbours, the scalar as a linear function), 32 per face (about two per
+ * cell) and the two hierarchies.
+ */
+#ifndef sptTetrahedralWalk_h
+#define sptTetrahedralWalk_h
+
+#include "sptRenderingReferenceModule.h" // For export macro
+
+#include "sptBoundingVolumeHierarchy.h"
+#include "sptTetrahedronCells.h"
+
+#include <algorithm>
+#include <array>
+#include <limits>
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+namespace spt
+{
+struct TetrahedralMesh;
+
+class SPTRENDERINGREFERENCE_EXPORT TetrahedralWalk
+{
+public:
+  /// A crossing of the ray with a cell, as the walk or the fallback finds it.
+  struct Crossing
+  {
+    double TIn, TOut;
+    double SIn, SOut; ///< the scalar at TIn and TOut
+  };
+
+  /// One boundary face the ray crosses (per-thread scratch).
+  struct BoundaryEvent
+  {
+    double T;
+    std::uint32_t Cell;
+    bool Exit;
+  };
+
+  /// Scratch space of one thread: reuse it from ray to ray.
+  struct Workspace
+  {
+    std::vector<BoundaryEvent> Events;
+    std::size_t Walks = 0, Fallbacks = 0; ///< rays per path, for tests and tuning
+  };
+
+  /// Prepares mesh, each vertex through place(const double*) -> Vec3;
+  /// bounds (world, i.e. placed plus anchor) grows by each kept cell's box.
+  void Build(const TetrahedralMesh& mesh, const std::function<Vec3(const double*)>& place,
+    const Vec3& anchor, double bounds[6]);
+
+  /**
+   * Calls emit(crossing) for every cell the ray origin + t * direction,
+   * t in [0, tEnd], crosses on a positive length, in depth order when it
+   * walks (in any order when it falls back; emit is told to start over with
+   * restart() first). inverse holds 1 / direction per axis.
+   */
+  template <typename Emit, typename Restart>
+  void Trace(const double origin[3], const double direction[3], const double inverse[3],
+    double tEnd, Workspace& workspace, Emit&& emit, Restart&& restart) const;
+
+  std::size_t GetNumberOfCells() const { return this->Field.size(); }
+  std::size_t GetNumberOfBoundaryFaces() const { return this->Boundary.size(); }
+  /// Faces matched by three or more cells (treated as boundary faces).
+  std::size_t GetNumberOfNonManifoldFaces() const { return this->NonManifoldFaces; }
+  std::size_t GetMemoryBytes() const;
+
+private:
+  /// Cell c's inward plane of its face f: the face's plane, negated when
+  /// bit 0 of the reference is set.
+  bool Clip(std::uint32_t cell, const double origin[3], const double direction[3], double tEnd,
+    CellCrossing& crossing) const;
+  /// Where the ray meets cell's face (the same t as Clip), and whether it enters there.
+  double FaceT(std::uint32_t cell, int face, const double origin[3], const double direction[3],
+    bool& entering) const;
+  double ScalarAt(std::uint32_t cell, const double origin[3], const double direction[3],
+    double t) const;
+  template <typename Emit>
+  bool Walk(const double origin[3], const double direction[3], const double inverse[3],
+    double tEnd, Workspace& workspace, Emit& emit) const;
+
+  std::vector<std::array<double, 4>> FacePlanes;       ///< canonical (global-id order) plane
+  std::vector<std::array<std::uint32_t, 4>> CellFaces; ///< face index << 1 | negated
+  std::vector<std::array<std::int32_t, 4>> Neighbours; ///< across face f; -1: boundary
+  std::vector<std::array<double, 4>> Field;            ///< s(x) = Field[0] + Field[1..3] . x
+  std::vector<std::uint32_t> Boundary;                 ///< cell << 2 | face, per boundary face
+  BoundingVolumeHierarchy BoundaryHierarchy;           ///< over Boundary's faces
+  BoundingVolumeHierarchy CellHierarchy;               ///< over every cell: the fallback
+  double Box[6] = { 0, -1, 0, -1, 0, -1 };             ///< of every kept cell, placed
+  std::size_t NonManifoldFaces = 0;
+};
+
+//------------------------------------------------------------------------------
+inline bool TetrahedralWalk::Clip(std::uint32_t cell, const double origin[3],
+  const double direction[3], double tEnd, CellCrossing& crossing) const
+{
+  // ClipRayToTetrahedron's test, with each plane read from its face.
+  crossing.TIn = 0.0;
+  crossing.TOut = tEnd;
+  crossing.EntryFace = crossing.ExitFace = -1;
+  const std::array<std::uint32_t, 4>& faces = this->CellFaces[cell];
+  for (int f = 0; f < 4; ++f)
+  {
+    const double* plane = this->FacePlanes[faces[f] >> 1].data();
+    double inside = plane[0] * origin[0] + plane[1] * origin[1] + plane[2] * origin[2] + plane[3];
+    double rate = plane[0] * direction[0] + plane[1] * direction[1] + plane[2] * direction[2];
+    const bool negated = (faces[f] & 1u) != 0;
+    if (negated)
+    {
+      inside = -inside;
+      rate = -rate;
+    }
+    if (rate > 0.0)
+    {
+      const double t = -inside / rate;
+      if (t > crossing.TIn)
+      {
+        crossing.TIn = t;
+        crossing.EntryFace = f;
+      }
+    }
+    else if (rate < 0.0)
+    {
+      const double t = -inside / rate;
+      if (t < crossing.TOut)
+      {
+        crossing.TOut = t;
+        crossing.ExitFace = f;
+      }
+    }
+    else if (inside < 0.0 || (inside == 0.0 && negated))
+    {
+      crossing.TIn = std::numeric_limits<double>::infinity(); // nowhere, not even touching
+      return false; // parallel outside, or in the face but not ours
+    }
+  }
+  return crossing.TOut > crossing.TIn;
+}
+
+//------------------------------------------------------------------------------
+inline double TetrahedralWalk::FaceT(std::uint32_t cell, int face, const double origin[3],
+  const double direction[3], bool& entering) const
+{
+  const std::uint32_t reference = this->CellFaces[cell][face];
+  const double* plane = this->FacePlanes[reference >> 1].data();
+  double inside = plane[0] * origin[0] + plane[1] * origin[1] + plane[2] * origin[2] + plane[3];
+  double rate = plane[0] * direction[0] + plane[1] * direction[1] + plane[2] * direction[2];
+  if (reference & 1u)
+  {
+    inside = -inside;
+    rate = -rate;
+  }
+  entering = rate > 0.0;
+  return rate != 0.0 ? -inside / rate : std::numeric_limits<double>::quiet_NaN();
+}
+
+//------------------------------------------------------------------------------
+inline double TetrahedralWalk::ScalarAt(
+  std::uint32_t cell, const double origin[3], const double direction[3], double t) const
+{
+  const std::array<double, 4>& field = this->Field[cell];
+  return field[0] + field[1] * (origin[0] + t * direction[0]) +
+    field[2] * (origin[1] + t * direction[1]) + field[3] * (origin[2] + t * direction[2]);
+}
+
+//------------------------------------------------------------------------------
+template <typename Emit>
+bool TetrahedralWalk::Walk(const double origin[3], const double direction[3],
+  const double inverse[3], double tEnd, Workspace& workspace, Emit& emit) const
+{
+  std::vector<BoundaryEvent>& events = workspace.Events;
+  events.clear();
+  // Every boundary face the ray crosses, where it enters or leaves its cell
+  // (a face among several the ray meets at one edge or vertex counts too).
+  // A cell the ray only touches (an edge or a vertex on the boundary) makes
+  // the walk unsure of what lies beyond: the caller falls back.
+  const double touch = 1e-10 * tEnd;
+  bool touching = false;
+  this->BoundaryHierarchy.Traverse(origin, inverse, 0.0, tEnd, [&](std::uint32_t i) {
+    const std::uint32_t cell = this->Boundary[i] >> 2;
+    const int face = static_cast<int>(this->Boundary[i] & 3u);
+    CellCrossing crossing;
+    if (!this->Clip(cell, origin, direction, tEnd, crossing))
+    {
+      touching = touching || (crossing.TOut >= crossing.TIn - touch && crossing.TIn <= tEnd);
+      return;
+    }
+    bool entering = false;
+    const double t = this->FaceT(cell, face, origin, direction, entering);
+    if (entering && t == crossing.TIn)
+    {
+      events.push_back({ crossing.TIn, cell, false });
+    }
+    else if (!entering && t == crossing.TOut)
+    {
+      events.push_back({ crossing.TOut, cell, true });
+    }
+  });
+  if (touching)
+  {
+    return false;
+  }
+  if (events.empty())
+  {
+    // No boundary crossed: outside the mesh all along, unless the ray starts
+    // inside it (which only a start inside the mesh's box allows).
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      if (!(origin[axis] >= this->Box[2 * axis] && origin[axis] <= this->Box[2 * axis + 1]))
+      {
+        return true;
+      }
+    }
+    return false;
+  }
+  // Few events per ray (two for a convex mesh): insertion sort, exits first at a tie.
+  for (std::size_t i = 1; i < events.size(); ++i)
+  {
+    const BoundaryEvent event = events[i];
+    std::size_t j = i;
+    for (; j > 0 &&
+         (events[j - 1].T > event.T || (events[j - 1].T == event.T && !events[j - 1].Exit && event.Exit));
+         --j)
+    {
+      events[j] = events[j - 1];
+    }
+    events[j] = event;
+  }
+  // One event per cell and end (a cell that enters through two boundary faces at an edge).
+  events.erase(std::unique(events.begin(), events.end(),
+                 [](const BoundaryEvent& a, const BoundaryEvent& b) {
+                   return a.T == b.T && a.Cell == b.Cell && a.Exit == b.Exit;
+                 }),
+    events.end());
+  const std::size_t limit = this->Field.size();
+  double reached = -1.0;
+  for (const BoundaryEvent& event : events)
+  {
+    if (event.Exit)
+    {
+      if (event.T > reached)
+      {
+        return false; // left a part the walk never entered: the ray starts inside
+      }
+      continue;
+    }
+    if (event.T < reached)
+    {
+      return false; // cells that overlap: not a mesh the walk can trust
+    }
+    std::uint32_t cell = event.Cell;
+    CellCrossing crossing;
+    this->Clip(cell, origin, direction, tEnd, crossing);
+    for (std::size_t steps = 0;; ++steps)
+    {
+      if (steps > limit)
+      {
+        return false;
+      }
+      emit(Crossing{ crossing.TIn, crossing.TOut,
+        this->ScalarAt(cell, origin, direction, crossing.TIn),
+        this->ScalarAt(cell, origin, direction, crossing.TOut) });
+      if (crossing.ExitFace < 0)
+      {
+        reached = crossing.TOut; // the ray ends inside
+        break;
+      }
+      const std::int32_t next = this->Neighbours[cell][crossing.ExitFace];
+      if (next < 0)
+      {
+        reached = crossing.TOut; // out through the boundary
+        break;
+      }
+      CellCrossing after;
+      if (!this->Clip(static_cast<std::uint32_t>(next), origin, direction, tEnd, after) ||
+        after.TIn != crossing.TOut)
+      {
+        return false; // through an edge or a vertex: not sure which cell is next
+      }
+      cell = static_cast<std::uint32_t>(next);
+      crossing = after;
+    }
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+template <typename Emit, typename Restart>
+void TetrahedralWalk::Trace(const double origin[3], const double direction[3],
+  const double inverse[3], double tEnd, Workspace& workspace, Emit&& emit,
+  Restart&& restart) const
+{
+  if (this->Walk(origin, direction, inverse, tEnd, workspace, emit))
+  {
+    ++workspace.Walks;
+    return;
+  }
+  ++workspace.Fallbacks;
+  restart();
+  this->CellHierarchy.Traverse(origin, inverse, 0.0, tEnd, [&](std::uint32_t cell) {
+    CellCrossing crossing;
+    if (this->Clip(cell, origin, direction, tEnd, crossing))
+    {
+      emit(Crossing{ crossing.TIn, crossing.TOut,
+        this->ScalarAt(cell, origin, direction, crossing.TIn),
+        this->ScalarAt(cell, origin, direction, crossing.TOut) });
+    }
+  });
+}
+}
+
+#endif

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace spt
 {
@@ -23,17 +24,89 @@ double PieceOpticalDepthTo(const LinearPiece& piece, double x)
 }
 
 //------------------------------------------------------------------------------
-double PieceCoverageIntegral(const LinearPiece& piece, double tolerance)
+double PieceGaussErrorBound(const LinearPiece& piece, double tau)
 {
+  // f(x) = 1 - exp(-tau(x)) on [0, L], h = L / 2, x0 = h. a(x) is linear;
+  // with t0 = 1 - a(x0) and da = |a1 - a0|, on the complex disc
+  // |z - x0| <= rho h, q = rho da / (2 t0) < 1:
+  //   1 - a(z) = t0 (1 - zeta), |zeta| <= q, so f is analytic there and
+  //   |sigma(z)| <= (-ln t0 - ln(1 - q)) / u <= (a0m / t0 + q / (1 - q)) / u
+  //   (-ln(1 - x) <= x / (1 - x)); |tau(z)| <= tau(x0) + rho h max |sigma|
+  //   <= tau + rho h max |sigma| =: Z, and |f(z)| <= exp(Z) - 1 =: M.
+  // Cauchy: the Taylor coefficients about x0 are at most M / (rho h)^k; the
+  // n-point Gauss rule integrates degree 2n - 1 exactly, odd powers vanish in
+  // both, and for even k both the integral and the rule of y^k lie in
+  // [0, 2 h^(k+1)], so the error is at most
+  //   sum_{j >= n} M (rho h)^(-2j) 2 h^(2j+1) = L M rho^(-2n) / (1 - rho^-2).
+  const double da = std::abs(piece.Opacity1 - piece.Opacity0);
+  const double middle = 0.5 * (piece.Opacity0 + piece.Opacity1);
+  const double t0 = 1.0 - middle;
+  const double rho = da > 0.0 ? std::min(8.0, t0 / da) : 8.0; // q <= 1/2
+  if (!(rho > 1.5) || !(tau >= 0.0))
+  {
+    return std::numeric_limits<double>::infinity();
+  }
+  const double q = rho * da / (2.0 * t0);
+  const double sigma = (middle / t0 + q / (1.0 - q)) * piece.InverseUnitDistance;
+  const double z = tau + rho * 0.5 * piece.Length * sigma;
+  if (!(z <= 1.0))
+  {
+    return std::numeric_limits<double>::infinity();
+  }
+  const double m = z + z * z; // exp(z) - 1 <= z + z^2 for z <= 1
+  const double rho2 = rho * rho, rho8 = rho2 * rho2 * rho2 * rho2;
+  return piece.Length * m / (rho8 * (1.0 - 1.0 / rho2));
+}
+
+//------------------------------------------------------------------------------
+double PieceCoverageByGauss(const LinearPiece& piece)
+{
+  // Gauss-Legendre, 4 points on [-1, 1].
+  static const double nodes[2] = { 0.339981043584856264802665759103244687,
+    0.861136311594052575223946488892809505 };
+  static const double weights[2] = { 0.652145154862546142626936050778000593,
+    0.347854845137453857373063949221999407 };
+  const double half = 0.5 * piece.Length;
+  double sum = 0.0;
+  for (int i = 0; i < 2; ++i)
+  {
+    const double low = half * (1.0 - nodes[i]), high = half * (1.0 + nodes[i]);
+    sum += weights[i] *
+      (-std::expm1(-PieceOpticalDepthTo(piece, low)) - std::expm1(-PieceOpticalDepthTo(piece, high)));
+  }
+  return half * sum;
+}
+
+//------------------------------------------------------------------------------
+double PieceCoverageIntegral(const LinearPiece& piece, double tolerance, double tau)
+{
+  // The fixed rule where its proven bound is within the tolerance (thin
+  // pieces, most of them); adaptive Gauss-Kronrod elsewhere.
+  if (PieceGaussErrorBound(piece, tau) <= tolerance)
+  {
+    return PieceCoverageByGauss(piece);
+  }
   // 1 - exp rather than expm1: J is wanted to an absolute tolerance, and exp is cheaper.
   auto coverage = [&piece](double x) { return 1.0 - std::exp(-PieceOpticalDepthTo(piece, x)); };
   return IntegrateAdaptively37(coverage, 0.0, piece.Length, std::max(tolerance, 1e-300));
 }
 
 //------------------------------------------------------------------------------
+double PieceCoverageIntegral(const LinearPiece& piece, double tolerance)
+{
+  return PieceCoverageIntegral(piece, tolerance, PieceOpticalDepthTo(piece, piece.Length));
+}
+
+//------------------------------------------------------------------------------
 std::array<double, 3> PieceEmission(const LinearPiece& piece, double tolerance)
 {
-  const double coverage = -std::expm1(-PieceOpticalDepthTo(piece, piece.Length));
+  return PieceEmission(piece, tolerance, PieceOpticalDepthTo(piece, piece.Length));
+}
+
+//------------------------------------------------------------------------------
+std::array<double, 3> PieceEmission(const LinearPiece& piece, double tolerance, double tau)
+{
+  const double coverage = -std::expm1(-tau);
   std::array<double, 3> slope;
   double steepest = 0.0;
   for (int c = 0; c < 3; ++c)
@@ -51,7 +124,7 @@ std::array<double, 3> PieceEmission(const LinearPiece& piece, double tolerance)
     return emission;
   }
   // E = c(L) F(L) - c' J: the error of J counts |c'| times.
-  const double integral = PieceCoverageIntegral(piece, tolerance / steepest);
+  const double integral = PieceCoverageIntegral(piece, tolerance / steepest, tau);
   for (int c = 0; c < 3; ++c)
   {
     emission[c] = piece.Color1[c] * coverage - slope[c] * integral;
@@ -76,7 +149,7 @@ bool IntegrateDisjointSegments(std::vector<RaySegment>& segments,
   }
 
   RayIntegral ray;
-  std::vector<double> cuts; // this segment's piece ends, in t
+  thread_local std::vector<double> cuts; // this segment's piece ends, in t (no allocation per ray)
   for (const RaySegment& segment : segments)
   {
     const double t0 = std::max(segment.TFront, 0.0), t1 = std::min(segment.TBack, tEnd);
@@ -145,7 +218,7 @@ bool IntegrateDisjointSegments(std::vector<RaySegment>& segments,
       // spt::IntegrateRay shares it out.
       const double weight = -std::expm1(-tau);
       const std::array<double, 3> emitted =
-        PieceEmission(piece, std::max(tolerance * weight, 1e-16));
+        PieceEmission(piece, std::max(tolerance * weight, 1e-16), tau);
       for (int c = 0; c < 3; ++c)
       {
         ray.Color[c] += ray.Transmittance * emitted[c];

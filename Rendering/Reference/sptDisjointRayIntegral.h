@@ -15,8 +15,9 @@
  * tau(x) exact in closed form (meanExtinctionOfLinearOpacity). One scalar
  * integral, with an integrand of one exp and one log, replaces the RGB
  * integral of spt::IntegrateRay's general mixture (several media per piece);
- * it is integrated by adaptive Gauss-Kronrod 3/7 to the piece's share of
- * the tolerance. Where segments overlap the caller falls back to
+ * it is integrated to the piece's share of the tolerance by a 4-point Gauss
+ * rule where a proven bound on its error allows (thin pieces), else by
+ * adaptive Gauss-Kronrod 3/7. Where segments overlap the caller falls back to
  * spt::IntegrateRay.
  */
 #ifndef sptDisjointRayIntegral_h
@@ -45,13 +46,31 @@ struct LinearPiece
 /// tau(x) over [0, x] of piece: exact.
 SPTRENDERINGREFERENCE_EXPORT double PieceOpticalDepthTo(const LinearPiece& piece, double x);
 
-/// J = integral over [0, Length] of 1 - exp(-tau(x)), to tolerance (absolute).
+/// J = integral over [0, Length] of 1 - exp(-tau(x)), to tolerance (absolute):
+/// the 4-point Gauss rule where PieceGaussErrorBound is within tolerance,
+/// adaptive Gauss-Kronrod 3/7 elsewhere. tau: the piece's whole depth, if known.
 SPTRENDERINGREFERENCE_EXPORT double PieceCoverageIntegral(const LinearPiece& piece, double tolerance);
+SPTRENDERINGREFERENCE_EXPORT double PieceCoverageIntegral(
+  const LinearPiece& piece, double tolerance, double tau);
+
+/**
+ * A proven bound on the error of the 4-point Gauss-Legendre rule for J
+ * (PieceCoverageByGauss), from the analytic continuation of the integrand to
+ * a disc around the piece (Cauchy's estimate; the proof is in the source);
+ * infinite where the piece is too thick or its opacity too steep for it.
+ * tau is the piece's depth, PieceOpticalDepthTo(piece, Length).
+ */
+SPTRENDERINGREFERENCE_EXPORT double PieceGaussErrorBound(const LinearPiece& piece, double tau);
+/// J by the 4-point Gauss-Legendre rule (no error control of its own).
+SPTRENDERINGREFERENCE_EXPORT double PieceCoverageByGauss(const LinearPiece& piece);
 
 /// The emitted colour of piece relative to the transmittance at its start,
 /// each channel to tolerance (absolute).
 SPTRENDERINGREFERENCE_EXPORT std::array<double, 3> PieceEmission(
   const LinearPiece& piece, double tolerance);
+/// The same, given the piece's depth tau (PieceOpticalDepthTo(piece, Length)).
+SPTRENDERINGREFERENCE_EXPORT std::array<double, 3> PieceEmission(
+  const LinearPiece& piece, double tolerance, double tau);
 
 /// Adaptive Gauss-Kronrod 3/7 of f on [a, b] to tolerance (absolute);
 /// exposed for its unit test.

@@ -6,16 +6,20 @@
  *
  * vtkStochasticReferenceRenderer prepares its cells relative to the camera on
  * every run, which suits a reference image but not a camera that moves. Here
- * each volume's cells (inward face planes, the scalar as a linear function,
- * a bounding volume hierarchy) are placed relative to an anchor of their own
+ * each volume's cells (spt::TetrahedralWalk: face planes, neighbours, the
+ * scalar as a linear function, a hierarchy over the boundary faces) are
+ * placed relative to an anchor of their own
  * (the centre of the volume's world bounds), so they do not depend on the
  * camera: Prepare rebuilds a volume's cells only when its data, array or
  * matrix changed, and its transfer function only when its property did.
  * Rays are given in world coordinates; each volume takes them relative to
  * its anchor, in double, so offsets far from the origin cost no precision.
  *
- * The per-ray work is the reference's (same planes, same face rule, same
- * spt::IntegrateRay), so the two agree to the integration tolerance.
+ * The cells come from the reference's preparation (spt::PrepareTetrahedron:
+ * same planes, same face rule) and the segments are integrated as the
+ * reference does (spt::IntegrateDisjointSegments, spt::IntegrateRay where
+ * volumes overlap), so the two agree to the integration tolerance; only the
+ * way a ray finds its cells differs (the walk through face neighbours).
  *
  * @sa vtkStochasticReferenceRenderer sptRayIntegral.h
  */

@@ -3,11 +3,13 @@
 // and against the general mixture spt::IntegrateRay on random rays.
 #include "sptDisjointRayIntegral.h"
 #include "sptRayIntegral.h"
+#include "sptOpticalModel.h"
 #include "sptTransferFunction.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iostream>
 #include <random>
 
 TEST(DisjointRayIntegral, GaussKronrod37IsExactForPolynomialsAndConverges)
@@ -117,4 +119,63 @@ TEST(DisjointRayIntegral, RandomRaysAgreeWithTheMixture)
   }
   EXPECT_LT(largest, 1e-8);
   std::cout << "largest difference over 400 rays: " << largest << "\n";
+}
+
+TEST(DisjointRayIntegral, FixedGaussRuleStaysWithinItsProvenBound)
+{
+  // Random pieces from very thin to thick, flat to steep opacity: wherever
+  // the bound is finite, the 4-point rule's error against an adaptive
+  // integral to 1e-15 is within it; thin pieces get a usable bound.
+  std::mt19937 random(23);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  int bounded = 0, thin = 0, thinBounded = 0;
+  double worstRatio = 0.0;
+  for (int i = 0; i < 4000; ++i)
+  {
+    spt::LinearPiece piece;
+    piece.Length = std::pow(10.0, -4.0 + 4.0 * unit(random));
+    piece.Opacity0 = std::min(unit(random) * unit(random), spt::MaximumUnitOpacity);
+    piece.Opacity1 = std::min(
+      unit(random) < 0.5 ? piece.Opacity0 * (1.0 + 0.1 * (unit(random) - 0.5)) : unit(random),
+      spt::MaximumUnitOpacity);
+    piece.InverseUnitDistance = std::pow(10.0, -1.0 + 2.0 * unit(random));
+    piece.Color0 = piece.Color1 = { 0.0, 0.0, 0.0 };
+    const double tau = spt::PieceOpticalDepthTo(piece, piece.Length);
+    const double bound = spt::PieceGaussErrorBound(piece, tau);
+    if (tau < 0.01)
+    {
+      ++thin;
+      thinBounded += bound <= 1e-5 * piece.Length * tau ? 1 : 0;
+    }
+    if (!std::isfinite(bound))
+    {
+      continue;
+    }
+    ++bounded;
+    // The reference: composite 4-point Gauss on 64 sub-intervals (error far
+    // below the single rule's: the same bound with L / 64, i.e. 64^-8 of it).
+    auto coverage = [&piece](double x) { return -std::expm1(-spt::PieceOpticalDepthTo(piece, x)); };
+    double exact = 0.0;
+    const double nodes[2] = { 0.339981043584856264802665759103244687,
+      0.861136311594052575223946488892809505 };
+    const double weights[2] = { 0.652145154862546142626936050778000593,
+      0.347854845137453857373063949221999407 };
+    const double step = piece.Length / 64;
+    for (int k = 0; k < 64; ++k)
+    {
+      const double centre = (k + 0.5) * step;
+      for (int n = 0; n < 2; ++n)
+      {
+        exact += 0.5 * step * weights[n] *
+          (coverage(centre - 0.5 * step * nodes[n]) + coverage(centre + 0.5 * step * nodes[n]));
+      }
+    }
+    const double error = std::abs(spt::PieceCoverageByGauss(piece) - exact);
+    EXPECT_LE(error, bound + 1e-14 * exact) << "piece " << i;
+    worstRatio = std::max(worstRatio, error / (bound + 1e-300));
+  }
+  EXPECT_GT(bounded, 1000);
+  // Most thin pieces meet a relative tolerance of 1e-5 with the fixed rule.
+  EXPECT_GT(thinBounded, thin / 2) << thinBounded << " of " << thin;
+  std::cout << bounded << " pieces bounded; largest error / bound " << worstRatio << "\n";
 }

@@ -121,46 +121,21 @@ inline bool TetrahedralWalk::Clip(std::uint32_t cell, const double origin[3],
   const double direction[3], double tEnd, CellCrossing& crossing) const
 {
   // ClipRayToTetrahedron's test, with each plane read from its face.
-  crossing.TIn = 0.0;
-  crossing.TOut = tEnd;
-  crossing.EntryFace = crossing.ExitFace = -1;
   const std::array<std::uint32_t, 4>& faces = this->CellFaces[cell];
-  for (int f = 0; f < 4; ++f)
-  {
-    const double* plane = this->FacePlanes[faces[f] >> 1].data();
-    double inside = plane[0] * origin[0] + plane[1] * origin[1] + plane[2] * origin[2] + plane[3];
-    double rate = plane[0] * direction[0] + plane[1] * direction[1] + plane[2] * direction[2];
-    const bool negated = (faces[f] & 1u) != 0;
-    if (negated)
-    {
-      inside = -inside;
-      rate = -rate;
-    }
-    if (rate > 0.0)
-    {
-      const double t = -inside / rate;
-      if (t > crossing.TIn)
+  return ClipRayToFaces(
+    [&](int f, double& inside, double& rate) {
+      const double* plane = this->FacePlanes[faces[f] >> 1].data();
+      inside = plane[0] * origin[0] + plane[1] * origin[1] + plane[2] * origin[2] + plane[3];
+      rate = plane[0] * direction[0] + plane[1] * direction[1] + plane[2] * direction[2];
+      const bool negated = (faces[f] & 1u) != 0;
+      if (negated)
       {
-        crossing.TIn = t;
-        crossing.EntryFace = f;
+        inside = -inside;
+        rate = -rate;
       }
-    }
-    else if (rate < 0.0)
-    {
-      const double t = -inside / rate;
-      if (t < crossing.TOut)
-      {
-        crossing.TOut = t;
-        crossing.ExitFace = f;
-      }
-    }
-    else if (inside < 0.0 || (inside == 0.0 && negated))
-    {
-      crossing.TIn = std::numeric_limits<double>::infinity(); // nowhere, not even touching
-      return false; // parallel outside, or in the face but not ours
-    }
-  }
-  return crossing.TOut > crossing.TIn;
+      return !negated;
+    },
+    0.0, tEnd, crossing);
 }
 
 //------------------------------------------------------------------------------

@@ -21,6 +21,7 @@
 #include "vtkType.h"
 
 #include <array>
+#include <limits>
 #include <vector>
 
 namespace spt
@@ -75,24 +76,23 @@ struct CellCrossing
 };
 
 /**
- * Clips origin + t * direction, t in [tMin, tMax], to cell. True when the ray
- * crosses it on a positive length (crossing.TOut > crossing.TIn). A ray
- * parallel to a face crosses only if it lies on the inner side, or in the face
- * with the face's canonical normal pointing inside.
+ * The clip of a ray, t in [tMin, tMax], to the four inward half-spaces of a
+ * cell: faceAt(f, inside, rate) gives face f's inward plane at the ray's
+ * origin (inside) and its rate of change along the ray (rate), and returns
+ * whether the face's canonical normal points inside (the fill rule for a ray
+ * in the face). True on a positive length; false otherwise, with TIn infinite
+ * when the ray lies outside a face it is parallel to.
  */
-inline bool ClipRayToTetrahedron(const PreparedTetrahedron& cell, const double origin[3],
-  const double direction[3], double tMin, double tMax, CellCrossing& crossing)
+template <typename FaceAt>
+inline bool ClipRayToFaces(const FaceAt& faceAt, double tMin, double tMax, CellCrossing& crossing)
 {
   crossing.TIn = tMin;
   crossing.TOut = tMax;
   crossing.EntryFace = crossing.ExitFace = -1;
   for (int f = 0; f < 4; ++f)
   {
-    const double* plane = &cell.Planes[4 * f];
-    const double inside =
-      plane[0] * origin[0] + plane[1] * origin[1] + plane[2] * origin[2] + plane[3];
-    const double rate =
-      plane[0] * direction[0] + plane[1] * direction[1] + plane[2] * direction[2];
+    double inside, rate;
+    const bool canonicalInward = faceAt(f, inside, rate);
     if (rate > 0.0)
     {
       const double t = -inside / rate;
@@ -111,12 +111,32 @@ inline bool ClipRayToTetrahedron(const PreparedTetrahedron& cell, const double o
         crossing.ExitFace = f;
       }
     }
-    else if (inside < 0.0 || (inside == 0.0 && !(cell.CanonicalInward & (1u << f))))
+    else if (inside < 0.0 || (inside == 0.0 && !canonicalInward))
     {
+      crossing.TIn = std::numeric_limits<double>::infinity(); // nowhere, not even touching
       return false; // parallel outside, or in the face but not ours
     }
   }
   return crossing.TOut > crossing.TIn;
+}
+
+/**
+ * Clips origin + t * direction, t in [tMin, tMax], to cell. True when the ray
+ * crosses it on a positive length (crossing.TOut > crossing.TIn). A ray
+ * parallel to a face crosses only if it lies on the inner side, or in the face
+ * with the face's canonical normal pointing inside.
+ */
+inline bool ClipRayToTetrahedron(const PreparedTetrahedron& cell, const double origin[3],
+  const double direction[3], double tMin, double tMax, CellCrossing& crossing)
+{
+  return ClipRayToFaces(
+    [&](int f, double& inside, double& rate) {
+      const double* plane = &cell.Planes[4 * f];
+      inside = plane[0] * origin[0] + plane[1] * origin[1] + plane[2] * origin[2] + plane[3];
+      rate = plane[0] * direction[0] + plane[1] * direction[1] + plane[2] * direction[2];
+      return (cell.CanonicalInward & (1u << f)) != 0;
+    },
+    tMin, tMax, crossing);
 }
 
 /// The cell's scalar at origin + t * direction.

@@ -6,7 +6,6 @@ namespace spt
 {
 namespace
 {
-constexpr std::uint32_t LeafSize = 4;
 
 BoundingVolumeHierarchy::Box EmptyBox()
 {
@@ -25,7 +24,7 @@ void Grow(BoundingVolumeHierarchy::Box& box, const BoundingVolumeHierarchy::Box&
 }
 
 //------------------------------------------------------------------------------
-void BoundingVolumeHierarchy::Build(const std::vector<Box>& boxes)
+void BoundingVolumeHierarchy::Build(const std::vector<Box>& boxes, std::uint32_t leafSize)
 {
   this->Nodes.clear();
   this->Order.resize(boxes.size());
@@ -42,8 +41,10 @@ void BoundingVolumeHierarchy::Build(const std::vector<Box>& boxes)
       centers[i][axis] = 0.5 * (boxes[i][2 * axis] + boxes[i][2 * axis + 1]);
     }
   }
-  this->Nodes.reserve(2 * boxes.size() / LeafSize + 1);
+  this->LeafSize = std::max<std::uint32_t>(1, leafSize);
+  this->Nodes.reserve(2 * boxes.size() / this->LeafSize + 1);
   this->BuildRange(0, static_cast<std::uint32_t>(boxes.size()), boxes, centers);
+  this->Nodes.shrink_to_fit(); // median splits leave fewer per leaf than the reserve assumed
 }
 
 //------------------------------------------------------------------------------
@@ -62,7 +63,7 @@ std::uint32_t BoundingVolumeHierarchy::BuildRange(std::uint32_t begin, std::uint
     Grow(centerBounds, { c[0], c[0], c[1], c[1], c[2], c[2] });
   }
   this->Nodes[index].Bounds = bounds;
-  if (end - begin <= LeafSize)
+  if (end - begin <= this->LeafSize)
   {
     return index;
   }

@@ -26,7 +26,8 @@ public:
   /// xmin, xmax, ymin, ymax, zmin, zmax (VTK's bounds order).
   using Box = std::array<double, 6>;
 
-  void Build(const std::vector<Box>& boxes);
+  /// leafSize: at most that many primitives per leaf (fewer nodes, more tests per leaf).
+  void Build(const std::vector<Box>& boxes, std::uint32_t leafSize = 4);
 
   /**
    * Calls visit(index) for each primitive whose box the ray
@@ -59,6 +60,7 @@ private:
 
   std::vector<Node> Nodes;
   std::vector<std::uint32_t> Order; ///< primitive indices, grouped by leaf
+  std::uint32_t LeafSize = 4;
 };
 
 //------------------------------------------------------------------------------

@@ -208,7 +208,8 @@ void TetrahedralWalk::Build(const TetrahedralMesh& mesh,
       bounds[2 * axis + 1] = std::max(bounds[2 * axis + 1], cellBoxes[c][2 * axis + 1] + anchor[axis]);
     }
   }
-  this->CellHierarchy.Build(cellBoxes);
+  // Only the rays the walk is unsure of use it: larger leaves, less memory.
+  this->CellHierarchy.Build(cellBoxes, 16);
 }
 
 //------------------------------------------------------------------------------

@@ -9,12 +9,16 @@ vtk_module_add_module(SPT::RenderingReference
     sptExactScene.cxx
     sptRayIntegral.cxx
     sptSurfaceCrossings.cxx
+    sptTetrahedralWalk.cxx
+    sptTetrahedronCells.cxx
   HEADERS
     sptBoundingVolumeHierarchy.h
     sptDisjointRayIntegral.h
     sptExactScene.h
     sptRayIntegral.h
     sptSurfaceCrossings.h
+    sptTetrahedralWalk.h
+    sptTetrahedronCells.h
   TEMPLATES
     sptDisjointRayIntegral.txx
     sptRayIntegral.txx)

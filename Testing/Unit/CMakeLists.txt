@@ -15,6 +15,8 @@ add_executable(sptUnitTests
   TestScreenBounds.cxx
   TestSurfaceModel.cxx
   TestTetrahedralMesh.cxx
+  TestTetrahedralWalk.cxx
+  TestTetrahedronCells.cxx
   TestTransferFunction.cxx
   "${_spt_gl_dir}/sptFramePlan.cxx"
   "${_spt_gl_dir}/sptShaderVariant.cxx")

@@ -9,6 +9,7 @@ vtk_module_add_module(SPT::StochasticModel
     sptTetrahedralMesh.cxx
     sptTransferFunction.cxx
     sptTransferFunctionTable.cxx
+    sptTrackLength.cxx
   HEADERS
     sptDepthComposite.h
     sptEstimator.h
@@ -18,4 +19,5 @@ vtk_module_add_module(SPT::StochasticModel
     sptScreenBounds.h
     sptTetrahedralMesh.h
     sptTransferFunction.h
-    sptTransferFunctionTable.h)
+    sptTransferFunctionTable.h
+    sptTrackLength.h)

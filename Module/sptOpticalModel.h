@@ -110,6 +110,42 @@ inline Real meanExtinctionOfLinearOpacity(Real a0, Real a1)
   return (antiderivative(a1) - antiderivative(a0)) / (a1 - a0);
 }
 
+/**
+ * Integral over w in [0, 1] of w * (-ln(1 - a(w))), a(w) = a0 + (a1 - a0) w
+ * (the order matters): with meanExtinctionOfLinearOpacity, the integral of
+ * a linear colour times the extinction of a linear opacity over a piece,
+ * c0 M0 + (c1 - c0) M1 (the cumulative colour tables of the track-length
+ * estimator). Written as M0 / 2 + N, N = integral of (w - 1/2) g(a(w)): N's
+ * closed form (H(x1) - H(x0)) / da^2 - M0 / 2 with x = 1 - a and
+ * H(x) = x0 (x ln x - x) - x^2 ln x / 2 + x^2 / 4, or, for nearly equal ends
+ * where that cancels, N's odd Taylor terms about the middle
+ * r / 12 + r^3 / 240 + r^5 / 2240 + r^7 / 16128, r = da / x (below r = 0.05,
+ * where they are exact to 1e-16 and the closed form to 1e-13).
+ * Both ends must already be clamped to [0, MaximumUnitOpacity].
+ */
+template <typename Real>
+inline Real fractionWeightedExtinctionOfLinearOpacity(Real a0, Real a1)
+{
+  const Real da = a1 - a0;
+  const Real middle = Real(0.5) * (a0 + a1);
+  const Real transparency = Real(1) - middle;
+  const Real m0 = meanExtinctionOfLinearOpacity(a0, a1);
+  if (std::abs(da) < Real(0.05) * transparency)
+  {
+    const Real r = da / transparency;
+    const Real r2 = r * r;
+    return Real(0.5) * m0 +
+      r * (Real(1) / Real(12) +
+            r2 * (Real(1) / Real(240) + r2 * (Real(1) / Real(2240) + r2 / Real(16128))));
+  }
+  const Real x0 = Real(1) - a0, x1 = Real(1) - a1;
+  auto antiderivative = [x0](Real x) {
+    const Real logX = std::log(x);
+    return x0 * (x * logX - x) - Real(0.5) * x * x * logX + Real(0.25) * x * x;
+  };
+  return (antiderivative(x1) - antiderivative(x0)) / (da * da);
+}
+
 /// The exponential variate tau* = -ln(1 - u) of a uniform u in [0, 1).
 template <typename Real>
 inline Real exponentialSample(Real u)

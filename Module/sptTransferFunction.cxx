@@ -214,6 +214,37 @@ void TransferFunction::FinishBuild()
     this->CumulativeAtKinks[j + 1] = this->CumulativeAtKinks[j] +
       length / this->UnitDistance * meanExtinctionOfLinearOpacity(a0, a1);
   }
+  this->CumulativeColorAtKinks.assign(kinks.size(), Color{ 0.0, 0.0, 0.0 });
+  for (size_t j = 0; j + 1 < kinks.size(); ++j)
+  {
+    const Color piece = this->ColorIntegralFrom(j, kinks[j + 1]);
+    for (int c = 0; c < 3; ++c)
+    {
+      this->CumulativeColorAtKinks[j + 1][c] = this->CumulativeColorAtKinks[j][c] + piece[c];
+    }
+  }
+}
+
+//------------------------------------------------------------------------------
+TransferFunction::Color TransferFunction::ColorIntegralFrom(size_t j, double s) const
+{
+  // c and a are linear on [k_j, s] (inside one piece): integral of
+  // c sigma = length / u * (c0 M0 + (c1 - c0) M1), M0 the mean of -ln(1 - a)
+  // and M1 its mean weighted by the fraction along the piece.
+  const std::vector<double>& k = this->Kinks;
+  const double length = s - k[j];
+  const double inside = k[j] + 1e-12 * (k[j + 1] - k[j]);
+  const double endInside = s - 1e-12 * (k[j + 1] - k[j]);
+  const double a0 = this->Opacity(inside), a1 = this->Opacity(std::max(endInside, inside));
+  const Color c0 = this->ColorAt(inside), c1 = this->ColorAt(std::max(endInside, inside));
+  const double m0 = meanExtinctionOfLinearOpacity(a0, a1);
+  const double m1 = fractionWeightedExtinctionOfLinearOpacity(a0, a1);
+  Color integral;
+  for (int c = 0; c < 3; ++c)
+  {
+    integral[c] = length / this->UnitDistance * (c0[c] * m0 + (c1[c] - c0[c]) * m1);
+  }
+  return integral;
 }
 
 //------------------------------------------------------------------------------
@@ -280,6 +311,36 @@ double TransferFunction::CumulativeExtinction(double s) const
   const double a0 = this->Opacity(k[j] + 1e-12 * (k[j + 1] - k[j]));
   return this->CumulativeAtKinks[j] +
     length / this->UnitDistance * meanExtinctionOfLinearOpacity(a0, this->Opacity(s));
+}
+
+//------------------------------------------------------------------------------
+TransferFunction::Color TransferFunction::CumulativeColor(double s) const
+{
+  const std::vector<double>& k = this->Kinks;
+  if (s <= k.front() || s >= k.back())
+  {
+    // Constant outside the breakpoints (as CumulativeExtinction).
+    const bool below = s <= k.front();
+    const double sigma = this->Extinction(s);
+    const Color color = this->ColorAt(s);
+    Color g = below ? Color{ 0.0, 0.0, 0.0 } : this->CumulativeColorAtKinks.back();
+    for (int c = 0; c < 3; ++c)
+    {
+      g[c] += (s - (below ? k.front() : k.back())) * sigma * color[c];
+    }
+    return g;
+  }
+  const size_t j = std::upper_bound(k.begin(), k.end(), s) - k.begin() - 1;
+  Color g = this->CumulativeColorAtKinks[j];
+  if (s > k[j])
+  {
+    const Color piece = this->ColorIntegralFrom(j, s);
+    for (int c = 0; c < 3; ++c)
+    {
+      g[c] += piece[c];
+    }
+  }
+  return g;
 }
 
 //------------------------------------------------------------------------------

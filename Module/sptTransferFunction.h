@@ -61,11 +61,22 @@ public:
   /// Exact cumulative extinction S(s) = integral of sigma from the first breakpoint.
   double CumulativeExtinction(double s) const;
 
+  /**
+   * Exact cumulative colour-weighted extinction G_c(s) = integral of
+   * c(s') sigma(s') ds' from the first breakpoint, per channel (the track-
+   * length estimator's table, sptTrackLength.h): between breakpoints c and a
+   * are linear, and the integral of c times -ln(1 - a) has a closed form.
+   * Outside the breakpoints both are constant, as for CumulativeExtinction.
+   */
+  Color CumulativeColor(double s) const;
+
   /// Whether a(s) == 0 on all of [s0, s1] (either order): such a range adds nothing.
   bool IsTransparentOn(double s0, double s1) const;
 
 private:
   void FinishBuild();
+  /// Integral of c sigma over [Kinks[j], s], s inside piece j.
+  Color ColorIntegralFrom(size_t j, double s) const;
   static double Interpolate(const std::vector<double>& x, const std::vector<double>& y,
     double s, bool clamp);
 
@@ -77,6 +88,7 @@ private:
   bool ColorClamping = true;
   std::vector<double> Kinks;
   std::vector<double> CumulativeAtKinks; // S at each breakpoint
+  std::vector<Color> CumulativeColorAtKinks; // G_c at each breakpoint
 };
 }
 

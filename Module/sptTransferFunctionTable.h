@@ -29,6 +29,13 @@ struct TransferFunctionTable
   std::vector<float> Extinction;
   std::vector<float> Color;      ///< Size x 4: r, g, b, 1
   /**
+   * The track-length estimator's cumulative colour G_c(s) - G_c(min)
+   * (sptTrackLength.h), empty unless BuildColorCumulativeTable filled it:
+   * three rows of Size x 4 (r, g, b, 0), row 0 the high floats, row 1 the
+   * rests below them, row 2 the steps to the next entry, as Extinction's S.
+   */
+  std::vector<float> ColorCumulative;
+  /**
    * A guide to the inverse of S (TableGuidedInverseCumulative): Size cells
    * of equal width in S (cell = floor(target * GuideScale) in float, clamped);
    * per cell, the range [first, last] of entries (as floats) in which the

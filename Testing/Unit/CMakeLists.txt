@@ -10,6 +10,7 @@ add_executable(sptUnitTests
   TestSceneParserFuzz.cxx
   TestScreenBounds.cxx
   TestSurfaceModel.cxx
+  TestTrackLength.cxx
   TestTransferFunction.cxx)
 target_link_libraries(sptUnitTests
   PRIVATE

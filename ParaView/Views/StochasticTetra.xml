@@ -49,6 +49,7 @@
           <Entry value="1" text="Stratified" />
           <Entry value="2" text="Coverage" />
           <Entry value="3" text="Stratified Coverage" />
+          <Entry value="4" text="Track Length" />
         </EnumerationDomain>
         <Documentation>
           How the repetitions become the image; every estimator converges to
@@ -58,7 +59,10 @@
           repetitions; Coverage adds one pass per frame that computes the
           exact opacity of every pixel and keeps only the colour from the
           particles. Stratified Coverage (the default) does both and needs
-          several times fewer repetitions for the same error.
+          several times fewer repetitions for the same error. Track Length
+          also integrates the colour up to each repetition's nearest particle
+          (one more pass per repetition) instead of sampling it: much less
+          colour noise where volumes overlap.
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="Seed"

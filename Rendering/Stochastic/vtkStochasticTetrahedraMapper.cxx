@@ -242,6 +242,8 @@ const char* vtkStochasticTetrahedraMapper::GetEstimatorName(int estimator)
       return "coverage";
     case StratifiedCoverage:
       return "stratified-coverage";
+    case TrackLength:
+      return "track-length";
     default:
       return nullptr;
   }
@@ -263,13 +265,19 @@ int vtkStochasticTetrahedraMapper::GetEstimatorFromName(const char* name)
 //------------------------------------------------------------------------------
 bool vtkStochasticTetrahedraMapper::IsStratified(int estimator)
 {
-  return estimator == Stratified || estimator == StratifiedCoverage;
+  return estimator == Stratified || estimator == StratifiedCoverage || estimator == TrackLength;
 }
 
 //------------------------------------------------------------------------------
 bool vtkStochasticTetrahedraMapper::UsesExactCoverage(int estimator)
 {
-  return estimator == Coverage || estimator == StratifiedCoverage;
+  return estimator == Coverage || estimator == StratifiedCoverage || estimator == TrackLength;
+}
+
+//------------------------------------------------------------------------------
+bool vtkStochasticTetrahedraMapper::UsesTrackLength(int estimator)
+{
+  return estimator == TrackLength;
 }
 
 //------------------------------------------------------------------------------

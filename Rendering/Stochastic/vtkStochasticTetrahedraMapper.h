@@ -116,24 +116,32 @@ public:
     Stratified,         ///< scrambled radical inverse over the repetitions per (pixel, cell)
     Coverage,           ///< exact coverage from one additive pass, particle colour over count
     StratifiedCoverage, ///< both (the default)
+    /// stratified particles give each repetition's nearest depth t*; a pass
+    /// per repetition integrates colour and extinction up to t* (SPT-MODEL
+    /// section 7), normalised by exact coverage
+    TrackLength,
     NumberOfEstimators
   };
 
   ///@{
   /// The estimator; StratifiedCoverage by default (README: "Estimators").
-  vtkSetClampMacro(Estimator, int, Plain, StratifiedCoverage);
+  vtkSetClampMacro(Estimator, int, Plain, TrackLength);
   vtkGetMacro(Estimator, int);
   void SetEstimatorToPlain() { this->SetEstimator(Plain); }
   void SetEstimatorToStratified() { this->SetEstimator(Stratified); }
   void SetEstimatorToCoverage() { this->SetEstimator(Coverage); }
   void SetEstimatorToStratifiedCoverage() { this->SetEstimator(StratifiedCoverage); }
-  /// "plain", "stratified", "coverage", "stratified-coverage"; nullptr when out of range.
+  void SetEstimatorToTrackLength() { this->SetEstimator(TrackLength); }
+  /// "plain", "stratified", "coverage", "stratified-coverage", "track-length";
+  /// nullptr when out of range.
   static const char* GetEstimatorName(int estimator);
   /// The estimator of that name (as GetEstimatorName spells it), or -1.
   static int GetEstimatorFromName(const char* name);
   /// Whether estimator draws stratified numbers / runs the coverage pass.
   static bool IsStratified(int estimator);
   static bool UsesExactCoverage(int estimator);
+  /// Whether estimator integrates the colour up to each repetition's particle.
+  static bool UsesTrackLength(int estimator);
   ///@}
 
   ///@{

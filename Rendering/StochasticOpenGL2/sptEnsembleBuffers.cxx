@@ -314,6 +314,30 @@ void EnsembleBuffers::AccumulateParticles()
 }
 
 //------------------------------------------------------------------------------
+void EnsembleBuffers::BeginTrack()
+{
+  vtkOpenGLState* state = this->Window->GetState();
+  this->MeanInParticles = false;
+  ++this->TrackPasses;
+  state->PushFramebufferBindings();
+  this->BindRegion(this->SumFramebuffer);
+  // Every segment in front of the particle adds its track: a sum, no order.
+  state->vtkglDisable(GL_DEPTH_TEST);
+  state->vtkglDepthMask(GL_FALSE);
+  state->vtkglEnable(GL_BLEND);
+  state->vtkglBlendFuncSeparate(GL_ONE, GL_ONE, GL_ONE, GL_ONE);
+}
+
+//------------------------------------------------------------------------------
+void EnsembleBuffers::EndTrack()
+{
+  vtkOpenGLState* state = this->Window->GetState();
+  state->vtkglDisable(GL_BLEND);
+  state->vtkglDepthMask(GL_TRUE);
+  state->PopFramebufferBindings();
+}
+
+//------------------------------------------------------------------------------
 void EnsembleBuffers::ReadParticles(float* rgba, float* depth)
 {
   // The particle framebuffer is bound (BeginRepetition); read its region.

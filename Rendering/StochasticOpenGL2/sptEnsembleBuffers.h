@@ -21,6 +21,13 @@
  * SetExactCoverage(true), Composite() and DownloadMean() give the ratio
  * estimator of sptEstimator.h instead of sum / count.
  *
+ * The track-length estimator (sptTrackLength.h) ends each repetition with
+ * EndRepetition(false) and then BeginTrack(): the caller draws every cell
+ * and surface with the track program, which reads GetParticleDepth() (that
+ * repetition's nearest particle) and adds (X_c, X_1) to the sum, and
+ * EndTrack(). With SetExactCoverage(true) the composite is then
+ * sptTrackLength.h's trackLengthEstimate: the same arithmetic.
+ *
  * Parallel depth compositing (sptDistributedEnsemble.h) reads each
  * repetition's particles back (ReadParticles, between BeginRepetition and
  * EndRepetition(false)) and adds what the ranks composited to the sum
@@ -95,6 +102,14 @@ public:
   /// Accumulation passes run since construction (a test's evidence of what was skipped).
   long long GetNumberOfAccumulationPasses() const { return this->AccumulationPasses; }
 
+  /// Binds the sum for additive drawing of one repetition's track (after EndRepetition(false)).
+  void BeginTrack();
+  void EndTrack();
+  /// The window depth of the repetition's nearest particle (1 where none).
+  vtkTextureObject* GetParticleDepth() { return this->ParticleDepth; }
+  /// Track passes run since construction (one per repetition of the track-length estimator).
+  long long GetNumberOfTrackPasses() const { return this->TrackPasses; }
+
   /// Clears the coverage sum and binds it for additive drawing (allocated on first use).
   bool BeginCoverage();
   void EndCoverage();
@@ -137,6 +152,7 @@ private:
   bool ExactCoverage = false;
   long long AccumulationPasses = 0;
   long long CoveragePasses = 0;
+  long long TrackPasses = 0;
   vtkNew<vtkTextureObject> OpaqueDepth;
   vtkNew<vtkTextureObject> ParticleColor;
   vtkNew<vtkTextureObject> ParticleDepth;

@@ -1,5 +1,6 @@
 #include "sptGPUVolume.h"
 
+#include "sptTrackLength.h"
 #include "sptTransferFunction.h"
 
 #include "vtkCompositeDataIterator.h"
@@ -163,10 +164,11 @@ bool GPUVolume::PrepareMesh(vtkDataObject* input, const ScalarSelection& selecti
 
 //------------------------------------------------------------------------------
 bool GPUVolume::PrepareTables(vtkVolumeProperty* property, vtkOpenGLRenderWindow* window,
-  bool cullTransparent, std::string& error, std::string& warning)
+  bool cullTransparent, std::string& error, std::string& warning, bool trackLength)
 {
   const vtkMTimeType time = property ? property->GetMTime() : 0;
-  if (this->TablesValid && this->TableTime == time && this->CullTransparent == cullTransparent)
+  if (this->TablesValid && this->TableTime == time && this->CullTransparent == cullTransparent &&
+    (!trackLength || this->ColorCumulativeUploaded))
   {
     return true;
   }
@@ -179,6 +181,10 @@ bool GPUVolume::PrepareTables(vtkVolumeProperty* property, vtkOpenGLRenderWindow
   }
   TransferFunctionTable table =
     BuildTransferFunctionTable(tf, this->Mesh.ScalarRange[0], this->Mesh.ScalarRange[1], TableSize);
+  if (trackLength)
+  {
+    BuildColorCumulativeTable(tf, table);
+  }
   // Leave out cells whose whole scalar range maps to zero opacity: they can
   // never hold a particle. The scalar is linear in a cell, so its range is
   // that of its vertices.
@@ -208,11 +214,26 @@ bool GPUVolume::PrepareTables(vtkVolumeProperty* property, vtkOpenGLRenderWindow
   }
   if (this->TexturesUploaded && table.ScalarMin == this->Table.ScalarMin &&
     table.ScalarMax == this->Table.ScalarMax && table.Extinction == this->Table.Extinction &&
-    table.Color == this->Table.Color)
+    table.Color == this->Table.Color &&
+    (!trackLength || (this->ColorCumulativeUploaded && table.ColorCumulative == this->Table.ColorCumulative)))
   {
     return true;
   }
   this->Table = std::move(table);
+  this->ColorCumulativeUploaded = false;
+  this->ColorCumulativeTexture->ReleaseGraphicsResources(window);
+  if (trackLength)
+  {
+    vtkTextureObject* texture = this->ColorCumulativeTexture;
+    texture->SetContext(window);
+    texture->SetInternalFormat(GL_RGBA32F);
+    texture->SetFormat(GL_RGBA);
+    texture->SetDataType(GL_FLOAT);
+    texture->SetMinificationFilter(vtkTextureObject::Nearest);
+    texture->SetMagnificationFilter(vtkTextureObject::Nearest);
+    this->ColorCumulativeUploaded =
+      texture->Create2DFromRaw(TableSize, 3, 4, VTK_FLOAT, this->Table.ColorCumulative.data());
+  }
   for (vtkTextureObject* texture :
     { this->ExtinctionTexture.GetPointer(), this->ColorTexture.GetPointer() })
   {
@@ -332,6 +353,13 @@ void GPUVolume::Draw(vtkOpenGLState* state, vtkShaderProgram* program,
     this->GuideTexture->Activate();
     program->SetUniformi("guideTable", this->GuideTexture->GetTextureUnit());
   }
+  const bool colorCumulative = variant.TrackPass && !variant.CellScalars && this->ColorCumulativeUploaded;
+  if (colorCumulative)
+  {
+    this->ColorCumulativeTexture->Activate();
+    program->SetUniformi(
+      "colorCumulativeTable", this->ColorCumulativeTexture->GetTextureUnit());
+  }
   // Exit faces only: faces are wound outward (CellBuffers), so the exit faces
   // are the back faces; a mirroring matrix turns that over. The shader checks
   // the exit face anyway (one fragment per cell).
@@ -339,6 +367,10 @@ void GPUVolume::Draw(vtkOpenGLState* state, vtkShaderProgram* program,
   state->vtkglCullFace(modelToWorld->Determinant() < 0.0 ? GL_BACK : GL_FRONT);
   this->Cells.Draw(program, cellOffset);
   state->vtkglDisable(GL_CULL_FACE);
+  if (colorCumulative)
+  {
+    this->ColorCumulativeTexture->Deactivate();
+  }
   if (!variant.CellScalars)
   {
     this->GuideTexture->Deactivate();
@@ -353,7 +385,8 @@ std::size_t GPUVolume::GetGPUBytes() const
 {
   // Two RGBA32F 1-D tables and the RG32F guide while they are on the GPU.
   const std::size_t tables =
-    this->TexturesUploaded ? std::size_t(this->Table.Size) * 10 * sizeof(float) : 0;
+    (this->TexturesUploaded ? std::size_t(this->Table.Size) * 10 * sizeof(float) : 0) +
+    (this->ColorCumulativeUploaded ? std::size_t(this->Table.Size) * 12 * sizeof(float) : 0);
   return this->Cells.GetGPUBytes() + tables;
 }
 
@@ -366,6 +399,7 @@ std::size_t GPUVolume::GetHostBytes() const
     sizeof(vtkIdType) * mesh.Tetrahedra.capacity() +
     sizeof(float) *
       (this->Table.Extinction.capacity() + this->Table.Color.capacity() +
+        this->Table.ColorCumulative.capacity() +
         this->Table.Guide.capacity()) +
     this->Visible.capacity();
 }
@@ -377,6 +411,8 @@ void GPUVolume::ReleaseGraphicsResources(vtkWindow* window)
   this->ExtinctionTexture->ReleaseGraphicsResources(window);
   this->ColorTexture->ReleaseGraphicsResources(window);
   this->GuideTexture->ReleaseGraphicsResources(window);
+  this->ColorCumulativeTexture->ReleaseGraphicsResources(window);
+  this->ColorCumulativeUploaded = false;
   this->CellsUploaded = false;
   this->TablesValid = false;
   this->TexturesUploaded = false;

@@ -61,10 +61,12 @@ public:
   /**
    * Tables of S(s), sigma(s), c(s) over the mesh's scalar range, and which
    * cells can hold a particle at all (every cell when cullTransparent is
-   * off). Rebuilt when the property or cullTransparent changed.
+   * off). Rebuilt when the property or cullTransparent changed. With
+   * trackLength, also the cumulative colour G_c(s) the track-length pass
+   * reads (built and uploaded only for that estimator).
    */
   bool PrepareTables(vtkVolumeProperty* property, vtkOpenGLRenderWindow* window,
-    bool cullTransparent, std::string& error, std::string& warning);
+    bool cullTransparent, std::string& error, std::string& warning, bool trackLength = false);
 
   /**
    * Forgets what is on the GPU, so the next Prepare/Upload uploads again (a
@@ -130,6 +132,8 @@ private:
   vtkNew<vtkTextureObject> ExtinctionTexture;
   vtkNew<vtkTextureObject> ColorTexture;
   vtkNew<vtkTextureObject> GuideTexture; // the inverse's guide (TransferFunctionTable::Guide)
+  vtkNew<vtkTextureObject> ColorCumulativeTexture; // G_c, Size x 3 (track-length only)
+  bool ColorCumulativeUploaded = false;
 
   CellBuffers Cells;
   vtkIdType CellsPerBatch = 0;

@@ -26,13 +26,17 @@ std::string ShaderVariant::Defines() const
   {
     defines += "#define SPT_RASTER_LIMIT\n";
   }
-  if (this->Stratified && !this->CoveragePass && !this->RasterLimit)
+  if (this->Stratified && !this->CoveragePass && !this->TrackPass && !this->RasterLimit)
   {
     defines += "#define SPT_STRATIFIED\n";
   }
   if (this->CoveragePass)
   {
     defines += "#define SPT_COVERAGE_PASS\n";
+  }
+  if (this->TrackPass)
+  {
+    defines += "#define SPT_TRACK_PASS\n";
   }
   return defines;
 }

@@ -31,6 +31,7 @@ struct ShaderVariant
   bool RasterLimit = false;        ///< the benchmark's trivial fragment shader
   bool Stratified = false;         ///< stratified numbers over the repetitions (the estimator)
   bool CoveragePass = false;       ///< the exact-coverage pass: optical depth sums, no particles
+  bool TrackPass = false;          ///< the track-length pass: (c sigma, sigma) up to the particle
 
   /// The #define lines this variant injects at the shader's //SPT::Defines.
   std::string Defines() const;

@@ -161,7 +161,7 @@ bool TranslucentSurfaces::GetBounds(double bounds[6]) const
 //------------------------------------------------------------------------------
 bool TranslucentSurfaces::Draw(vtkOpenGLRenderWindow* window, const ShaderVariant& variant,
   vtkMatrix4x4* eyeToClip, vtkMatrix4x4* worldToEye, vtkTextureObject* opaqueDepth,
-  int repetition, unsigned int seed)
+  int repetition, unsigned int seed, vtkTextureObject* particleDepth)
 {
   // Only the features the surface shader has: the rest of the cells'
   // variant changes nothing here.
@@ -173,6 +173,10 @@ bool TranslucentSurfaces::Draw(vtkOpenGLRenderWindow* window, const ShaderVarian
   if (variant.CoveragePass)
   {
     defines += "#define SPT_COVERAGE_PASS\n";
+  }
+  else if (variant.TrackPass)
+  {
+    defines += "#define SPT_TRACK_PASS\n";
   }
   else if (variant.Stratified)
   {
@@ -191,7 +195,12 @@ bool TranslucentSurfaces::Draw(vtkOpenGLRenderWindow* window, const ShaderVarian
   vtkNew<vtkMatrix4x4> transposed; // GLSL reads column-major
   vtkMatrix4x4::Transpose(eyeToClip, transposed);
   program->SetUniformMatrix("eyeToClip", transposed);
-  if (!variant.CoveragePass)
+  if (variant.TrackPass && particleDepth)
+  {
+    particleDepth->Activate();
+    program->SetUniformi("particleDepth", particleDepth->GetTextureUnit());
+  }
+  if (!variant.CoveragePass && !variant.TrackPass)
   {
     program->SetUniformi("repetition", repetition);
     program->SetUniformi("seed", static_cast<int>(seed));
@@ -211,6 +220,10 @@ bool TranslucentSurfaces::Draw(vtkOpenGLRenderWindow* window, const ShaderVarian
   if (variant.OpaqueDepth && opaqueDepth)
   {
     opaqueDepth->Deactivate();
+  }
+  if (variant.TrackPass && particleDepth)
+  {
+    particleDepth->Deactivate();
   }
   ++this->Draws;
   return true;

@@ -81,6 +81,7 @@ struct vtkOpenGLStochasticTetrahedraMapper::Internals
   vtkOpenGLRenderWindow* Window = nullptr;
   double SecondsPerRepetition = 0.0;
   bool WarnedPlainVolume = false;
+  bool WarnedParallelTrack = false;
   std::string ShaderDefines; // of the last program readied
 
   /// An input that is drawn this frame.
@@ -193,7 +194,8 @@ bool vtkOpenGLStochasticTetrahedraMapper::UploadVolumes(vtkOpenGLRenderWindow* w
     }
     std::string error, warning;
     const bool ready = gpu.PrepareTables(input.Volume->GetProperty(), window,
-                         (this->Specializations & CullTransparentCells) != 0, error, warning) &&
+                         (this->Specializations & CullTransparentCells) != 0, error, warning,
+                         UsesTrackLength(this->Estimator)) &&
       gpu.UploadCells(window, this->MaximumCellsPerBatch, error);
     const bool multi = internal.Inputs.size() > 1 || input.Port > 0;
     if (!warning.empty())
@@ -307,6 +309,16 @@ void vtkOpenGLStochasticTetrahedraMapper::Render(vtkRenderer* renderer, vtkVolum
   variant.Stratified = IsStratified(this->Estimator);
   // The raster limit measures rasterization alone: no coverage pass.
   const bool exactCoverage = UsesExactCoverage(this->Estimator) && !this->RasterLimitMode;
+  // The track-length pass after each repetition's particles (serial only:
+  // in parallel each rank would need the ranks' composited nearest depth
+  // back before its pass; there it is the stratified-coverage estimator).
+  const bool track = UsesTrackLength(this->Estimator) && exactCoverage && !parallel;
+  if (UsesTrackLength(this->Estimator) && parallel && !internal.WarnedParallelTrack)
+  {
+    vtkWarningMacro("The track-length estimator is not composited across ranks yet; "
+                    "stratified-coverage is used in parallel.");
+    internal.WarnedParallelTrack = true;
+  }
   if (!(this->Specializations & ShaderVariants))
   {
     variant.OpaqueDepth = true; // the most general program
@@ -371,10 +383,22 @@ void vtkOpenGLStochasticTetrahedraMapper::Render(vtkRenderer* renderer, vtkVolum
   // (In parallel the ranks' particles meet in the sum: never direct.)
   const bool anything = this->NumberOfDrawnCells > 0 || surfaces;
   const bool direct = (this->Specializations & DirectSingleRepetition) &&
-    !this->ProgressiveRefinement && repetitions == 1 && anything && !parallel;
+    !this->ProgressiveRefinement && repetitions == 1 && anything && !parallel && !track;
 
   // The programs, before the agreement: a rank whose shader fails says so there.
   vtkShaderProgram* program = nullptr;
+  spt::ShaderVariant trackVariant = variant;
+  trackVariant.TrackPass = true;
+  vtkShaderProgram* trackProgram = nullptr;
+  if (track && this->NumberOfDrawnCells > 0 && repetitions > 0)
+  {
+    trackProgram = this->ReadyProgram(window, trackVariant);
+    if (!trackProgram)
+    {
+      vtkErrorMacro("The track-length pass's shader did not compile; nothing is drawn.");
+      return;
+    }
+  }
   if (this->NumberOfDrawnCells > 0 && repetitions > 0)
   {
     program = this->ReadyProgram(window, variant);
@@ -493,6 +517,32 @@ void vtkOpenGLStochasticTetrahedraMapper::Render(vtkRenderer* renderer, vtkVolum
         of.OpaqueDepth ? internal.Ensemble.GetOpaqueDepth() : nullptr, repetition, this->Seed);
   };
 
+  // The track-length estimator's pass after one repetition's particles: every
+  // cell and surface adds (c sigma, sigma) integrated up to that repetition's
+  // nearest particle into the sum (sptTrackLength.h).
+  auto drawTrack = [&]() {
+    internal.Ensemble.BeginTrack();
+    vtkTextureObject* particleDepth = internal.Ensemble.GetParticleDepth();
+    if (trackProgram)
+    {
+      window->GetShaderCache()->ReadyShaderProgram(trackProgram);
+      setViewUniforms(trackProgram, trackVariant);
+      UploadMatrix(trackProgram, "clipToEye", clipToEye);
+      const float size[2] = { float(width), float(height) };
+      trackProgram->SetUniform2f("viewportSize", size);
+      particleDepth->Activate();
+      trackProgram->SetUniformi("particleDepth", particleDepth->GetTextureUnit());
+      drawVolumes(trackProgram, trackVariant);
+      particleDepth->Deactivate();
+    }
+    const bool drawn = !surfaces ||
+      internal.Surfaces.Draw(window, trackVariant, eyeToClip, worldToEye,
+        trackVariant.OpaqueDepth ? internal.Ensemble.GetOpaqueDepth() : nullptr, 0, this->Seed,
+        particleDepth);
+    internal.Ensemble.EndTrack();
+    return drawn;
+  };
+
   // 4. The exact-coverage estimators: once per ensemble, the optical depth of
   // every segment summed along each ray (sptEstimator.h). Kept while
   // progressive refinement adds repetitions: it does not depend on them.
@@ -574,6 +624,15 @@ void vtkOpenGLStochasticTetrahedraMapper::Render(vtkRenderer* renderer, vtkVolum
         internal.Distributed.ReadRepetition(internal.Ensemble);
         internal.Ensemble.EndRepetition(false);
         composited = internal.Distributed.CompositeFullBatch(internal.Ensemble) && composited;
+      }
+      else if (track)
+      {
+        internal.Ensemble.EndRepetition(false);
+        if (!drawTrack())
+        {
+          vtkErrorMacro("The translucent surfaces' track shader did not compile; nothing is drawn.");
+          return;
+        }
       }
       else
       {
@@ -748,6 +807,12 @@ vtkIdType vtkOpenGLStochasticTetrahedraMapper::GetNumberOfCoveragePasses()
 }
 
 //------------------------------------------------------------------------------
+vtkIdType vtkOpenGLStochasticTetrahedraMapper::GetNumberOfTrackPasses()
+{
+  return static_cast<vtkIdType>(this->Internal->Ensemble.GetNumberOfTrackPasses());
+}
+
+//------------------------------------------------------------------------------
 vtkIdType vtkOpenGLStochasticTetrahedraMapper::GetNumberOfCellUploads()
 {
   return this->Internal->Sum([](const spt::GPUVolume& v) { return v.GetNumberOfCellUploads(); });
@@ -788,6 +853,7 @@ void vtkOpenGLStochasticTetrahedraMapper::PrintSelf(ostream& os, vtkIndent inden
      << region[1] << ", " << region[3] << ")\n";
   os << indent << "NumberOfAccumulationPasses: " << this->GetNumberOfAccumulationPasses() << "\n";
   os << indent << "NumberOfCoveragePasses: " << this->GetNumberOfCoveragePasses() << "\n";
+  os << indent << "NumberOfTrackPasses: " << this->GetNumberOfTrackPasses() << "\n";
   os << indent << "SurfaceShaderDefines (last render): " << this->GetSurfaceShaderDefines() << "\n";
   os << indent << "NumberOfSurfaceDraws: " << this->GetNumberOfSurfaceDraws() << "\n";
   os << indent << "NumberOfSurfaceUploads: " << this->GetNumberOfSurfaceUploads() << "\n";

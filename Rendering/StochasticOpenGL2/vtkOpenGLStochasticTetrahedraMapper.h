@@ -170,6 +170,8 @@ public:
    * refinement keeps the one it has.
    */
   vtkIdType GetNumberOfCoveragePasses();
+  /// Track-length passes run since construction (one per repetition of that estimator).
+  vtkIdType GetNumberOfTrackPasses();
 
   /**
    * The pixels [x0, x1) x [y0, y1) of the renderer's viewport (lower left

@@ -113,7 +113,7 @@ endfunction ()
 # the bright scenes, and one pair of seeds put stratified's on bluntfin-inside
 # at 0.0075 while eight seeds put it at 0 +- 0.003.)
 set(_scenes "${CMAKE_SOURCE_DIR}/Examples/Scenes")
-set(spt_estimators "stratified-coverage" plain stratified coverage)
+set(spt_estimators "stratified-coverage" plain stratified coverage track-length)
 foreach (case IN ITEMS
     "spx|spx.json|96|256|depth-modes"
     "post_small|post_small.json|96|256|"

@@ -52,7 +52,8 @@ int TestStochasticEstimators(int argc, char* argv[])
     view.Mapper->SetEstimatorToPlain();
     Expect(view.Mapper->GetEstimator() == Mapper::Plain, "SetEstimatorToPlain");
     view.Mapper->SetEstimator(99);
-    Expect(view.Mapper->GetEstimator() == Mapper::StratifiedCoverage, "the estimator clamped");
+    Expect(view.Mapper->GetEstimator() == Mapper::NumberOfEstimators - 1, "the estimator clamped");
+    view.Mapper->SetEstimatorToStratifiedCoverage();
     for (int e = 0; e < Mapper::NumberOfEstimators; ++e)
     {
       Expect(Mapper::GetEstimatorFromName(Mapper::GetEstimatorName(e)) == e, "names round trip");
@@ -149,7 +150,7 @@ int TestStochasticEstimators(int argc, char* argv[])
     auto* rgba =
       vtkFloatArray::SafeDownCast(reference->GetOutput()->GetPointData()->GetArray("RGBA"));
     const std::vector<float> exact(rgba->GetPointer(0), rgba->GetPointer(0) + 4 * 64 * 64);
-    for (int e : { Mapper::Coverage, Mapper::StratifiedCoverage })
+    for (int e : { Mapper::Coverage, Mapper::StratifiedCoverage, Mapper::TrackLength })
     {
       view.Mapper->SetEstimator(e);
       view.Window->Render();

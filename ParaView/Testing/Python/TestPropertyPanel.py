@@ -25,7 +25,7 @@ SETTINGS = [
     ("DepthMode", "Depth Mode", ("enum", ["Exact", "Front", "Middle", "Back"]), 0, "default",
      ["Exact (the default)", "overlap"]),
     ("Estimator", "Estimator",
-     ("enum", ["Plain", "Stratified", "Coverage", "Stratified Coverage"]), 3, "default",
+     ("enum", ["Plain", "Stratified", "Coverage", "Stratified Coverage", "Track Length"]), 3, "default",
      ["Stratified Coverage (the default)", "Plain"]),
     ("Seed", "Seed", ("range", 0, None), 0, "default", ["default 0", "0 or more"]),
     ("ProgressiveRefinement", "Progressive Refinement", ("bool",), 1, "default",

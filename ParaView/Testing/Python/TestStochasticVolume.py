@@ -76,9 +76,9 @@ def main():
     t.check(display.GetProperty("DepthMode").Available == ["Exact", "Front", "Middle", "Back"],
             "DepthMode offers Exact, Front, Middle, Back")
     t.check(display.GetProperty("Estimator").Available
-            == ["Plain", "Stratified", "Coverage", "Stratified Coverage"]
+            == ["Plain", "Stratified", "Coverage", "Stratified Coverage", "Track Length"]
             and display.Estimator == "Stratified Coverage",
-            "Estimator offers Plain, Stratified, Coverage, Stratified Coverage (the default)")
+            "Estimator offers Plain, Stratified, Coverage, Stratified Coverage (the default), Track Length")
     t.check((display.RepetitionCount, display.Seed, display.ProgressiveRefinement) == (reps, 1, 0),
             "RepetitionCount, Seed, ProgressiveRefinement are properties of the display")
 

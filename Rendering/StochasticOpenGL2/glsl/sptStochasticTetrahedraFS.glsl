@@ -19,16 +19,30 @@
 // estimator stratifies each fragment's numbers over the repetitions;
 // SPT_COVERAGE_PASS for the exact-coverage estimators' one additive pass per
 // frame, which writes (tau_seg * colour at the segment's middle, tau_seg)
-// for every segment, with no random number and no particle (sptEstimator.h).
+// for every segment, with no random number and no particle (sptEstimator.h);
+// SPT_TRACK_PASS for the track-length estimator's pass after each
+// repetition's particles, which writes, for every segment, the integral of
+// (c sigma, sigma) from its entry up to that repetition's nearest particle
+// (Module/sptTrackLength.h: trackClip, TableSegmentTrack), with no random
+// number and no particle.
 //SPT::Defines
+#if defined(SPT_OPAQUE_DEPTH) || defined(SPT_TRACK_PASS)
+#define SPT_WINDOW_DEPTH_TO_EYE
+#endif
 
 uniform samplerBuffer cells;        // 5 texels per cell: vertex 0 xyz (model, shifted) and the
                                     // sum of its edges' lengths, then per vertex k the gradient
                                     // of its barycentric coordinate (model axes) and its scalar
 #ifdef SPT_OPAQUE_DEPTH
 uniform sampler2D opaqueDepth;      // the scene's depth under this viewport
+#endif
+#ifdef SPT_WINDOW_DEPTH_TO_EYE
 uniform mat4 clipToEye;
 uniform vec2 viewportSize;
+#endif
+#ifdef SPT_TRACK_PASS
+uniform sampler2D particleDepth;    // this repetition's nearest particle (1: none)
+uniform sampler2D colorCumulativeTable; // rows: G_c(s) - G_c(min) high floats, rests, steps
 #endif
 uniform sampler1D extinctionTable;  // per entry: S(s) - S(min) high float, sigma(s), rest of S, step of S
 uniform sampler1D colorTable;       // per entry: r, g, b
@@ -133,6 +147,36 @@ vec3 tableColor(float s)
   return mix(texelFetch(colorTable, i, 0).rgb, texelFetch(colorTable, i + 1, 0).rgb, f);
 }
 
+#ifdef SPT_WINDOW_DEPTH_TO_EYE
+// The ray parameter (from tBase, as tIn and tOut) of the window depth at pixel.
+float rayParameterOfDepth(vec2 pixel, float depth, vec3 direction, float tBase)
+{
+  vec4 eye = clipToEye * vec4(2.0 * pixel / viewportSize - 1.0, 2.0 * depth - 1.0, 1.0);
+  float z = eye.z / eye.w;
+#ifdef SPT_PARALLEL_PROJECTION
+  return -z - tBase;
+#else
+  return z / direction.z - tBase;
+#endif
+}
+#endif
+
+#if defined(SPT_TRACK_PASS) && !defined(SPT_CELL_SCALARS)
+// ---- sptTrackLength.cxx ---------------------------------------------------
+// G_c(b) - G_c(a) from the rows' parts (TableColorCumulativeDifference), at
+// the entries and fractions locate() gave.
+vec3 colorCumulativeDifference(int i, float fa, int j, float fb)
+{
+  vec3 highI = texelFetch(colorCumulativeTable, ivec2(i, 0), 0).rgb;
+  vec3 highJ = texelFetch(colorCumulativeTable, ivec2(j, 0), 0).rgb;
+  vec3 restI = texelFetch(colorCumulativeTable, ivec2(i, 1), 0).rgb;
+  vec3 restJ = texelFetch(colorCumulativeTable, ivec2(j, 1), 0).rgb;
+  vec3 stepI = texelFetch(colorCumulativeTable, ivec2(i, 2), 0).rgb;
+  vec3 stepJ = texelFetch(colorCumulativeTable, ivec2(j, 2), 0).rgb;
+  return ((highJ - highI) + (restJ - restI)) + (fb * stepJ - fa * stepI);
+}
+#endif
+
 // ---- the fragment ---------------------------------------------------------
 void main()
 {
@@ -207,13 +251,7 @@ void main()
 #ifdef SPT_OPAQUE_DEPTH
   // The opaque scene ends the segment.
   float depth = texelFetch(opaqueDepth, ivec2(pixel), 0).r;
-  vec4 opaqueEye = clipToEye * vec4(2.0 * pixel / viewportSize - 1.0, 2.0 * depth - 1.0, 1.0);
-  float opaqueZ = opaqueEye.z / opaqueEye.w;
-#ifdef SPT_PARALLEL_PROJECTION
-  tOut = min(tOut, -opaqueZ - tBase);
-#else
-  tOut = min(tOut, opaqueZ / direction.z - tBase);
-#endif
+  tOut = min(tOut, rayParameterOfDepth(pixel, depth, direction, tBase));
 #endif
   if (!(tOut > tIn))
   {
@@ -234,14 +272,25 @@ void main()
 #else
   uint randomCell = uint(cell);
 #endif
-#if defined(SPT_COVERAGE_PASS)
+#ifdef SPT_TRACK_PASS
+  // trackClip: the part in front of this repetition's nearest particle.
+  float particle = texelFetch(particleDepth, ivec2(pixel), 0).r;
+  float tStar = particle < 1.0 ? rayParameterOfDepth(pixel, particle, direction, tBase) : 3.0e38;
+  float fullLength = len;
+  len = clamp(tStar - tIn, 0.0, fullLength);
+  if (!(len > 0.0))
+  {
+    discard;
+  }
+#endif
+#if defined(SPT_COVERAGE_PASS) || defined(SPT_TRACK_PASS)
   // (No random number: the coverage pass is the same for every repetition.)
 #elif defined(SPT_STRATIFIED)
   float u = stratifiedUniform(uint(pixel.x), uint(pixel.y), randomCell, uint(repetition), uint(seed));
 #else
   float u = fragmentUniform(uint(pixel.x), uint(pixel.y), randomCell, uint(repetition), uint(seed));
 #endif
-#ifndef SPT_COVERAGE_PASS
+#if !defined(SPT_COVERAGE_PASS) && !defined(SPT_TRACK_PASS)
   float tauStar = exponentialSample(u);
 #endif
 
@@ -250,7 +299,8 @@ void main()
   // limits of segmentOpticalDepth and of the inversion (SPT-MODEL section 3).
   float sParticle = s[0];
   float tauSegment = len * tableExtinction(sParticle);
-#ifdef SPT_COVERAGE_PASS
+#if defined(SPT_COVERAGE_PASS) || defined(SPT_TRACK_PASS)
+  // (The track: len is clipped to the particle; c sigma is constant.)
   gl_FragData[0] = vec4(tauSegment * tableColor(sParticle), tauSegment);
   return;
 #else
@@ -265,6 +315,10 @@ void main()
   vec4 weightOut = weightAtOrigin + tOut * weightRate;
   float sFront = dot(weightIn, vec4(s[0], s[1], s[2], s[3]));
   float sBack = dot(weightOut, vec4(s[0], s[1], s[2], s[3]));
+#ifdef SPT_TRACK_PASS
+  // trackClip's scalar at the particle: the clipped segment is the segment.
+  sBack = sFront + (fullLength > 0.0 ? len / fullLength : 0.0) * (sBack - sFront);
+#endif
 
   // tau_seg as TableSegmentOpticalDepth forms it (segmentOpticalDepth's
   // value): one pair of table reads for either branch, the ends or one
@@ -287,8 +341,16 @@ void main()
   float tauSegment = !limit ? len * max(difference / ds, 0.0)
     : b > a                 ? len * (difference / (b - a))
                             : len * (sMiddle < tableMin ? extinctionEnds.x : extinctionEnds.y);
-#ifdef SPT_COVERAGE_PASS
+#if defined(SPT_COVERAGE_PASS)
   gl_FragData[0] = vec4(tauSegment * tableColor(sMiddle), tauSegment);
+  return;
+#elif defined(SPT_TRACK_PASS)
+  // TableSegmentTrack: G_c's quotient (or limit) from the same pair of scalars.
+  vec3 colorDifference = colorCumulativeDifference(i, fa, j, fb);
+  vec3 track = !limit ? len * max(colorDifference / ds, vec3(0.0))
+    : b > a           ? len * (colorDifference / (b - a))
+                      : tauSegment * tableColor(sMiddle < tableMin ? tableMin : tableMin + tableSpan);
+  gl_FragData[0] = vec4(track, tauSegment);
   return;
 #else
   if (!(tauStar < tauSegment))
@@ -313,7 +375,7 @@ void main()
 #endif
 #endif
 
-#ifndef SPT_COVERAGE_PASS
+#if !defined(SPT_COVERAGE_PASS) && !defined(SPT_TRACK_PASS)
   // The depth it is written at: there (Exact), or at a fixed point of the
   // segment as the original SPT does (Front, Middle, Back).
 #if SPT_DEPTH_MODE == 1

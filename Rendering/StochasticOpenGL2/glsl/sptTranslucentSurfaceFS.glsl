@@ -11,11 +11,16 @@
 // the cells' segments. SPT_COVERAGE_PASS: the exact-coverage pass adds the
 // crossing's optical depth -ln(1 - a) (sptOpticalModel.h,
 // surfaceOpticalDepth) and that times its colour, as a segment adds
-// (tau_seg c, tau_seg).
+// (tau_seg c, tau_seg). SPT_TRACK_PASS: the track-length estimator's pass
+// adds (a c, a) where the surface lies at or in front of the repetition's
+// nearest particle (its own particle included; Module/sptTrackLength.h).
 //SPT::Defines
 
 #ifdef SPT_OPAQUE_DEPTH
 uniform sampler2D opaqueDepth; // the scene's depth under this viewport
+#endif
+#ifdef SPT_TRACK_PASS
+uniform sampler2D particleDepth; // this repetition's nearest particle (window depth)
 #endif
 uniform int triangleOffset;    // this draw's first triangle over all surfaces
 uniform int repetition;
@@ -44,9 +49,17 @@ void main()
   }
 #endif
   float opacity = clamp(surfaceColor.a, 0.0, 1.0);
-#ifdef SPT_COVERAGE_PASS
+#if defined(SPT_COVERAGE_PASS)
   float tau = surfaceOpticalDepth(opacity);
   gl_FragData[0] = vec4(tau * surfaceColor.rgb, tau);
+#elif defined(SPT_TRACK_PASS)
+  // The same triangle at the same depth as in the particle pass: d <= t*
+  // holds for its own particle.
+  if (!(gl_FragCoord.z <= texelFetch(particleDepth, ivec2(pixel), 0).r))
+  {
+    discard;
+  }
+  gl_FragData[0] = vec4(opacity * surfaceColor.rgb, opacity);
 #else
   uint triangle = uint(triangleOffset + gl_PrimitiveID);
 #ifdef SPT_STRATIFIED

@@ -23,7 +23,7 @@ int Usage(const std::string& message)
     "usage: spt-bench SCENE.json [--methods spt,spt-raster,vtk-pt,vtk-zsweep,vtk-raycast,"
     "vtk-resample]\n"
     "                 [--repetitions 1,4,16,64] [--depth-modes exact,front,middle,back]\n"
-    "                 [--estimators plain,stratified,coverage,stratified-coverage]\n"
+    "                 [--estimators plain,stratified,coverage,stratified-coverage,track-length]\n"
     "                 [--frames N] [--size WxH] [--split 1,2,4,8] [--subdivide 0,1]\n"
     "                 [--resample-dims N|NxNxN] [--csv out.csv] [--plot out.png]\n"
     "                 [--progressive] [--images DIR] [--cache DIR] [--data-dir DIR]\n"

@@ -17,7 +17,8 @@ set(shader_files
   glsl/sptStochasticTetrahedraFS.glsl
   glsl/sptStochasticTetrahedraVS.glsl
   glsl/sptTranslucentSurfaceFS.glsl
-  glsl/sptTranslucentSurfaceVS.glsl)
+  glsl/sptTranslucentSurfaceVS.glsl
+  glsl/sptTrackDepthFS.glsl)
 set(shader_sources)
 set(shader_headers)
 foreach (shader_file IN LISTS shader_files)

@@ -17,6 +17,7 @@
 
 #include "sptEnsembleAccumulateFS.h"
 #include "sptEnsembleCompositeFS.h"
+#include "sptTrackDepthFS.h"
 
 #include <algorithm>
 #include <string>
@@ -24,7 +25,13 @@
 
 namespace spt
 {
-EnsembleBuffers::EnsembleBuffers() = default;
+EnsembleBuffers::EnsembleBuffers()
+{
+  for (int i = 0; i < 4; ++i)
+  {
+    this->TrackDepthTextures[i] = this->TrackDepths[i];
+  }
+}
 EnsembleBuffers::~EnsembleBuffers() = default;
 
 namespace
@@ -140,6 +147,10 @@ bool EnsembleBuffers::Resize(vtkOpenGLRenderWindow* window, int width, int heigh
   this->SetRegion(whole);
   for (vtkTextureObject* texture : { this->OpaqueDepth.GetPointer(), this->ParticleColor.GetPointer(),
          this->ParticleDepth.GetPointer(), this->Sum.GetPointer(), this->CoverageSum.GetPointer() })
+  {
+    texture->ReleaseGraphicsResources(window);
+  }
+  for (auto& texture : this->TrackDepths)
   {
     texture->ReleaseGraphicsResources(window);
   }
@@ -311,6 +322,53 @@ void EnsembleBuffers::AccumulateParticles()
   this->Accumulate->Program->SetUniformi("particles", this->ParticleColor->GetTextureUnit());
   this->Accumulate->Render();
   this->ParticleColor->Deactivate();
+}
+
+//------------------------------------------------------------------------------
+bool EnsembleBuffers::StoreParticleDepth(int slot)
+{
+  vtkOpenGLState* state = this->Window->GetState();
+  state->PushFramebufferBindings();
+  for (int i = 0; i < 4; ++i)
+  {
+    vtkTextureObject* texture = this->TrackDepths[i];
+    if (texture->GetWidth() != static_cast<unsigned int>(this->Size[0]) ||
+      texture->GetHeight() != static_cast<unsigned int>(this->Size[1]) || !texture->GetHandle())
+    {
+      texture->ReleaseGraphicsResources(this->Window);
+      if (!AllocateFloatRGBA(texture, this->Window, this->Size[0], this->Size[1]))
+      {
+        state->PopFramebufferBindings();
+        return false;
+      }
+      this->TrackDepthFramebuffers[i]->SetContext(this->Window);
+      this->TrackDepthFramebuffers[i]->Bind();
+      this->TrackDepthFramebuffers[i]->RemoveColorAttachment(0); // a new texture (Resize)
+      this->TrackDepthFramebuffers[i]->AddColorAttachment(0, texture);
+    }
+  }
+  this->BindRegion(this->TrackDepthFramebuffers[slot / 4]);
+  state->vtkglDisable(GL_DEPTH_TEST);
+  state->vtkglDepthMask(GL_FALSE);
+  state->vtkglDisable(GL_BLEND);
+  const int channel = slot % 4;
+  state->vtkglColorMask(channel == 0, channel == 1, channel == 2, channel == 3);
+  if (!this->CopyDepth)
+  {
+    this->CopyDepth.reset(new vtkOpenGLQuadHelper(this->Window, nullptr, sptTrackDepthFS, ""));
+  }
+  else
+  {
+    this->Window->GetShaderCache()->ReadyShaderProgram(this->CopyDepth->Program);
+  }
+  this->ParticleDepth->Activate();
+  this->CopyDepth->Program->SetUniformi("particleDepth", this->ParticleDepth->GetTextureUnit());
+  this->CopyDepth->Render();
+  this->ParticleDepth->Deactivate();
+  state->vtkglColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  state->vtkglDepthMask(GL_TRUE);
+  state->PopFramebufferBindings();
+  return true;
 }
 
 //------------------------------------------------------------------------------
@@ -552,7 +610,8 @@ std::size_t EnsembleBuffers::GetGPUBytes() const
 {
   // Two depth (4 B) and two RGBA32F (16 B) textures per pixel, and the
   // coverage sum (16 B) once an exact-coverage estimator has used it.
-  const int floatTextures = this->CoverageSum->GetHandle() ? 3 : 2;
+  const int floatTextures = (this->CoverageSum->GetHandle() ? 3 : 2) +
+    (this->TrackDepths[0]->GetHandle() ? 4 : 0); // and the track-length batch's depths
   return std::size_t(this->Size[0]) * this->Size[1] * (2 * 4 + floatTextures * 16);
 }
 
@@ -565,6 +624,11 @@ void EnsembleBuffers::ReleaseGraphicsResources(vtkWindow* window)
   this->Sum->ReleaseGraphicsResources(window);
   this->CoverageSum->ReleaseGraphicsResources(window);
   this->CoverageFramebuffer->ReleaseGraphicsResources(window);
+  for (int i = 0; i < 4; ++i)
+  {
+    this->TrackDepths[i]->ReleaseGraphicsResources(window);
+    this->TrackDepthFramebuffers[i]->ReleaseGraphicsResources(window);
+  }
   this->ParticleFramebuffer->ReleaseGraphicsResources(window);
   this->SumFramebuffer->ReleaseGraphicsResources(window);
   this->OpaqueFramebuffer->ReleaseGraphicsResources(window);
@@ -572,7 +636,7 @@ void EnsembleBuffers::ReleaseGraphicsResources(vtkWindow* window)
   {
     this->Accumulate->ReleaseGraphicsResources(window);
   }
-  for (auto* quad : { &this->Over, &this->OverCoverage })
+  for (auto* quad : { &this->Over, &this->OverCoverage, &this->CopyDepth })
   {
     if (*quad)
     {

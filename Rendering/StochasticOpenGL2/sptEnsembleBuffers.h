@@ -22,11 +22,13 @@
  * estimator of sptEstimator.h instead of sum / count.
  *
  * The track-length estimator (sptTrackLength.h) ends each repetition with
- * EndRepetition(false) and then BeginTrack(): the caller draws every cell
- * and surface with the track program, which reads GetParticleDepth() (that
- * repetition's nearest particle) and adds (X_c, X_1) to the sum, and
- * EndTrack(). With SetExactCoverage(true) the composite is then
- * sptTrackLength.h's trackLengthEstimate: the same arithmetic.
+ * EndRepetition(false) and StoreParticleDepth(k): the repetition's nearest
+ * particle depth goes to slot k (0 to 15) of a batch (allocated on first
+ * use). After a batch, BeginTrack(): the caller draws every cell and surface
+ * once with the track program, which reads GetParticleDepths() and adds the
+ * batch's (X_c, X_1) to the sum, and EndTrack(). With SetExactCoverage(true)
+ * the composite is then sptTrackLength.h's trackLengthEstimate: the same
+ * arithmetic as the particle ratio estimator.
  *
  * Parallel depth compositing (sptDistributedEnsemble.h) reads each
  * repetition's particles back (ReadParticles, between BeginRepetition and
@@ -102,12 +104,16 @@ public:
   /// Accumulation passes run since construction (a test's evidence of what was skipped).
   long long GetNumberOfAccumulationPasses() const { return this->AccumulationPasses; }
 
-  /// Binds the sum for additive drawing of one repetition's track (after EndRepetition(false)).
+  /// Repetitions one track pass reads (GetParticleDepths' slots).
+  static constexpr int TrackBatch = 16;
+  /// Copies the repetition's nearest-particle depth to slot (after EndRepetition(false)).
+  bool StoreParticleDepth(int slot);
+  /// Binds the sum for additive drawing of a batch's track.
   void BeginTrack();
   void EndTrack();
-  /// The window depth of the repetition's nearest particle (1 where none).
-  vtkTextureObject* GetParticleDepth() { return this->ParticleDepth; }
-  /// Track passes run since construction (one per repetition of the track-length estimator).
+  /// The batch's window depths (1 where no particle): slot k in texture k / 4, channel k % 4.
+  vtkTextureObject* const* GetParticleDepths() { return this->TrackDepthTextures; }
+  /// Track passes run since construction (one per batch of up to 16 repetitions).
   long long GetNumberOfTrackPasses() const { return this->TrackPasses; }
 
   /// Clears the coverage sum and binds it for additive drawing (allocated on first use).
@@ -158,6 +164,10 @@ private:
   vtkNew<vtkTextureObject> ParticleDepth;
   vtkNew<vtkTextureObject> Sum;
   vtkNew<vtkTextureObject> CoverageSum; // allocated by the first BeginCoverage()
+  vtkNew<vtkTextureObject> TrackDepths[4]; // allocated by the first StoreParticleDepth()
+  vtkTextureObject* TrackDepthTextures[4] = { nullptr, nullptr, nullptr, nullptr };
+  vtkNew<vtkOpenGLFramebufferObject> TrackDepthFramebuffers[4];
+  std::unique_ptr<vtkOpenGLQuadHelper> CopyDepth;
   vtkNew<vtkOpenGLFramebufferObject> CoverageFramebuffer;
   vtkNew<vtkOpenGLFramebufferObject> ParticleFramebuffer;
   vtkNew<vtkOpenGLFramebufferObject> SumFramebuffer;

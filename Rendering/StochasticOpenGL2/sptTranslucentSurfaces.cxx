@@ -161,7 +161,7 @@ bool TranslucentSurfaces::GetBounds(double bounds[6]) const
 //------------------------------------------------------------------------------
 bool TranslucentSurfaces::Draw(vtkOpenGLRenderWindow* window, const ShaderVariant& variant,
   vtkMatrix4x4* eyeToClip, vtkMatrix4x4* worldToEye, vtkTextureObject* opaqueDepth,
-  int repetition, unsigned int seed, vtkTextureObject* particleDepth)
+  int repetition, unsigned int seed, vtkTextureObject* const* particleDepths)
 {
   // Only the features the surface shader has: the rest of the cells'
   // variant changes nothing here.
@@ -195,10 +195,16 @@ bool TranslucentSurfaces::Draw(vtkOpenGLRenderWindow* window, const ShaderVarian
   vtkNew<vtkMatrix4x4> transposed; // GLSL reads column-major
   vtkMatrix4x4::Transpose(eyeToClip, transposed);
   program->SetUniformMatrix("eyeToClip", transposed);
-  if (variant.TrackPass && particleDepth)
+  if (variant.TrackPass && particleDepths)
   {
-    particleDepth->Activate();
-    program->SetUniformi("particleDepth", particleDepth->GetTextureUnit());
+    // The batch's size comes as the repetition.
+    program->SetUniformi("trackCount", repetition);
+    for (int i = 0; i < 4; ++i)
+    {
+      particleDepths[i]->Activate();
+      const std::string name = "particleDepths" + std::to_string(i);
+      program->SetUniformi(name.c_str(), particleDepths[i]->GetTextureUnit());
+    }
   }
   if (!variant.CoveragePass && !variant.TrackPass)
   {
@@ -221,9 +227,12 @@ bool TranslucentSurfaces::Draw(vtkOpenGLRenderWindow* window, const ShaderVarian
   {
     opaqueDepth->Deactivate();
   }
-  if (variant.TrackPass && particleDepth)
+  if (variant.TrackPass && particleDepths)
   {
-    particleDepth->Deactivate();
+    for (int i = 0; i < 4; ++i)
+    {
+      particleDepths[i]->Deactivate();
+    }
   }
   ++this->Draws;
   return true;

@@ -65,12 +65,13 @@ public:
   /**
    * Draws every drawn actor with the surface program of variant (its
    * SPT_STRATIFIED, SPT_OPAQUE_DEPTH, SPT_COVERAGE_PASS and SPT_TRACK_PASS,
-   * which reads the repetition's particleDepth), in the framebuffer and state
-   * the caller set up. False when the program did not compile.
+   * which reads the four particleDepths of a batch of `repetition`
+   * repetitions: EnsembleBuffers::GetParticleDepths), in the framebuffer and
+   * state the caller set up. False when the program did not compile.
    */
   bool Draw(vtkOpenGLRenderWindow* window, const ShaderVariant& variant, vtkMatrix4x4* eyeToClip,
     vtkMatrix4x4* worldToEye, vtkTextureObject* opaqueDepth, int repetition, unsigned int seed,
-    vtkTextureObject* particleDepth = nullptr);
+    vtkTextureObject* const* particleDepths = nullptr);
 
   /// The #define lines of the last surface program readied; empty if none was.
   const std::string& GetShaderDefines() const { return this->ShaderDefines; }

@@ -41,6 +41,7 @@
 #include <cmath>
 #include <cstring>
 #include <string>
+#include <utility>
 
 vtkStandardNewMacro(vtkOpenGLStochasticTetrahedraMapper);
 
@@ -517,31 +518,41 @@ void vtkOpenGLStochasticTetrahedraMapper::Render(vtkRenderer* renderer, vtkVolum
         of.OpaqueDepth ? internal.Ensemble.GetOpaqueDepth() : nullptr, repetition, this->Seed);
   };
 
-  // The track-length estimator's pass after one repetition's particles: every
-  // cell and surface adds (c sigma, sigma) integrated up to that repetition's
-  // nearest particle into the sum (sptTrackLength.h).
-  auto drawTrack = [&]() {
+  // The track-length estimator's pass after a batch of repetitions (their
+  // nearest particles' depths stored by StoreParticleDepth): every cell and
+  // surface adds (c sigma, sigma) integrated up to each repetition's nearest
+  // particle into the sum (sptTrackLength.h), one draw for the whole batch.
+  auto drawTrack = [&](int count) {
     internal.Ensemble.BeginTrack();
-    vtkTextureObject* particleDepth = internal.Ensemble.GetParticleDepth();
+    vtkTextureObject* const* depths = internal.Ensemble.GetParticleDepths();
     if (trackProgram)
     {
       window->GetShaderCache()->ReadyShaderProgram(trackProgram);
       setViewUniforms(trackProgram, trackVariant);
-      UploadMatrix(trackProgram, "clipToEye", clipToEye);
+      UploadMatrix(trackProgram, "depthToEye", clipToEye);
       const float size[2] = { float(width), float(height) };
-      trackProgram->SetUniform2f("viewportSize", size);
-      particleDepth->Activate();
-      trackProgram->SetUniformi("particleDepth", particleDepth->GetTextureUnit());
+      trackProgram->SetUniform2f("trackViewportSize", size);
+      trackProgram->SetUniformi("trackCount", count);
+      for (int i = 0; i < 4; ++i)
+      {
+        depths[i]->Activate();
+        const std::string name = "particleDepths" + std::to_string(i);
+        trackProgram->SetUniformi(name.c_str(), depths[i]->GetTextureUnit());
+      }
       drawVolumes(trackProgram, trackVariant);
-      particleDepth->Deactivate();
+      for (int i = 0; i < 4; ++i)
+      {
+        depths[i]->Deactivate();
+      }
     }
     const bool drawn = !surfaces ||
       internal.Surfaces.Draw(window, trackVariant, eyeToClip, worldToEye,
-        trackVariant.OpaqueDepth ? internal.Ensemble.GetOpaqueDepth() : nullptr, 0, this->Seed,
-        particleDepth);
+        trackVariant.OpaqueDepth ? internal.Ensemble.GetOpaqueDepth() : nullptr, count,
+        this->Seed, depths);
     internal.Ensemble.EndTrack();
     return drawn;
   };
+  int trackBatch = 0; // repetitions stored since the last track pass
 
   // 4. The exact-coverage estimators: once per ensemble, the optical depth of
   // every segment summed along each ray (sptEstimator.h). Kept while
@@ -628,7 +639,13 @@ void vtkOpenGLStochasticTetrahedraMapper::Render(vtkRenderer* renderer, vtkVolum
       else if (track)
       {
         internal.Ensemble.EndRepetition(false);
-        if (!drawTrack())
+        if (!internal.Ensemble.StoreParticleDepth(trackBatch++))
+        {
+          vtkErrorMacro("Could not allocate the track-length depths (" << width << " x " << height << ").");
+          return;
+        }
+        if ((trackBatch == spt::EnsembleBuffers::TrackBatch || r + 1 == repetitions) &&
+          !drawTrack(std::exchange(trackBatch, 0)))
         {
           vtkErrorMacro("The translucent surfaces' track shader did not compile; nothing is drawn.");
           return;

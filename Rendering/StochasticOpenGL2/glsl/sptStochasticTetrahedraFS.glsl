@@ -20,29 +20,20 @@
 // SPT_COVERAGE_PASS for the exact-coverage estimators' one additive pass per
 // frame, which writes (tau_seg * colour at the segment's middle, tau_seg)
 // for every segment, with no random number and no particle (sptEstimator.h);
-// SPT_TRACK_PASS for the track-length estimator's pass after each
-// repetition's particles, which writes, for every segment, the integral of
-// (c sigma, sigma) from its entry up to that repetition's nearest particle
-// (Module/sptTrackLength.h: trackClip, TableSegmentTrack), with no random
-// number and no particle.
+// SPT_TRACK_PASS for the track-length estimator's pass after a batch of up to
+// 16 repetitions, which writes, for every segment, the sum over the batch of
+// the integral of (c sigma, sigma) from its entry up to each repetition's
+// nearest particle (Module/sptTrackLength.h: trackClip, TableSegmentTrack),
+// with no random number and no particle.
 //SPT::Defines
-#if defined(SPT_OPAQUE_DEPTH) || defined(SPT_TRACK_PASS)
-#define SPT_WINDOW_DEPTH_TO_EYE
-#endif
 
 uniform samplerBuffer cells;        // 5 texels per cell: vertex 0 xyz (model, shifted) and the
                                     // sum of its edges' lengths, then per vertex k the gradient
                                     // of its barycentric coordinate (model axes) and its scalar
 #ifdef SPT_OPAQUE_DEPTH
 uniform sampler2D opaqueDepth;      // the scene's depth under this viewport
-#endif
-#ifdef SPT_WINDOW_DEPTH_TO_EYE
 uniform mat4 clipToEye;
 uniform vec2 viewportSize;
-#endif
-#ifdef SPT_TRACK_PASS
-uniform sampler2D particleDepth;    // this repetition's nearest particle (1: none)
-uniform sampler2D colorCumulativeTable; // rows: G_c(s) - G_c(min) high floats, rests, steps
 #endif
 uniform sampler1D extinctionTable;  // per entry: S(s) - S(min) high float, sigma(s), rest of S, step of S
 uniform sampler1D colorTable;       // per entry: r, g, b
@@ -60,6 +51,16 @@ uniform int tableSize;
 #ifndef SPT_CELL_SCALARS
 uniform float switchWidth;
 uniform vec2 extinctionEnds;        // sigma at the table's first and last entries
+#endif
+#ifdef SPT_TRACK_PASS
+uniform sampler2D colorCumulativeTable; // rows: G_c(s) - G_c(min) high floats, rests, steps
+uniform sampler2D particleDepths0;  // the batch's nearest particles' window depths (1: none),
+uniform sampler2D particleDepths1;  // repetition k in texture k / 4, channel k % 4
+uniform sampler2D particleDepths2;
+uniform sampler2D particleDepths3;
+uniform int trackCount;             // repetitions in the batch, 1 to 16
+uniform mat4 depthToEye;            // clip to eye (as clipToEye, which only SPT_OPAQUE_DEPTH has)
+uniform vec2 trackViewportSize;
 #endif
 #ifdef SPT_MULTI_VOLUME
 uniform int cellOffset;             // this draw's first cell number in the random numbers
@@ -147,34 +148,50 @@ vec3 tableColor(float s)
   return mix(texelFetch(colorTable, i, 0).rgb, texelFetch(colorTable, i + 1, 0).rgb, f);
 }
 
-#ifdef SPT_WINDOW_DEPTH_TO_EYE
-// The ray parameter (from tBase, as tIn and tOut) of the window depth at pixel.
-float rayParameterOfDepth(vec2 pixel, float depth, vec3 direction, float tBase)
-{
-  vec4 eye = clipToEye * vec4(2.0 * pixel / viewportSize - 1.0, 2.0 * depth - 1.0, 1.0);
-  float z = eye.z / eye.w;
-#ifdef SPT_PARALLEL_PROJECTION
-  return -z - tBase;
-#else
-  return z / direction.z - tBase;
-#endif
-}
-#endif
-
-#if defined(SPT_TRACK_PASS) && !defined(SPT_CELL_SCALARS)
+#ifdef SPT_TRACK_PASS
 // ---- sptTrackLength.cxx ---------------------------------------------------
-// G_c(b) - G_c(a) from the rows' parts (TableColorCumulativeDifference), at
-// the entries and fractions locate() gave.
-vec3 colorCumulativeDifference(int i, float fa, int j, float fb)
+#ifdef SPT_CELL_SCALARS
+// One scalar per cell: c sigma constant, the track is its length times it.
+vec4 tableSegmentTrack(float len, float sCell, float sUnused)
 {
-  vec3 highI = texelFetch(colorCumulativeTable, ivec2(i, 0), 0).rgb;
-  vec3 highJ = texelFetch(colorCumulativeTable, ivec2(j, 0), 0).rgb;
-  vec3 restI = texelFetch(colorCumulativeTable, ivec2(i, 1), 0).rgb;
-  vec3 restJ = texelFetch(colorCumulativeTable, ivec2(j, 1), 0).rgb;
-  vec3 stepI = texelFetch(colorCumulativeTable, ivec2(i, 2), 0).rgb;
-  vec3 stepJ = texelFetch(colorCumulativeTable, ivec2(j, 2), 0).rgb;
-  return ((highJ - highI) + (restJ - restI)) + (fb * stepJ - fa * stepI);
+  float tau = len * tableExtinction(sCell);
+  return vec4(tau * tableColor(sCell), tau);
 }
+#else
+// TableSegmentTrack: X_1 as TableSegmentOpticalDepth, X_c the same quotient
+// (or limit) of G_c (TableColorCumulativeDifference), from one pair of scalars.
+vec4 tableSegmentTrack(float len, float sFront, float sBack)
+{
+  float ds = sBack - sFront;
+  bool limit = abs(ds) <= switchWidth;
+  float sMiddle = 0.5 * (sFront + sBack);
+  float a = limit ? max(sMiddle - 0.5 * switchWidth, tableMin) : sFront;
+  float b = limit ? min(sMiddle + 0.5 * switchWidth, tableMin + tableSpan) : sBack;
+  int i;
+  int j;
+  float fa;
+  float fb;
+  locate(a, i, fa);
+  locate(b, j, fb);
+  vec4 ea = texelFetch(extinctionTable, i, 0);
+  vec4 eb = texelFetch(extinctionTable, j, 0);
+  float difference = ((eb.r - ea.r) + (eb.b - ea.b)) + (fb * eb.a - fa * ea.a);
+  float tau = !limit ? len * max(difference / ds, 0.0)
+    : b > a          ? len * (difference / (b - a))
+                     : len * (sMiddle < tableMin ? extinctionEnds.x : extinctionEnds.y);
+  vec3 colorDifference =
+    ((texelFetch(colorCumulativeTable, ivec2(j, 0), 0).rgb -
+       texelFetch(colorCumulativeTable, ivec2(i, 0), 0).rgb) +
+      (texelFetch(colorCumulativeTable, ivec2(j, 1), 0).rgb -
+        texelFetch(colorCumulativeTable, ivec2(i, 1), 0).rgb)) +
+    (fb * texelFetch(colorCumulativeTable, ivec2(j, 2), 0).rgb -
+      fa * texelFetch(colorCumulativeTable, ivec2(i, 2), 0).rgb);
+  vec3 track = !limit ? len * max(colorDifference / ds, vec3(0.0))
+    : b > a           ? len * (colorDifference / (b - a))
+                      : tau * tableColor(sMiddle < tableMin ? tableMin : tableMin + tableSpan);
+  return vec4(track, tau);
+}
+#endif
 #endif
 
 // ---- the fragment ---------------------------------------------------------
@@ -251,7 +268,13 @@ void main()
 #ifdef SPT_OPAQUE_DEPTH
   // The opaque scene ends the segment.
   float depth = texelFetch(opaqueDepth, ivec2(pixel), 0).r;
-  tOut = min(tOut, rayParameterOfDepth(pixel, depth, direction, tBase));
+  vec4 opaqueEye = clipToEye * vec4(2.0 * pixel / viewportSize - 1.0, 2.0 * depth - 1.0, 1.0);
+  float opaqueZ = opaqueEye.z / opaqueEye.w;
+#ifdef SPT_PARALLEL_PROJECTION
+  tOut = min(tOut, -opaqueZ - tBase);
+#else
+  tOut = min(tOut, opaqueZ / direction.z - tBase);
+#endif
 #endif
   if (!(tOut > tIn))
   {
@@ -267,30 +290,73 @@ void main()
   }
 
   float len = tOut - tIn;
+#ifdef SPT_TRACK_PASS
+  // The batch's repetitions: those whose particle lies behind the segment
+  // add all of it (computed once), those in front nothing, and those inside
+  // (the particle's own cell, and overlapping volumes' cells) the part up to
+  // it: the sum over the batch of trackClip + TableSegmentTrack.
+#ifdef SPT_CELL_SCALARS
+  float sIn = s[0];
+  float sOut = s[0];
+#else
+  float sIn = dot(weightAtOrigin + tIn * weightRate, vec4(s[0], s[1], s[2], s[3]));
+  float sOut = dot(weightAtOrigin + tOut * weightRate, vec4(s[0], s[1], s[2], s[3]));
+#endif
+  vec4 depths[4];
+  depths[0] = texelFetch(particleDepths0, ivec2(pixel), 0);
+  depths[1] = texelFetch(particleDepths1, ivec2(pixel), 0);
+  depths[2] = texelFetch(particleDepths2, ivec2(pixel), 0);
+  depths[3] = texelFetch(particleDepths3, ivec2(pixel), 0);
+  // The eye z of a window depth d at this pixel: (z0 + z1 (2d - 1)) / (w0 + w1 (2d - 1)).
+  vec2 ndc = 2.0 * pixel / trackViewportSize - 1.0;
+  float z0 = depthToEye[0].z * ndc.x + depthToEye[1].z * ndc.y + depthToEye[3].z;
+  float w0 = depthToEye[0].w * ndc.x + depthToEye[1].w * ndc.y + depthToEye[3].w;
+  float behind = 0.0;
+  vec4 partial = vec4(0.0);
+  for (int k = 0; k < trackCount; ++k)
+  {
+    float d = depths[k / 4][k % 4];
+    float zc = 2.0 * d - 1.0;
+    float z = (z0 + depthToEye[2].z * zc) / (w0 + depthToEye[2].w * zc);
+#ifdef SPT_PARALLEL_PROJECTION
+    float tStar = d < 1.0 ? -z - tBase : 3.0e38;
+#else
+    float tStar = d < 1.0 ? z / direction.z - tBase : 3.0e38;
+#endif
+    if (tStar >= tOut)
+    {
+      behind += 1.0;
+    }
+    else if (tStar > tIn)
+    {
+      float clipped = tStar - tIn;
+      partial += tableSegmentTrack(clipped, sIn, sIn + (clipped / len) * (sOut - sIn));
+    }
+  }
+  vec4 track = partial;
+  if (behind > 0.0)
+  {
+    track += behind * tableSegmentTrack(len, sIn, sOut);
+  }
+  if (!(track.a > 0.0) && !(dot(track.rgb, vec3(1.0)) > 0.0))
+  {
+    discard;
+  }
+  gl_FragData[0] = track;
+#else // the particle and coverage passes
 #ifdef SPT_MULTI_VOLUME
   uint randomCell = uint(cell + cellOffset);
 #else
   uint randomCell = uint(cell);
 #endif
-#ifdef SPT_TRACK_PASS
-  // trackClip: the part in front of this repetition's nearest particle.
-  float particle = texelFetch(particleDepth, ivec2(pixel), 0).r;
-  float tStar = particle < 1.0 ? rayParameterOfDepth(pixel, particle, direction, tBase) : 3.0e38;
-  float fullLength = len;
-  len = clamp(tStar - tIn, 0.0, fullLength);
-  if (!(len > 0.0))
-  {
-    discard;
-  }
-#endif
-#if defined(SPT_COVERAGE_PASS) || defined(SPT_TRACK_PASS)
+#if defined(SPT_COVERAGE_PASS)
   // (No random number: the coverage pass is the same for every repetition.)
 #elif defined(SPT_STRATIFIED)
   float u = stratifiedUniform(uint(pixel.x), uint(pixel.y), randomCell, uint(repetition), uint(seed));
 #else
   float u = fragmentUniform(uint(pixel.x), uint(pixel.y), randomCell, uint(repetition), uint(seed));
 #endif
-#if !defined(SPT_COVERAGE_PASS) && !defined(SPT_TRACK_PASS)
+#ifndef SPT_COVERAGE_PASS
   float tauStar = exponentialSample(u);
 #endif
 
@@ -299,8 +365,7 @@ void main()
   // limits of segmentOpticalDepth and of the inversion (SPT-MODEL section 3).
   float sParticle = s[0];
   float tauSegment = len * tableExtinction(sParticle);
-#if defined(SPT_COVERAGE_PASS) || defined(SPT_TRACK_PASS)
-  // (The track: len is clipped to the particle; c sigma is constant.)
+#ifdef SPT_COVERAGE_PASS
   gl_FragData[0] = vec4(tauSegment * tableColor(sParticle), tauSegment);
   return;
 #else
@@ -315,10 +380,6 @@ void main()
   vec4 weightOut = weightAtOrigin + tOut * weightRate;
   float sFront = dot(weightIn, vec4(s[0], s[1], s[2], s[3]));
   float sBack = dot(weightOut, vec4(s[0], s[1], s[2], s[3]));
-#ifdef SPT_TRACK_PASS
-  // trackClip's scalar at the particle: the clipped segment is the segment.
-  sBack = sFront + (fullLength > 0.0 ? len / fullLength : 0.0) * (sBack - sFront);
-#endif
 
   // tau_seg as TableSegmentOpticalDepth forms it (segmentOpticalDepth's
   // value): one pair of table reads for either branch, the ends or one
@@ -341,16 +402,8 @@ void main()
   float tauSegment = !limit ? len * max(difference / ds, 0.0)
     : b > a                 ? len * (difference / (b - a))
                             : len * (sMiddle < tableMin ? extinctionEnds.x : extinctionEnds.y);
-#if defined(SPT_COVERAGE_PASS)
+#ifdef SPT_COVERAGE_PASS
   gl_FragData[0] = vec4(tauSegment * tableColor(sMiddle), tauSegment);
-  return;
-#elif defined(SPT_TRACK_PASS)
-  // TableSegmentTrack: G_c's quotient (or limit) from the same pair of scalars.
-  vec3 colorDifference = colorCumulativeDifference(i, fa, j, fb);
-  vec3 track = !limit ? len * max(colorDifference / ds, vec3(0.0))
-    : b > a           ? len * (colorDifference / (b - a))
-                      : tauSegment * tableColor(sMiddle < tableMin ? tableMin : tableMin + tableSpan);
-  gl_FragData[0] = vec4(track, tauSegment);
   return;
 #else
   if (!(tauStar < tauSegment))
@@ -375,7 +428,7 @@ void main()
 #endif
 #endif
 
-#if !defined(SPT_COVERAGE_PASS) && !defined(SPT_TRACK_PASS)
+#ifndef SPT_COVERAGE_PASS
   // The depth it is written at: there (Exact), or at a fixed point of the
   // segment as the original SPT does (Front, Middle, Back).
 #if SPT_DEPTH_MODE == 1
@@ -388,5 +441,6 @@ void main()
   vec4 clip = eyeToClip * vec4(rayStart + (tBase + tIn + w * len) * direction, 1.0);
   gl_FragDepth = clamp(0.5 * clip.z / clip.w + 0.5, 0.0, 1.0);
   gl_FragData[0] = vec4(tableColor(sParticle), 1.0);
+#endif
 #endif
 }

@@ -12,15 +12,20 @@
 // crossing's optical depth -ln(1 - a) (sptOpticalModel.h,
 // surfaceOpticalDepth) and that times its colour, as a segment adds
 // (tau_seg c, tau_seg). SPT_TRACK_PASS: the track-length estimator's pass
-// adds (a c, a) where the surface lies at or in front of the repetition's
-// nearest particle (its own particle included; Module/sptTrackLength.h).
+// adds (a c, a) for each repetition of the batch whose nearest particle lies
+// at or behind the surface (its own particle included: the same triangle at
+// the same window depth; Module/sptTrackLength.h).
 //SPT::Defines
 
 #ifdef SPT_OPAQUE_DEPTH
 uniform sampler2D opaqueDepth; // the scene's depth under this viewport
 #endif
 #ifdef SPT_TRACK_PASS
-uniform sampler2D particleDepth; // this repetition's nearest particle (window depth)
+uniform sampler2D particleDepths0; // the batch's nearest particles' window depths,
+uniform sampler2D particleDepths1; // repetition k in texture k / 4, channel k % 4
+uniform sampler2D particleDepths2;
+uniform sampler2D particleDepths3;
+uniform int trackCount;
 #endif
 uniform int triangleOffset;    // this draw's first triangle over all surfaces
 uniform int repetition;
@@ -53,13 +58,21 @@ void main()
   float tau = surfaceOpticalDepth(opacity);
   gl_FragData[0] = vec4(tau * surfaceColor.rgb, tau);
 #elif defined(SPT_TRACK_PASS)
-  // The same triangle at the same depth as in the particle pass: d <= t*
-  // holds for its own particle.
-  if (!(gl_FragCoord.z <= texelFetch(particleDepth, ivec2(pixel), 0).r))
+  vec4 depths[4];
+  depths[0] = texelFetch(particleDepths0, ivec2(pixel), 0);
+  depths[1] = texelFetch(particleDepths1, ivec2(pixel), 0);
+  depths[2] = texelFetch(particleDepths2, ivec2(pixel), 0);
+  depths[3] = texelFetch(particleDepths3, ivec2(pixel), 0);
+  float inFront = 0.0;
+  for (int k = 0; k < trackCount; ++k)
+  {
+    inFront += gl_FragCoord.z <= depths[k / 4][k % 4] ? 1.0 : 0.0;
+  }
+  if (!(inFront > 0.0))
   {
     discard;
   }
-  gl_FragData[0] = vec4(opacity * surfaceColor.rgb, opacity);
+  gl_FragData[0] = inFront * vec4(opacity * surfaceColor.rgb, opacity);
 #else
   uint triangle = uint(triangleOffset + gl_PrimitiveID);
 #ifdef SPT_STRATIFIED

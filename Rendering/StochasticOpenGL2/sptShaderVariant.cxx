@@ -26,7 +26,7 @@ std::string ShaderVariant::Defines() const
   {
     defines += "#define SPT_RASTER_LIMIT\n";
   }
-  if (this->Stratified && !this->CoveragePass && !this->TrackPass && !this->RasterLimit)
+  if (this->Stratified && !this->CoveragePass && !this->RasterLimit)
   {
     defines += "#define SPT_STRATIFIED\n";
   }

@@ -522,7 +522,7 @@ void vtkOpenGLStochasticTetrahedraMapper::Render(vtkRenderer* renderer, vtkVolum
   // nearest particles' depths stored by StoreParticleDepth): every cell and
   // surface adds (c sigma, sigma) integrated up to each repetition's nearest
   // particle into the sum (sptTrackLength.h), one draw for the whole batch.
-  auto drawTrack = [&](int count) {
+  auto drawTrack = [&](int count, int first) {
     internal.Ensemble.BeginTrack();
     vtkTextureObject* const* depths = internal.Ensemble.GetParticleDepths();
     if (trackProgram)
@@ -533,6 +533,8 @@ void vtkOpenGLStochasticTetrahedraMapper::Render(vtkRenderer* renderer, vtkVolum
       const float size[2] = { float(width), float(height) };
       trackProgram->SetUniform2f("trackViewportSize", size);
       trackProgram->SetUniformi("trackCount", count);
+      trackProgram->SetUniformi("repetition", first); // the batch's first: its own particles
+
       for (int i = 0; i < 4; ++i)
       {
         depths[i]->Activate();
@@ -644,8 +646,9 @@ void vtkOpenGLStochasticTetrahedraMapper::Render(vtkRenderer* renderer, vtkVolum
           vtkErrorMacro("Could not allocate the track-length depths (" << width << " x " << height << ").");
           return;
         }
-        if ((trackBatch == spt::EnsembleBuffers::TrackBatch || r + 1 == repetitions) &&
-          !drawTrack(std::exchange(trackBatch, 0)))
+        const int batch = trackBatch;
+        if ((batch == spt::EnsembleBuffers::TrackBatch || r + 1 == repetitions) &&
+          !drawTrack(batch, this->AccumulatedRepetitionCount + r + 1 - std::exchange(trackBatch, 0)))
         {
           vtkErrorMacro("The translucent surfaces' track shader did not compile; nothing is drawn.");
           return;

@@ -163,10 +163,15 @@ endforeach ()
 
 # Where volumes overlap: Exact's bias floor stays below 1/255 and below VTK's
 # per-prop (or per-partition) compositing; on the coarse scenes Front, Middle
-# and Back keep a clear bias (see the test's header). Scene, image size, LR,
+# and Back keep a clear bias (see the test's header). With the track-length
+# estimator, which integrates the colour up to the (fixed) particle depth,
+# Middle's bias on coarse-blobs is 0.0014 (2-sigma upper 0.0016): real but
+# below the test's margin (3x Exact's upper bound 0.00065, and 2/255), so
+# that case checks Front and Back. Scene, image size, LR,
 # depth modes, extra arguments.
 foreach (case IN ITEMS
     "coarse-blobs|coarse-blobs.json|64|512|exact,front,middle,back|artifact"
+    "coarse-blobs-track-length|coarse-blobs.json|64|512|exact,front,back|artifact|estimator|track-length"
     "coarse-blobs-coincident|coarse-blobs-coincident.json|64|512|exact,front,middle,back|artifact"
     "bluntfin-post|bluntfin-post.json|64|64|exact,front|"
     "bluntfin-4-partitions|bluntfin.json|64|128|exact|partitions;4")
@@ -194,12 +199,16 @@ foreach (case IN ITEMS
     "Stability-thin-thick|TestStochasticStability|thin-thick"
     "Stability-near-constant|TestStochasticStability|near-constant"
     "Stability-transfer-functions|TestStochasticStability|transfer-functions"
+    "Stability-stiff-track-length|TestStochasticStability|stiff|estimator|track-length"
+    "Stability-thin-thick-track-length|TestStochasticStability|thin-thick|estimator|track-length"
+    "Stability-near-constant-track-length|TestStochasticStability|near-constant|estimator|track-length"
+    "Stability-transfer-functions-track-length|TestStochasticStability|transfer-functions|estimator|track-length"
     "Extremes-geometry|TestStochasticExtremes|geometry"
     "Extremes-camera|TestStochasticExtremes|camera"
     "Extremes-scale|TestStochasticExtremes|scale")
   string(REPLACE "|" ";" parts "${case}")
   list(GET parts 0 name)
   list(GET parts 1 test)
-  list(GET parts 2 argument)
-  spt_add_driver_test("${name}" ${test} ${argument})
+  list(SUBLIST parts 2 -1 arguments)
+  spt_add_driver_test("${name}" ${test} ${arguments})
 endforeach ()

@@ -85,6 +85,10 @@ int TestStochasticEstimators(int argc, char* argv[])
     Expect(view.Mapper->GetAccumulatedRepetitionCount() == 6, "refinement to accumulate");
     Expect(gl->GetNumberOfCoveragePasses() == expected,
       "one coverage pass per ensemble with exact coverage, none without");
+    // The track-length pass: once per render's batch (of at most 16
+    // repetitions), and only for that estimator.
+    Expect(gl->GetNumberOfTrackPasses() == (Mapper::UsesTrackLength(e) ? 3 : 0),
+      "one track pass per render's batch with track length, none without");
     const bool stratifiedVariant = gl->GetShaderDefines().find("SPT_STRATIFIED") != std::string::npos;
     Expect(stratifiedVariant == Mapper::IsStratified(e),
       "the stratified numbers compiled in only for the stratified estimators");

@@ -1,7 +1,8 @@
 // Where volumes overlap, only exact particle depths are right (issue:
 // "Multiple irregular volumes in one shared depth buffer", items 3 and 4):
-//   TestStochasticOverlap SCENE.json SIZE LR MODES [artifact | partitions N]
-// MODES: a comma-separated list of exact, front, middle, back.
+//   TestStochasticOverlap SCENE.json SIZE LR MODES [artifact | partitions N] [estimator NAME]
+// MODES: a comma-separated list of exact, front, middle, back; the estimator
+// is the mapper's default unless named.
 // Errors are against vtkStochasticReferenceRenderer's exact mixture
 // (SPT-MODEL section 1), in the overlap region: pixels where at least two
 // volumes each cover more than 5 % (their own reference alphas); with
@@ -130,6 +131,20 @@ int TestStochasticOverlap(int argc, char* argv[])
   }
   const bool artifact = argc > 5 && std::string(argv[5]) == "artifact";
   const int partitions = argc > 6 && std::string(argv[5]) == "partitions" ? std::atoi(argv[6]) : 1;
+  int estimator = -1; // the mapper's default
+  for (int i = 5; i + 1 < argc; ++i)
+  {
+    if (std::string(argv[i]) == "estimator")
+    {
+      estimator = vtkStochasticTetrahedraMapper::GetEstimatorFromName(argv[i + 1]);
+      if (estimator < 0)
+      {
+        std::cerr << "ERROR: unknown estimator " << argv[i + 1] << "\n";
+        return EXIT_FAILURE;
+      }
+      std::printf("estimator: %s\n", argv[i + 1]);
+    }
+  }
   vtkNew<vtkStochasticScene> scene;
   if (!scene->ReadFile(argv[1]))
   {
@@ -189,6 +204,11 @@ int TestStochasticOverlap(int argc, char* argv[])
   {
     spt::test::StochasticRun a(scene, camera, size, background, mode, 2014, repetitions, partitions);
     spt::test::StochasticRun b(scene, camera, size, background, mode, 7, repetitions, partitions);
+    if (estimator >= 0)
+    {
+      a.Mapper->SetEstimator(estimator);
+      b.Mapper->SetEstimator(estimator);
+    }
     if (!a.Render(repetitions / 4))
     {
       return EXIT_FAILURE;

@@ -222,6 +222,14 @@ inline std::vector<float> ReferenceImage(const StabilityScene& scene)
 
 /// The mapper's mean image (float RGBA over black) after LR repetitions;
 /// configure, if given, sees the mapper before the render, inspect after it.
+/// The estimator StochasticImage sets before its configure (-1: the mapper's
+/// default); RunNamedCase's "estimator NAME" sets it.
+inline int& EstimatorOverride()
+{
+  static int estimator = -1;
+  return estimator;
+}
+
 inline std::vector<float> StochasticImage(const StabilityScene& scene, int repetitions,
   unsigned int seed, int depthMode = vtkStochasticTetrahedraMapper::Exact,
   const std::function<void(vtkStochasticTetrahedraMapper*)>& configure = nullptr,
@@ -239,6 +247,10 @@ inline std::vector<float> StochasticImage(const StabilityScene& scene, int repet
   mapper->SetMaximumRepetitionCount(repetitions);
   mapper->SetSeed(seed);
   mapper->SetDepthMode(depthMode);
+  if (EstimatorOverride() >= 0)
+  {
+    mapper->SetEstimator(EstimatorOverride());
+  }
   vtkSmartPointer<vtkVolume> volume;
   if (scene.Grids.size() == 1)
   {
@@ -443,6 +455,16 @@ inline int RunNamedCase(int argc, char* argv[], const char* test,
     }
     std::cerr << "\n";
     return EXIT_FAILURE;
+  }
+  if (argc >= 4 && std::string(argv[2]) == "estimator")
+  {
+    EstimatorOverride() = vtkStochasticTetrahedraMapper::GetEstimatorFromName(argv[3]);
+    if (EstimatorOverride() < 0)
+    {
+      std::cerr << "ERROR: unknown estimator " << argv[3] << "\n";
+      return EXIT_FAILURE;
+    }
+    std::printf("estimator (where a case names none): %s\n", argv[3]);
   }
   found->second();
   return expect.Failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;

@@ -192,6 +192,53 @@ vec4 tableSegmentTrack(float len, float sFront, float sBack)
   return vec4(track, tau);
 }
 #endif
+
+// The particle pass's particle of this cell in repetition r, if any: its
+// fraction w along the segment (the depth mode's), when the depth it was
+// written at is d; else -1. The same arithmetic as main's particle.
+float ownParticleFraction(vec2 pixel, uint randomCell, uint r, float tauSegment, float len,
+  float sFront, float sBack, float tBase, float tIn, vec3 rayStart, vec3 direction, float d)
+{
+#ifdef SPT_STRATIFIED
+  float u = stratifiedUniform(uint(pixel.x), uint(pixel.y), randomCell, r, uint(seed));
+#else
+  float u = fragmentUniform(uint(pixel.x), uint(pixel.y), randomCell, r, uint(seed));
+#endif
+  float tauStar = exponentialSample(u);
+  if (!(tauStar < tauSegment))
+  {
+    return -1.0;
+  }
+#ifdef SPT_CELL_SCALARS
+  float w = clamp(tauStar / tauSegment, 0.0, 1.0);
+#else
+  float w;
+  float ds = sBack - sFront;
+  if (abs(ds) <= switchWidth)
+  {
+    w = tauStar / tauSegment;
+  }
+  else
+  {
+    int i;
+    float fa;
+    locate(sFront, i, fa);
+    vec4 ea = texelFetch(extinctionTable, i, 0);
+    float target = (ea.r + ea.b + fa * ea.a) + tauStar * ds / len;
+    w = (tableInverseCumulative(target, ds > 0.0) - sFront) / ds;
+  }
+  w = clamp(w, 0.0, 1.0);
+#endif
+#if SPT_DEPTH_MODE == 1
+  w = 0.0;
+#elif SPT_DEPTH_MODE == 2
+  w = 0.5;
+#elif SPT_DEPTH_MODE == 3
+  w = 1.0;
+#endif
+  vec4 clip = eyeToClip * vec4(rayStart + (tBase + tIn + w * len) * direction, 1.0);
+  return clamp(0.5 * clip.z / clip.w + 0.5, 0.0, 1.0) == d ? w : -1.0;
+}
 #endif
 
 // ---- the fragment ---------------------------------------------------------
@@ -290,6 +337,11 @@ void main()
   }
 
   float len = tOut - tIn;
+#ifdef SPT_MULTI_VOLUME
+  uint randomCell = uint(cell + cellOffset);
+#else
+  uint randomCell = uint(cell);
+#endif
 #ifdef SPT_TRACK_PASS
   // The batch's repetitions: those whose particle lies behind the segment
   // add all of it (computed once), those in front nothing, and those inside
@@ -311,19 +363,49 @@ void main()
   vec2 ndc = 2.0 * pixel / trackViewportSize - 1.0;
   float z0 = depthToEye[0].z * ndc.x + depthToEye[1].z * ndc.y + depthToEye[3].z;
   float w0 = depthToEye[0].w * ndc.x + depthToEye[1].w * ndc.y + depthToEye[3].w;
+  vec4 whole = tableSegmentTrack(len, sIn, sOut);
   float behind = 0.0;
   vec4 partial = vec4(0.0);
   for (int k = 0; k < trackCount; ++k)
   {
     float d = depths[k / 4][k % 4];
+    if (!(d < 1.0))
+    {
+      behind += 1.0; // no particle
+      continue;
+    }
+    // t* back from the window depth, and how far a few of its ulps move it.
     float zc = 2.0 * d - 1.0;
     float z = (z0 + depthToEye[2].z * zc) / (w0 + depthToEye[2].w * zc);
+    float zcNext = 2.0 * min(d + 1.0e-6, 1.0) - 1.0;
+    float zNext = (z0 + depthToEye[2].z * zcNext) / (w0 + depthToEye[2].w * zcNext);
 #ifdef SPT_PARALLEL_PROJECTION
-    float tStar = d < 1.0 ? -z - tBase : 3.0e38;
+    float tStar = -z - tBase;
+    float tolerance = abs(zNext - z);
 #else
-    float tStar = d < 1.0 ? z / direction.z - tBase : 3.0e38;
+    float tStar = z / direction.z - tBase;
+    float tolerance = abs((zNext - z) / direction.z);
 #endif
-    if (tStar >= tOut)
+    if (tStar - tolerance >= tOut)
+    {
+      behind += 1.0;
+      continue;
+    }
+    if (tStar + tolerance <= tIn)
+    {
+      continue;
+    }
+    // Within the depth's rounding of this segment: is it this cell's own
+    // particle (the same number, fraction and depth as the particle pass)?
+    // Then its track ends exactly there, however thin the medium's mean
+    // free path is next to the depth's resolution (stiff media).
+    float w = ownParticleFraction(pixel, randomCell, uint(repetition + k), whole.a, len, sIn, sOut,
+      tBase, tIn, rayStart, direction, d);
+    if (w >= 0.0)
+    {
+      partial += tableSegmentTrack(w * len, sIn, mix(sIn, sOut, w));
+    }
+    else if (tStar >= tOut)
     {
       behind += 1.0;
     }
@@ -333,22 +415,13 @@ void main()
       partial += tableSegmentTrack(clipped, sIn, sIn + (clipped / len) * (sOut - sIn));
     }
   }
-  vec4 track = partial;
-  if (behind > 0.0)
-  {
-    track += behind * tableSegmentTrack(len, sIn, sOut);
-  }
+  vec4 track = partial + behind * whole;
   if (!(track.a > 0.0) && !(dot(track.rgb, vec3(1.0)) > 0.0))
   {
     discard;
   }
   gl_FragData[0] = track;
 #else // the particle and coverage passes
-#ifdef SPT_MULTI_VOLUME
-  uint randomCell = uint(cell + cellOffset);
-#else
-  uint randomCell = uint(cell);
-#endif
 #if defined(SPT_COVERAGE_PASS)
   // (No random number: the coverage pass is the same for every repetition.)
 #elif defined(SPT_STRATIFIED)

@@ -14,21 +14,22 @@
  * is neither cleared nor accumulated and Composite() and DownloadMean() read
  * the particle buffer instead.
  *
- * The exact-coverage estimators add a coverage sum (allocated on first use
- * only): BeginCoverage() clears it and sets additive blending with no depth
+ * The exact-coverage estimators add a coverage sum (AllocateCoverage(), on
+ * first use only): BeginCoverage() clears it and sets additive blending with no depth
  * test, the caller draws every cell with the coverage program, and
  * EndCoverage() keeps it for the frame's composite. With
  * SetExactCoverage(true), Composite() and DownloadMean() give the ratio
  * estimator of sptEstimator.h instead of sum / count.
  *
- * The track-length estimator (sptTrackLength.h) ends each repetition with
- * EndRepetition(false) and StoreParticleDepth(k): the repetition's nearest
- * particle depth goes to slot k (0 to 15) of a batch (allocated on first
- * use). After a batch, BeginTrack(): the caller draws every cell and surface
- * once with the track program, which reads GetParticleDepths() and adds the
- * batch's (X_c, X_1) to the sum, and EndTrack(). With SetExactCoverage(true)
- * the composite is then sptTrackLength.h's trackLengthEstimate: the same
- * arithmetic as the particle ratio estimator.
+ * The track-length estimator (sptTrackLength.h, sptEnsembleTrack.cxx) ends
+ * each repetition with EndRepetition(false) and StoreParticleDepth(k): the
+ * repetition's nearest particle depth goes to slot k (0 to 15) of a batch
+ * (allocated on first use). After a batch, BeginTrack(): the caller draws
+ * every cell and surface once with the track program, which reads
+ * GetParticleDepths() and adds the batch's (X_c, X_1) to the sum, and
+ * EndTrack(). With SetExactCoverage(true) the composite is then
+ * sptTrackLength.h's trackLengthEstimate: the same arithmetic as the
+ * particle ratio estimator.
  *
  * Parallel depth compositing (sptDistributedEnsemble.h) reads each
  * repetition's particles back (ReadParticles, between BeginRepetition and
@@ -39,6 +40,12 @@
  * scissored to SetRegion()'s rectangle: the pixels the volumes can cover
  * (sptScreenBounds.h). Outside it the ensemble is zero, which DownloadMean()
  * writes there.
+ *
+ * One file per job: the particle and sum passes and the composite
+ * (sptEnsembleBuffers.cxx), the opaque depth (sptEnsembleOpaqueDepth.cxx),
+ * the coverage sum (sptEnsembleCoverage.cxx), the host read-back of parallel
+ * compositing (sptEnsembleReadBack.cxx) and the estimator's image on the CPU
+ * (sptEnsembleDownload.cxx).
  */
 #ifndef sptEnsembleBuffers_h
 #define sptEnsembleBuffers_h
@@ -104,6 +111,19 @@ public:
   /// Accumulation passes run since construction (a test's evidence of what was skipped).
   long long GetNumberOfAccumulationPasses() const { return this->AccumulationPasses; }
 
+  /// Allocates the coverage sum for the current size (once: a no-op while it fits).
+  bool AllocateCoverage();
+  /// Clears the coverage sum (AllocateCoverage first) and binds it for additive drawing.
+  void BeginCoverage();
+  void EndCoverage();
+
+  /// Whether the image is the exact-coverage ratio estimator (else sum / count).
+  void SetExactCoverage(bool exact) { this->ExactCoverage = exact; }
+  bool GetExactCoverage() const { return this->ExactCoverage; }
+
+  /// Coverage passes run since construction (once per restarted ensemble).
+  long long GetNumberOfCoveragePasses() const { return this->CoveragePasses; }
+
   /// Repetitions one track pass reads (GetParticleDepths' slots).
   static constexpr int TrackBatch = 16;
   /// Copies the repetition's nearest-particle depth to slot (after EndRepetition(false)).
@@ -115,17 +135,6 @@ public:
   vtkTextureObject* const* GetParticleDepths() { return this->TrackDepthTextures; }
   /// Track passes run since construction (one per batch of up to 16 repetitions).
   long long GetNumberOfTrackPasses() const { return this->TrackPasses; }
-
-  /// Clears the coverage sum and binds it for additive drawing (allocated on first use).
-  bool BeginCoverage();
-  void EndCoverage();
-
-  /// Whether the image is the exact-coverage ratio estimator (else sum / count).
-  void SetExactCoverage(bool exact) { this->ExactCoverage = exact; }
-  bool GetExactCoverage() const { return this->ExactCoverage; }
-
-  /// Coverage passes run since construction (once per restarted ensemble).
-  long long GetNumberOfCoveragePasses() const { return this->CoveragePasses; }
 
   /// Blends the image (sum * inverseCount, or the ratio estimator) over the
   /// framebuffer bound before BeginRepetition.

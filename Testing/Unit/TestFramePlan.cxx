@@ -219,6 +219,26 @@ TEST(FramePlan, DirectOnlyForOneRepetitionThatNothingAddsTo)
   EXPECT_FALSE(spt::PlanFrame(settings, Scene(), spt::EnsembleKey()).Direct);
 }
 
+TEST(FramePlan, TrackLengthIsSerialExactCoverageAndNeverDirect)
+{
+  spt::FrameSettings settings = Settings();
+  settings.Estimator = vtkStochasticTetrahedraMapper::TrackLength;
+  settings.RepetitionCount = 1;
+  spt::FramePlan plan = spt::PlanFrame(settings, Scene(), spt::EnsembleKey());
+  EXPECT_TRUE(plan.TrackLength && plan.ExactCoverage && plan.Variant.Stratified);
+  EXPECT_FALSE(plan.Direct); // its tracks go to the sum even at LR 1
+  spt::FrameScene scene = Scene();
+  scene.Parallel = true; // not composited across ranks: stratified-coverage there
+  plan = spt::PlanFrame(settings, scene, spt::EnsembleKey());
+  EXPECT_FALSE(plan.TrackLength);
+  EXPECT_TRUE(plan.ExactCoverage);
+  settings.RasterLimit = true;
+  EXPECT_FALSE(spt::PlanFrame(settings, Scene(), spt::EnsembleKey()).TrackLength);
+  settings = Settings();
+  settings.Estimator = vtkStochasticTetrahedraMapper::StratifiedCoverage;
+  EXPECT_FALSE(spt::PlanFrame(settings, Scene(), spt::EnsembleKey()).TrackLength);
+}
+
 TEST(FramePlan, AgreementOverridesTheLocalPlan)
 {
   const spt::FramePlan first = spt::PlanFrame(Refining(0), Scene(), spt::EnsembleKey());

@@ -23,6 +23,14 @@
  * tau (TableSegmentOpticalDepth). X_1 is exactly TableSegmentOpticalDepth
  * of the clipped segment.
  *
+ * On the GPU the batch's t* come back from the particles' window depths;
+ * a segment within that depth's rounding of t* first checks whether t* is
+ * its own particle (the same random number, fraction and written depth as
+ * the particle pass) and then ends its track at the particle's exact
+ * fraction, in every depth mode (as the particle estimators take its colour
+ * there): exact however short the mean free path is next to the depth's
+ * resolution. Other segments clip at t* (trackClip).
+ *
  * Where sum_r X_1 = 0 but 1 - T > 0 (no segment of positive optical depth
  * in front of any repetition's t*: with probability 0 in exact arithmetic,
  * only by rounding a particle onto its segment's entry), the colour is the

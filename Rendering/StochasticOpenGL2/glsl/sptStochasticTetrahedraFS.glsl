@@ -193,9 +193,11 @@ vec4 tableSegmentTrack(float len, float sFront, float sBack)
 }
 #endif
 
-// The particle pass's particle of this cell in repetition r, if any: its
-// fraction w along the segment (the depth mode's), when the depth it was
-// written at is d; else -1. The same arithmetic as main's particle.
+// The particle pass's particle of this cell in repetition r, if any, when
+// the depth it was written at (the depth mode's) is d: its exact fraction w
+// along the segment, where its own track ends in every depth mode (as its
+// colour is taken there in the particle estimators); else -1. The same
+// arithmetic as main's particle.
 float ownParticleFraction(vec2 pixel, uint randomCell, uint r, float tauSegment, float len,
   float sFront, float sBack, float tBase, float tIn, vec3 rayStart, vec3 direction, float d)
 {
@@ -229,14 +231,15 @@ float ownParticleFraction(vec2 pixel, uint randomCell, uint r, float tauSegment,
   }
   w = clamp(w, 0.0, 1.0);
 #endif
+  float written = w;
 #if SPT_DEPTH_MODE == 1
-  w = 0.0;
+  written = 0.0;
 #elif SPT_DEPTH_MODE == 2
-  w = 0.5;
+  written = 0.5;
 #elif SPT_DEPTH_MODE == 3
-  w = 1.0;
+  written = 1.0;
 #endif
-  vec4 clip = eyeToClip * vec4(rayStart + (tBase + tIn + w * len) * direction, 1.0);
+  vec4 clip = eyeToClip * vec4(rayStart + (tBase + tIn + written * len) * direction, 1.0);
   return clamp(0.5 * clip.z / clip.w + 0.5, 0.0, 1.0) == d ? w : -1.0;
 }
 #endif
@@ -398,9 +401,22 @@ void main()
     // Within the depth's rounding of this segment: is it this cell's own
     // particle (the same number, fraction and depth as the particle pass)?
     // Then its track ends exactly there, however thin the medium's mean
-    // free path is next to the depth's resolution (stiff media).
-    float w = ownParticleFraction(pixel, randomCell, uint(repetition + k), whole.a, len, sIn, sOut,
-      tBase, tIn, rayStart, direction, d);
+    // free path is next to the depth's resolution (stiff media), and in
+    // every depth mode at the particle's exact fraction. With exact depths,
+    // only where the rounding is worth an optical depth of 1e-4 (else the
+    // depth's t* is as good, and the check, a particle's whole sampling,
+    // is skipped).
+#if SPT_DEPTH_MODE == 0
+    bool check = whole.a * tolerance > 1.0e-4 * len;
+#else
+    bool check = true;
+#endif
+    float w = -1.0;
+    if (check)
+    {
+      w = ownParticleFraction(pixel, randomCell, uint(repetition + k), whole.a, len, sIn, sOut,
+        tBase, tIn, rayStart, direction, d);
+    }
     if (w >= 0.0)
     {
       partial += tableSegmentTrack(w * len, sIn, mix(sIn, sOut, w));

@@ -161,6 +161,10 @@ foreach (case IN ITEMS
   spt_add_driver_test("Convergence-${name}" TestStochasticConvergence
     "${_scenes}/${scene}" ${size} ${repetitions} estimator stratified-coverage)
 endforeach ()
+# The track-length estimator on the translucent plane through two volumes
+# (its surfaces' track: SPT-MODEL section 7).
+spt_add_driver_test("Convergence-bluntfin-post-plane-track-length" TestStochasticConvergence
+  "${_scenes}/bluntfin-post-plane.json" 64 64 estimator track-length)
 
 # Where volumes overlap: Exact's bias floor stays below 1/255 and below VTK's
 # per-prop (or per-partition) compositing; on the coarse scenes Front, Middle

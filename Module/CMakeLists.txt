@@ -3,6 +3,7 @@
 # tests. The GLSL mirrors sptOpticalModel.h line for line.
 vtk_module_add_module(SPT::StochasticModel
   SOURCES
+    sptCompositeLeaves.cxx
     sptDepthComposite.cxx
     sptImageMetrics.cxx
     sptScreenBounds.cxx
@@ -11,6 +12,7 @@ vtk_module_add_module(SPT::StochasticModel
     sptTransferFunctionTable.cxx
     sptTrackLength.cxx
   HEADERS
+    sptCompositeLeaves.h
     sptDepthComposite.h
     sptEstimator.h
     sptImageMetrics.h

@@ -50,6 +50,7 @@ vtk_module_add_module(SPT::RenderingStochasticOpenGL2
     sptEnsembleTextures.cxx
     sptFramePlan.cxx
     sptGPUVolume.cxx
+    sptGPUVolumes.cxx
     sptShaderVariant.cxx
     sptSurfaceBuffers.cxx
     sptTranslucentSurfaces.cxx
@@ -64,6 +65,7 @@ vtk_module_add_module(SPT::RenderingStochasticOpenGL2
     sptEnsembleTextures.h
     sptFramePlan.h
     sptGPUVolume.h
+    sptGPUVolumes.h
     sptShaderVariant.h
     sptSurfaceBuffers.h
     sptTranslucentSurfaces.h)

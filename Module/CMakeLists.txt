@@ -10,6 +10,7 @@ vtk_module_add_module(SPT::StochasticModel
     sptTetrahedralMesh.cxx
     sptTransferFunction.cxx
     sptTransferFunctionTable.cxx
+    sptTrackLength.cxx
   HEADERS
     sptCompositeLeaves.h
     sptDepthComposite.h
@@ -20,4 +21,5 @@ vtk_module_add_module(SPT::StochasticModel
     sptScreenBounds.h
     sptTetrahedralMesh.h
     sptTransferFunction.h
-    sptTransferFunctionTable.h)
+    sptTransferFunctionTable.h
+    sptTrackLength.h)

@@ -111,24 +111,32 @@ public:
     Stratified,         ///< scrambled radical inverse over the repetitions per (pixel, cell)
     Coverage,           ///< analytic coverage from one additive pass, particle colour over count
     StratifiedCoverage, ///< both (the default)
+    /// stratified particles give each repetition's nearest depth t*; a pass
+    /// per batch of repetitions integrates colour and extinction up to t* (docs/model.md
+    /// section 7), normalised by analytic coverage
+    TrackLength,
     NumberOfEstimators
   };
 
   ///@{
   /// The estimator; StratifiedCoverage by default (docs/estimators.md).
-  vtkSetClampMacro(Estimator, int, Plain, StratifiedCoverage);
+  vtkSetClampMacro(Estimator, int, Plain, TrackLength);
   vtkGetMacro(Estimator, int);
   void SetEstimatorToPlain() { this->SetEstimator(Plain); }
   void SetEstimatorToStratified() { this->SetEstimator(Stratified); }
   void SetEstimatorToCoverage() { this->SetEstimator(Coverage); }
   void SetEstimatorToStratifiedCoverage() { this->SetEstimator(StratifiedCoverage); }
-  /// "plain", "stratified", "coverage", "stratified-coverage"; nullptr when out of range.
+  void SetEstimatorToTrackLength() { this->SetEstimator(TrackLength); }
+  /// "plain", "stratified", "coverage", "stratified-coverage", "track-length";
+  /// nullptr when out of range.
   static const char* GetEstimatorName(int estimator);
   /// The estimator of that name (as GetEstimatorName spells it), or -1.
   static int GetEstimatorFromName(const char* name);
   /// Whether estimator draws stratified numbers / runs the coverage pass.
   static bool IsStratified(int estimator);
   static bool UsesAnalyticCoverage(int estimator);
+  /// Whether estimator integrates the colour up to each repetition's particle.
+  static bool UsesTrackLength(int estimator);
   ///@}
 
   ///@{

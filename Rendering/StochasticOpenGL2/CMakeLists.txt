@@ -17,7 +17,8 @@ set(shader_files
   glsl/sptStochasticTetrahedraFS.glsl
   glsl/sptStochasticTetrahedraVS.glsl
   glsl/sptTranslucentSurfaceFS.glsl
-  glsl/sptTranslucentSurfaceVS.glsl)
+  glsl/sptTranslucentSurfaceVS.glsl
+  glsl/sptTrackDepthFS.glsl)
 set(shader_sources)
 set(shader_headers)
 foreach (shader_file IN LISTS shader_files)
@@ -42,6 +43,7 @@ vtk_module_add_module(SPT::RenderingStochasticOpenGL2
     sptDistributedEnsemble.cxx
     sptEnsembleBuffers.cxx
     sptEnsembleCoverage.cxx
+    sptEnsembleTrack.cxx
     sptEnsembleDownload.cxx
     sptEnsembleOpaqueDepth.cxx
     sptEnsemblePasses.cxx

@@ -22,7 +22,13 @@
 // and sptEnsembleDownload.cxx.
 namespace spt
 {
-EnsembleBuffers::EnsembleBuffers() = default;
+EnsembleBuffers::EnsembleBuffers()
+{
+  for (int i = 0; i < 4; ++i)
+  {
+    this->TrackDepthTextures[i] = this->TrackDepths[i];
+  }
+}
 EnsembleBuffers::~EnsembleBuffers() = default;
 
 //------------------------------------------------------------------------------
@@ -43,6 +49,10 @@ bool EnsembleBuffers::Resize(vtkOpenGLRenderWindow* window, int width, int heigh
   this->SetRegion(whole);
   for (vtkTextureObject* texture : { this->OpaqueDepth.GetPointer(), this->ParticleColor.GetPointer(),
          this->ParticleDepth.GetPointer(), this->Sum.GetPointer(), this->CoverageSum.GetPointer() })
+  {
+    texture->ReleaseGraphicsResources(window);
+  }
+  for (auto& texture : this->TrackDepths)
   {
     texture->ReleaseGraphicsResources(window);
   }
@@ -242,7 +252,8 @@ std::size_t EnsembleBuffers::GetGPUBytes() const
 {
   // Two depth (4 B) and two RGBA32F (16 B) textures per pixel, and the
   // coverage sum (16 B) once an analytic-coverage estimator has used it.
-  const int floatTextures = this->CoverageSum->GetHandle() ? 3 : 2;
+  const int floatTextures = (this->CoverageSum->GetHandle() ? 3 : 2) +
+    (this->TrackDepths[0]->GetHandle() ? 4 : 0); // and the track-length batch's depths
   return std::size_t(this->Size[0]) * this->Size[1] * (2 * 4 + floatTextures * 16);
 }
 
@@ -255,6 +266,11 @@ void EnsembleBuffers::ReleaseGraphicsResources(vtkWindow* window)
   this->Sum->ReleaseGraphicsResources(window);
   this->CoverageSum->ReleaseGraphicsResources(window);
   this->CoverageFramebuffer->ReleaseGraphicsResources(window);
+  for (int i = 0; i < 4; ++i)
+  {
+    this->TrackDepths[i]->ReleaseGraphicsResources(window);
+    this->TrackDepthFramebuffers[i]->ReleaseGraphicsResources(window);
+  }
   this->ParticleFramebuffer->ReleaseGraphicsResources(window);
   this->SumFramebuffer->ReleaseGraphicsResources(window);
   this->OpaqueFramebuffer->ReleaseGraphicsResources(window);
@@ -262,7 +278,7 @@ void EnsembleBuffers::ReleaseGraphicsResources(vtkWindow* window)
   {
     this->Accumulate->ReleaseGraphicsResources(window);
   }
-  for (auto* quad : { &this->Over, &this->OverCoverage })
+  for (auto* quad : { &this->Over, &this->OverCoverage, &this->CopyDepth })
   {
     if (*quad)
     {

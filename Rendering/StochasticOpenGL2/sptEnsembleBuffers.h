@@ -21,6 +21,16 @@
  * SetAnalyticCoverage(true), Composite() and DownloadMean() give the ratio
  * estimator of sptEstimator.h instead of sum / count.
  *
+ * The track-length estimator (sptTrackLength.h, sptEnsembleTrack.cxx) ends
+ * each repetition with EndRepetition(false) and StoreParticleDepth(k): the
+ * repetition's nearest particle depth goes to slot k (0 to 15) of a batch
+ * (allocated on first use). After a batch, BeginTrack(): the caller draws
+ * every cell and surface once with the track program, which reads
+ * GetParticleDepths() and adds the batch's (X_c, X_1) to the sum, and
+ * EndTrack(). With SetAnalyticCoverage(true) the composite is then
+ * sptTrackLength.h's trackLengthEstimate: the same arithmetic as the
+ * particle ratio estimator.
+ *
  * Parallel depth compositing (sptDistributedEnsemble.h) reads each
  * repetition's particles back (ReadParticles, between BeginRepetition and
  * EndRepetition(false)) and adds what the ranks composited to the sum
@@ -113,6 +123,18 @@ public:
   /// Coverage passes run since construction (once per restarted ensemble).
   long long GetNumberOfCoveragePasses() const { return this->CoveragePasses; }
 
+  /// Repetitions one track pass reads (GetParticleDepths' slots).
+  static constexpr int TrackBatch = 16;
+  /// Copies the repetition's nearest-particle depth to slot (after EndRepetition(false)).
+  bool StoreParticleDepth(int slot);
+  /// Binds the sum for additive drawing of a batch's track.
+  void BeginTrack();
+  void EndTrack();
+  /// The batch's window depths (1 where no particle): slot k in texture k / 4, channel k % 4.
+  vtkTextureObject* const* GetParticleDepths() { return this->TrackDepthTextures; }
+  /// Track passes run since construction (one per batch of up to 16 repetitions).
+  long long GetNumberOfTrackPasses() const { return this->TrackPasses; }
+
   /// Blends the image (sum * inverseCount, or the ratio estimator) over the
   /// framebuffer bound before BeginRepetition.
   void Composite(int x, int y, float inverseCount);
@@ -144,11 +166,16 @@ private:
   bool AnalyticCoverage = false;
   long long AccumulationPasses = 0;
   long long CoveragePasses = 0;
+  long long TrackPasses = 0;
   vtkNew<vtkTextureObject> OpaqueDepth;
   vtkNew<vtkTextureObject> ParticleColor;
   vtkNew<vtkTextureObject> ParticleDepth;
   vtkNew<vtkTextureObject> Sum;
   vtkNew<vtkTextureObject> CoverageSum; // allocated by the first BeginCoverage()
+  vtkNew<vtkTextureObject> TrackDepths[4]; // allocated by the first StoreParticleDepth()
+  vtkTextureObject* TrackDepthTextures[4] = { nullptr, nullptr, nullptr, nullptr };
+  vtkNew<vtkOpenGLFramebufferObject> TrackDepthFramebuffers[4];
+  std::unique_ptr<vtkOpenGLQuadHelper> CopyDepth;
   vtkNew<vtkOpenGLFramebufferObject> CoverageFramebuffer;
   vtkNew<vtkOpenGLFramebufferObject> ParticleFramebuffer;
   vtkNew<vtkOpenGLFramebufferObject> SumFramebuffer;

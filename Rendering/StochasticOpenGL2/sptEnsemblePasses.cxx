@@ -23,6 +23,8 @@
 #include "sptStochasticTetrahedraVS.h"
 
 #include <algorithm>
+#include <string>
+#include <utility>
 
 namespace spt
 {
@@ -74,6 +76,17 @@ bool EnsemblePasses::Ready(
     {
       error = "Could not allocate the coverage buffer (" + std::to_string(frame.Size[0]) + " x " +
         std::to_string(frame.Size[1]) + ")";
+      return false;
+    }
+  }
+  if (plan.TrackLength && plan.Cells && plan.Repetitions > 0)
+  {
+    ShaderVariant track = plan.Variant;
+    track.TrackPass = true;
+    frame.Track = this->ReadyProgram(frame.Window, track);
+    if (!frame.Track)
+    {
+      error = "The track-length pass's shader did not compile; nothing is drawn";
       return false;
     }
   }
@@ -226,6 +239,7 @@ bool EnsemblePasses::DrawRepetitions(
   // One exact sample of the particle model each, all volumes' particles in
   // the same depth test.
   bool surfacesDrawn = true, composited = true;
+  int trackBatch = 0; // repetitions stored since the last track pass
   for (int r = 0; r < repetitions; ++r)
   {
     const int repetition = frame.FirstRepetition + r;
@@ -243,6 +257,22 @@ bool EnsemblePasses::DrawRepetitions(
       this->Distributed.ReadRepetition(this->Ensemble);
       this->Ensemble.EndRepetition(false);
       composited = this->Distributed.CompositeFullBatch(this->Ensemble) && composited;
+    }
+    else if (frame.Plan.TrackLength)
+    {
+      this->Ensemble.EndRepetition(false);
+      if (!this->Ensemble.StoreParticleDepth(trackBatch++))
+      {
+        errors.push_back("Could not allocate the track-length estimator's depths");
+        return false;
+      }
+      const int batch = trackBatch;
+      if ((batch == EnsembleBuffers::TrackBatch || r + 1 == repetitions) &&
+        !this->DrawTrack(frame, batch, repetition + 1 - std::exchange(trackBatch, 0)) && drawn)
+      {
+        errors.push_back(SurfacesFailed);
+        return false;
+      }
     }
     else
     {
@@ -275,6 +305,43 @@ bool EnsemblePasses::DrawRepetitions(
   timer->StopTimer();
   secondsPerRepetition = timer->GetElapsedTime() / repetitions;
   return surfacesDrawn && composited;
+}
+
+//------------------------------------------------------------------------------
+bool EnsemblePasses::DrawTrack(const EnsembleFrame& frame, int count, int first)
+{
+  // Every cell and surface adds (c sigma, sigma) integrated up to each of the
+  // batch's nearest particles into the sum (sptTrackLength.h), in one draw.
+  ShaderVariant variant = frame.Plan.Variant;
+  variant.TrackPass = true;
+  this->Ensemble.BeginTrack();
+  vtkTextureObject* const* depths = this->Ensemble.GetParticleDepths();
+  if (frame.Track)
+  {
+    vtkShaderProgram* program = frame.Track;
+    frame.Window->GetShaderCache()->ReadyShaderProgram(program);
+    this->SetViewUniforms(frame, program, variant);
+    UploadMatrix(program, "depthToEye", this->ClipToEye);
+    const float size[2] = { float(frame.Size[0]), float(frame.Size[1]) };
+    program->SetUniform2f("trackViewportSize", size);
+    program->SetUniformi("trackCount", count);
+    program->SetUniformi("repetition", first); // the batch's first: the cells' own particles
+    for (int i = 0; i < 4; ++i)
+    {
+      depths[i]->Activate();
+      const std::string name = "particleDepths" + std::to_string(i);
+      program->SetUniformi(name.c_str(), depths[i]->GetTextureUnit());
+    }
+    this->DrawVolumes(frame, program, variant);
+    for (int i = 0; i < 4; ++i)
+    {
+      depths[i]->Deactivate();
+    }
+  }
+  // (The surfaces' program reads the batch's size as its repetition.)
+  const bool drawn = this->DrawSurfaces(frame, variant, count, depths);
+  this->Ensemble.EndTrack();
+  return drawn;
 }
 
 //------------------------------------------------------------------------------
@@ -317,10 +384,12 @@ void EnsemblePasses::DrawVolumes(
 }
 
 //------------------------------------------------------------------------------
-bool EnsemblePasses::DrawSurfaces(const EnsembleFrame& frame, const ShaderVariant& of, int repetition)
+bool EnsemblePasses::DrawSurfaces(const EnsembleFrame& frame, const ShaderVariant& of,
+  int repetition, vtkTextureObject* const* particleDepths)
 {
   return !frame.Surfaces ||
     this->Surfaces.Draw(frame.Window, of, this->EyeToClip, frame.Camera->GetViewTransformMatrix(),
-      of.OpaqueDepth ? this->Ensemble.GetOpaqueDepth() : nullptr, repetition, frame.Seed);
+      of.OpaqueDepth ? this->Ensemble.GetOpaqueDepth() : nullptr, repetition, frame.Seed,
+      particleDepths);
 }
 }

@@ -9,7 +9,9 @@
  *    depth summed along each ray, reduced across the ranks in parallel;
  * 3. the repetitions: one sample of the particle model each, every volume's
  *    cells and the translucent surfaces in the same depth test, added to the
- *    sum (or composited across the ranks first);
+ *    sum (or composited across the ranks first); with the track-length
+ *    estimator, their depths are kept instead and every batch of up to 16
+ *    ends with the track pass (DrawTrack) adding its tracks to the sum;
  * 4. the estimator's image blended over the scene (rank 0 only in parallel).
  *
  * Once the ranks agreed, every rank runs every collective of the frame
@@ -35,6 +37,7 @@ class vtkMatrix4x4;
 class vtkMultiProcessController;
 class vtkOpenGLRenderWindow;
 class vtkShaderProgram;
+class vtkTextureObject;
 
 namespace spt
 {
@@ -68,6 +71,7 @@ struct EnsembleFrame
   bool Surfaces = false;                ///< translucent actors to draw
   vtkShaderProgram* Program = nullptr;  ///< the particle program (nullptr: no cells)
   vtkShaderProgram* Coverage = nullptr; ///< the coverage program, when the plan has the pass
+  vtkShaderProgram* Track = nullptr;    ///< the track-length program, when the plan has it (and cells)
   int FirstRepetition = 0;              ///< the ensemble's count before this frame
   int CellOffset = 0;                   ///< this rank's first cell number
   vtkMultiProcessController* Controller = nullptr; ///< non-null in parallel
@@ -122,12 +126,15 @@ private:
   bool DrawCoverage(const EnsembleFrame& frame, std::vector<std::string>& errors);
   bool DrawRepetitions(
     const EnsembleFrame& frame, std::vector<std::string>& errors, double& secondsPerRepetition);
+  /// The track-length pass over the batch of count repetitions from first.
+  bool DrawTrack(const EnsembleFrame& frame, int count, int first);
   /// The camera's and viewport's uniforms of program (bound).
   void SetViewUniforms(const EnsembleFrame& frame, vtkShaderProgram* program, const ShaderVariant& of);
   /// Every volume's cells with program (bound and set up).
   void DrawVolumes(const EnsembleFrame& frame, vtkShaderProgram* program, const ShaderVariant& of);
   /// The translucent actors, into the same buffer; false when their shader failed.
-  bool DrawSurfaces(const EnsembleFrame& frame, const ShaderVariant& of, int repetition);
+  bool DrawSurfaces(const EnsembleFrame& frame, const ShaderVariant& of, int repetition,
+    vtkTextureObject* const* particleDepths = nullptr);
 
   EnsembleBuffers& Ensemble;
   TranslucentSurfaces& Surfaces;

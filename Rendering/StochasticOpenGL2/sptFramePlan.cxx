@@ -66,6 +66,11 @@ FramePlan PlanFrame(
   // The raster limit measures rasterization alone: no coverage pass.
   plan.AnalyticCoverage =
     vtkStochasticTetrahedraMapper::UsesAnalyticCoverage(settings.Estimator) && !settings.RasterLimit;
+  // The track-length pass, serial only: in parallel each rank would need the
+  // ranks' composited nearest depths back first (there it is the
+  // stratified-coverage estimator).
+  plan.TrackLength = vtkStochasticTetrahedraMapper::UsesTrackLength(settings.Estimator) &&
+    plan.AnalyticCoverage && !scene.Parallel;
   plan.Key = PlanKey(settings, scene, plan.Variant);
   // (A single repetition kept without a sum cannot be added to.)
   plan.Keep = settings.ProgressiveRefinement && !scene.Rebuilt && plan.Key == lastKey &&
@@ -89,7 +94,7 @@ FramePlan PlanFrame(
   plan.Cells = scene.DrawnCells > 0;
   plan.Anything = plan.Cells || scene.Surfaces;
   plan.Direct = settings.DirectSingleRepetition && !settings.ProgressiveRefinement &&
-    plan.Repetitions == 1 && plan.Anything && !scene.Parallel;
+    plan.Repetitions == 1 && plan.Anything && !scene.Parallel && !plan.TrackLength;
   return plan;
 }
 

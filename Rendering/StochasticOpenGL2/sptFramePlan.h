@@ -75,6 +75,7 @@ struct FramePlan
   ShaderVariant Variant;
   EnsembleKey Key;
   bool AnalyticCoverage = false; ///< an analytic-coverage estimator (not in raster-limit mode)
+  bool TrackLength = false;   ///< the track-length passes (serial, analytic coverage)
   bool Keep = false;          ///< add to the ensemble rather than restart it
   int Repetitions = 0;        ///< repetitions this frame adds
   bool Cells = false;         ///< cells to draw

@@ -21,14 +21,15 @@ GPUVolume& GPUVolumes::operator[](int port)
 
 //------------------------------------------------------------------------------
 bool GPUVolumes::Upload(const DrawnInput& input, vtkOpenGLRenderWindow* window, bool cache,
-  bool cull, vtkIdType maximumCellsPerBatch, std::string& error, std::string& warning)
+  bool cull, vtkIdType maximumCellsPerBatch, std::string& error, std::string& warning,
+  bool trackLength)
 {
   GPUVolume& gpu = (*this)[input.Port];
   if (!cache)
   {
     gpu.Invalidate();
   }
-  return gpu.PrepareTables(input.Volume->GetProperty(), window, cull, error, warning) &&
+  return gpu.PrepareTables(input.Volume->GetProperty(), window, cull, error, warning, trackLength) &&
     gpu.UploadCells(window, maximumCellsPerBatch, error);
 }
 

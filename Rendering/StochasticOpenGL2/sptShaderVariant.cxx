@@ -34,6 +34,10 @@ std::string ShaderVariant::Defines() const
   {
     defines += "#define SPT_COVERAGE_PASS\n";
   }
+  if (this->TrackPass)
+  {
+    defines += "#define SPT_TRACK_PASS\n";
+  }
   return defines;
 }
 }

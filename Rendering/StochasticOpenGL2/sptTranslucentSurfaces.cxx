@@ -161,7 +161,7 @@ bool TranslucentSurfaces::GetBounds(double bounds[6]) const
 //------------------------------------------------------------------------------
 bool TranslucentSurfaces::Draw(vtkOpenGLRenderWindow* window, const ShaderVariant& variant,
   vtkMatrix4x4* eyeToClip, vtkMatrix4x4* worldToEye, vtkTextureObject* opaqueDepth,
-  int repetition, unsigned int seed)
+  int repetition, unsigned int seed, vtkTextureObject* const* particleDepths)
 {
   // Only the features the surface shader has: the rest of the cells'
   // variant changes nothing here.
@@ -173,6 +173,10 @@ bool TranslucentSurfaces::Draw(vtkOpenGLRenderWindow* window, const ShaderVarian
   if (variant.CoveragePass)
   {
     defines += "#define SPT_COVERAGE_PASS\n";
+  }
+  else if (variant.TrackPass)
+  {
+    defines += "#define SPT_TRACK_PASS\n";
   }
   else if (variant.Stratified)
   {
@@ -191,7 +195,18 @@ bool TranslucentSurfaces::Draw(vtkOpenGLRenderWindow* window, const ShaderVarian
   vtkNew<vtkMatrix4x4> transposed; // GLSL reads column-major
   vtkMatrix4x4::Transpose(eyeToClip, transposed);
   program->SetUniformMatrix("eyeToClip", transposed);
-  if (!variant.CoveragePass)
+  if (variant.TrackPass && particleDepths)
+  {
+    // The batch's size comes as the repetition.
+    program->SetUniformi("trackCount", repetition);
+    for (int i = 0; i < 4; ++i)
+    {
+      particleDepths[i]->Activate();
+      const std::string name = "particleDepths" + std::to_string(i);
+      program->SetUniformi(name.c_str(), particleDepths[i]->GetTextureUnit());
+    }
+  }
+  if (!variant.CoveragePass && !variant.TrackPass)
   {
     program->SetUniformi("repetition", repetition);
     program->SetUniformi("seed", static_cast<int>(seed));
@@ -211,6 +226,13 @@ bool TranslucentSurfaces::Draw(vtkOpenGLRenderWindow* window, const ShaderVarian
   if (variant.OpaqueDepth && opaqueDepth)
   {
     opaqueDepth->Deactivate();
+  }
+  if (variant.TrackPass && particleDepths)
+  {
+    for (int i = 0; i < 4; ++i)
+    {
+      particleDepths[i]->Deactivate();
+    }
   }
   ++this->Draws;
   return true;

@@ -39,6 +39,7 @@ struct vtkOpenGLStochasticTetrahedraMapper::Internals
   vtkOpenGLRenderWindow* Window = nullptr;
   double SecondsPerRepetition = 0.0;
   std::vector<DrawnInput> Inputs; // drawn this frame
+  bool WarnedParallelTrack = false;
 };
 
 //------------------------------------------------------------------------------
@@ -81,7 +82,7 @@ bool vtkOpenGLStochasticTetrahedraMapper::UploadVolumes(vtkOpenGLRenderWindow* w
     const bool ready = internal.Volumes.Upload(input, window,
       (this->Specializations & UploadCache) != 0,
       (this->Specializations & CullTransparentCells) != 0, this->MaximumCellsPerBatch, error,
-      warning);
+      warning, UsesTrackLength(this->Estimator));
     this->ReportInput(input, ready, error, warning);
     if (ready)
     {
@@ -194,6 +195,12 @@ bool vtkOpenGLStochasticTetrahedraMapper::PrepareFrame(
 
   // 3. The frame's plan (sptFramePlan.h) and its programs.
   this->PlanThisFrame(renderer, volume, frame);
+  if (UsesTrackLength(this->Estimator) && frame.Controller && !internal.WarnedParallelTrack)
+  {
+    vtkWarningMacro("The track-length estimator is not composited across ranks yet; "
+                    "stratified-coverage is used in parallel.");
+    internal.WarnedParallelTrack = true;
+  }
   // Before the agreement: a rank whose shader fails, or whose coverage
   // buffer cannot be allocated, says so there and every rank aborts.
   std::string error;
@@ -402,6 +409,12 @@ vtkIdType vtkOpenGLStochasticTetrahedraMapper::GetNumberOfAccumulationPasses()
 }
 
 //------------------------------------------------------------------------------
+vtkIdType vtkOpenGLStochasticTetrahedraMapper::GetNumberOfTrackPasses()
+{
+  return static_cast<vtkIdType>(this->Internal->Ensemble.GetNumberOfTrackPasses());
+}
+
+//------------------------------------------------------------------------------
 vtkIdType vtkOpenGLStochasticTetrahedraMapper::GetNumberOfCoveragePasses()
 {
   return static_cast<vtkIdType>(this->Internal->Ensemble.GetNumberOfCoveragePasses());
@@ -448,6 +461,7 @@ void vtkOpenGLStochasticTetrahedraMapper::PrintSelf(ostream& os, vtkIndent inden
      << region[1] << ", " << region[3] << ")\n";
   os << indent << "NumberOfAccumulationPasses: " << this->GetNumberOfAccumulationPasses() << "\n";
   os << indent << "NumberOfCoveragePasses: " << this->GetNumberOfCoveragePasses() << "\n";
+  os << indent << "NumberOfTrackPasses: " << this->GetNumberOfTrackPasses() << "\n";
   os << indent << "SurfaceShaderDefines (last render): " << this->GetSurfaceShaderDefines() << "\n";
   os << indent << "NumberOfSurfaceDraws: " << this->GetNumberOfSurfaceDraws() << "\n";
   os << indent << "NumberOfSurfaceUploads: " << this->GetNumberOfSurfaceUploads() << "\n";

@@ -52,7 +52,8 @@ int TestStochasticEstimators(int argc, char* argv[])
     view.Mapper->SetEstimatorToPlain();
     Expect(view.Mapper->GetEstimator() == Mapper::Plain, "SetEstimatorToPlain");
     view.Mapper->SetEstimator(99);
-    Expect(view.Mapper->GetEstimator() == Mapper::StratifiedCoverage, "the estimator clamped");
+    Expect(view.Mapper->GetEstimator() == Mapper::NumberOfEstimators - 1, "the estimator clamped");
+    view.Mapper->SetEstimatorToStratifiedCoverage();
     for (int e = 0; e < Mapper::NumberOfEstimators; ++e)
     {
       Expect(Mapper::GetEstimatorFromName(Mapper::GetEstimatorName(e)) == e, "names round trip");
@@ -84,6 +85,10 @@ int TestStochasticEstimators(int argc, char* argv[])
     Expect(view.Mapper->GetAccumulatedRepetitionCount() == 6, "refinement to accumulate");
     Expect(gl->GetNumberOfCoveragePasses() == expected,
       "one coverage pass per ensemble with analytic coverage, none without");
+    // The track-length pass: once per render's batch (of at most 16
+    // repetitions), and only for that estimator.
+    Expect(gl->GetNumberOfTrackPasses() == (Mapper::UsesTrackLength(e) ? 3 : 0),
+      "one track pass per render's batch with track length, none without");
     const bool stratifiedVariant = gl->GetShaderDefines().find("SPT_STRATIFIED") != std::string::npos;
     Expect(stratifiedVariant == Mapper::IsStratified(e),
       "the stratified numbers compiled in only for the stratified estimators");
@@ -149,7 +154,7 @@ int TestStochasticEstimators(int argc, char* argv[])
     auto* rgba =
       vtkFloatArray::SafeDownCast(reference->GetOutput()->GetPointData()->GetArray("RGBA"));
     const std::vector<float> exact(rgba->GetPointer(0), rgba->GetPointer(0) + 4 * 64 * 64);
-    for (int e : { Mapper::Coverage, Mapper::StratifiedCoverage })
+    for (int e : { Mapper::Coverage, Mapper::StratifiedCoverage, Mapper::TrackLength })
     {
       view.Mapper->SetEstimator(e);
       view.Window->Render();

@@ -17,6 +17,7 @@ add_executable(sptUnitTests
   TestTetrahedralMesh.cxx
   TestTetrahedralWalk.cxx
   TestTetrahedronCells.cxx
+  TestTrackLength.cxx
   TestTransferFunction.cxx
   "${_spt_gl_dir}/sptFramePlan.cxx"
   "${_spt_gl_dir}/sptShaderVariant.cxx")

@@ -19,7 +19,12 @@
 // estimator stratifies each fragment's numbers over the repetitions;
 // SPT_COVERAGE_PASS for the analytic-coverage estimators' one additive pass per
 // frame, which writes (tau_seg * colour at the segment's middle, tau_seg)
-// for every segment, with no random number and no particle (sptEstimator.h).
+// for every segment, with no random number and no particle (sptEstimator.h);
+// SPT_TRACK_PASS for the track-length estimator's pass after a batch of up to
+// 16 repetitions, which writes, for every segment, the sum over the batch of
+// the integral of (c sigma, sigma) from its entry up to each repetition's
+// nearest particle (Module/sptTrackLength.h: trackClip, TableSegmentTrack),
+// with no random number and no particle.
 //SPT::Defines
 
 uniform samplerBuffer cells;        // 5 texels per cell: vertex 0 xyz (model, shifted) and the
@@ -46,6 +51,16 @@ uniform int tableSize;
 #ifndef SPT_CELL_SCALARS
 uniform float switchWidth;
 uniform vec2 extinctionEnds;        // sigma at the table's first and last entries
+#endif
+#ifdef SPT_TRACK_PASS
+uniform sampler2D colorCumulativeTable; // rows: G_c(s) - G_c(min) high floats, rests, steps
+uniform sampler2D particleDepths0;  // the batch's nearest particles' window depths (1: none),
+uniform sampler2D particleDepths1;  // repetition k in texture k / 4, channel k % 4
+uniform sampler2D particleDepths2;
+uniform sampler2D particleDepths3;
+uniform int trackCount;             // repetitions in the batch, 1 to 16
+uniform mat4 depthToEye;            // clip to eye (as clipToEye, which only SPT_OPAQUE_DEPTH has)
+uniform vec2 trackViewportSize;
 #endif
 #ifdef SPT_MULTI_VOLUME
 uniform int cellOffset;             // this draw's first cell number in the random numbers
@@ -132,6 +147,102 @@ vec3 tableColor(float s)
   locate(s, i, f);
   return mix(texelFetch(colorTable, i, 0).rgb, texelFetch(colorTable, i + 1, 0).rgb, f);
 }
+
+#ifdef SPT_TRACK_PASS
+// ---- sptTrackLength.cxx ---------------------------------------------------
+#ifdef SPT_CELL_SCALARS
+// One scalar per cell: c sigma constant, the track is its length times it.
+vec4 tableSegmentTrack(float len, float sCell, float sUnused)
+{
+  float tau = len * tableExtinction(sCell);
+  return vec4(tau * tableColor(sCell), tau);
+}
+#else
+// TableSegmentTrack: X_1 as TableSegmentOpticalDepth, X_c the same quotient
+// (or limit) of G_c (TableColorCumulativeDifference), from one pair of scalars.
+vec4 tableSegmentTrack(float len, float sFront, float sBack)
+{
+  float ds = sBack - sFront;
+  bool limit = abs(ds) <= switchWidth;
+  float sMiddle = 0.5 * (sFront + sBack);
+  float a = limit ? max(sMiddle - 0.5 * switchWidth, tableMin) : sFront;
+  float b = limit ? min(sMiddle + 0.5 * switchWidth, tableMin + tableSpan) : sBack;
+  int i;
+  int j;
+  float fa;
+  float fb;
+  locate(a, i, fa);
+  locate(b, j, fb);
+  vec4 ea = texelFetch(extinctionTable, i, 0);
+  vec4 eb = texelFetch(extinctionTable, j, 0);
+  float difference = ((eb.r - ea.r) + (eb.b - ea.b)) + (fb * eb.a - fa * ea.a);
+  float tau = !limit ? len * max(difference / ds, 0.0)
+    : b > a          ? len * (difference / (b - a))
+                     : len * (sMiddle < tableMin ? extinctionEnds.x : extinctionEnds.y);
+  vec3 colorDifference =
+    ((texelFetch(colorCumulativeTable, ivec2(j, 0), 0).rgb -
+       texelFetch(colorCumulativeTable, ivec2(i, 0), 0).rgb) +
+      (texelFetch(colorCumulativeTable, ivec2(j, 1), 0).rgb -
+        texelFetch(colorCumulativeTable, ivec2(i, 1), 0).rgb)) +
+    (fb * texelFetch(colorCumulativeTable, ivec2(j, 2), 0).rgb -
+      fa * texelFetch(colorCumulativeTable, ivec2(i, 2), 0).rgb);
+  vec3 track = !limit ? len * max(colorDifference / ds, vec3(0.0))
+    : b > a           ? len * (colorDifference / (b - a))
+                      : tau * tableColor(sMiddle < tableMin ? tableMin : tableMin + tableSpan);
+  return vec4(track, tau);
+}
+#endif
+
+// The particle pass's particle of this cell in repetition r, if any, when
+// the depth it was written at (the depth mode's) is d: its exact fraction w
+// along the segment, where its own track ends in every depth mode (as its
+// colour is taken there in the particle estimators); else -1. The same
+// arithmetic as main's particle.
+float ownParticleFraction(vec2 pixel, uint randomCell, uint r, float tauSegment, float len,
+  float sFront, float sBack, float tBase, float tIn, vec3 rayStart, vec3 direction, float d)
+{
+#ifdef SPT_STRATIFIED
+  float u = stratifiedUniform(uint(pixel.x), uint(pixel.y), randomCell, r, uint(seed));
+#else
+  float u = fragmentUniform(uint(pixel.x), uint(pixel.y), randomCell, r, uint(seed));
+#endif
+  float tauStar = exponentialSample(u);
+  if (!(tauStar < tauSegment))
+  {
+    return -1.0;
+  }
+#ifdef SPT_CELL_SCALARS
+  float w = clamp(tauStar / tauSegment, 0.0, 1.0);
+#else
+  float w;
+  float ds = sBack - sFront;
+  if (abs(ds) <= switchWidth)
+  {
+    w = tauStar / tauSegment;
+  }
+  else
+  {
+    int i;
+    float fa;
+    locate(sFront, i, fa);
+    vec4 ea = texelFetch(extinctionTable, i, 0);
+    float target = (ea.r + ea.b + fa * ea.a) + tauStar * ds / len;
+    w = (tableInverseCumulative(target, ds > 0.0) - sFront) / ds;
+  }
+  w = clamp(w, 0.0, 1.0);
+#endif
+  float written = w;
+#if SPT_DEPTH_MODE == 1
+  written = 0.0;
+#elif SPT_DEPTH_MODE == 2
+  written = 0.5;
+#elif SPT_DEPTH_MODE == 3
+  written = 1.0;
+#endif
+  vec4 clip = eyeToClip * vec4(rayStart + (tBase + tIn + written * len) * direction, 1.0);
+  return clamp(0.5 * clip.z / clip.w + 0.5, 0.0, 1.0) == d ? w : -1.0;
+}
+#endif
 
 // ---- the fragment ---------------------------------------------------------
 void main()
@@ -234,6 +345,99 @@ void main()
 #else
   uint randomCell = uint(cell);
 #endif
+#ifdef SPT_TRACK_PASS
+  // The batch's repetitions: those whose particle lies behind the segment
+  // add all of it (computed once), those in front nothing, and those inside
+  // (the particle's own cell, and overlapping volumes' cells) the part up to
+  // it: the sum over the batch of trackClip + TableSegmentTrack.
+#ifdef SPT_CELL_SCALARS
+  float sIn = s[0];
+  float sOut = s[0];
+#else
+  float sIn = dot(weightAtOrigin + tIn * weightRate, vec4(s[0], s[1], s[2], s[3]));
+  float sOut = dot(weightAtOrigin + tOut * weightRate, vec4(s[0], s[1], s[2], s[3]));
+#endif
+  vec4 depths[4];
+  depths[0] = texelFetch(particleDepths0, ivec2(pixel), 0);
+  depths[1] = texelFetch(particleDepths1, ivec2(pixel), 0);
+  depths[2] = texelFetch(particleDepths2, ivec2(pixel), 0);
+  depths[3] = texelFetch(particleDepths3, ivec2(pixel), 0);
+  // The eye z of a window depth d at this pixel: (z0 + z1 (2d - 1)) / (w0 + w1 (2d - 1)).
+  vec2 ndc = 2.0 * pixel / trackViewportSize - 1.0;
+  float z0 = depthToEye[0].z * ndc.x + depthToEye[1].z * ndc.y + depthToEye[3].z;
+  float w0 = depthToEye[0].w * ndc.x + depthToEye[1].w * ndc.y + depthToEye[3].w;
+  vec4 whole = tableSegmentTrack(len, sIn, sOut);
+  float behind = 0.0;
+  vec4 partial = vec4(0.0);
+  for (int k = 0; k < trackCount; ++k)
+  {
+    float d = depths[k / 4][k % 4];
+    if (!(d < 1.0))
+    {
+      behind += 1.0; // no particle
+      continue;
+    }
+    // t* back from the window depth, and how far a few of its ulps move it.
+    float zc = 2.0 * d - 1.0;
+    float z = (z0 + depthToEye[2].z * zc) / (w0 + depthToEye[2].w * zc);
+    float zcNext = 2.0 * min(d + 1.0e-6, 1.0) - 1.0;
+    float zNext = (z0 + depthToEye[2].z * zcNext) / (w0 + depthToEye[2].w * zcNext);
+#ifdef SPT_PARALLEL_PROJECTION
+    float tStar = -z - tBase;
+    float tolerance = abs(zNext - z);
+#else
+    float tStar = z / direction.z - tBase;
+    float tolerance = abs((zNext - z) / direction.z);
+#endif
+    if (tStar - tolerance >= tOut)
+    {
+      behind += 1.0;
+      continue;
+    }
+    if (tStar + tolerance <= tIn)
+    {
+      continue;
+    }
+    // Within the depth's rounding of this segment: is it this cell's own
+    // particle (the same number, fraction and depth as the particle pass)?
+    // Then its track ends exactly there, however thin the medium's mean
+    // free path is next to the depth's resolution (stiff media), and in
+    // every depth mode at the particle's exact fraction. With exact depths,
+    // only where the rounding is worth an optical depth of 1e-4 (else the
+    // depth's t* is as good, and the check, a particle's whole sampling,
+    // is skipped).
+#if SPT_DEPTH_MODE == 0
+    bool check = whole.a * tolerance > 1.0e-4 * len;
+#else
+    bool check = true;
+#endif
+    float w = -1.0;
+    if (check)
+    {
+      w = ownParticleFraction(pixel, randomCell, uint(repetition + k), whole.a, len, sIn, sOut,
+        tBase, tIn, rayStart, direction, d);
+    }
+    if (w >= 0.0)
+    {
+      partial += tableSegmentTrack(w * len, sIn, mix(sIn, sOut, w));
+    }
+    else if (tStar >= tOut)
+    {
+      behind += 1.0;
+    }
+    else if (tStar > tIn)
+    {
+      float clipped = tStar - tIn;
+      partial += tableSegmentTrack(clipped, sIn, sIn + (clipped / len) * (sOut - sIn));
+    }
+  }
+  vec4 track = partial + behind * whole;
+  if (!(track.a > 0.0) && !(dot(track.rgb, vec3(1.0)) > 0.0))
+  {
+    discard;
+  }
+  gl_FragData[0] = track;
+#else // the particle and coverage passes
 #if defined(SPT_COVERAGE_PASS)
   // (No random number: the coverage pass is the same for every repetition.)
 #elif defined(SPT_STRATIFIED)
@@ -326,5 +530,6 @@ void main()
   vec4 clip = eyeToClip * vec4(rayStart + (tBase + tIn + w * len) * direction, 1.0);
   gl_FragDepth = clamp(0.5 * clip.z / clip.w + 0.5, 0.0, 1.0);
   gl_FragData[0] = vec4(tableColor(sParticle), 1.0);
+#endif
 #endif
 }

@@ -38,6 +38,7 @@ vtk_module_add_module(SPT::RenderingStochasticOpenGL2
   SOURCES
     ${factory_source}
     ${shader_sources}
+    vtkOpenGLStochasticTetrahedraMapperFrame.cxx
     sptCellBuffers.cxx
     sptDepthPeelingCall.cxx
     sptDistributedEnsemble.cxx
@@ -71,4 +72,5 @@ vtk_module_add_module(SPT::RenderingStochasticOpenGL2
     sptGPUVolumes.h
     sptShaderVariant.h
     sptSurfaceBuffers.h
-    sptTranslucentSurfaces.h)
+    sptTranslucentSurfaces.h
+    vtkOpenGLStochasticTetrahedraMapperInternals.h)

@@ -1,10 +1,44 @@
 #include "sptSurfaceCrossings.h"
 
+#include "sptTetrahedronCells.h" // Vec3, Cross, Dot, Subtract
+
 #include <algorithm>
 #include <cmath>
 
 namespace spt
 {
+//------------------------------------------------------------------------------
+double IntersectTriangle(const TriangleVertices& tri, const std::array<double, 3>& o,
+  const std::array<double, 3>& d, double* uOut, double* vOut)
+{
+  const Vec3 e1 = Subtract(tri[1], tri[0]), e2 = Subtract(tri[2], tri[0]);
+  const Vec3 p = Cross(d, e2);
+  const double det = Dot(e1, p);
+  if (std::abs(det) < 1e-300)
+  {
+    return -1.0;
+  }
+  const double inverse = 1.0 / det;
+  const Vec3 s = Subtract(o, tri[0]);
+  const double u = Dot(s, p) * inverse;
+  if (u < 0.0 || u > 1.0)
+  {
+    return -1.0;
+  }
+  const Vec3 q = Cross(s, e1);
+  const double v = Dot(d, q) * inverse;
+  if (v < 0.0 || u + v > 1.0)
+  {
+    return -1.0;
+  }
+  if (uOut && vOut)
+  {
+    *uOut = u;
+    *vOut = v;
+  }
+  return Dot(e2, q) * inverse;
+}
+
 //------------------------------------------------------------------------------
 void MergeSurfaceCrossings(std::vector<SurfaceCrossing>& crossings, double mergeDistance)
 {

@@ -20,6 +20,18 @@
 
 namespace spt
 {
+/// A triangle's three vertices (as Vec3 in sptTetrahedronCells.h).
+using TriangleVertices = std::array<std::array<double, 3>, 3>;
+
+/**
+ * The nearest two-sided hit of the ray o + t d with a triangle
+ * (Moller-Trumbore), or -1 where it misses; the hit's barycentric coordinates
+ * of vertices 1 and 2 in *u and *v if given.
+ */
+SPTRENDERINGREFERENCE_EXPORT double IntersectTriangle(const TriangleVertices& triangle,
+  const std::array<double, 3>& o, const std::array<double, 3>& d, double* u = nullptr,
+  double* v = nullptr);
+
 /// A ray's crossing of one translucent surface (0 <= Opacity < 1).
 struct SurfaceCrossing
 {

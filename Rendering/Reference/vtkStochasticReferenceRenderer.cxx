@@ -212,38 +212,6 @@ void PrepareSurfaces(
   prepared.Hierarchy.Build(boxes);
 }
 
-/// Nearest two-sided hit of a ray with a triangle (Moller-Trumbore), or -1;
-/// the hit's barycentric coordinates of vertices 1 and 2 in *u, *v if given.
-double IntersectTriangle(const std::array<Vec3, 3>& tri, const Vec3& o, const Vec3& d,
-  double* uOut = nullptr, double* vOut = nullptr)
-{
-  const Vec3 e1 = Subtract(tri[1], tri[0]), e2 = Subtract(tri[2], tri[0]);
-  const Vec3 p = Cross(d, e2);
-  const double det = Dot(e1, p);
-  if (std::abs(det) < 1e-300)
-  {
-    return -1.0;
-  }
-  const double inverse = 1.0 / det;
-  const Vec3 s = Subtract(o, tri[0]);
-  const double u = Dot(s, p) * inverse;
-  if (u < 0.0 || u > 1.0)
-  {
-    return -1.0;
-  }
-  const Vec3 q = Cross(s, e1);
-  const double v = Dot(d, q) * inverse;
-  if (v < 0.0 || u + v > 1.0)
-  {
-    return -1.0;
-  }
-  if (uOut && vOut)
-  {
-    *uOut = u;
-    *vOut = v;
-  }
-  return Dot(e2, q) * inverse;
-}
 }
 
 //------------------------------------------------------------------------------
@@ -537,7 +505,8 @@ int vtkStochasticReferenceRenderer::RequestData(
         crossings.clear();
         surfaces.Hierarchy.Traverse(rayOrigin.data(), inverse, 0.0, rayLength, [&](std::uint32_t t) {
           double u = 0.0, v = 0.0;
-          const double hit = IntersectTriangle(surfaces.Triangles[t], rayOrigin, direction, &u, &v);
+          const double hit =
+            spt::IntersectTriangle(surfaces.Triangles[t], rayOrigin, direction, &u, &v);
           if (!(hit >= 0.0 && hit < tEnd))
           {
             return;

@@ -328,3 +328,28 @@ TEST(ReferenceSurfaces, CrossingsOfOneSurfaceMergeDistinctSurfacesDoNot)
   const spt::RayIntegral cut = spt::IntegrateRayWithSurfaces({}, crossings, {}, 0.0, 2.0, 1e-9);
   EXPECT_DOUBLE_EQ(cut.Transmittance, 0.25);
 }
+
+// The ray/triangle hit the reference composites surfaces with, against closed
+// forms: the distance and barycentric coordinates of an interior hit, both
+// faces, a miss just outside an edge, a ray parallel to the plane, and a hit
+// behind the origin (negative t: the caller drops it).
+TEST(ReferenceSurfaces, RayTriangleHitsAtTheirClosedForms)
+{
+  const spt::TriangleVertices triangle = { { { 0.0, 0.0, 2.0 }, { 1.0, 0.0, 2.0 },
+    { 0.0, 1.0, 2.0 } } };
+  double u = -1.0, v = -1.0;
+  EXPECT_NEAR(spt::IntersectTriangle(triangle, { 0.25, 0.5, 0.0 }, { 0.0, 0.0, 1.0 }, &u, &v),
+    2.0, 1e-15);
+  EXPECT_NEAR(u, 0.25, 1e-15);
+  EXPECT_NEAR(v, 0.5, 1e-15);
+  // The back face too (two-sided), and a direction of length 2 halves t.
+  EXPECT_NEAR(spt::IntersectTriangle(triangle, { 0.25, 0.25, 4.0 }, { 0.0, 0.0, -2.0 }), 1.0,
+    1e-15);
+  // Just outside the hypotenuse u + v = 1.
+  EXPECT_LT(spt::IntersectTriangle(triangle, { 0.5 + 1e-9, 0.5, 0.0 }, { 0.0, 0.0, 1.0 }), 0.0);
+  // Parallel to the triangle's plane.
+  EXPECT_LT(spt::IntersectTriangle(triangle, { 0.25, 0.25, 0.0 }, { 1.0, 0.0, 0.0 }), 0.0);
+  // Behind the origin: t < 0.
+  EXPECT_NEAR(spt::IntersectTriangle(triangle, { 0.25, 0.25, 3.5 }, { 0.0, 0.0, 1.0 }), -1.5,
+    1e-15);
+}

@@ -4,8 +4,11 @@ vtk_module_add_module(SPT::RenderingScene
   CLASSES
     vtkStochasticScene
   SOURCES
+    sptSceneData.cxx
     sptSceneDescription.cxx
   HEADERS
-    sptSceneDescription.h)
+    sptSceneDescription.h
+  PRIVATE_HEADERS
+    sptSceneData.h)
 # ${DATA} falls back to the data folder this build was configured with.
 vtk_module_definitions(SPT::RenderingScene PRIVATE "SPT_DEFAULT_DATA_DIR=\"${SPT_DATA_DIR}\"")

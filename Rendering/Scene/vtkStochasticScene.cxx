@@ -1,5 +1,6 @@
 #include "vtkStochasticScene.h"
 
+#include "sptSceneData.h"
 #include "sptSceneDescription.h"
 #include "sptTransferFunction.h"
 
@@ -10,7 +11,6 @@
 #include "vtkDataSet.h"
 #include "vtkDataSetSurfaceFilter.h"
 #include "vtkExactTetrahedraMapper.h"
-#include "vtkGenericDataObjectReader.h"
 #include "vtkMath.h"
 #include "vtkMatrix4x4.h"
 #include "vtkNew.h"
@@ -27,7 +27,6 @@
 #include "vtkUnstructuredGrid.h"
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
-#include "vtkXMLGenericDataObjectReader.h"
 #include "vtksys/SystemTools.hxx"
 
 #include <algorithm>
@@ -52,40 +51,6 @@ struct LoadedVolume
   vtkSmartPointer<vtkMatrix4x4> Matrix;
 };
 
-/**
- * The same colours, with the opacity a(s) replaced by a'(s) = -ln(1 - a(s)),
- * sampled at every breakpoint and 512 points between: what
- * vtkProjectedTetrahedraMapper needs to give the opacity VTK documents. It
- * reads a as an extinction, alpha = 1 - exp(-a l / u) (docs/model.md section 2);
- * with a' it gives 1 - (1 - a)^(l / u), as the reference does.
- */
-vtkSmartPointer<vtkVolumeProperty> NewExtinctionProperty(vtkVolumeProperty* property)
-{
-  spt::TransferFunction tf;
-  std::string error, warning;
-  auto converted = vtkSmartPointer<vtkVolumeProperty>::New();
-  converted->DeepCopy(property);
-  if (!tf.Build(property, error, warning) || tf.Breakpoints().empty())
-  {
-    return converted; // nothing to convert; the mapper reports what is wrong
-  }
-  std::vector<double> samples = tf.Breakpoints();
-  const double low = samples.front(), high = samples.back();
-  for (int i = 0; i <= 512; ++i)
-  {
-    samples.push_back(low + (high - low) * i / 512.0);
-  }
-  vtkNew<vtkPiecewiseFunction> opacity;
-  for (double s : samples)
-  {
-    opacity->AddPoint(s, tf.Extinction(s) * tf.GetUnitDistance());
-  }
-  opacity->SetClamping(property->GetScalarOpacity()->GetClamping());
-  converted->SetScalarOpacity(opacity);
-  converted->SetScalarOpacityUnitDistance(tf.GetUnitDistance());
-  return converted;
-}
-
 struct LoadedSurface
 {
   vtkSmartPointer<vtkPolyData> Surface;
@@ -93,37 +58,6 @@ struct LoadedSurface
   double Opacity = 1.0;
 };
 
-/// Reads a VTK XML (.vt?) or legacy (.vtk) dataset; nullptr with error set.
-vtkSmartPointer<vtkDataObject> ReadDataObject(const std::string& path, std::string& error)
-{
-  if (!vtksys::SystemTools::FileExists(path, true))
-  {
-    error = "file not found: " + path;
-    return nullptr;
-  }
-  const std::string extension = vtksys::SystemTools::GetFilenameLastExtension(path);
-  vtkSmartPointer<vtkDataObject> data;
-  if (extension == ".vtk")
-  {
-    vtkNew<vtkGenericDataObjectReader> reader;
-    reader->SetFileName(path.c_str());
-    reader->Update();
-    data = reader->GetOutput();
-  }
-  else
-  {
-    vtkNew<vtkXMLGenericDataObjectReader> reader;
-    reader->SetFileName(path.c_str());
-    reader->Update();
-    data = reader->GetOutput();
-  }
-  if (!data)
-  {
-    error = "cannot read " + path + " as a VTK dataset";
-    return nullptr;
-  }
-  return data;
-}
 }
 
 //------------------------------------------------------------------------------
@@ -209,7 +143,7 @@ bool vtkStochasticScene::Load(const std::string& text, const std::string& baseDi
     const std::string key = "volumes[" + std::to_string(i) + "]";
     const std::string path = spt::ResolveScenePath(volume.File, baseDirectory, data);
     std::string error;
-    vtkSmartPointer<vtkDataObject> object = ReadDataObject(path, error);
+    vtkSmartPointer<vtkDataObject> object = spt::ReadDataObject(path, error);
     if (!object)
     {
       internal.Error = key + ".file: " + error;
@@ -259,7 +193,7 @@ bool vtkStochasticScene::Load(const std::string& text, const std::string& baseDi
     const std::string key = "surfaces[" + std::to_string(i) + "]";
     std::string error;
     const std::string path = spt::ResolveScenePath(surface.File, baseDirectory, data);
-    vtkSmartPointer<vtkDataObject> object = ReadDataObject(path, error);
+    vtkSmartPointer<vtkDataObject> object = spt::ReadDataObject(path, error);
     if (!object)
     {
       internal.Error = key + ".file: " + error;
@@ -497,7 +431,7 @@ vtkVolume* vtkStochasticScene::NewVolume(int index, vtkAbstractVolumeMapper* map
     LoadedVolume& cached = this->Internal->Volumes[index];
     if (!cached.ExtinctionProperty)
     {
-      cached.ExtinctionProperty = NewExtinctionProperty(loaded.Property);
+      cached.ExtinctionProperty = spt::NewExtinctionProperty(loaded.Property);
     }
     volume->SetProperty(cached.ExtinctionProperty);
   }

@@ -19,6 +19,7 @@ set(SPT_SLOW_TESTS
   "Cxx-Overlap-"
   "Cxx-TestStochasticStratification$"
   "Cxx-TestStochasticDepthPeeling$"
+  "Cxx-ImageNegativeControl-TestStochastic(Bluntfin|OpaqueSurface|TwoVolumes)"
   "Cxx-EGL-(Convergence-|TestStochasticOpaqueSurface$|TestStochasticCameraInside$)"
   "^Install\\."
   "^ParaView\\.(Stochastic|DepthPeeling|DepthCompositing\\.np|DepthCompositing\\.Client|GUISmoke|Exact)"

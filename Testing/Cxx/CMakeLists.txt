@@ -18,19 +18,21 @@ set(spt_image_tests
   TestStochasticTwoVolumes,TestStochasticMapperScene.cxx
   TestStochasticInterpenetrating,TestStochasticMapperScene.cxx
   TestStochasticTranslucentPlane,TestStochasticMapperScene.cxx)
-# The mapper's baselines: scene, width, repetitions (fixed seed).
+# The mapper's baselines: scene, width, repetitions (fixed seed), and the
+# estimator the baseline was rendered with (named, never the mapper's default,
+# which may change). Each is also compared strictly (sptStrictImageCompare.h).
 set(_scenes "${CMAKE_SOURCE_DIR}/Examples/Scenes")
-set(TestStochasticSPX_ARGS "${_scenes}/spx.json" 200 16)
-set(TestStochasticBluntfinDensity_ARGS "${_scenes}/bluntfin.json" 200 16)
-set(TestStochasticBluntfinPressure_ARGS "${_scenes}/bluntfin-pressure.json" 200 16)
-set(TestStochasticNotchStress_ARGS "${_scenes}/notch_stress.json" 240 16)
-set(TestStochasticDiskOutRef_ARGS "${_scenes}/disk_out_ref.json" 200 16)
-set(TestStochasticCameraInside_ARGS "${_scenes}/bluntfin-inside.json" 200 16)
-set(TestStochasticOpaqueSurface_ARGS "${_scenes}/bluntfin-surface.json" 200 16)
-set(TestStochasticParallel_ARGS "${_scenes}/spx-parallel.json" 200 16)
-set(TestStochasticTwoVolumes_ARGS "${_scenes}/bluntfin-density-pressure.json" 200 16)
-set(TestStochasticInterpenetrating_ARGS "${_scenes}/bluntfin-post.json" 200 16)
-set(TestStochasticTranslucentPlane_ARGS "${_scenes}/post_small-plane.json" 200 16)
+set(TestStochasticSPX_ARGS "${_scenes}/spx.json" 200 16 stratified-coverage)
+set(TestStochasticBluntfinDensity_ARGS "${_scenes}/bluntfin.json" 200 16 stratified-coverage)
+set(TestStochasticBluntfinPressure_ARGS "${_scenes}/bluntfin-pressure.json" 200 16 stratified-coverage)
+set(TestStochasticNotchStress_ARGS "${_scenes}/notch_stress.json" 240 16 plain)
+set(TestStochasticDiskOutRef_ARGS "${_scenes}/disk_out_ref.json" 200 16 plain)
+set(TestStochasticCameraInside_ARGS "${_scenes}/bluntfin-inside.json" 200 16 stratified-coverage)
+set(TestStochasticOpaqueSurface_ARGS "${_scenes}/bluntfin-surface.json" 200 16 stratified-coverage)
+set(TestStochasticParallel_ARGS "${_scenes}/spx-parallel.json" 200 16 stratified-coverage)
+set(TestStochasticTwoVolumes_ARGS "${_scenes}/bluntfin-density-pressure.json" 200 16 stratified-coverage)
+set(TestStochasticInterpenetrating_ARGS "${_scenes}/bluntfin-post.json" 200 16 stratified-coverage)
+set(TestStochasticTranslucentPlane_ARGS "${_scenes}/post_small-plane.json" 200 16 stratified-coverage)
 set(spt_api_tests
   TestStochasticMapperAPI.cxx,NO_VALID,NO_OUTPUT
   TestStochasticMapperBehaviour.cxx,NO_VALID,NO_OUTPUT
@@ -48,6 +50,8 @@ list(APPEND spt_tests TestOffscreenBackendsAgree.cxx TestStochasticConvergence.c
   TestStochasticSameImages.cxx TestEGLWindow.cxx TestStochasticStratification.cxx)
 list(REMOVE_DUPLICATES spt_tests)
 vtk_test_cxx_executable(sptRenderingCxxTests spt_tests RENDERING_FACTORY)
+# The strict baseline comparison reads the PNG (sptStrictImageCompare.h).
+target_link_libraries(sptRenderingCxxTests PRIVATE VTK::IOImage)
 
 set(_spt_test_prefix "${_vtk_build_test}Cxx-")
 foreach (test_spec IN LISTS spt_image_tests spt_api_tests)
@@ -172,6 +176,20 @@ spt_add_driver_test("TestStochasticStratification" TestStochasticStratification
 foreach (estimator IN LISTS spt_estimators)
   spt_add_driver_test("BiasNegativeControl-post_small-${estimator}" TestStochasticConvergence
     "${_scenes}/post_small.json" 64 128 negative-control 0.97 estimator ${estimator})
+endforeach ()
+
+# Negative controls of the mapper's baselines: the same test with twice the
+# volumes' extinction must fail its strict comparison with the baseline (the
+# test passes only then). Measured margins: docs/testing-tiers.md.
+foreach (test_spec IN LISTS spt_image_tests)
+  string(REGEX REPLACE ",.*" "" test_name "${test_spec}")
+  if (NOT test_spec MATCHES "TestStochasticMapperScene")
+    continue () # VTK's own mapper: no estimator, no extinction to double
+  endif ()
+  spt_add_driver_test("ImageNegativeControl-${test_name}" TestStochasticMapperScene
+    ${${test_name}_ARGS} extinction 2
+    -D "${SPT_DATA_DIR}" -T "${_vtk_build_TEST_OUTPUT_DIRECTORY}"
+    -V "${CMAKE_CURRENT_SOURCE_DIR}/../Data/Baseline/${test_name}.png")
 endforeach ()
 
 # Translucent surfaces in the volumes' buffer: an isosurface of

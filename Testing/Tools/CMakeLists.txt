@@ -5,15 +5,22 @@ set(_work "${CMAKE_CURRENT_BINARY_DIR}/work")
 file(MAKE_DIRECTORY "${_work}")
 
 function (spt_add_cli_test name)
-  cmake_parse_arguments(PARSE_ARGV 1 arg "FAIL;NONGL" "OUTPUT" "COMMAND;FILES;FIXTURES")
+  # CLOSE_TO TEST.vti REFERENCE.vti MAX_RMSE: the image's content against the
+  # reference (ExpectRun.cmake's EXPECT_CLOSE): an all-black image fails.
+  cmake_parse_arguments(PARSE_ARGV 1 arg "FAIL;NONGL" "OUTPUT" "COMMAND;FILES;FIXTURES;CLOSE_TO")
   string(REPLACE ";" "|" files "${arg_FILES}")
+  set(close_args)
+  if (arg_CLOSE_TO)
+    string(REPLACE ";" "|" close "${arg_CLOSE_TO}")
+    set(close_args "-DCOMPARE=$<TARGET_FILE:spt-compare>" "-DEXPECT_CLOSE=${close}")
+  endif ()
   set(success ON)
   if (arg_FAIL)
     set(success OFF)
   endif ()
   add_test(NAME "Tools.${name}"
     COMMAND "${CMAKE_COMMAND}" "-DCOMMAND=${arg_COMMAND}" "-DEXPECT_SUCCESS=${success}"
-            "-DEXPECT_OUTPUT=${arg_OUTPUT}" "-DEXPECT_FILES=${files}"
+            "-DEXPECT_OUTPUT=${arg_OUTPUT}" "-DEXPECT_FILES=${files}" ${close_args}
             -P "${CMAKE_CURRENT_SOURCE_DIR}/ExpectRun.cmake")
   set_tests_properties("Tools.${name}" PROPERTIES
     ENVIRONMENT "SPT_RENDER_WINDOW=osmesa;SPT_DATA_DIR=${SPT_DATA_DIR}"
@@ -32,7 +39,8 @@ foreach (scene IN LISTS _scenes)
     COMMAND $<TARGET_FILE:spt-render> "${scene}" --method reference --size 40x32
             -o "${_work}/${name}.png" --raw "${_work}/${name}.vti"
     OUTPUT "reference 40x32 in"
-    FILES "${_work}/${name}.png" "${_work}/${name}.vti")
+    FILES "${_work}/${name}.png" "${_work}/${name}.vti"
+    CLOSE_TO "${_work}/${name}.vti" "${_work}/${name}.vti" 0) # covers some pixels
   set_tests_properties("Tools.RenderReference.${name}" PROPERTIES
     FIXTURES_SETUP "raw-${name}")
 endforeach ()
@@ -53,8 +61,9 @@ spt_add_cli_test(CompareMissingFile FAIL NONGL
   OUTPUT "file not found: .*nothing.vti" FIXTURES raw-spx)
 spt_add_cli_test(RenderVTKProjectedTetrahedra
   COMMAND $<TARGET_FILE:spt-render> "${CMAKE_SOURCE_DIR}/Examples/Scenes/spx.json"
-          --method vtk-pt --size 64x64 -o "${_work}/spx-pt.png" --raw "${_work}/spx-pt.vti"
-  FILES "${_work}/spx-pt.png" "${_work}/spx-pt.vti")
+          --method vtk-pt --size 40x32 -o "${_work}/spx-pt.png" --raw "${_work}/spx-pt.vti"
+  FILES "${_work}/spx-pt.png" "${_work}/spx-pt.vti"
+  CLOSE_TO "${_work}/spx-pt.vti" "${_work}/spx.vti" 0.06 FIXTURES raw-spx)
 # No render the user did not ask for: spt-render counts the window's renders
 # (its EndEvent) and prints them. spt: one; with surfaces and --raw, a second
 # one without the volumes (the float image's background); vtk-pt: a warm-up
@@ -76,14 +85,18 @@ foreach (case IN ITEMS
     set(method vtk-pt)
   endif ()
   set(file "${_work}/renders-${name}.png")
+  set(close)
   if (output STREQUAL "--raw")
     set(file "${_work}/renders-${name}.vti")
+    # The float image's content (the PNG-only cases count renders only: a
+    # --raw there would change the count they check).
+    set(close CLOSE_TO "${file}" "${_work}/${scene}.vti" 0.04 FIXTURES "raw-${scene}")
   endif ()
   spt_add_cli_test("RenderCountsWindowRenders.${name}"
     COMMAND $<TARGET_FILE:spt-render> "${CMAKE_SOURCE_DIR}/Examples/Scenes/${scene}.json"
             --method ${method} --size 40x32 --repetitions 4 ${output} "${file}"
     OUTPUT "${method} 40x32 in [0-9.]+ s \\(window, uploads, ${renders} read-back\\)"
-    FILES "${file}")
+    FILES "${file}" ${close})
 endforeach ()
 
 # Bad input.
@@ -103,9 +116,10 @@ spt_add_cli_test(BadInput.GoodControlSPT
   FILES "${_bad}/good-spt.png" FIXTURES bad-inputs)
 spt_add_cli_test(RenderStochastic
   COMMAND $<TARGET_FILE:spt-render> "${CMAKE_SOURCE_DIR}/Examples/Scenes/spx.json"
-          --method spt --size 64x64 --repetitions 8 --depth-mode middle --seed 3
+          --method spt --size 40x32 --repetitions 8 --depth-mode middle --seed 3
           -o "${_work}/spx-spt.png" --raw "${_work}/spx-spt.vti"
-  OUTPUT "spt 64x64 in" FILES "${_work}/spx-spt.png" "${_work}/spx-spt.vti")
+  OUTPUT "spt 40x32 in" FILES "${_work}/spx-spt.png" "${_work}/spx-spt.vti"
+  CLOSE_TO "${_work}/spx-spt.vti" "${_work}/spx.vti" 0.03 FIXTURES raw-spx)
 foreach (case_and_message IN ITEMS
     "missing-file|volumes\\[0\\]\\.file: file not found: .*no-such-file.vtu"
     "missing-array|no point array named 'no-such-array'; the grid has: 's' \\(point\\)"
@@ -138,7 +152,9 @@ foreach (method IN ITEMS spt vtk-pt)
             --method ${method} --size 40x32 --repetitions 4
             -o "${_work}/bluntfin-post-${method}.png" --raw "${_work}/bluntfin-post-${method}.vti"
     OUTPUT "${method} 40x32 in"
-    FILES "${_work}/bluntfin-post-${method}.png" "${_work}/bluntfin-post-${method}.vti")
+    FILES "${_work}/bluntfin-post-${method}.png" "${_work}/bluntfin-post-${method}.vti"
+    CLOSE_TO "${_work}/bluntfin-post-${method}.vti" "${_work}/bluntfin-post.vti" 0.08
+    FIXTURES raw-bluntfin-post)
 endforeach ()
 # Translucent surfaces: in the mapper's buffer (spt), by VTK's
 # depth peeling next to projected tetrahedra (vtk-pt).
@@ -149,7 +165,9 @@ foreach (method IN ITEMS spt vtk-pt)
             -o "${_work}/post_small-plane-${method}.png"
             --raw "${_work}/post_small-plane-${method}.vti"
     OUTPUT "${method} 40x32 in"
-    FILES "${_work}/post_small-plane-${method}.png" "${_work}/post_small-plane-${method}.vti")
+    FILES "${_work}/post_small-plane-${method}.png" "${_work}/post_small-plane-${method}.vti"
+    CLOSE_TO "${_work}/post_small-plane-${method}.vti" "${_work}/post_small-plane.vti" 0.1
+    FIXTURES raw-post_small-plane)
 endforeach ()
 spt_add_cli_test(BadInput.MissingScene FAIL NONGL
   COMMAND $<TARGET_FILE:spt-render> "${_bad}/no-such-scene.json" --method reference -o "${_bad}/x.png"
@@ -157,8 +175,10 @@ spt_add_cli_test(BadInput.MissingScene FAIL NONGL
 # --estimator: the paper's plain estimator by name; an unknown name lists the valid ones.
 spt_add_cli_test(RenderEstimatorPlain
   COMMAND $<TARGET_FILE:spt-render> "${CMAKE_SOURCE_DIR}/Examples/Scenes/spx.json"
-          --method spt --size 32x32 --repetitions 2 --estimator plain -o "${_work}/spx-plain.png"
-  OUTPUT "spt 32x32 in" FILES "${_work}/spx-plain.png")
+          --method spt --size 40x32 --repetitions 2 --estimator plain -o "${_work}/spx-plain.png"
+          --raw "${_work}/spx-plain.vti"
+  OUTPUT "spt 40x32 in" FILES "${_work}/spx-plain.png"
+  CLOSE_TO "${_work}/spx-plain.vti" "${_work}/spx.vti" 0.09 FIXTURES raw-spx)
 spt_add_cli_test(BadInput.Estimator FAIL
   COMMAND $<TARGET_FILE:spt-render> "${_bad}/good.json" --method spt --estimator magic -o "${_bad}/x.png"
   OUTPUT "unknown --estimator 'magic'; valid: plain, stratified, coverage, stratified-coverage")
@@ -170,8 +190,10 @@ spt_add_cli_test(BadInput.Usage FAIL NONGL
 # against the reference (the table's four decimals) and the camera-move note.
 spt_add_cli_test(RenderExactCPU
   COMMAND $<TARGET_FILE:spt-render> "${CMAKE_SOURCE_DIR}/Examples/Scenes/spx.json"
-          --method cpu-exact --size 32x32 -o "${_work}/spx-cpu-exact.png"
-  OUTPUT "cpu-exact 32x32 in" FILES "${_work}/spx-cpu-exact.png")
+          --method cpu-exact --size 40x32 -o "${_work}/spx-cpu-exact.png"
+          --raw "${_work}/spx-cpu-exact.vti"
+  OUTPUT "cpu-exact 40x32 in" FILES "${_work}/spx-cpu-exact.png"
+  CLOSE_TO "${_work}/spx-cpu-exact.vti" "${_work}/spx.vti" 0.005 FIXTURES raw-spx)
 spt_add_cli_test(BenchExactCPU
   COMMAND $<TARGET_FILE:spt-bench> "${CMAKE_SOURCE_DIR}/Examples/Scenes/coarse-blobs.json"
           --size 32x32 --methods cpu-exact,cpu-exact-1thread --frames 1

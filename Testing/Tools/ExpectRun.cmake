@@ -1,5 +1,10 @@
 # Runs COMMAND (a ;-list) and checks its exit status and output:
 #   -DCOMMAND=... -DEXPECT_SUCCESS=ON|OFF [-DEXPECT_OUTPUT=regex] [-DEXPECT_FILES=a|b]
+#   [-DCOMPARE=spt-compare -DEXPECT_CLOSE=TEST.vti|REFERENCE.vti|MAX_RMSE]
+# EXPECT_CLOSE checks the image's content: spt-compare's colour RMSE against
+# the reference at most MAX_RMSE, and the reference covers pixels (its alpha
+# as a mask has some), so an all-black image fails (its RMSE is the
+# reference's own RMS, measured several times MAX_RMSE: docs/testing-tiers.md).
 execute_process(COMMAND ${COMMAND} RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
 set(all "${out}${err}")
 if (EXPECT_SUCCESS AND NOT status EQUAL 0)
@@ -24,4 +29,27 @@ foreach (file IN LISTS EXPECT_FILES)
     message(FATAL_ERROR "output file ${file} is empty")
   endif ()
 endforeach ()
+if (DEFINED EXPECT_CLOSE)
+  string(REPLACE "|" ";" close "${EXPECT_CLOSE}")
+  list(GET close 0 test_image)
+  list(GET close 1 reference_image)
+  list(GET close 2 max_rmse)
+  execute_process(COMMAND "${COMPARE}" "${test_image}" "${reference_image}"
+                          --mask "${reference_image}"
+    RESULT_VARIABLE compare_status OUTPUT_VARIABLE compare_out ERROR_VARIABLE compare_err)
+  if (NOT compare_status EQUAL 0
+      OR NOT compare_out MATCHES "colour RMSE \\(R, G, B together\\): ([0-9.eE+-]+)")
+    message(FATAL_ERROR "spt-compare failed (${compare_status}):\n${compare_out}${compare_err}")
+  endif ()
+  set(rmse "${CMAKE_MATCH_1}")
+  if (NOT compare_out MATCHES "mask \\(([0-9]+) pixels\\)" OR CMAKE_MATCH_1 EQUAL 0)
+    message(FATAL_ERROR "the reference ${reference_image} covers no pixel:\n${compare_out}")
+  endif ()
+  # if() compares decimal numbers as doubles.
+  if (NOT rmse LESS_EQUAL max_rmse)
+    message(FATAL_ERROR "${test_image}: colour RMSE ${rmse} against ${reference_image} "
+                        "exceeds ${max_rmse}:\n${compare_out}")
+  endif ()
+  message(STATUS "content: colour RMSE ${rmse} against the reference (limit ${max_rmse})")
+endif ()
 message(STATUS "ok (${status}):\n${all}")

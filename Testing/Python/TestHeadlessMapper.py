@@ -5,12 +5,15 @@ user (ctest runs it with DISPLAY unset):
   (the EGL window with SPT_RENDER_WINDOW=egl, or on a machine whose EGL has a
   GPU);
 - spx (Examples/Scenes/spx.json, 200 x 200, LR 16, seed 1: the C++ test
-  TestStochasticSPX's settings) matches that test's baseline through VTK's
-  image comparison (vtkmodules.test.Testing, vtkImageDifference, threshold
-  0.15 as vtkRegressionTestImage), and so does the factory's window;
-- four times the extinction does not match it (the comparison can fail;
-  measured: thresholded error 0.91, while twice the extinction still scores
-  0.00 at this threshold, as it does in the C++ test);
+  TestStochasticSPX's settings, its estimator named: stratified-coverage)
+  matches that test's baseline through VTK's image comparison
+  (vtkmodules.test.Testing, vtkImageDifference, threshold 0.15 as
+  vtkRegressionTestImage) and the C++ test's strict one (sptStrictImageCompare.h:
+  RMSE at most 1 level of 255, at most 0.5 % of the pixels more than 16 levels
+  off), and so does the factory's window;
+- twice the extinction does not match it (the comparison can fail: VTK's
+  comparison alone passes it, and even four times the extinction, against
+  this smooth baseline; the strict one fails it, RMSE about 7 levels);
 - the float ensemble, read into numpy, is the image in the window: over a
   black background each 8-bit channel is the premultiplied colour times 255.
 
@@ -29,6 +32,7 @@ import numpy  # noqa: E402
 from vtkmodules.test import Testing  # noqa: E402
 from vtkmodules.util.numpy_support import vtk_to_numpy  # noqa: E402
 from vtkmodules.vtkCommonDataModel import vtkImageData  # noqa: E402
+from vtkmodules.vtkIOImage import vtkPNGReader  # noqa: E402
 from vtkmodules.vtkRenderingCore import (vtkCamera, vtkRenderer,  # noqa: E402
                                          vtkRenderWindow, vtkWindowToImageFilter)
 
@@ -64,6 +68,7 @@ def render(window, extinction_scale=1.0):
     mapper = vtkspt.vtkStochasticTetrahedraMapper()
     mapper.SetRepetitionCount(REPETITIONS)
     mapper.SetSeed(1)
+    mapper.SetEstimatorToStratifiedCoverage()  # the baseline's, never the default
     volume = scene.NewVolume(0, mapper)
     prop = volume.GetProperty()
     prop.SetScalarOpacityUnitDistance(prop.GetScalarOpacityUnitDistance() / extinction_scale)
@@ -74,16 +79,40 @@ def render(window, extinction_scale=1.0):
     return mapper
 
 
+def strictly_matches(window, name):
+    """The C++ test's strict comparison (sptStrictImageCompare.h)."""
+    grab = vtkWindowToImageFilter()
+    grab.SetInput(window)
+    grab.SetInputBufferTypeToRGB()
+    grab.ReadFrontBufferOff()
+    grab.ShouldRerenderOff()
+    grab.Update()
+    reader = vtkPNGReader()
+    reader.SetFileName(baseline)
+    reader.Update()
+    image = vtk_to_numpy(grab.GetOutput().GetPointData().GetScalars()).astype(float)
+    base = vtk_to_numpy(reader.GetOutput().GetPointData().GetScalars()).astype(float)[:, :3]
+    if image.shape != base.shape:
+        print("      %s: image %s, baseline %s" % (name, image.shape, base.shape))
+        return False
+    difference = numpy.abs(image - base)
+    rmse = numpy.sqrt((difference ** 2).mean())
+    steps = (difference.max(axis=1) > 16).mean()
+    print("      %s: strict comparison: RMSE %.4f levels (limit 1), %.4f %% of the pixels "
+          "more than 16 levels off (limit 0.5 %%)" % (name, rmse, 100 * steps))
+    return rmse <= 1.0 and steps <= 0.005
+
+
 def matches(window, name):
-    """VTK's regression comparison against the C++ baseline."""
+    """VTK's regression comparison against the C++ baseline, and the strict one."""
     try:
         Testing.compareImage(window, baseline, threshold=THRESHOLD)
-        return True
     except RuntimeError as error:
         print("      %s: %s" % (name, str(error).strip()))
         return False
     finally:
         sys.tracebacklimit = 1000  # compareImage sets it to 0 on a failure
+    return strictly_matches(window, name)
 
 
 # A plain vtkRenderWindow, as a VTK user would write it.
@@ -120,15 +149,15 @@ check(difference.max() <= 1.0,
       % difference.max())
 print("      mean RGBA over the covered pixels:", rgba[covered].mean(axis=0))
 
-# The factory's window gives the same image; four times the extinction does not.
+# The factory's window gives the same image; twice the extinction does not.
 factory_window = vtkspt.NewRenderWindow()
 check(factory_window.GetClassName() == EXPECTED,
       "vtkspt.NewRenderWindow() is %s" % EXPECTED)
 render(factory_window)
 check(matches(factory_window, "NewRenderWindow"), "the factory's image matches it too")
 denser = vtkspt.vtkOffscreenRenderWindowFactory.NewRenderWindow()
-render(denser, extinction_scale=4.0)
-check(not matches(denser, "four times the extinction"),
-      "four times the extinction does NOT match it (the comparison can fail)")
+render(denser, extinction_scale=2.0)
+check(not matches(denser, "twice the extinction"),
+      "twice the extinction does NOT match it (the comparison can fail)")
 
 sys.exit(1 if failures else 0)

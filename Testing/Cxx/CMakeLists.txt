@@ -47,7 +47,8 @@ vtk_add_test_cxx(sptRenderingCxxTests spt_tests ${spt_image_tests} ${spt_api_tes
 # Registered by hand below, but compiled into the same driver.
 list(APPEND spt_tests TestOffscreenBackendsAgree.cxx TestStochasticConvergence.cxx
   TestStochasticOverlap.cxx TestStochasticStability.cxx TestStochasticExtremes.cxx
-  TestStochasticSameImages.cxx TestEGLWindow.cxx TestStochasticStratification.cxx)
+  TestStochasticSameImages.cxx TestEGLWindow.cxx TestStochasticStratification.cxx
+  TestShaderRandomNumbers.cxx)
 list(REMOVE_DUPLICATES spt_tests)
 vtk_test_cxx_executable(sptRenderingCxxTests spt_tests RENDERING_FACTORY)
 # The strict baseline comparison reads the PNG (sptStrictImageCompare.h).
@@ -177,6 +178,11 @@ foreach (estimator IN LISTS spt_estimators)
   spt_add_driver_test("BiasNegativeControl-post_small-${estimator}" TestStochasticConvergence
     "${_scenes}/post_small.json" 64 128 negative-control 0.97 estimator ${estimator})
 endforeach ()
+
+# The shaders' random numbers equal sptRandom.h's bit for bit (read back
+# from a float framebuffer; the test's header).
+spt_add_driver_test("TestShaderRandomNumbers" TestShaderRandomNumbers
+  "${PROJECT_SOURCE_DIR}/Rendering/StochasticOpenGL2/glsl/sptRandomNumbers.glsl")
 
 # Negative controls of the mapper's baselines: the same test with twice the
 # volumes' extinction must fail its strict comparison with the baseline (the

@@ -5,8 +5,9 @@
  *
  * Every fragment gets an independent number with no state and no tiled
  * texture: PCG's 4-D hash (Jarzynski & Olano, "Hash Functions for GPU
- * Rendering", JCGT 2020). sptStochasticTetrahedraFS.glsl computes it line for
- * line; a test renders through the shader and compares with this function.
+ * Rendering", JCGT 2020). sptRandomNumbers.glsl computes it line for line;
+ * Testing/Cxx/TestShaderRandomNumbers evaluates that file on the GPU and
+ * compares with these functions bit for bit.
  *
  * The stratified estimators (vtkStochasticTetrahedraMapper::Estimator) draw
  * a fragment's numbers over the repetitions from a scrambled base-2

@@ -7,7 +7,7 @@
 namespace spt
 {
 //------------------------------------------------------------------------------
-bool AllocateFloatRGBA(vtkTextureObject* texture, vtkOpenGLRenderWindow* window, int w, int h)
+void SetUpFloatRGBA(vtkTextureObject* texture, vtkOpenGLRenderWindow* window)
 {
   texture->SetContext(window);
   texture->SetInternalFormat(GL_RGBA32F);
@@ -15,6 +15,12 @@ bool AllocateFloatRGBA(vtkTextureObject* texture, vtkOpenGLRenderWindow* window,
   texture->SetDataType(GL_FLOAT);
   texture->SetMinificationFilter(vtkTextureObject::Nearest);
   texture->SetMagnificationFilter(vtkTextureObject::Nearest);
+}
+
+//------------------------------------------------------------------------------
+bool AllocateFloatRGBA(vtkTextureObject* texture, vtkOpenGLRenderWindow* window, int w, int h)
+{
+  SetUpFloatRGBA(texture, window);
   return texture->Allocate2D(w, h, 4, VTK_FLOAT);
 }
 

@@ -1,7 +1,8 @@
 /**
  * @file sptEnsembleTextures.h
  * @brief Allocation of the ensemble's textures (float RGBA, and depth in a
- *        given GL format), shared by the files of spt::EnsembleBuffers.
+ *        given GL format), shared by the files of spt::EnsembleBuffers and
+ *        the float tables of spt::GPUVolume.
  */
 #ifndef sptEnsembleTextures_h
 #define sptEnsembleTextures_h
@@ -11,6 +12,9 @@ class vtkTextureObject;
 
 namespace spt
 {
+/// Sets texture up as RGBA32F with nearest filtering in window's context
+/// (its storage comes after: Allocate2D, Create2DFromRaw).
+void SetUpFloatRGBA(vtkTextureObject* texture, vtkOpenGLRenderWindow* window);
 /// A w x h RGBA32F texture, nearest filtering.
 bool AllocateFloatRGBA(vtkTextureObject* texture, vtkOpenGLRenderWindow* window, int w, int h);
 /// A w x h depth texture of vtkTextureObject's depth format (Fixed16 ... Float32).

@@ -1,6 +1,7 @@
 #include "sptGPUVolume.h"
 
 #include "sptCompositeLeaves.h"
+#include "sptEnsembleTextures.h"
 #include "sptTrackLength.h"
 #include "sptTransferFunction.h"
 
@@ -199,12 +200,7 @@ bool GPUVolume::PrepareTables(vtkVolumeProperty* property, vtkOpenGLRenderWindow
   if (trackLength)
   {
     vtkTextureObject* texture = this->ColorCumulativeTexture;
-    texture->SetContext(window);
-    texture->SetInternalFormat(GL_RGBA32F);
-    texture->SetFormat(GL_RGBA);
-    texture->SetDataType(GL_FLOAT);
-    texture->SetMinificationFilter(vtkTextureObject::Nearest);
-    texture->SetMagnificationFilter(vtkTextureObject::Nearest);
+    SetUpFloatRGBA(texture, window);
     this->ColorCumulativeUploaded =
       texture->Create2DFromRaw(TableSize, 3, 4, VTK_FLOAT, this->Table.ColorCumulative.data());
   }

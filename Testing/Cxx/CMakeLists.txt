@@ -231,11 +231,11 @@ spt_add_driver_test("Convergence-bluntfin-post-plane-track-length" TestStochasti
 # that case checks Front and Back. Scene, image size, LR,
 # depth modes, extra arguments.
 foreach (case IN ITEMS
-    "coarse-blobs|coarse-blobs.json|64|512|exact,front,middle,back|artifact"
-    "coarse-blobs-track-length|coarse-blobs.json|64|512|exact,front,back|artifact|estimator|track-length"
-    "coarse-blobs-coincident|coarse-blobs-coincident.json|64|512|exact,front,middle,back|artifact"
-    "bluntfin-post|bluntfin-post.json|64|64|exact,front|"
-    "bluntfin-4-partitions|bluntfin.json|64|128|exact|partitions;4")
+    "coarse-blobs|coarse-blobs.json|64|512|sampled,front,middle,back|artifact"
+    "coarse-blobs-track-length|coarse-blobs.json|64|512|sampled,front,back|artifact|estimator|track-length"
+    "coarse-blobs-coincident|coarse-blobs-coincident.json|64|512|sampled,front,middle,back|artifact"
+    "bluntfin-post|bluntfin-post.json|64|64|sampled,front|"
+    "bluntfin-4-partitions|bluntfin.json|64|128|sampled|partitions;4")
   string(REPLACE "|" ";" parts "${case}")
   list(GET parts 0 name)
   list(GET parts 1 scene)

@@ -1,7 +1,7 @@
-// Where volumes overlap, only exact particle depths are right (issue:
-// "Multiple irregular volumes in one shared depth buffer", items 3 and 4):
+// Where volumes overlap, only sampled particle depths are right (the
+// promise of several irregular volumes in one shared depth buffer):
 //   TestStochasticOverlap SCENE.json SIZE LR MODES [artifact | partitions N] [estimator NAME]
-// MODES: a comma-separated list of exact, front, middle, back; the estimator
+// MODES: a comma-separated list of sampled, front, middle, back; the estimator
 // is the mapper's default unless named.
 // Errors are against vtkStochasticReferenceRenderer's exact mixture
 // (docs/model.md section 1), in the overlap region: pixels where at least two
@@ -157,7 +157,7 @@ int TestStochasticOverlap(int argc, char* argv[])
   }
   if (modes.empty() || modes[0] != 0 || (partitions > 1) != (scene->GetNumberOfVolumes() == 1))
   {
-    std::cerr << "ERROR: modes must start with exact; several volumes, or one and partitions N\n";
+    std::cerr << "ERROR: modes must start with sampled; several volumes, or one and partitions N\n";
     return EXIT_FAILURE;
   }
   scene->SetSize(size, size);

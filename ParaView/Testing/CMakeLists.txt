@@ -74,6 +74,18 @@ set_tests_properties(ParaView.DepthPeeling PROPERTIES
   PASS_REGULAR_EXPRESSION "TestStochasticDepthPeeling: all checks passed"
   FAIL_REGULAR_EXPRESSION "FAIL: ;${_spt_fail_output}")
 
+# A Contour at Opacity 0.4 drawn in the Stochastic Volume's buffer, against the
+# exact reference of Examples/Scenes/bluntfin-isosurface.json; its negative
+# controls; visibility, opacity, representation and second-volume toggles
+# (ParaView/docs/translucent-surfaces.md).
+add_test(NAME ParaView.TranslucentSurfaces
+  COMMAND "${SPT_PVBATCH}" "${_spt_scripts}/TestStochasticTranslucentSurfaces.py"
+    --plugin "${_spt_plugin}" --data-dir "${SPT_DATA_DIR}" --output-dir "${_spt_out}/translucent")
+set_tests_properties(ParaView.TranslucentSurfaces PROPERTIES
+  ENVIRONMENT "${_spt_env}" LABELS "paraview;gl" TIMEOUT 600
+  PASS_REGULAR_EXPRESSION "TestStochasticTranslucentSurfaces: all checks passed"
+  FAIL_REGULAR_EXPRESSION "FAIL: ;${_spt_fail_output}")
+
 # Two MPI ranks on this machine (shared memory, the launcher on the loopback
 # interface only); the plugin loaded from PV_PLUGIN_PATH on every rank.
 if (NOT MPIEXEC_EXECUTABLE)

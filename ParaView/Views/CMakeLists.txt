@@ -4,7 +4,11 @@
 vtk_module_add_module(SPT::RemotingStochasticViews
   CLASSES
     vtkExactVolumeRepresentation
-    vtkStochasticVolumeRepresentation)
+    vtkStochasticVolumeRepresentation
+  SOURCES
+    sptViewTranslucentSurfaces.cxx
+  PRIVATE_HEADERS
+    sptViewTranslucentSurfaces.h)
 
 paraview_add_server_manager_xmls(
   XMLS

@@ -179,6 +179,29 @@
           repetitions in fewer, larger messages.
         </Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="TranslucentSurfaces"
+                         command="SetTranslucentSurfaces"
+                         number_of_elements="1"
+                         default_values="1">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          On (the default): the view's visible surface representations with
+          Opacity below 1 (Surface, Surface With Edges; of any filter) are
+          drawn in this volume's stochastic buffer, in depth order with the
+          medium and unlit, and not by ParaView's translucent pass. The first
+          visible volume of the view with this on takes them. Off: ParaView
+          draws them, in front of or behind the whole volume.
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="NumberOfTranslucentSurfaces"
+                         command="GetNumberOfTranslucentSurfaces"
+                         information_only="1">
+        <SimpleIntInformationHelper />
+        <Documentation>
+          Read-only: surface representations the last render drew in this
+          volume's buffer (of the first rank).
+        </Documentation>
+      </IntVectorProperty>
       <SubProxy command="SetStochasticMapper">
         <Proxy name="StochasticMapper"
                proxygroup="mappers"
@@ -228,6 +251,8 @@
             <Property name="NumberOfDrawnCells" panel_visibility="advanced" />
             <Property name="ParallelCompositing" panel_visibility="advanced" />
             <Property name="CompositedBytes" panel_visibility="advanced" />
+            <Property name="TranslucentSurfaces" />
+            <Property name="NumberOfTranslucentSurfaces" panel_visibility="advanced" />
             <Hints>
               <PropertyWidgetDecorator type="GenericDecorator"
                                        mode="visibility"

@@ -1,5 +1,8 @@
 #include "vtkStochasticVolumeRepresentation.h"
 
+#include "sptViewTranslucentSurfaces.h"
+
+#include "vtkActorCollection.h"
 #include "vtkAutoInit.h"
 #include "vtkColorTransferFunction.h"
 #include "vtkCommunicator.h"
@@ -24,7 +27,34 @@ VTK_MODULE_INIT(sptRenderingStochasticOpenGL2);
 vtkStandardNewMacro(vtkStochasticVolumeRepresentation);
 
 //------------------------------------------------------------------------------
-vtkStochasticVolumeRepresentation::vtkStochasticVolumeRepresentation() = default;
+vtkStochasticVolumeRepresentation::vtkStochasticVolumeRepresentation()
+{
+  this->Surfaces.reset(new spt::ViewTranslucentSurfaces(this,
+    [this](const std::vector<vtkActor*>& actors)
+    {
+      vtkStochasticTetrahedraMapper* mapper = this->StochasticMapper;
+      if (!mapper)
+      {
+        return;
+      }
+      // Changed only when the set changes: the mapper's ensemble depends on it.
+      vtkActorCollection* held = mapper->GetTranslucentActors();
+
+      bool same = held->GetNumberOfItems() == static_cast<int>(actors.size());
+      for (std::size_t i = 0; same && i < actors.size(); ++i)
+      {
+        same = held->GetItemAsObject(static_cast<int>(i)) == actors[i];
+      }
+      if (!same)
+      {
+        mapper->RemoveAllTranslucentActors();
+        for (vtkActor* actor : actors)
+        {
+          mapper->AddTranslucentActor(actor);
+        }
+      }
+    }));
+}
 
 //------------------------------------------------------------------------------
 vtkStochasticVolumeRepresentation::~vtkStochasticVolumeRepresentation() = default;
@@ -57,6 +87,46 @@ vtkStochasticTetrahedraMapper* vtkStochasticVolumeRepresentation::GetStochasticM
     this->SetStochasticMapper(mapper);
   }
   return this->StochasticMapper;
+}
+
+//------------------------------------------------------------------------------
+bool vtkStochasticVolumeRepresentation::AddToView(vtkView* view)
+{
+  if (!this->Superclass::AddToView(view))
+  {
+    return false;
+  }
+  this->Surfaces->Attach(view);
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkStochasticVolumeRepresentation::RemoveFromView(vtkView* view)
+{
+  this->Surfaces->Detach();
+  return this->Superclass::RemoveFromView(view);
+}
+
+//------------------------------------------------------------------------------
+void vtkStochasticVolumeRepresentation::SetTranslucentSurfaces(int enabled)
+{
+  if (this->Surfaces->GetEnabled() != (enabled != 0))
+  {
+    this->Surfaces->SetEnabled(enabled != 0);
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+int vtkStochasticVolumeRepresentation::GetTranslucentSurfaces()
+{
+  return this->Surfaces->GetEnabled() ? 1 : 0;
+}
+
+//------------------------------------------------------------------------------
+int vtkStochasticVolumeRepresentation::GetNumberOfTranslucentSurfaces()
+{
+  return this->Surfaces->GetNumberOfTakenSurfaces();
 }
 
 //------------------------------------------------------------------------------
@@ -202,4 +272,6 @@ void vtkStochasticVolumeRepresentation::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "StochasticMapper: " << this->StochasticMapper.GetPointer() << "\n";
   static const char* const modes[] = { "Ordered", "DepthPerRepetition", "DepthAllAtOnce" };
   os << indent << "ParallelCompositing: " << modes[this->ParallelCompositing] << "\n";
+  os << indent << "TranslucentSurfaces: " << this->GetTranslucentSurfaces() << " ("
+     << this->GetNumberOfTranslucentSurfaces() << " in the last render)\n";
 }

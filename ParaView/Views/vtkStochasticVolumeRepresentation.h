@@ -32,6 +32,12 @@
  * and IceT's blend of one image over empty ones returns it unchanged
  * (docs/depth-compositing.md).
  *
+ * TranslucentSurfaces (on by default): the view's visible surface
+ * representations of opacity below 1 are drawn in this volume's stochastic
+ * buffer, as particles in depth order with the medium, and not by ParaView's
+ * translucent pass (the first visible volume of the view that has it on
+ * takes them; spt::ViewTranslucentSurfaces, ParaView/docs/translucent-surfaces.md).
+ *
  * @sa vtkStochasticTetrahedraMapper vtkUnstructuredGridVolumeRepresentation
  */
 #ifndef vtkStochasticVolumeRepresentation_h
@@ -41,10 +47,15 @@
 #include "vtkSmartPointer.h"                  // For the mapper
 #include "vtkUnstructuredGridVolumeRepresentation.h"
 
+#include <memory> // For the translucent surfaces
 #include <vector> // For the ranks that render
 
 class vtkMultiProcessController;
 class vtkStochasticTetrahedraMapper;
+namespace spt
+{
+class ViewTranslucentSurfaces;
+}
 
 class SPTREMOTINGSTOCHASTICVIEWS_EXPORT vtkStochasticVolumeRepresentation
   : public vtkUnstructuredGridVolumeRepresentation
@@ -81,6 +92,19 @@ public:
   vtkGetMacro(ParallelCompositing, int);
   ///@}
 
+  ///@{
+  /**
+   * On (1, the default): the view's translucent surface representations are
+   * drawn in this volume's buffer (when it is the first visible volume of
+   * the view with this on). Off: ParaView's translucent pass draws them.
+   */
+  void SetTranslucentSurfaces(int enabled);
+  int GetTranslucentSurfaces();
+  ///@}
+
+  /// Surface representations the last render drew in this volume's buffer.
+  int GetNumberOfTranslucentSurfaces();
+
   /// Depth mode: keeps the data partitions as they are (no redistribution).
   int ProcessViewRequest(vtkInformationRequestKey* request_type, vtkInformation* inInfo,
     vtkInformation* outInfo) override;
@@ -88,6 +112,10 @@ public:
 protected:
   vtkStochasticVolumeRepresentation();
   ~vtkStochasticVolumeRepresentation() override;
+
+  /// The superclass's, and the view's translucent surfaces observed.
+  bool AddToView(vtkView* view) override;
+  bool RemoveFromView(vtkView* view) override;
 
   /// The superclass's settings, then the array component from the colour map.
   void UpdateMapperParameters() override;
@@ -105,6 +133,9 @@ protected:
 
   vtkSmartPointer<vtkMultiProcessController> RenderingController; // the ranks that render
   std::vector<int> RenderingRanks; // which ranks RenderingController holds (1: renders)
+
+  /// The view's translucent surfaces, handed to the mapper per frame (last: goes first).
+  std::unique_ptr<spt::ViewTranslucentSurfaces> Surfaces;
 
 private:
   vtkStochasticVolumeRepresentation(const vtkStochasticVolumeRepresentation&) = delete;

@@ -41,6 +41,10 @@ SETTINGS = [
      "advanced", ["Ordered (the default)", "any decomposition"]),
     ("CompositedBytes", "Composited Bytes", ("information",), None, "advanced",
      ["Read-only", "0 when serial"]),
+    ("TranslucentSurfaces", "Translucent Surfaces", ("bool",), 1, "default",
+     ["On (the default)", "Opacity below 1"]),
+    ("NumberOfTranslucentSurfaces", "Number Of Translucent Surfaces", ("information",), None,
+     "advanced", ["Read-only"]),
 ]
 
 

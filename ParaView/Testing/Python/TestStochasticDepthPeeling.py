@@ -86,6 +86,10 @@ def main():
 
     reader = t.read_grid(args.data_dir)
     volume_display = t.show_stochastic(reader, view, scene["volumes"][0], repetitions=16, seed=1)
+    # The contour left to ParaView's translucent pass, so that the peel calls
+    # the mapper (with TranslucentSurfaces on, the default, the volume takes
+    # the contour and the renderer has no translucent prop left to peel).
+    volume_display.TranslucentSurfaces = 0
     surface = scene["surfaces"][0]
     contour = Contour(Input=reader)
     contour.ContourBy = ["POINTS", "Density"]

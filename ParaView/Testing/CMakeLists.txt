@@ -82,7 +82,7 @@ add_test(NAME ParaView.TranslucentSurfaces
   COMMAND "${SPT_PVBATCH}" "${_spt_scripts}/TestStochasticTranslucentSurfaces.py"
     --plugin "${_spt_plugin}" --data-dir "${SPT_DATA_DIR}" --output-dir "${_spt_out}/translucent")
 set_tests_properties(ParaView.TranslucentSurfaces PROPERTIES
-  ENVIRONMENT "${_spt_env}" LABELS "paraview;gl" TIMEOUT 600
+  ENVIRONMENT "${_spt_env}" LABELS "paraview;gl;slow;statistical" TIMEOUT 600
   PASS_REGULAR_EXPRESSION "TestStochasticTranslucentSurfaces: all checks passed"
   FAIL_REGULAR_EXPRESSION "FAIL: ;${_spt_fail_output}")
 

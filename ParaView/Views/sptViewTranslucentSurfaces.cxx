@@ -10,6 +10,7 @@
 #include "vtkCompositePolyDataMapper2.h"
 #include "vtkCompositeRepresentation.h"
 #include "vtkGeometryRepresentation.h"
+#include "vtkGeometryRepresentationWithFaces.h"
 #include "vtkMatrix4x4.h"
 #include "vtkNew.h"
 #include "vtkPVDataRepresentation.h"
@@ -257,6 +258,17 @@ bool ViewTranslucentSurfaces::IsTranslucentSurface(vtkGeometryRepresentation* re
 {
   vtkPVLODActor* actor = rep ? rep->GetActor() : nullptr;
   if (!actor || !rep->GetVisibility() || !actor->GetVisibility())
+  {
+    return false;
+  }
+  // A polygon mapper's geometry (not glyphs: vtkGlyph3DMapper draws other shapes).
+  if (!vtkPolyDataMapper::SafeDownCast(actor->GetMapper()))
+  {
+    return false;
+  }
+  // Back faces drawn otherwise are a second actor of ParaView's.
+  auto* faces = vtkGeometryRepresentationWithFaces::SafeDownCast(rep);
+  if (faces && faces->GetBackfaceRepresentation() != vtkGeometryRepresentationWithFaces::FOLLOW_FRONTFACE)
   {
     return false;
   }

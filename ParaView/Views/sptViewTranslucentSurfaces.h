@@ -69,7 +69,9 @@ public:
   /**
    * Whether rep draws as a surface the mapper can take: a visible geometry
    * representation drawn as Surface (or Surface With Edges) with opacity
-   * below 1. (Whether its data are polygons is checked on its stand-in.)
+   * below 1, through a polygon mapper (not glyphs), its back faces drawn as
+   * its front faces. (Whether its data are polygons only is checked on its
+   * stand-in.)
    */
   static bool IsTranslucentSurface(vtkGeometryRepresentation* rep);
 

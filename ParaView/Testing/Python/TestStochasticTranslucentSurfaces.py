@@ -18,7 +18,7 @@ of Examples/Scenes/bluntfin-isosurface.json, 128 x 128, LR 16:
   ParaView's own Volume representation, with the Stochastic Volume's
   TranslucentSurfaces off (ParaView's translucent pass draws the contour), and
   without the contour;
-- toggles (LR 4): opacity 1 and back, visibility off and on, Wireframe and
+- toggles (LR 2): opacity 1 and back, visibility off and on, Wireframe and
   back, the volume hidden and shown, a second volume added and removed, give
   the images of the same state rendered before, exactly (fixed seed), and the
   count of surfaces taken follows; progressive refinement accumulates with the
@@ -37,7 +37,7 @@ from paraview.simple import ColorBy, Contour, Delete, Hide, Render, Show, Transf
 
 SIZE = (128, 128)
 LR = 16
-TOGGLE_LR = 4
+TOGGLE_LR = 2
 REFERENCE = "BluntfinIsosurfaceReference.png"
 REFERENCE_VOLUME = "BluntfinIsosurfaceVolumeReference.png"
 
@@ -114,8 +114,13 @@ def main():
     paraview_pass = t.read_png(t.screenshot(view, out("control-paraview-translucent-pass")))
     t.check(taken(volume) == 0, "TranslucentSurfaces off: the volume takes no surface")
     volume.TranslucentSurfaces = 1
+    # ParaView's Volume (its default mapper, projected tetrahedra): with depth
+    # peeling for volumes off, as inside the peel it reports an OpenGL error
+    # next to a translucent surface (ParaView 5.11, llvmpipe).
     volume.SetRepresentationType("Volume")
+    view.DepthPeelingForVolumes = 0
     paraview_volume = t.read_png(t.screenshot(view, out("control-paraview-volume")))
+    view.DepthPeelingForVolumes = 1
     volume.SetRepresentationType("Stochastic Volume")
     for name, image in (("without the contour", no_contour),
                         ("with ParaView's translucent pass", paraview_pass),
@@ -123,7 +128,7 @@ def main():
         t.check(not agrees(image, reference, noise, mask, "control: " + name)[1],
                 "control %s fails the check on the surface's pixels" % name)
 
-    # Toggles, at LR 4: each state's image is the one rendered before in it.
+    # Toggles, at LR 2: each state's image is the one rendered before in it.
     volume.RepetitionCount = TOGGLE_LR
     base = t.read_png(t.screenshot(view, out("toggle-base")))
     t.check(taken(volume) == 1, "toggles: the contour taken")

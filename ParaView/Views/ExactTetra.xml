@@ -57,6 +57,29 @@
           The volume mapper: always the exact one here.
         </Documentation>
       </StringVectorProperty>
+      <IntVectorProperty name="TranslucentSurfaces"
+                         command="SetTranslucentSurfaces"
+                         number_of_elements="1"
+                         default_values="1">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          On (the default): the view's visible surface representations with
+          Opacity below 1 (Surface, Surface With Edges; of any filter) are
+          integrated exactly with this volume, each crossing in depth order
+          with the medium, unlit, and not drawn by ParaView's translucent
+          pass. The first visible volume of the view with this on takes them.
+          Off: ParaView draws them.
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="NumberOfTranslucentSurfaces"
+                         command="GetNumberOfTranslucentSurfaces"
+                         information_only="1">
+        <SimpleIntInformationHelper />
+        <Documentation>
+          Read-only: surface representations the last render integrated with
+          this volume (of the first rank).
+        </Documentation>
+      </IntVectorProperty>
       <SubProxy command="SetExactMapper">
         <Proxy name="ExactMapper"
                proxygroup="mappers"
@@ -88,6 +111,8 @@
           <PropertyGroup label="Exact Volume (CPU)">
             <Property name="Tolerance" panel_visibility="advanced" />
             <Property name="InteractivePixelSize" panel_visibility="advanced" />
+            <Property name="TranslucentSurfaces" />
+            <Property name="NumberOfTranslucentSurfaces" panel_visibility="advanced" />
             <Hints>
               <PropertyWidgetDecorator type="GenericDecorator"
                                        mode="visibility"

@@ -25,7 +25,8 @@
 #ifndef sptViewTranslucentSurfaces_h
 #define sptViewTranslucentSurfaces_h
 
-#include "vtkWeakPointer.h" // For the view and the hidden actors
+#include "vtkActorCollection.h" // For GiveTranslucentActors
+#include "vtkWeakPointer.h"     // For the view and the hidden actors
 
 #include <functional>
 #include <map>
@@ -44,6 +45,34 @@ class vtkView;
 namespace spt
 {
 class SurfaceStandIn;
+
+/**
+ * Gives mapper (any mapper with AddTranslucentActor and its siblings) the
+ * actors, changing its list only when they differ: the mapper's image (its
+ * ensemble, progressive refinement) depends on it.
+ */
+template <typename Mapper>
+void GiveTranslucentActors(Mapper* mapper, const std::vector<vtkActor*>& actors)
+{
+  if (!mapper)
+  {
+    return;
+  }
+  vtkActorCollection* held = mapper->GetTranslucentActors();
+  bool same = held->GetNumberOfItems() == static_cast<int>(actors.size());
+  for (std::size_t i = 0; same && i < actors.size(); ++i)
+  {
+    same = held->GetItemAsObject(static_cast<int>(i)) == actors[i];
+  }
+  if (!same)
+  {
+    mapper->RemoveAllTranslucentActors();
+    for (vtkActor* actor : actors)
+    {
+      mapper->AddTranslucentActor(actor);
+    }
+  }
+}
 
 class ViewTranslucentSurfaces
 {

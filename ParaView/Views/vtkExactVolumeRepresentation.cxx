@@ -1,5 +1,7 @@
 #include "vtkExactVolumeRepresentation.h"
 
+#include "sptViewTranslucentSurfaces.h"
+
 #include "vtkColorTransferFunction.h"
 #include "vtkExactTetrahedraMapper.h"
 #include "vtkObjectFactory.h"
@@ -8,7 +10,12 @@
 vtkStandardNewMacro(vtkExactVolumeRepresentation);
 
 //------------------------------------------------------------------------------
-vtkExactVolumeRepresentation::vtkExactVolumeRepresentation() = default;
+vtkExactVolumeRepresentation::vtkExactVolumeRepresentation()
+{
+  this->Surfaces.reset(new spt::ViewTranslucentSurfaces(this,
+    [this](const std::vector<vtkActor*>& actors)
+    { spt::GiveTranslucentActors(this->ExactMapper.GetPointer(), actors); }));
+}
 
 //------------------------------------------------------------------------------
 vtkExactVolumeRepresentation::~vtkExactVolumeRepresentation() = default;
@@ -37,6 +44,46 @@ vtkExactTetrahedraMapper* vtkExactVolumeRepresentation::GetExactMapper()
 }
 
 //------------------------------------------------------------------------------
+bool vtkExactVolumeRepresentation::AddToView(vtkView* view)
+{
+  if (!this->Superclass::AddToView(view))
+  {
+    return false;
+  }
+  this->Surfaces->Attach(view);
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkExactVolumeRepresentation::RemoveFromView(vtkView* view)
+{
+  this->Surfaces->Detach();
+  return this->Superclass::RemoveFromView(view);
+}
+
+//------------------------------------------------------------------------------
+void vtkExactVolumeRepresentation::SetTranslucentSurfaces(int enabled)
+{
+  if (this->Surfaces->GetEnabled() != (enabled != 0))
+  {
+    this->Surfaces->SetEnabled(enabled != 0);
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+int vtkExactVolumeRepresentation::GetTranslucentSurfaces()
+{
+  return this->Surfaces->GetEnabled() ? 1 : 0;
+}
+
+//------------------------------------------------------------------------------
+int vtkExactVolumeRepresentation::GetNumberOfTranslucentSurfaces()
+{
+  return this->Surfaces->GetNumberOfTakenSurfaces();
+}
+
+//------------------------------------------------------------------------------
 void vtkExactVolumeRepresentation::UpdateMapperParameters()
 {
   this->GetExactMapper(); // a representation made without its proxy has one too
@@ -57,4 +104,6 @@ void vtkExactVolumeRepresentation::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "ExactMapper: " << this->ExactMapper.GetPointer() << "\n";
+  os << indent << "TranslucentSurfaces: " << this->GetTranslucentSurfaces() << " ("
+     << this->GetNumberOfTranslucentSurfaces() << " in the last render)\n";
 }

@@ -14,7 +14,9 @@
  * (ParaView/docs/parallel-rendering.md).
  *
  * The mapper is registered under the name "Exact tetra (CPU)" and made the
- * active mapper.
+ * active mapper. TranslucentSurfaces (on by default): the view's translucent
+ * surface representations are integrated exactly with the volume, as for
+ * vtkStochasticVolumeRepresentation (spt::ViewTranslucentSurfaces).
  *
  * @sa vtkExactTetrahedraMapper vtkStochasticVolumeRepresentation
  */
@@ -25,7 +27,13 @@
 #include "vtkSmartPointer.h"                  // For the mapper
 #include "vtkUnstructuredGridVolumeRepresentation.h"
 
+#include <memory> // For the translucent surfaces
+
 class vtkExactTetrahedraMapper;
+namespace spt
+{
+class ViewTranslucentSurfaces;
+}
 
 class SPTREMOTINGSTOCHASTICVIEWS_EXPORT vtkExactVolumeRepresentation
   : public vtkUnstructuredGridVolumeRepresentation
@@ -46,13 +54,28 @@ public:
   void SetExactMapper(vtkExactTetrahedraMapper* mapper);
   vtkExactTetrahedraMapper* GetExactMapper();
 
+  ///@{
+  /// On (default): the view's translucent surfaces are integrated with this
+  /// volume (when it is the first visible volume of the view with this on).
+  void SetTranslucentSurfaces(int enabled);
+  int GetTranslucentSurfaces();
+  ///@}
+
+  /// Surface representations the last render integrated with this volume.
+  int GetNumberOfTranslucentSurfaces();
+
 protected:
+  bool AddToView(vtkView* view) override;
+  bool RemoveFromView(vtkView* view) override;
+
   vtkExactVolumeRepresentation();
   ~vtkExactVolumeRepresentation() override;
 
   void UpdateMapperParameters() override;
 
   vtkSmartPointer<vtkExactTetrahedraMapper> ExactMapper;
+  /// The view's translucent surfaces, handed to the mapper per frame (last: goes first).
+  std::unique_ptr<spt::ViewTranslucentSurfaces> Surfaces;
 
 private:
   vtkExactVolumeRepresentation(const vtkExactVolumeRepresentation&) = delete;

@@ -2,7 +2,6 @@
 
 #include "sptViewTranslucentSurfaces.h"
 
-#include "vtkActorCollection.h"
 #include "vtkAutoInit.h"
 #include "vtkColorTransferFunction.h"
 #include "vtkCommunicator.h"
@@ -31,29 +30,7 @@ vtkStochasticVolumeRepresentation::vtkStochasticVolumeRepresentation()
 {
   this->Surfaces.reset(new spt::ViewTranslucentSurfaces(this,
     [this](const std::vector<vtkActor*>& actors)
-    {
-      vtkStochasticTetrahedraMapper* mapper = this->StochasticMapper;
-      if (!mapper)
-      {
-        return;
-      }
-      // Changed only when the set changes: the mapper's ensemble depends on it.
-      vtkActorCollection* held = mapper->GetTranslucentActors();
-
-      bool same = held->GetNumberOfItems() == static_cast<int>(actors.size());
-      for (std::size_t i = 0; same && i < actors.size(); ++i)
-      {
-        same = held->GetItemAsObject(static_cast<int>(i)) == actors[i];
-      }
-      if (!same)
-      {
-        mapper->RemoveAllTranslucentActors();
-        for (vtkActor* actor : actors)
-        {
-          mapper->AddTranslucentActor(actor);
-        }
-      }
-    }));
+    { spt::GiveTranslucentActors(this->StochasticMapper.GetPointer(), actors); }));
 }
 
 //------------------------------------------------------------------------------

@@ -21,7 +21,9 @@ vtk_module_add_module(SPT::RenderingExact
     vtkExactTetrahedraMapper
   SOURCES
     ${shader_sources}
+    sptExactSurfaces.cxx
     sptImageWithDepth.cxx
   PRIVATE_HEADERS
     ${shader_headers}
+    sptExactSurfaces.h
     sptImageWithDepth.h)

@@ -3,8 +3,11 @@
 #include "sptDepthPeelingCall.h"
 #include "sptRendererQueries.h"
 #include "sptExactScene.h"
+#include "sptExactSurfaces.h"
 #include "sptImageWithDepth.h"
 
+#include "vtkActor.h"
+#include "vtkActorCollection.h"
 #include "vtkCamera.h"
 #include "vtkCommand.h"
 #include "vtkFloatArray.h"
@@ -64,6 +67,8 @@ struct FrameKey
 struct vtkExactTetrahedraMapper::Internals
 {
   spt::ExactScene Scene;
+  spt::ExactSurfaces Surfaces;                 // AddTranslucentActor's, crossed exactly
+  vtkNew<vtkActorCollection> TranslucentActors;
   spt::ImageWithDepth Drawer;
   vtkOpenGLRenderWindow* Window = nullptr;
   std::vector<float> OpaqueDepth; // window depth per viewport pixel; empty: none
@@ -85,6 +90,53 @@ vtkExactTetrahedraMapper::vtkExactTetrahedraMapper()
 
 //------------------------------------------------------------------------------
 vtkExactTetrahedraMapper::~vtkExactTetrahedraMapper() = default;
+
+//------------------------------------------------------------------------------
+void vtkExactTetrahedraMapper::AddTranslucentActor(vtkActor* actor)
+{
+  if (!actor)
+  {
+    vtkErrorMacro("AddTranslucentActor: the actor is null.");
+    return;
+  }
+  if (!this->Internal->TranslucentActors->IsItemPresent(actor))
+  {
+    this->Internal->TranslucentActors->AddItem(actor);
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkExactTetrahedraMapper::RemoveTranslucentActor(vtkActor* actor)
+{
+  if (actor && this->Internal->TranslucentActors->IsItemPresent(actor))
+  {
+    this->Internal->TranslucentActors->RemoveItem(actor);
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkExactTetrahedraMapper::RemoveAllTranslucentActors()
+{
+  if (this->Internal->TranslucentActors->GetNumberOfItems() > 0)
+  {
+    this->Internal->TranslucentActors->RemoveAllItems();
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+int vtkExactTetrahedraMapper::GetNumberOfTranslucentActors()
+{
+  return this->Internal->TranslucentActors->GetNumberOfItems();
+}
+
+//------------------------------------------------------------------------------
+vtkActorCollection* vtkExactTetrahedraMapper::GetTranslucentActors()
+{
+  return this->Internal->TranslucentActors;
+}
 
 //------------------------------------------------------------------------------
 bool vtkExactTetrahedraMapper::PrepareVolumes(vtkVolume* volume)
@@ -207,7 +259,8 @@ void vtkExactTetrahedraMapper::IntegrateImage(
             ray.TEnd = std::max(0.0, std::min(length, t));
           }
         }
-        const spt::ExactRayResult result = internal.Scene.Integrate(ray, workspace);
+        spt::ExactRayResult result = internal.Scene.Integrate(ray, workspace);
+        internal.Surfaces.Apply(ray, workspace, this->Tolerance, result);
         const std::size_t pixel = static_cast<std::size_t>(row) * imageWidth + column;
         float* rgba = &internal.Image[4 * pixel];
         for (int c = 0; c < 3; ++c)
@@ -319,7 +372,8 @@ void vtkExactTetrahedraMapper::Render(vtkRenderer* renderer, vtkVolume* volume)
   key.PixelSize = this->ChoosePixelSize(renderer, volume, width, height);
   key.Tolerance = this->Tolerance;
   key.OpaqueDepth = internal.OpaqueDepth;
-  const bool changed = internal.Scene.TakeChanged();
+  const bool surfacesChanged = internal.Surfaces.Prepare(internal.TranslucentActors, this);
+  const bool changed = internal.Scene.TakeChanged() || surfacesChanged;
   this->AbortExecute = 0;
   if (changed || !internal.Complete || !(key == internal.LastKey))
   {
@@ -400,6 +454,8 @@ void vtkExactTetrahedraMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Tolerance: " << this->Tolerance << "\n";
   os << indent << "InteractivePixelSize: " << this->InteractivePixelSize << "\n";
   os << indent << "LastPixelSize: " << this->LastPixelSize << "\n";
+  os << indent << "TranslucentActors: " << this->Internal->TranslucentActors->GetNumberOfItems()
+     << "\n";
   os << indent << "LastIntegrationSeconds: " << this->LastIntegrationSeconds << "\n";
   os << indent << "LastOpaqueDepthRead: " << (this->LastOpaqueDepthRead ? "yes" : "no") << "\n";
 }

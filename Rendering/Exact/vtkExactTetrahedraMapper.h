@@ -44,6 +44,8 @@
 
 #include <memory> // For the internals
 
+class vtkActor;
+class vtkActorCollection;
 class vtkImageData;
 class vtkWindow;
 
@@ -69,6 +71,24 @@ public:
   /// 2 by default. 1 turns coarse interactive frames off.
   vtkSetClampMacro(InteractivePixelSize, int, 1, 64);
   vtkGetMacro(InteractivePixelSize, int);
+  ///@}
+
+  ///@{
+  /**
+   * Translucent surfaces integrated exactly with the volumes, as the
+   * reference does (docs/translucent-surfaces.md): each crossing of an
+   * actor's surface of opacity a and colour c, with transmittance T so far,
+   * adds T a c and leaves T (1 - a); an actor of opacity 1 ends the ray.
+   * Colours as for vtkStochasticTetrahedraMapper::AddTranslucentActor
+   * (scalars through the mapper's lookup table times the property's opacity,
+   * or the property's colour and opacity), flat and unlit; invisible actors
+   * are skipped. Give the actor to the mapper, not to the renderer too.
+   */
+  void AddTranslucentActor(vtkActor* actor);
+  void RemoveTranslucentActor(vtkActor* actor);
+  void RemoveAllTranslucentActors();
+  int GetNumberOfTranslucentActors();
+  vtkActorCollection* GetTranslucentActors();
   ///@}
 
   /// The last image (see vtkTetrahedraVolumeMapper): coarse frames give the coarse image.

@@ -12,5 +12,5 @@ vtk_module_add_module(SPT::RemotingStochasticViews
 
 paraview_add_server_manager_xmls(
   XMLS
-    ExactTetra.xml
-    StochasticTetra.xml)
+    StochasticTetra.xml
+    ExactTetra.xml)

@@ -107,12 +107,18 @@
           <Exception name="Visibility" />
           <Exception name="SelectMapper" />
         </ShareProperties>
+        <!-- One TranslucentSurfaces for both volume representations of a
+             display (StochasticTetra.xml is loaded first). -->
+        <ShareProperties subproxy="StochasticVolumeRepresentation">
+          <Exception name="Input" />
+          <Exception name="Visibility" />
+          <Exception name="SelectMapper" />
+          <Exception name="NumberOfTranslucentSurfaces" />
+        </ShareProperties>
         <ExposedProperties>
           <PropertyGroup label="Exact Volume (CPU)">
             <Property name="Tolerance" panel_visibility="advanced" />
             <Property name="InteractivePixelSize" panel_visibility="advanced" />
-            <Property name="TranslucentSurfaces" />
-            <Property name="NumberOfTranslucentSurfaces" panel_visibility="advanced" />
             <Hints>
               <PropertyWidgetDecorator type="GenericDecorator"
                                        mode="visibility"

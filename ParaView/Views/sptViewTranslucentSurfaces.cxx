@@ -30,8 +30,9 @@ namespace
 /// The owners alive, to find the first visible one of a view.
 std::map<vtkPVDataRepresentation*, spt::ViewTranslucentSurfaces*>& Owners()
 {
-  static std::map<vtkPVDataRepresentation*, spt::ViewTranslucentSurfaces*> owners;
-  return owners;
+  // Never destroyed: representations may outlive static destruction at exit.
+  static auto* owners = new std::map<vtkPVDataRepresentation*, spt::ViewTranslucentSurfaces*>;
+  return *owners;
 }
 
 /// What a representation of the view draws: a composite's active one.

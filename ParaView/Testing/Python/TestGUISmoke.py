@@ -6,7 +6,8 @@ and camera of Examples/Scenes/bluntfin.json, the Plain estimator, LR 16, seed
 1, 256 x 256, no FXAA), renders, saves a screenshot and compares it with
 StochasticVolumeBluntfin.png (vtkImageDifference, threshold 0.003, as the
 pvbatch test); twice the extinction must not match; a screenshot at another
-resolution (200 x 150) shows the volume too. Settings come from the environment (the GUI passes no
+resolution (200 x 150) shows the volume too; a Contour (Density 2.0) at
+Opacity 0.4 is taken into the volume's buffer and shows. Settings come from the environment (the GUI passes no
 arguments to the script): SPT_DATA_DIR, SPT_GUI_BASELINE, SPT_GUI_OUTPUT_DIR,
 SPT_GUI_SCRIPT_DIR (this folder).
 Every check prints "ok:" or "FAIL:"; the last line says all passed.
@@ -20,7 +21,8 @@ import sptpvtest as t  # noqa: E402
 
 import paraview.simple  # noqa: E402
 from paraview import servermanager  # noqa: E402
-from paraview.simple import GetActiveViewOrCreate, GetLayout, Hide, SaveScreenshot  # noqa: E402
+from paraview.simple import (ColorBy, Contour, GetActiveViewOrCreate, GetLayout, Hide,  # noqa: E402
+                             SaveScreenshot, Show)
 
 SIZE = [256, 256]
 THRESHOLD = 0.003
@@ -100,6 +102,23 @@ def main():
     shown = t.coverage_fraction(t.read_png(other))
     t.check(shown > 0.1, "a 200 x 150 screenshot of the 256 x 256 view shows the volume "
             "(covers %.3f)" % shown)
+    # A Contour at Opacity 0.4 in the GUI's view: drawn in the volume's buffer
+    # (ParaView/docs/translucent-surfaces.md; checked against the reference by
+    # ParaView.TranslucentSurfaces), so the image changes where it shows.
+    contour = Contour(Input=reader, ContourBy=["POINTS", "Density"], Isosurfaces=[2.0])
+    surface = Show(contour, view)
+    surface.SetRepresentationType("Surface")
+    ColorBy(surface, None)
+    surface.DiffuseColor = [0.95, 0.85, 0.3]
+    surface.Opacity = 0.4
+    with_contour = t.read_png(screenshot("gui-bluntfin-contour.png"))
+    display.UpdatePropertyInformation()
+    t.check(display.GetPropertyValue("NumberOfTranslucentSurfaces") == 1,
+            "the GUI's Stochastic Volume takes the translucent contour")
+    changed = float((abs(with_contour - image).max(axis=2) > 8.0 / 255).mean())
+    t.check(changed > 0.002, "the contour shows in the screenshot (%.2f%% of the pixels change)"
+            % (100 * changed))
+    Hide(contour, view)
     Hide(reader, view)  # the GUI's own repaints after the script draw nothing
     print("TestGUISmoke: all checks passed", flush=True)
 

@@ -107,6 +107,7 @@ def main():
     # The same view through "Exact Volume (CPU)".
     import TestExactVolume as ev
     volume_display = ev.show_exact(reader, view, scene["volumes"][0])
+    volume_display.TranslucentSurfaces = 0  # as above: the contour stays in the peel
     check_case(args, "exact", view, volume_display, contour_display, peel_volumes)
     print("TestStochasticDepthPeeling: all checks passed")
 

@@ -22,7 +22,9 @@ of Examples/Scenes/bluntfin-isosurface.json, 128 x 128, LR 16:
   back, the volume hidden and shown, a second volume added and removed, give
   the images of the same state rendered before, exactly (fixed seed), and the
   count of surfaces taken follows; progressive refinement accumulates with the
-  surface taken (the view's unchanged frames keep the ensemble).
+  surface taken (the view's unchanged frames keep the ensemble);
+- the same view as "Exact Volume (CPU)": the reference to 2/255 in every
+  pixel, and not so with its TranslucentSurfaces off.
 
 Prints the frame time with the contour against without it (same LR).
 """
@@ -188,6 +190,23 @@ def main():
     t.check(volume.AccumulatedRepetitionCount >= 2 * TOGGLE_LR,
             "progressive refinement accumulates with the contour taken (%d repetitions)"
             % volume.AccumulatedRepetitionCount)
+    # "Exact Volume (CPU)": the contour integrated exactly with the volume.
+    import TestExactVolume as ev
+    exact = ev.show_exact(reader, view, scene["volumes"][0])
+    t.check(exact.TranslucentSurfaces == 1, "one TranslucentSurfaces for both volume representations")
+    exact_image = t.read_png(t.screenshot(view, out("exact")))
+    largest = abs(exact_image - reference).max()
+    mean = abs(exact_image - reference).mean()
+    print("      Exact Volume (CPU) + contour vs the reference: largest %d/255, mean %.3f/255"
+          % (round(255 * largest), 255 * mean))
+    t.check(largest <= 2.0 / 255 and mean <= 0.5 / 255,
+            "Exact Volume (CPU): the reference to 2/255 in every pixel (mean below 0.5/255)")
+    exact.TranslucentSurfaces = 0
+    exact_control = t.read_png(t.screenshot(view, out("exact-control-paraview-translucent-pass")))
+    control = abs(exact_control - reference)[mask].max()
+    print("      control, ParaView's translucent pass: largest %d/255 on the surface's pixels"
+          % round(255 * control))
+    t.check(control > 2.0 / 255, "control: with ParaView's translucent pass the check fails")
     print("TestStochasticTranslucentSurfaces: all checks passed")
 
 

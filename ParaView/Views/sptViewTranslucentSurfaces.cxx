@@ -284,7 +284,7 @@ void ViewTranslucentSurfaces::Take()
   this->Restore(); // a render that ended without its EndEvent
   vtkRenderer* renderer = this->GetRenderer();
   // Hardware selection (picking) renders the representations themselves.
-  if (!this->Enabled || !renderer || renderer->GetSelector() || !this->Owner->GetVisibility())
+  if (!this->Takes() || !renderer || renderer->GetSelector() || !this->Owner->GetVisibility())
   {
     this->Taken = 0;
     this->Give({});
@@ -301,7 +301,7 @@ void ViewTranslucentSurfaces::Take()
       continue;
     }
     auto owner = Owners().find(drawn);
-    if (!first && owner != Owners().end() && owner->second->GetEnabled())
+    if (!first && owner != Owners().end() && owner->second->Takes())
     {
       first = drawn;
     }

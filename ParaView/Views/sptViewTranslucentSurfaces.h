@@ -92,6 +92,11 @@ public:
   void SetEnabled(bool enabled) { this->Enabled = enabled; }
   bool GetEnabled() const { return this->Enabled; }
 
+  /// A condition the owner adds (e.g. no depth compositing across ranks).
+  void SetCondition(std::function<bool()> condition) { this->Condition = std::move(condition); }
+  /// Enabled, and the owner's condition holds.
+  bool Takes() const { return this->Enabled && (!this->Condition || this->Condition()); }
+
   /// Surfaces handed to the mapper in the last render.
   int GetNumberOfTakenSurfaces() const { return this->Taken; }
 
@@ -116,6 +121,7 @@ private:
   vtkPVDataRepresentation* Owner;
   Receiver Give;
   bool Enabled = true;
+  std::function<bool()> Condition;
   int Taken = 0;
   vtkWeakPointer<vtkPVRenderView> View;
   vtkCallbackCommand* Observer = nullptr;

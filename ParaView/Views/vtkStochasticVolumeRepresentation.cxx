@@ -31,6 +31,15 @@ vtkStochasticVolumeRepresentation::vtkStochasticVolumeRepresentation()
   this->Surfaces.reset(new spt::ViewTranslucentSurfaces(this,
     [this](const std::vector<vtkActor*>& actors)
     { spt::GiveTranslucentActors(this->StochasticMapper.GetPointer(), actors); }));
+  // Depth compositing across ranks draws the volume on one rank only: the
+  // other ranks' surface pieces would be lost, so ParaView keeps them.
+  this->Surfaces->SetCondition(
+    [this]()
+    {
+      vtkMultiProcessController* global = vtkMultiProcessController::GetGlobalController();
+      return this->ParallelCompositing == Ordered || !global ||
+        global->GetNumberOfProcesses() < 2;
+    });
 }
 
 //------------------------------------------------------------------------------

@@ -195,6 +195,16 @@ def main():
     exact = ev.show_exact(reader, view, scene["volumes"][0])
     t.check(exact.TranslucentSurfaces == 1, "one TranslucentSurfaces for both volume representations")
     exact_image = t.read_png(t.screenshot(view, out("exact")))
+    shown.Visibility = 0  # the volume alone, for the frame time
+    start = time.perf_counter()
+    t.screenshot(view, out("exact-no-contour"))
+    exact_without = time.perf_counter() - start
+    shown.Visibility = 1
+    start = time.perf_counter()
+    t.screenshot(view, out("exact-again"))
+    exact_with = time.perf_counter() - start
+    print("      Exact Volume (CPU) frame time (screenshot): with the contour %.2f s, without %.2f s, "
+          "ratio %.2f" % (exact_with, exact_without, exact_with / exact_without))
     largest = abs(exact_image - reference).max()
     mean = abs(exact_image - reference).mean()
     print("      Exact Volume (CPU) + contour vs the reference: largest %d/255, mean %.3f/255"

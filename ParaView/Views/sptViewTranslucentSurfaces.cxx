@@ -326,7 +326,7 @@ void ViewTranslucentSurfaces::Take()
       std::unique_ptr<SurfaceStandIn> standIn = found != this->StandIns.end()
         ? std::move(found->second)
         : std::unique_ptr<SurfaceStandIn>(new SurfaceStandIn);
-        if (!standIn->Sync(source))
+      if (!standIn->Sync(source))
       {
         continue; // lines or points, or nothing: ParaView draws it
       }

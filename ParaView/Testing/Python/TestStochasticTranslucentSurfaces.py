@@ -19,8 +19,9 @@ of Examples/Scenes/bluntfin-isosurface.json, 128 x 128, LR 16:
   TranslucentSurfaces off (ParaView's translucent pass draws the contour), and
   without the contour;
 - toggles (LR 2): opacity 1 and back, visibility off and on, Wireframe and
-  back, the volume hidden and shown, a second volume added and removed, give
-  the images of the same state rendered before, exactly (fixed seed), and the
+  back, Surface With Edges, the volume hidden and shown, a second volume added
+  and removed, give the images of the same state rendered before, exactly
+  (fixed seed), and the
   count of surfaces taken follows; progressive refinement accumulates with the
   surface taken (the view's unchanged frames keep the ensemble);
 - the same view as "Exact Volume (CPU)": the reference to 2/255 in every
@@ -156,6 +157,8 @@ def main():
     shown.SetRepresentationType("Wireframe")
     wire = t.read_png(t.screenshot(view, out("toggle-wireframe")))
     t.check(taken(volume) == 0 and abs(wire - base).max() > 0, "Wireframe: not taken")
+    shown.SetRepresentationType("Surface With Edges")
+    same("Surface With Edges (its surface; the edges are not drawn)", 1, base)
     shown.SetRepresentationType("Surface")
     same("Surface again", 1, base)
     volume.Visibility = 0

@@ -6,9 +6,11 @@ vtk_module_add_module(SPT::StochasticModel
     sptCompositeLeaves.cxx
     sptDepthComposite.cxx
     sptImageMetrics.cxx
+    sptPiecewiseLinearSampling.cxx
     sptScreenBounds.cxx
     sptTetrahedralMesh.cxx
     sptTransferFunction.cxx
+    sptTransferFunctionNodes.cxx
     sptTransferFunctionTable.cxx
     sptTrackLength.cxx
   HEADERS
@@ -17,9 +19,11 @@ vtk_module_add_module(SPT::StochasticModel
     sptEstimator.h
     sptImageMetrics.h
     sptOpticalModel.h
+    sptPiecewiseLinearSampling.h
     sptRandom.h
     sptScreenBounds.h
     sptTetrahedralMesh.h
     sptTransferFunction.h
+    sptTransferFunctionNodes.h
     sptTransferFunctionTable.h
     sptTrackLength.h)

@@ -1,6 +1,7 @@
 #include "sptTransferFunction.h"
 
 #include "sptOpticalModel.h"
+#include "sptTransferFunctionNodes.h"
 
 #include "vtkColorTransferFunction.h"
 #include "vtkPiecewiseFunction.h"
@@ -42,15 +43,15 @@ bool TransferFunction::Build(
     error = "the volume property's scalar opacity function has no nodes";
     return false;
   }
-  bool nonLinear = false;
+  // Functions that are not linear between their nodes (colour spaces, midpoints,
+  // sharpness, log scales) are sampled as VTK evaluates them
+  // (sptTransferFunctionNodes.h); linear ones give their own nodes.
+  NodeReading opacityReading, colorReading;
+  const std::vector<std::array<double, 2>> opacityNodes =
+    ReadPiecewiseNodes(opacity, true, opacityReading);
   double lowest = 1.0, highest = 0.0;
-  std::vector<std::array<double, 2>> opacityNodes(opacity->GetSize());
-  for (int i = 0; i < opacity->GetSize(); ++i)
+  for (const auto& node : opacityNodes)
   {
-    double node[4];
-    opacity->GetNodeValue(i, node);
-    opacityNodes[i] = { node[0], node[1] };
-    nonLinear |= node[2] != 0.5 || node[3] != 0.0;
     lowest = std::min(lowest, node[1]);
     highest = std::max(highest, node[1]);
   }
@@ -75,40 +76,32 @@ bool TransferFunction::Build(
   if (property->GetColorChannels(0) == 1)
   {
     vtkPiecewiseFunction* gray = property->GetGrayTransferFunction(0);
-    for (int i = 0; gray && i < gray->GetSize(); ++i)
+    for (const auto& node : ReadPiecewiseNodes(gray, false, colorReading))
     {
-      double node[4];
-      gray->GetNodeValue(i, node);
       colorNodes.push_back({ node[0], node[1], node[1], node[1] });
-      nonLinear |= node[2] != 0.5 || node[3] != 0.0;
     }
     colorClamping = gray ? gray->GetClamping() != 0 : true;
   }
   else
   {
     vtkColorTransferFunction* rgb = property->GetRGBTransferFunction(0);
-    for (int i = 0; rgb && i < rgb->GetSize(); ++i)
-    {
-      double node[6];
-      rgb->GetNodeValue(i, node);
-      colorNodes.push_back({ node[0], node[1], node[2], node[3] });
-      nonLinear |= node[4] != 0.5 || node[5] != 0.0;
-    }
+    colorNodes = ReadColorNodes(rgb, colorReading);
     colorClamping = rgb ? rgb->GetClamping() != 0 : true;
-    if (rgb && rgb->GetColorSpace() != VTK_CTF_RGB)
-    {
-      warning += "the colour transfer function interpolates in a colour space other than RGB; "
-                 "it is read as linear in RGB. ";
-    }
   }
   if (colorNodes.empty())
   {
     colorNodes.push_back({ opacityNodes.front()[0], 1.0, 1.0, 1.0 });
   }
-  if (nonLinear)
+  for (const NodeReading* reading : { &opacityReading, &colorReading })
   {
-    warning += "transfer-function nodes with midpoint/sharpness other than 0.5/0 are read as "
-               "linear. ";
+    if (!reading->WithinTolerance)
+    {
+      std::ostringstream message;
+      message << "a transfer function that is not linear between its nodes was sampled into "
+              << reading->Nodes << " nodes and still deviates by " << reading->LargestDeviation
+              << " (more than 1/1024) from VTK's; it is drawn as sampled. ";
+      warning += message.str();
+    }
   }
   if (!this->Build(opacityNodes, colorNodes, property->GetScalarOpacityUnitDistance(0),
         opacity->GetClamping() != 0, error))

@@ -8,8 +8,11 @@
  * vtkPiecewiseFunction and of its vtkColorTransferFunction (or gray
  * vtkPiecewiseFunction), its ScalarOpacityUnitDistance, and the functions'
  * clamping (outside the nodes: the end values when clamping, else zero
- * opacity / black). Both renderers evaluate the property through this class,
- * so they read VTK's functions the same way.
+ * opacity / black). A function that VTK does not interpolate linearly in RGB
+ * between its nodes (another colour space, midpoint or sharpness, a log
+ * scale) is sampled as VTK evaluates it into linear pieces within 1/1024
+ * (sptTransferFunctionNodes.h). Both renderers and the exact mapper evaluate
+ * the property through this class, so they read VTK's functions the same way.
  *
  * Breakpoints() lists every scalar where a(s) or c(s) has a kink, including
  * where a(s) crosses the clamp 1 - 1e-6: between two breakpoints the opacity
@@ -36,9 +39,10 @@ public:
   /**
    * Reads component 0 of the property. Returns false, with a message in
    * error, when the property has no opacity function or no node in it, a
-   * node is not finite, or the unit distance is not positive. Midpoint and
-   * sharpness other than VTK's defaults (0.5, 0) are reported in warning:
-   * they are read as linear.
+   * node is not finite, or the unit distance is not positive. What is
+   * drawn differently from VTK's functions (the default opacity, values
+   * clamped to [0, 1], a sampling that missed its tolerance) is reported in
+   * warning.
    */
   bool Build(vtkVolumeProperty* property, std::string& error, std::string& warning);
 

@@ -34,6 +34,7 @@ set(SPT_STATISTICAL_TESTS
   "Cxx-TestStochasticTranslucentSurfaces$"
   "Cxx-TestStochasticStratification$"
   "Cxx-BiasNegativeControl-"
+  "Cxx-ColorMaps-"
   "^ParaView\\.(StochasticVolume|StochasticParallel|DepthCompositing\\.np)"
   CACHE INTERNAL "")
 # Tests without the nongl label that open no GL context either.

@@ -126,6 +126,15 @@ else ()
     "paraview (the GUI, package paraview), for ParaView.GUISmoke" SPT_SKIP_PARAVIEW_GUI)
 endif ()
 
+# ParaView's default colour map (not RGB) and a step in opacity, through both
+# representations: no warning, and a clamped opacity is seen by the same capture.
+add_test(NAME ParaView.DefaultColorMap
+  COMMAND "${SPT_PVBATCH}" "${_spt_scripts}/TestDefaultColorMap.py"
+    --plugin "${_spt_plugin}" --data-dir "${SPT_DATA_DIR}" --output-dir "${_spt_out}/colormap")
+set_tests_properties(ParaView.DefaultColorMap PROPERTIES
+  ENVIRONMENT "${_spt_env}" LABELS paraview TIMEOUT 300
+  FAIL_REGULAR_EXPRESSION "${_spt_fail_output}")
+
 # "Exact Volume (CPU)": serially (its baseline; it leaves the serial image),
 # then on two ranks against that image (exact up to 8-bit compositing).
 add_test(NAME ParaView.ExactVolume

@@ -50,7 +50,7 @@ vtk_add_test_cxx(sptRenderingCxxTests spt_tests ${spt_image_tests} ${spt_api_tes
 list(APPEND spt_tests TestOffscreenBackendsAgree.cxx TestStochasticConvergence.cxx
   TestStochasticOverlap.cxx TestStochasticStability.cxx TestStochasticExtremes.cxx
   TestStochasticSameImages.cxx TestEGLWindow.cxx TestStochasticStratification.cxx
-  TestShaderRandomNumbers.cxx)
+  TestShaderRandomNumbers.cxx TestStochasticColorMaps.cxx)
 list(REMOVE_DUPLICATES spt_tests)
 vtk_test_cxx_executable(sptRenderingCxxTests spt_tests RENDERING_FACTORY)
 # The strict baseline comparison reads the PNG (sptStrictImageCompare.h).
@@ -179,6 +179,15 @@ spt_add_driver_test("TestStochasticStratification" TestStochasticStratification
 foreach (estimator IN LISTS spt_estimators)
   spt_add_driver_test("BiasNegativeControl-post_small-${estimator}" TestStochasticConvergence
     "${_scenes}/post_small.json" 64 128 negative-control 0.97 estimator ${estimator})
+endforeach ()
+
+# ParaView's default colour map (Diverging) and a sharp opacity through both
+# mappers against the reference, and negative controls with the nodes read
+# linearly (the test's header): the default estimator and track-length, which
+# reads the cumulative colour table.
+foreach (estimator IN ITEMS stratified-coverage track-length)
+  spt_add_driver_test("ColorMaps-post_small-${estimator}" TestStochasticColorMaps
+    "${_scenes}/post_small.json" 48 32 estimator ${estimator})
 endforeach ()
 
 # The shaders' random numbers equal sptRandom.h's bit for bit (read back

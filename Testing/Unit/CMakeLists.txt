@@ -9,6 +9,7 @@ add_executable(sptUnitTests
   TestEstimator.cxx
   TestFramePlan.cxx
   TestOpticalModel.cxx
+  TestPiecewiseLinearSampling.cxx
   TestRayIntegral.cxx
   TestSceneDescription.cxx
   TestSceneParserFuzz.cxx
@@ -19,6 +20,7 @@ add_executable(sptUnitTests
   TestTetrahedronCells.cxx
   TestTrackLength.cxx
   TestTransferFunction.cxx
+  TestTransferFunctionNodes.cxx
   "${_spt_gl_dir}/sptFramePlan.cxx"
   "${_spt_gl_dir}/sptShaderVariant.cxx")
 target_include_directories(sptUnitTests PRIVATE "${_spt_gl_dir}")

@@ -179,8 +179,8 @@ TEST(TransferFunctionTable, SampledDepthIsTheNearestParticle)
 TEST(TransferFunction, GrayColourAndNonLinearNodesAreRead)
 {
   vtkNew<vtkPiecewiseFunction> opacity;
-  opacity->AddPoint(0.0, 0.2);
-  opacity->AddPoint(1.0, 0.6, 0.3, 0.0); // midpoint 0.3: read as linear, with a warning
+  opacity->AddPoint(0.0, 0.2, 0.3, 0.0); // midpoint 0.3: sampled as VTK evaluates it
+  opacity->AddPoint(1.0, 0.6);
   vtkNew<vtkPiecewiseFunction> gray;
   gray->AddPoint(0.0, 0.25);
   gray->AddPoint(1.0, 0.75);
@@ -190,11 +190,14 @@ TEST(TransferFunction, GrayColourAndNonLinearNodesAreRead)
   spt::TransferFunction tf;
   std::string error, warning;
   ASSERT_TRUE(tf.Build(property, error, warning)) << error;
-  EXPECT_NE(warning.find("midpoint"), std::string::npos);
+  EXPECT_TRUE(warning.empty()) << warning;
   const auto c = tf.ColorAt(0.5);
   EXPECT_NEAR(c[0], 0.5, 1e-12);
   EXPECT_NEAR(c[1], 0.5, 1e-12);
   EXPECT_NEAR(c[2], 0.5, 1e-12);
+  // The midpoint's kink is a node: there the opacity is the nodes' mean.
+  EXPECT_NEAR(tf.Opacity(0.3), 0.4, 1e-12);
+  EXPECT_NEAR(tf.Opacity(0.15), opacity->GetValue(0.15), 1e-12);
 }
 
 TEST(TransferFunctionTable, FloatOpticalDepthHasNoJumpThroughTheLimitSwitch)

@@ -47,7 +47,7 @@ def show_exact(source, view, volume):
     array = volume["array"]
     ColorBy(display, ("POINTS", array))
     lut = GetColorTransferFunction(array)
-    lut.ColorSpace = "RGB"  # the mapper reads the nodes as linear in RGB
+    lut.ColorSpace = "RGB"  # the scene files' colour nodes are linear in RGB
     lut.AutomaticRescaleRangeMode = "Never"
     lut.RGBPoints = [x for node in volume["color"] for x in node]
     opacity = GetOpacityTransferFunction(array)

@@ -114,7 +114,7 @@ def show_stochastic(source, view, volume, repetitions=16, seed=1, unit_scale=1.0
     array = volume["array"]
     ColorBy(display, ("POINTS", array))
     lut = GetColorTransferFunction(array)
-    lut.ColorSpace = "RGB"  # the mapper reads the nodes as linear in RGB
+    lut.ColorSpace = "RGB"  # the scene files' colour nodes are linear in RGB
     lut.AutomaticRescaleRangeMode = "Never"
     lut.RGBPoints = [x for node in volume["color"] for x in node]
     opacity = GetOpacityTransferFunction(array)

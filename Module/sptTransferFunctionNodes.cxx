@@ -295,7 +295,8 @@ std::vector<std::array<double, 4>> ReadColorNodes(
       // take thousands of nodes; the bound there is one step.
       options.Tolerance = std::max(tolerance, 1.0 / 255.0);
     }
-    const PiecewiseLinearNodes sampled = SamplePiecewiseLinear(f, 3, breakpoints, UnitScale, options);
+    const PiecewiseLinearNodes sampled =
+      SamplePiecewiseLinear(f, 3, breakpoints, UnitScale, options);
     for (std::size_t i = 0; i < sampled.Scalars.size(); ++i)
     {
       const double* rgb = &sampled.Values[3 * i];

@@ -50,7 +50,8 @@ TEST(PiecewiseLinearSampling, QuadraticTakesTheNodesItsCurvatureAsks)
   // (the count grows as 1 / sqrt(tolerance)).
   const spt::ChannelFunction square = [](double s, double* v) { v[0] = s * s; };
   spt::PiecewiseLinearSampling options;
-  const spt::PiecewiseLinearNodes nodes = spt::SamplePiecewiseLinear(square, 1, { 0.0, 1.0 }, nullptr);
+  const spt::PiecewiseLinearNodes nodes =
+    spt::SamplePiecewiseLinear(square, 1, { 0.0, 1.0 }, nullptr);
   EXPECT_EQ(nodes.Scalars.size(), 33u);
   EXPECT_TRUE(nodes.WithinTolerance);
   EXPECT_TRUE(StrictlyIncreasing(nodes.Scalars));

@@ -332,7 +332,8 @@ TEST(TransferFunctionNodes, CIEDE2000IsReadFromOneTable)
     const double w = n1[0] > n0[0] ? (s - n0[0]) / (n1[0] - n0[0]) : 0.0;
     for (int c = 0; c < 3; ++c)
     {
-      largest = std::max(largest, std::abs(n0[c + 1] + w * (n1[c + 1] - n0[c + 1]) - table[3 * i + c]));
+      const double ours = n0[c + 1] + w * (n1[c + 1] - n0[c + 1]);
+      largest = std::max(largest, std::abs(ours - table[3 * i + c]));
     }
   }
   std::printf("CIEDE2000: colour %.3g with %zu nodes\n", largest, nodes.size());
@@ -344,8 +345,7 @@ TEST(TransferFunctionNodes, CIEDE2000IsReadFromOneTable)
   color->GetColor(std::nextafter(2.5, 0.0), below);
   EXPECT_EQ(below[0], 0.8);
   EXPECT_EQ(above[0], 0.2);
-  const bool hasSwitch = std::any_of(nodes.begin(), nodes.end(), [](const std::array<double, 4>& n) {
-    return n[0] == 2.5 && n[1] == 0.2;
-  });
+  const bool hasSwitch = std::any_of(nodes.begin(), nodes.end(),
+    [](const std::array<double, 4>& n) { return n[0] == 2.5 && n[1] == 0.2; });
   EXPECT_TRUE(hasSwitch);
 }

@@ -24,10 +24,14 @@ from vtkmodules.vtkCommonCore import vtkOutputWindow, vtkStringOutputWindow  # n
 SIZE = (64, 64)
 
 
-def render_warnings(view, capture):
+def render_warnings(view):
     """What VTK reports (warnings and errors) while the view renders."""
-    capture.Initialize()
-    Render(view)
+    capture = vtkStringOutputWindow()
+    vtkOutputWindow.SetInstance(capture)
+    try:
+        Render(view)
+    finally:
+        vtkOutputWindow.SetInstance(None)
     return capture.GetOutput()
 
 
@@ -36,8 +40,6 @@ def main():
     t.load_plugin(args.plugin)
     view = t.make_view(SIZE)
     reader = t.read_grid(args.data_dir, "post_small.vtu")
-    capture = vtkStringOutputWindow()
-    vtkOutputWindow.SetInstance(capture)
     for representation in ("Stochastic Volume", "Exact Volume (CPU)"):
         display = Show(reader, view)
         display.SetRepresentationType(representation)
@@ -52,20 +54,26 @@ def main():
         opacity = GetOpacityTransferFunction("Pressure")
         points = list(opacity.Points)
         low, high = points[0], points[-4]
-        opacity.Points = [low, 0.02, 0.5, 1.0, 0.5 * (low + high), 0.3, 0.5, 0.0, high, 0.6, 0.5, 0.0]
+        middle = 0.5 * (low + high)
+        opacity.Points = [low, 0.02, 0.5, 1.0, middle, 0.3, 0.5, 0.0, high, 0.6, 0.5, 0.0]
         view.ResetCamera()
-        output = render_warnings(view, capture)
+        output = render_warnings(view)
         t.check("Warning" not in output,
                 "%s with the default colour map and a step in opacity: no warning%s"
                 % (representation, "" if "Warning" not in output else " (got: %s)" % output))
         opacity.Points = [low, 0.02, 0.5, 0.0, high, 1.5, 0.5, 0.0]
-        output = render_warnings(view, capture)
+        output = render_warnings(view)
         t.check("Warning" in output and "outside [0, 1]" in output,
                 "%s: negative control, an opacity of 1.5 is reported in the capture"
                 % representation)
         Hide(reader, view)
-    vtkOutputWindow.SetInstance(None)
 
 
 if __name__ == "__main__":
-    main()
+    try:
+        main()
+    except Exception:
+        import traceback
+        traceback.print_exc()
+        sys.stdout.flush()
+        sys.exit(1)

@@ -99,7 +99,7 @@ bool TransferFunction::Build(
       std::ostringstream message;
       message << "a transfer function that is not linear between its nodes was sampled into "
               << reading->Nodes << " nodes and still deviates by " << reading->LargestDeviation
-              << " (more than 1/1024) from VTK's; it is drawn as sampled. ";
+              << " (over its tolerance) from VTK's; it is drawn as sampled. ";
       warning += message.str();
     }
   }

@@ -141,6 +141,25 @@ private:
   bool Log = false;
 };
 
+/// Whether every node's scalar and values are finite (VTK's functions take NaN).
+template <typename Function>
+bool AllNodesFinite(Function* function, int width)
+{
+  for (int i = 0; i < function->GetSize(); ++i)
+  {
+    double node[6];
+    function->GetNodeValue(i, node);
+    for (int k = 0; k < width - 2; ++k)
+    {
+      if (!std::isfinite(node[k]))
+      {
+        return false;
+      }
+    }
+  }
+  return true;
+}
+
 void Record(const PiecewiseLinearNodes& nodes, NodeReading& reading)
 {
   reading.Sampled = true;
@@ -200,7 +219,8 @@ std::vector<std::array<double, 2>> ReadPiecewiseNodes(
   {
     return nodes;
   }
-  if (IsLinearBetweenNodes(function))
+  // Non-finite nodes are kept as they are, for TransferFunction::Build to refuse.
+  if (IsLinearBetweenNodes(function) || !AllNodesFinite(function, 4))
   {
     for (int i = 0; i < function->GetSize(); ++i)
     {
@@ -249,7 +269,7 @@ std::vector<std::array<double, 4>> ReadColorNodes(
   {
     return nodes;
   }
-  if (IsLinearBetweenNodes(function))
+  if (IsLinearBetweenNodes(function) || !AllNodesFinite(function, 6))
   {
     for (int i = 0; i < function->GetSize(); ++i)
     {

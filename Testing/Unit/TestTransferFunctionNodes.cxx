@@ -349,3 +349,16 @@ TEST(TransferFunctionNodes, CIEDE2000IsReadFromOneTable)
     [](const std::array<double, 4>& n) { return n[0] == 2.5 && n[1] == 0.2; });
   EXPECT_TRUE(hasSwitch);
 }
+
+TEST(TransferFunctionNodes, NonFiniteNodesAreRefusedNotSampled)
+{
+  vtkNew<vtkPiecewiseFunction> opacity;
+  opacity->AddPoint(0.0, 0.1, 0.3, 0.5);
+  opacity->AddPoint(1.0, std::nan(""));
+  vtkNew<vtkVolumeProperty> property;
+  property->SetScalarOpacity(opacity);
+  spt::TransferFunction tf;
+  std::string error, warning;
+  EXPECT_FALSE(tf.Build(property, error, warning));
+  EXPECT_NE(error.find("finite"), std::string::npos) << error;
+}

@@ -14,7 +14,9 @@
  * channel and, for opacity, in extinction per unit distance
  * |ln(1 - a') - ln(1 - a)|, which bounds |a' - a| as well. The node scalars
  * and each interval's midpoint are breakpoints; a sharpness above 0.99 (a
- * step) puts VTK's switch, found to the double, among them.
+ * step) puts VTK's switch, found to the double, among them. CIEDE2000, whose
+ * colours VTK rounds to 8 bits and whose every GetTable call costs about
+ * 0.1 s, is read from one dense GetTable, within one 8-bit step.
  */
 #ifndef sptTransferFunctionNodes_h
 #define sptTransferFunctionNodes_h

@@ -12,7 +12,8 @@ set(TestExactTwoVolumes_ARGS "${_scenes}/bluntfin-post.json" 96)
 set(TestExactOpaqueSurface_ARGS "${_scenes}/bluntfin-surface.json" 96)
 set(TestExactMapperBehaviour_ARGS "${_scenes}/bluntfin.json")
 set(spt_exact_api_tests
-  TestExactMapperBehaviour.cxx,NO_VALID,NO_OUTPUT)
+  TestExactMapperBehaviour.cxx,NO_VALID,NO_OUTPUT
+  TestExactClosedForms.cxx,NO_VALID,NO_OUTPUT)
 
 vtk_add_test_cxx(sptExactCxxTests spt_exact_tests ${spt_exact_image_tests} ${spt_exact_api_tests})
 list(REMOVE_DUPLICATES spt_exact_tests)

@@ -1,7 +1,8 @@
 // spt-compare: error of one float RGBA image (--raw .vti) against another, per
-// channel, over all pixels and over a mask region.
+// channel, over all pixels and over a mask region. Either image may be an
+// 8-bit PNG instead (RGB / 255; alpha 1 where it has none).
 //
-//   spt-compare TEST.vti REFERENCE.vti [--mask MASK.(vti|png)]
+//   spt-compare TEST.(vti|png) REFERENCE.(vti|png) [--mask MASK.(vti|png)]
 //
 // Prints RMSE, PSNR (peak 1), maximum absolute error and mean bias
 // (test - reference) for R, G, B, A, then the same over the mask.
@@ -46,20 +47,20 @@ int main(int argc, char* argv[])
     }
     else
     {
-      std::fprintf(stderr, "usage: spt-compare TEST.vti REFERENCE.vti [--mask MASK.(vti|png)]\n");
+      std::fprintf(stderr, "usage: spt-compare TEST.(vti|png) REFERENCE.(vti|png) [--mask MASK.(vti|png)]\n");
       return 2;
     }
   }
   if (referencePath.empty())
   {
-    std::fprintf(stderr, "usage: spt-compare TEST.vti REFERENCE.vti [--mask MASK.(vti|png)]\n");
+    std::fprintf(stderr, "usage: spt-compare TEST.(vti|png) REFERENCE.(vti|png) [--mask MASK.(vti|png)]\n");
     return 2;
   }
   int width[2], height[2];
   std::vector<float> test, reference;
   std::string error;
-  if (!spt::ReadRawImage(testPath, width[0], height[0], test, error) ||
-    !spt::ReadRawImage(referencePath, width[1], height[1], reference, error))
+  if (!spt::ReadImage(testPath, width[0], height[0], test, error) ||
+    !spt::ReadImage(referencePath, width[1], height[1], reference, error))
   {
     std::fprintf(stderr, "spt-compare: %s\n", error.c_str());
     return 1;

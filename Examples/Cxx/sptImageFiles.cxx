@@ -119,6 +119,51 @@ bool ReadRawImage(const std::string& path, int& width, int& height, std::vector<
 }
 
 //------------------------------------------------------------------------------
+bool ReadImage(const std::string& path, int& width, int& height, std::vector<float>& rgba,
+  std::string& error)
+{
+  if (vtksys::SystemTools::GetFilenameLastExtension(path) != ".png")
+  {
+    return ReadRawImage(path, width, height, rgba, error);
+  }
+  if (!vtksys::SystemTools::FileExists(path, true))
+  {
+    error = "file not found: " + path;
+    return false;
+  }
+  vtkNew<vtkPNGReader> reader;
+  if (!reader->CanReadFile(path.c_str()))
+  {
+    error = path + " is not a PNG image";
+    return false;
+  }
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  vtkImageData* image = reader->GetOutput();
+  vtkDataArray* values = image ? image->GetPointData()->GetScalars() : nullptr;
+  const int components = values ? values->GetNumberOfComponents() : 0;
+  if (components < 3)
+  {
+    error = path + " is not an RGB or RGBA PNG";
+    return false;
+  }
+  int dimensions[3];
+  image->GetDimensions(dimensions);
+  width = dimensions[0];
+  height = dimensions[1];
+  rgba.resize(static_cast<size_t>(values->GetNumberOfTuples()) * 4);
+  for (vtkIdType p = 0; p < values->GetNumberOfTuples(); ++p)
+  {
+    for (int c = 0; c < 4; ++c)
+    {
+      rgba[4 * p + c] =
+        c < components ? static_cast<float>(values->GetComponent(p, c) / 255.0) : 1.0f;
+    }
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
 bool ReadMask(const std::string& path, int width, int height, std::vector<unsigned char>& mask,
   std::string& error)
 {

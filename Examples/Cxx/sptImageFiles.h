@@ -25,6 +25,11 @@ bool WritePNGFromFloat(vtkImageData* image, const std::string& path, std::string
 bool ReadRawImage(const std::string& path, int& width, int& height, std::vector<float>& rgba,
   std::string& error);
 
+/// Reads a --raw .vti (ReadRawImage) or an 8-bit PNG (RGB / 255; alpha / 255
+/// where the PNG has it, else 1), as spt-compare's TEST and REFERENCE.
+bool ReadImage(const std::string& path, int& width, int& height, std::vector<float>& rgba,
+  std::string& error);
+
 /// Reads a mask: a .vti (first component of its scalars or first array) or a
 /// .png (first channel); nonzero is inside.
 bool ReadMask(const std::string& path, int width, int height, std::vector<unsigned char>& mask,

@@ -5,7 +5,7 @@ set(_work "${CMAKE_CURRENT_BINARY_DIR}/work")
 file(MAKE_DIRECTORY "${_work}")
 
 function (spt_add_cli_test name)
-  # CLOSE_TO TEST.vti REFERENCE.vti MAX_RMSE: the image's content against the
+  # CLOSE_TO TEST.(vti|png) REFERENCE.vti MAX_RMSE: the image's content against the
   # reference (ExpectRun.cmake's EXPECT_CLOSE): an all-black image fails.
   cmake_parse_arguments(PARSE_ARGV 1 arg "FAIL;NONGL" "OUTPUT" "COMMAND;FILES;FIXTURES;CLOSE_TO")
   string(REPLACE ";" "|" files "${arg_FILES}")
@@ -85,13 +85,17 @@ foreach (case IN ITEMS
     set(method vtk-pt)
   endif ()
   set(file "${_work}/renders-${name}.png")
-  set(close)
+  # The image's content against the reference: the float image where --raw
+  # wrote one, else the PNG (8-bit: its rounding adds at most 0.002). A --raw
+  # in the PNG cases would change the count they check.
+  set(limit 0.04)
+  if (name STREQUAL "vtk-pt")
+    set(limit 0.06) # as RenderVTKProjectedTetrahedra
+  endif ()
   if (output STREQUAL "--raw")
     set(file "${_work}/renders-${name}.vti")
-    # The float image's content (the PNG-only cases count renders only: a
-    # --raw there would change the count they check).
-    set(close CLOSE_TO "${file}" "${_work}/${scene}.vti" 0.04 FIXTURES "raw-${scene}")
   endif ()
+  set(close CLOSE_TO "${file}" "${_work}/${scene}.vti" ${limit} FIXTURES "raw-${scene}")
   spt_add_cli_test("RenderCountsWindowRenders.${name}"
     COMMAND $<TARGET_FILE:spt-render> "${CMAKE_SOURCE_DIR}/Examples/Scenes/${scene}.json"
             --method ${method} --size 40x32 --repetitions 4 ${output} "${file}"

@@ -1,6 +1,6 @@
 # Runs COMMAND (a ;-list) and checks its exit status and output:
 #   -DCOMMAND=... -DEXPECT_SUCCESS=ON|OFF [-DEXPECT_OUTPUT=regex] [-DEXPECT_FILES=a|b]
-#   [-DCOMPARE=spt-compare -DEXPECT_CLOSE=TEST.vti|REFERENCE.vti|MAX_RMSE]
+#   [-DCOMPARE=spt-compare -DEXPECT_CLOSE=TEST.(vti|png)|REFERENCE.vti|MAX_RMSE]
 # EXPECT_CLOSE checks the image's content: spt-compare's colour RMSE against
 # the reference at most MAX_RMSE, and the reference covers pixels (its alpha
 # as a mask has some), so an all-black image fails (its RMSE is the

@@ -24,6 +24,7 @@ ShaderVariant PlanVariant(const FrameSettings& settings, const FrameScene& scene
   // agreement's offset), so that no two ranks share random numbers.
   variant.MultiVolume = scene.Inputs.size() > 1 || scene.CellBatches > 1 || scene.Parallel;
   variant.RasterLimit = settings.RasterLimit;
+  variant.RandomNumbers = settings.RandomNumbers;
   variant.Stratified = vtkStochasticTetrahedraMapper::IsStratified(settings.Estimator);
   if (!settings.ShaderVariants)
   {

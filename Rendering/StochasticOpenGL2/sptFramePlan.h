@@ -32,6 +32,7 @@ struct FrameSettings
   int Estimator = 0; ///< vtkStochasticTetrahedraMapper::Estimators
   unsigned int Seed = 0;
   bool RasterLimit = false;
+  bool RandomNumbers = false;         ///< tests: fragments write their random numbers
   bool ShaderVariants = true;         ///< specialize the shader (else the most general one)
   bool DirectSingleRepetition = true; ///< LR 1 without refinement: no float sum
   bool ProgressiveRefinement = false;

@@ -38,6 +38,10 @@ std::string ShaderVariant::Defines() const
   {
     defines += "#define SPT_TRACK_PASS\n";
   }
+  if (this->RandomNumbers && !this->CoveragePass && !this->TrackPass && !this->RasterLimit)
+  {
+    defines += "#define SPT_RANDOM_NUMBERS_OUT\n";
+  }
   return defines;
 }
 }

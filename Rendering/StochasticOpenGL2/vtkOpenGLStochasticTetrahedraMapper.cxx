@@ -236,6 +236,7 @@ void vtkOpenGLStochasticTetrahedraMapper::PrintSelf(ostream& os, vtkIndent inden
   os << indent << "NumberOfCellBatches: " << this->NumberOfCellBatches << "\n";
   os << indent << "Specializations: " << this->Specializations << "\n";
   os << indent << "RasterLimitMode: " << (this->RasterLimitMode ? "On" : "Off") << "\n";
+  os << indent << "RandomNumberMode: " << (this->RandomNumberMode ? "On" : "Off") << "\n";
   os << indent << "ShaderDefines (last render): " << this->GetShaderDefines() << "\n";
   int region[4];
   this->GetScreenRegion(region);

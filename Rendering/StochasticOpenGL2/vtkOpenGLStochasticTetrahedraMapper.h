@@ -119,6 +119,21 @@ public:
   vtkBooleanMacro(RasterLimitMode, bool);
   ///@}
 
+  ///@{
+  /**
+   * Test aid, off by default: every fragment of the particle pass writes the
+   * random number it drew, its cell number and its repetition, (u, cell,
+   * repetition, 1), at its own depth, in place of its particle (no existence
+   * test), so that a test can read the shader's numbers back from the
+   * mapper's own draw (GetLastImage: the mean over the repetitions) and
+   * compare them with Module/sptRandom.h's. The image is meaningless while it
+   * is on; off, the shader is compiled without this code.
+   */
+  vtkSetMacro(RandomNumberMode, bool);
+  vtkGetMacro(RandomNumberMode, bool);
+  vtkBooleanMacro(RandomNumberMode, bool);
+  ///@}
+
   /**
    * Bytes of GPU memory this mapper holds, computed from the sizes it
    * allocated: every input's cell buffers (vertices, indices, the cell
@@ -254,6 +269,7 @@ private:
   bool AgreeOnFrame(bool ready, spt::EnsembleFrame& frame);
 
   bool RasterLimitMode = false;
+  bool RandomNumberMode = false;
 
   struct Internals;
   std::unique_ptr<Internals> Internal;

@@ -101,6 +101,7 @@ spt::FrameSettings vtkOpenGLStochasticTetrahedraMapper::GetFrameSettings() const
   settings.Estimator = this->Estimator;
   settings.Seed = this->Seed;
   settings.RasterLimit = this->RasterLimitMode;
+  settings.RandomNumbers = this->RandomNumberMode;
   settings.ShaderVariants = (this->Specializations & ShaderVariants) != 0;
   settings.DirectSingleRepetition = (this->Specializations & DirectSingleRepetition) != 0;
   settings.ProgressiveRefinement = this->ProgressiveRefinement;

@@ -448,6 +448,13 @@ void main()
 #ifndef SPT_COVERAGE_PASS
   float tauStar = exponentialSample(u);
 #endif
+#ifdef SPT_RANDOM_NUMBERS_OUT
+  // Tests only (vtkOpenGLStochasticTetrahedraMapper::RandomNumberMode): the
+  // number and the words it came from, read back by the test.
+  gl_FragDepth = gl_FragCoord.z;
+  gl_FragData[0] = vec4(u, float(randomCell), float(repetition), 1.0);
+  return;
+#endif
 
 #ifdef SPT_CELL_SCALARS
   // One scalar per cell: ds = 0, so tau_seg and the particle take the

@@ -44,10 +44,8 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
 #include <functional>
 #include <iostream>
-#include <map>
 #include <string>
 #include <vector>
 
@@ -191,6 +189,8 @@ struct Medium
 };
 constexpr double ScalarHigh = 1.2;
 
+/// G(a) = (1 - a) ln(1 - a) + a, whose derivative is -ln(1 - a): the
+/// optical depth of an opacity linear along the ray is a difference of G.
 double G(double a)
 {
   return (1.0 - a) * std::log1p(-a) + a;

@@ -290,11 +290,13 @@ void PixelRay(vtkCamera* camera, int width, int height, int i, int j, Vec& origi
 }
 
 /// What one image got against the closed form: the largest difference
-/// per channel, and against the closed form off by 1 %.
+/// per channel, and against the closed form off by 1 %; and 1 % of the
+/// largest colour (what a 1 % error in the integral moves at most).
 struct Agreement
 {
   double Largest = 0.0;
   double LargestOffByOnePercent = 1e30;
+  double OnePercent = 0.0;
   int CoveredPixels = 0;
   int Pixel[2] = { -1, -1 };
 };
@@ -323,6 +325,7 @@ Agreement Compare(const std::function<double(int, int, int)>& image, int channel
         }
         // The colour integral off by 1 % (alpha as it is).
         largestOff = std::max(largestOff, std::abs(value - (c < 3 ? 1.01 : 1.0) * e[c]));
+        result.OnePercent = std::max(result.OnePercent, c < 3 ? 0.01 * e[c] : 0.0);
       }
     }
   }
@@ -471,13 +474,15 @@ int RunCase(const Case& test)
     const Agreement a = Compare(check.Image, check.Channels, expected, width, height);
     const bool ok = a.Largest <= check.Tolerance;
     const bool sees = a.LargestOffByOnePercent > check.Tolerance;
+    // Whether the case can tell 1 % at all (a property of the case, not of the image).
+    const bool bright = a.OnePercent > 10.0 * check.Tolerance;
     std::printf("%-26s %-24s %d x %d, %d covered pixels%s: largest difference %.2e at (%d, %d) "
                 "(tolerance %.1e, margin %.0f); against the colour off by 1 %%: %.2e (%s)\n",
       test.Name.c_str(), check.What, width, height, a.CoveredPixels,
       inside ? "" : (", " + std::to_string(throughVertices) + " rays through vertices").c_str(),
       a.Largest, a.Pixel[0], a.Pixel[1], check.Tolerance,
       check.Tolerance / std::max(a.Largest, 1e-300), a.LargestOffByOnePercent,
-      sees ? "fails, as it must" : "passes: blind");
+      sees ? "fails" : "passes");
     if (!ok)
     {
       std::cerr << "ERROR: " << test.Name << ", " << check.What << ": differs from the closed form by "
@@ -486,10 +491,10 @@ int RunCase(const Case& test)
       ++failures;
     }
     // The float images must see 1 %; the 8-bit window is a check of the draw only.
-    if (check.Tolerance == FloatTolerance && !sees)
+    if (check.Tolerance == FloatTolerance && !bright)
     {
-      std::cerr << "ERROR: " << test.Name << ", " << check.What
-                << ": a 1 % error in the colour would pass: the case is too faint\n";
+      std::cerr << "ERROR: " << test.Name << ", " << check.What << ": 1 % of its brightest colour is "
+                << a.OnePercent << ", under 10 times the tolerance: the case is too faint\n";
       ++failures;
     }
     if (a.CoveredPixels < width * height / 3)

@@ -7,6 +7,8 @@ vtk_module_add_module(SPT::RenderingReference
     sptBoundingVolumeHierarchy.cxx
     sptDisjointRayIntegral.cxx
     sptExactScene.cxx
+    sptLinearTransferTable.cxx
+    sptPieceCoverageSeries.cxx
     sptRayIntegral.cxx
     sptSurfaceCrossings.cxx
     sptTetrahedralWalk.cxx
@@ -15,6 +17,8 @@ vtk_module_add_module(SPT::RenderingReference
     sptBoundingVolumeHierarchy.h
     sptDisjointRayIntegral.h
     sptExactScene.h
+    sptLinearTransferTable.h
+    sptPieceCoverageSeries.h
     sptRayIntegral.h
     sptSurfaceCrossings.h
     sptTetrahedralWalk.h

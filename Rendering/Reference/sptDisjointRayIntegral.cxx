@@ -1,6 +1,8 @@
 #include "sptDisjointRayIntegral.h"
 
+#include "sptLinearTransferTable.h"
 #include "sptOpticalModel.h"
+#include "sptPieceCoverageSeries.h"
 #include "sptTransferFunction.h"
 
 #include <algorithm>
@@ -81,10 +83,15 @@ double PieceCoverageByGauss(const LinearPiece& piece)
 double PieceCoverageIntegral(const LinearPiece& piece, double tolerance, double tau)
 {
   // The fixed rule where its proven bound is within the tolerance (thin
-  // pieces, most of them); adaptive Gauss-Kronrod elsewhere.
-  if (PieceGaussErrorBound(piece, tau) <= tolerance)
+  // pieces, most of them), its nodes from series where their remainders fit
+  // too (no exp or log: sptPieceCoverageSeries.h); adaptive Gauss-Kronrod elsewhere.
+  const double bound = PieceGaussErrorBound(piece, tau);
+  if (bound <= tolerance)
   {
-    return PieceCoverageByGauss(piece);
+    double coverage;
+    return PieceCoverageBySeries(piece, tau, bound, tolerance, coverage)
+      ? coverage
+      : PieceCoverageByGauss(piece);
   }
   // 1 - exp rather than expm1: J is wanted to an absolute tolerance, and exp is cheaper.
   auto coverage = [&piece](double x) { return 1.0 - std::exp(-PieceOpticalDepthTo(piece, x)); };
@@ -103,10 +110,12 @@ std::array<double, 3> PieceEmission(const LinearPiece& piece, double tolerance)
   return PieceEmission(piece, tolerance, PieceOpticalDepthTo(piece, piece.Length));
 }
 
-//------------------------------------------------------------------------------
-std::array<double, 3> PieceEmission(const LinearPiece& piece, double tolerance, double tau)
+namespace
 {
-  const double coverage = -std::expm1(-tau);
+/// PieceEmission, given also coverage = 1 - exp(-tau).
+std::array<double, 3> EmissionWithCoverage(
+  const LinearPiece& piece, double tolerance, double tau, double coverage)
+{
   std::array<double, 3> slope;
   double steepest = 0.0;
   for (int c = 0; c < 3; ++c)
@@ -131,14 +140,42 @@ std::array<double, 3> PieceEmission(const LinearPiece& piece, double tolerance, 
   }
   return emission;
 }
+}
+
+//------------------------------------------------------------------------------
+std::array<double, 3> PieceEmission(const LinearPiece& piece, double tolerance, double tau)
+{
+  return EmissionWithCoverage(piece, tolerance, tau, -std::expm1(-tau));
+}
 
 //------------------------------------------------------------------------------
 bool IntegrateDisjointSegments(std::vector<RaySegment>& segments,
   const std::vector<const TransferFunction*>& transferFunctions, double tEnd, double tolerance,
   RayIntegral& result)
 {
-  std::sort(segments.begin(), segments.end(),
-    [](const RaySegment& a, const RaySegment& b) { return a.TFront < b.TFront; });
+  std::vector<LinearTransferTable> tables(transferFunctions.size());
+  std::vector<const LinearTransferTable*> pointers(transferFunctions.size(), nullptr);
+  for (std::size_t m = 0; m < transferFunctions.size(); ++m)
+  {
+    if (transferFunctions[m])
+    {
+      tables[m].Build(*transferFunctions[m]);
+      pointers[m] = &tables[m];
+    }
+  }
+  return IntegrateDisjointSegments(segments, pointers, tEnd, tolerance, result);
+}
+
+//------------------------------------------------------------------------------
+bool IntegrateDisjointSegments(std::vector<RaySegment>& segments,
+  const std::vector<const LinearTransferTable*>& tables, double tEnd, double tolerance,
+  RayIntegral& result)
+{
+  auto front = [](const RaySegment& a, const RaySegment& b) { return a.TFront < b.TFront; };
+  if (!std::is_sorted(segments.begin(), segments.end(), front)) // a walk gives them in order
+  {
+    std::sort(segments.begin(), segments.end(), front);
+  }
   const double slack = 1e-9 * tEnd;
   for (std::size_t i = 1; i < segments.size(); ++i)
   {
@@ -149,7 +186,6 @@ bool IntegrateDisjointSegments(std::vector<RaySegment>& segments,
   }
 
   RayIntegral ray;
-  thread_local std::vector<double> cuts; // this segment's piece ends, in t (no allocation per ray)
   for (const RaySegment& segment : segments)
   {
     const double t0 = std::max(segment.TFront, 0.0), t1 = std::min(segment.TBack, tEnd);
@@ -157,7 +193,7 @@ bool IntegrateDisjointSegments(std::vector<RaySegment>& segments,
     {
       continue;
     }
-    const TransferFunction& tf = *transferFunctions[segment.Volume];
+    const LinearTransferTable& table = *tables[segment.Volume];
     const double length = segment.TBack - segment.TFront;
     auto scalarAt = [&](double t) {
       return length > 0.0
@@ -165,65 +201,64 @@ bool IntegrateDisjointSegments(std::vector<RaySegment>& segments,
         : segment.SFront;
     };
     const double s0 = scalarAt(t0), s1 = scalarAt(t1);
-    if (tf.IsTransparentOn(s0, s1))
-    {
-      continue;
-    }
-    // Pieces between the breakpoints the scalar crosses: opacity and colour
-    // are linear on each.
-    cuts.clear();
-    cuts.push_back(t0);
+    // Pieces between the breakpoints the scalar crosses, in ray order: on
+    // each the opacity and colour are one interval's linear functions.
+    // Breakpoints strictly inside (low, high): [inside, beyond).
+    const std::vector<double>& kinks = table.Breakpoints();
+    const bool rising = s1 > s0;
+    std::size_t inside = table.Locate(std::min(s0, s1)), beyond = inside;
     if (s1 != s0)
     {
-      const double low = std::min(s0, s1), high = std::max(s0, s1);
-      for (double kink : tf.Breakpoints())
-      {
-        if (kink > low && kink < high)
-        {
-          cuts.push_back(t0 + (kink - s0) / (s1 - s0) * (t1 - t0));
-        }
-      }
-      std::sort(cuts.begin() + 1, cuts.end());
+      beyond = static_cast<std::size_t>(
+        std::lower_bound(kinks.begin() + inside, kinks.end(), std::max(s0, s1)) - kinks.begin());
     }
-    cuts.push_back(t1);
-    for (std::size_t p = 0; p + 1 < cuts.size(); ++p)
+    const std::size_t pieces = beyond - inside + 1;
+    double tStart = t0, sStart = s0;
+    for (std::size_t p = 0; p < pieces; ++p)
     {
-      const double pieceLength = cuts[p + 1] - cuts[p];
-      if (!(pieceLength > 0.0))
+      const bool last = p + 1 == pieces;
+      const std::size_t index = rising ? inside + p : beyond - p;
+      const double sEnd = last ? s1 : (rising ? kinks[index] : kinks[index - 1]);
+      const double tEndOfPiece = last ? t1 : t0 + (sEnd - s0) / (s1 - s0) * (t1 - t0);
+      const double pieceLength = tEndOfPiece - tStart;
+      const LinearTransferTable::Interval& interval = table[index];
+      const double sFrom = sStart;
+      tStart = tEndOfPiece;
+      sStart = sEnd;
+      if (interval.Transparent || !(pieceLength > 0.0))
       {
         continue;
       }
-      // Sampled inside the piece (at 1/4 and 3/4) so that a step at a node
-      // takes this side's value, then extended to the ends (as spt::IntegrateRay).
-      const double sA = scalarAt(cuts[p] + 0.25 * pieceLength);
-      const double sB = scalarAt(cuts[p] + 0.75 * pieceLength);
-      const double aA = tf.Opacity(sA), aB = tf.Opacity(sB);
-      if (aA <= 0.0 && aB <= 0.0)
-      {
-        continue;
-      }
-      const TransferFunction::Color cA = tf.ColorAt(sA), cB = tf.ColorAt(sB);
       LinearPiece piece;
       piece.Length = pieceLength;
-      piece.Opacity0 = std::min(std::max(1.5 * aA - 0.5 * aB, 0.0), MaximumUnitOpacity);
-      piece.Opacity1 = std::min(std::max(1.5 * aB - 0.5 * aA, 0.0), MaximumUnitOpacity);
-      piece.InverseUnitDistance = 1.0 / tf.GetUnitDistance();
+      piece.Opacity0 = std::min(
+        std::max(interval.Opacity + interval.OpacitySlope * (sFrom - interval.Middle), 0.0),
+        MaximumUnitOpacity);
+      piece.Opacity1 = std::min(
+        std::max(interval.Opacity + interval.OpacitySlope * (sEnd - interval.Middle), 0.0),
+        MaximumUnitOpacity);
+      if (piece.Opacity0 <= 0.0 && piece.Opacity1 <= 0.0)
+      {
+        continue;
+      }
+      piece.InverseUnitDistance = table.GetInverseUnitDistance();
       for (int c = 0; c < 3; ++c)
       {
-        piece.Color0[c] = 1.5 * cA[c] - 0.5 * cB[c];
-        piece.Color1[c] = 1.5 * cB[c] - 0.5 * cA[c];
+        piece.Color0[c] = interval.Color[c] + interval.ColorSlope[c] * (sFrom - interval.Middle);
+        piece.Color1[c] = interval.Color[c] + interval.ColorSlope[c] * (sEnd - interval.Middle);
       }
       const double tau = PieceOpticalDepthTo(piece, pieceLength);
       // The piece's share of the tolerance: its weight in the pixel, as
       // spt::IntegrateRay shares it out.
       const double weight = -std::expm1(-tau);
       const std::array<double, 3> emitted =
-        PieceEmission(piece, std::max(tolerance * weight, 1e-16), tau);
+        EmissionWithCoverage(piece, std::max(tolerance * weight, 1e-16), tau, weight);
       for (int c = 0; c < 3; ++c)
       {
         ray.Color[c] += ray.Transmittance * emitted[c];
       }
-      ray.Transmittance *= std::exp(-tau);
+      // exp(-tau) from the coverage where that keeps its relative precision.
+      ray.Transmittance *= tau < 1.0 ? 1.0 - weight : std::exp(-tau);
     }
     if (ray.Transmittance < 1e-3 * tolerance)
     {

@@ -32,6 +32,7 @@
 namespace spt
 {
 class TransferFunction;
+class LinearTransferTable;
 
 /// One medium on [0, Length] with a(x) linear from Opacity0 to Opacity1
 /// (in [0, MaximumUnitOpacity]) and c(x) linear from Color0 to Color1.
@@ -85,6 +86,13 @@ double IntegrateAdaptively37(const Function& f, double a, double b, double toler
  */
 SPTRENDERINGREFERENCE_EXPORT bool IntegrateDisjointSegments(std::vector<RaySegment>& segments,
   const std::vector<const TransferFunction*>& transferFunctions, double tEnd, double tolerance,
+  RayIntegral& result);
+
+/// The same with each volume's transfer function as a prepared table
+/// (LinearTransferTable, built once per transfer function): what a renderer
+/// that integrates many rays calls.
+SPTRENDERINGREFERENCE_EXPORT bool IntegrateDisjointSegments(std::vector<RaySegment>& segments,
+  const std::vector<const LinearTransferTable*>& tables, double tEnd, double tolerance,
   RayIntegral& result);
 }
 

@@ -85,6 +85,7 @@ struct ExactScene::Volume
   double Bounds[6] = { 0, -1, 0, -1, 0, -1 };
   std::vector<Cells> Parts;
   TransferFunction Transfer;
+  LinearTransferTable Table; // Transfer per interval between its breakpoints
   vtkIdType Skipped = 0;
 };
 
@@ -221,6 +222,10 @@ bool ExactScene::Prepare(
     volume.PropertyTime = propertyTime;
     std::string transferWarning;
     volume.TransferReady = volume.Transfer.Build(source.Property, error, transferWarning);
+    if (volume.TransferReady)
+    {
+      volume.Table.Build(volume.Transfer);
+    }
     if (!transferWarning.empty())
     {
       warning += (warning.empty() ? "" : "; ") + transferWarning;
@@ -250,6 +255,8 @@ ExactRayResult ExactScene::Integrate(const ExactRay& ray, Workspace& workspace) 
   segments.clear();
   std::vector<const TransferFunction*>& transfers = workspace.Transfers;
   transfers.assign(this->Volumes.size(), nullptr);
+  std::vector<const LinearTransferTable*>& tables = workspace.Tables;
+  tables.assign(this->Volumes.size(), nullptr);
   const Vec3 direction = { ray.Direction[0], ray.Direction[1], ray.Direction[2] };
   double inverse[3];
   for (int i = 0; i < 3; ++i)
@@ -265,6 +272,7 @@ ExactRayResult ExactScene::Integrate(const ExactRay& ray, Workspace& workspace) 
       continue;
     }
     transfers[m] = &volume->Transfer;
+    tables[m] = &volume->Table;
     const Vec3 origin = { ray.Origin[0] - volume->Anchor[0], ray.Origin[1] - volume->Anchor[1],
       ray.Origin[2] - volume->Anchor[2] };
     for (const Cells& cells : volume->Parts)
@@ -273,7 +281,7 @@ ExactRayResult ExactScene::Integrate(const ExactRay& ray, Workspace& workspace) 
       cells.Walk.Trace(
         origin.data(), direction.data(), inverse, tEnd, workspace.Walk,
         [&](const TetrahedralWalk::Crossing& crossing) {
-          if (!volume->Transfer.IsTransparentOn(crossing.SIn, crossing.SOut))
+          if (!volume->Table.IsTransparentOn(crossing.SIn, crossing.SOut))
           {
             segments.push_back(
               { crossing.TIn, crossing.TOut, crossing.SIn, crossing.SOut, static_cast<int>(m) });
@@ -290,7 +298,7 @@ ExactRayResult ExactScene::Integrate(const ExactRay& ray, Workspace& workspace) 
   // Most rays cross cells that do not overlap: the cheaper exact integral;
   // where volumes overlap, the general mixture.
   if (!segments.empty() &&
-    !IntegrateDisjointSegments(segments, transfers, tEnd, this->Tolerance, result.Integral))
+    !IntegrateDisjointSegments(segments, tables, tEnd, this->Tolerance, result.Integral))
   {
     result.Integral = IntegrateRay(segments, transfers, 0.0, tEnd, this->Tolerance);
   }

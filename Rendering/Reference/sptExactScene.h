@@ -28,6 +28,7 @@
 
 #include "sptRenderingReferenceModule.h" // For export macro
 
+#include "sptLinearTransferTable.h"
 #include "sptRayIntegral.h"
 #include "sptTetrahedralWalk.h"
 #include "sptTetrahedralMesh.h"
@@ -109,6 +110,7 @@ public:
   {
     std::vector<RaySegment> Segments;
     std::vector<const TransferFunction*> Transfers;
+    std::vector<const LinearTransferTable*> Tables;
     TetrahedralWalk::Workspace Walk;
   };
 

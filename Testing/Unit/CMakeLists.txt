@@ -9,6 +9,8 @@ add_executable(sptUnitTests
   TestEstimator.cxx
   TestFramePlan.cxx
   TestOpticalModel.cxx
+  TestLinearTransferTable.cxx
+  TestPieceCoverageSeries.cxx
   TestRayIntegral.cxx
   TestSceneDescription.cxx
   TestSceneParserFuzz.cxx

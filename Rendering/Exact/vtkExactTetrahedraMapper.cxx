@@ -15,6 +15,7 @@
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkPointData.h"
 #include "vtkRenderer.h"
+#include "vtkSMPThreadLocal.h"
 #include "vtkSMPTools.h"
 #include "vtkTimerLog.h"
 #include "vtkVolume.h"
@@ -160,11 +161,11 @@ void vtkExactTetrahedraMapper::IntegrateImage(
   vtkMatrix4x4::Invert(project, unproject);
   const std::vector<float>& opaque = internal.OpaqueDepth;
 
-  auto integrateRows = [&](vtkIdType rowBegin, vtkIdType rowEnd) {
-    spt::ExactScene::Workspace workspace;
+  auto integrateBlock = [&](int rowBegin, int rowEnd, int columnBegin, int columnEnd,
+                          spt::ExactScene::Workspace& workspace) {
     for (vtkIdType row = rowBegin; row < rowEnd; ++row)
     {
-      for (int column = 0; column < imageWidth; ++column)
+      for (int column = columnBegin; column < columnEnd; ++column)
       {
         // The block's centre in viewport pixels (the pixel centre for blocks of one).
         const double x = 0.5 * (column * pixelSize + std::min(width, (column + 1) * pixelSize));
@@ -230,22 +231,38 @@ void vtkExactTetrahedraMapper::IntegrateImage(
     }
   };
 
-  // Rows in blocks: the threads share a block, progress is reported between.
+  // Tiles of pixels, one task each (neighbouring rays cross the same cells,
+  // which stay in cache), in batches with progress and abort between; each
+  // thread keeps its scratch space over the whole frame.
   vtkNew<vtkTimerLog> timer;
   timer->StartTimer();
   this->InvokeEvent(vtkCommand::StartEvent, nullptr);
   this->UpdateProgress(0.0);
-  const int block = std::max(1, imageHeight / 20);
+  constexpr int tile = 16;
+  const int tileColumns = (imageWidth + tile - 1) / tile;
+  const int tiles = tileColumns * ((imageHeight + tile - 1) / tile);
+  vtkSMPThreadLocal<spt::ExactScene::Workspace> workspaces;
+  auto integrateTiles = [&](vtkIdType begin, vtkIdType end) {
+    spt::ExactScene::Workspace& workspace = workspaces.Local();
+    for (vtkIdType t = begin; t < end; ++t)
+    {
+      const int row = static_cast<int>(t / tileColumns) * tile;
+      const int column = static_cast<int>(t % tileColumns) * tile;
+      integrateBlock(row, std::min(imageHeight, row + tile), column,
+        std::min(imageWidth, column + tile), workspace);
+    }
+  };
+  const int batch = std::max(1, tiles / 20);
   internal.Complete = true;
-  for (int row = 0; row < imageHeight; row += block)
+  for (int first = 0; first < tiles; first += batch)
   {
     if (this->AbortExecute)
     {
       internal.Complete = false;
       break;
     }
-    vtkSMPTools::For(row, std::min(imageHeight, row + block), 1, integrateRows);
-    this->UpdateProgress(double(std::min(imageHeight, row + block)) / imageHeight);
+    vtkSMPTools::For(first, std::min(tiles, first + batch), 1, integrateTiles);
+    this->UpdateProgress(double(std::min(tiles, first + batch)) / tiles);
   }
   this->InvokeEvent(vtkCommand::EndEvent, nullptr);
   timer->StopTimer();

@@ -106,9 +106,11 @@ void TetrahedralWalk::Build(const TetrahedralMesh& mesh,
     }
   }
   std::sort(keys.begin(), keys.end());
-  this->CellFaces.assign(count, { 0, 0, 0, 0 });
-  this->Neighbours.assign(count, { -1, -1, -1, -1 });
-  this->Field.resize(count);
+  CellRecord empty;
+  empty.Faces = { 0, 0, 0, 0 };
+  empty.Neighbours = { -1, -1, -1, -1 };
+  empty.Field = { 0.0, 0.0, 0.0, 0.0 };
+  this->Records.assign(count, empty);
   this->FacePlanes.clear();
   this->FacePlanes.reserve(keys.size() / 2 + 1);
   this->Boundary.clear();
@@ -150,11 +152,11 @@ void TetrahedralWalk::Build(const TetrahedralMesh& mesh,
         }
         this->FacePlanes.push_back(plane);
       }
-      this->CellFaces[c][f] = faceOfKey[slot] << 1 | (canonicalInward ? 0u : 1u);
+      this->Records[c].Faces[f] = faceOfKey[slot] << 1 | (canonicalInward ? 0u : 1u);
       if (shared)
       {
         const FaceKey& other = keys[first] .Cell == c && keys[first].Face == f ? keys[first + 1] : keys[first];
-        this->Neighbours[c][f] = static_cast<std::int32_t>(other.Cell);
+        this->Records[c].Neighbours[f] = static_cast<std::int32_t>(other.Cell);
       }
       else
       {
@@ -167,7 +169,7 @@ void TetrahedralWalk::Build(const TetrahedralMesh& mesh,
     }
     // s(x) = s0 + g . (x - p0) = (s0 - g . p0) + g . x
     const std::array<double, 7>& field = cell.Field;
-    this->Field[c] = { field[3] - (field[4] * field[0] + field[5] * field[1] + field[6] * field[2]),
+    this->Records[c].Field = { field[3] - (field[4] * field[0] + field[5] * field[1] + field[6] * field[2]),
       field[4], field[5], field[6] };
   }
   this->FacePlanes.shrink_to_fit();
@@ -216,9 +218,7 @@ void TetrahedralWalk::Build(const TetrahedralMesh& mesh,
 std::size_t TetrahedralWalk::GetMemoryBytes() const
 {
   return this->FacePlanes.capacity() * sizeof(this->FacePlanes[0]) +
-    this->CellFaces.capacity() * sizeof(this->CellFaces[0]) +
-    this->Neighbours.capacity() * sizeof(this->Neighbours[0]) +
-    this->Field.capacity() * sizeof(this->Field[0]) +
+    this->Records.capacity() * sizeof(this->Records[0]) +
     this->Boundary.capacity() * sizeof(this->Boundary[0]) +
     this->BoundaryHierarchy.GetMemoryBytes() + this->CellHierarchy.GetMemoryBytes();
 }

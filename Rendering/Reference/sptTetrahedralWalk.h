@@ -22,9 +22,9 @@
  * a crossing that does not continue where the last one ended), it falls back
  * to that test, through a hierarchy over every cell: same segments, slower.
  *
- * Host memory: about 64 bytes per cell (four face references, four
- * neighbours, the scalar as a linear function), 32 per face (about two per
- * cell) and the two hierarchies.
+ * Host memory: 64 bytes per cell (four face references, four neighbours,
+ * the scalar as a linear function: one cache line), 32 per face (about two
+ * per cell) and the two hierarchies.
  */
 #ifndef sptTetrahedralWalk_h
 #define sptTetrahedralWalk_h
@@ -85,7 +85,7 @@ public:
   void Trace(const double origin[3], const double direction[3], const double inverse[3],
     double tEnd, Workspace& workspace, Emit&& emit, Restart&& restart) const;
 
-  std::size_t GetNumberOfCells() const { return this->Field.size(); }
+  std::size_t GetNumberOfCells() const { return this->Records.size(); }
   std::size_t GetNumberOfBoundaryFaces() const { return this->Boundary.size(); }
   /// Faces matched by three or more cells (treated as boundary faces).
   std::size_t GetNumberOfNonManifoldFaces() const { return this->NonManifoldFaces; }
@@ -105,10 +105,16 @@ private:
   bool Walk(const double origin[3], const double direction[3], const double inverse[3],
     double tEnd, Workspace& workspace, Emit& emit) const;
 
-  std::vector<std::array<double, 4>> FacePlanes;       ///< canonical (global-id order) plane
-  std::vector<std::array<std::uint32_t, 4>> CellFaces; ///< face index << 1 | negated
-  std::vector<std::array<std::int32_t, 4>> Neighbours; ///< across face f; -1: boundary
-  std::vector<std::array<double, 4>> Field;            ///< s(x) = Field[0] + Field[1..3] . x
+  /// What a step of the walk reads of a cell, in one cache line.
+  struct alignas(64) CellRecord
+  {
+    std::array<std::uint32_t, 4> Faces;     ///< face index << 1 | negated
+    std::array<std::int32_t, 4> Neighbours; ///< across face f; -1: boundary
+    std::array<double, 4> Field;            ///< s(x) = Field[0] + Field[1..3] . x
+  };
+  static_assert(sizeof(CellRecord) == 64, "one cache line per cell");
+  std::vector<std::array<double, 4>> FacePlanes; ///< canonical (global-id order) plane
+  std::vector<CellRecord> Records;               ///< per cell, in Z order of their centres
   std::vector<std::uint32_t> Boundary;                 ///< cell << 2 | face, per boundary face
   BoundingVolumeHierarchy BoundaryHierarchy;           ///< over Boundary's faces
   BoundingVolumeHierarchy CellHierarchy;               ///< over every cell: the fallback
@@ -121,7 +127,7 @@ inline bool TetrahedralWalk::Clip(std::uint32_t cell, const double origin[3],
   const double direction[3], double tEnd, CellCrossing& crossing) const
 {
   // ClipRayToTetrahedron's test, with each plane read from its face.
-  const std::array<std::uint32_t, 4>& faces = this->CellFaces[cell];
+  const std::array<std::uint32_t, 4>& faces = this->Records[cell].Faces;
   return ClipRayToFaces(
     [&](int f, double& inside, double& rate) {
       const double* plane = this->FacePlanes[faces[f] >> 1].data();
@@ -142,7 +148,7 @@ inline bool TetrahedralWalk::Clip(std::uint32_t cell, const double origin[3],
 inline double TetrahedralWalk::FaceT(std::uint32_t cell, int face, const double origin[3],
   const double direction[3], bool& entering) const
 {
-  const std::uint32_t reference = this->CellFaces[cell][face];
+  const std::uint32_t reference = this->Records[cell].Faces[face];
   const double* plane = this->FacePlanes[reference >> 1].data();
   double inside = plane[0] * origin[0] + plane[1] * origin[1] + plane[2] * origin[2] + plane[3];
   double rate = plane[0] * direction[0] + plane[1] * direction[1] + plane[2] * direction[2];
@@ -159,7 +165,7 @@ inline double TetrahedralWalk::FaceT(std::uint32_t cell, int face, const double 
 inline double TetrahedralWalk::ScalarAt(
   std::uint32_t cell, const double origin[3], const double direction[3], double t) const
 {
-  const std::array<double, 4>& field = this->Field[cell];
+  const std::array<double, 4>& field = this->Records[cell].Field;
   return field[0] + field[1] * (origin[0] + t * direction[0]) +
     field[2] * (origin[1] + t * direction[1]) + field[3] * (origin[2] + t * direction[2]);
 }
@@ -233,7 +239,7 @@ bool TetrahedralWalk::Walk(const double origin[3], const double direction[3],
                    return a.T == b.T && a.Cell == b.Cell && a.Exit == b.Exit;
                  }),
     events.end());
-  const std::size_t limit = this->Field.size();
+  const std::size_t limit = this->Records.size();
   double reached = -1.0;
   for (const BoundaryEvent& event : events)
   {
@@ -266,7 +272,7 @@ bool TetrahedralWalk::Walk(const double origin[3], const double direction[3],
         reached = crossing.TOut; // the ray ends inside
         break;
       }
-      const std::int32_t next = this->Neighbours[cell][crossing.ExitFace];
+      const std::int32_t next = this->Records[cell].Neighbours[crossing.ExitFace];
       if (next < 0)
       {
         reached = crossing.TOut; // out through the boundary

@@ -166,16 +166,114 @@ bool IntegrateDisjointSegments(std::vector<RaySegment>& segments,
   return IntegrateDisjointSegments(segments, pointers, tEnd, tolerance, result);
 }
 
-//------------------------------------------------------------------------------
-bool IntegrateDisjointSegments(std::vector<RaySegment>& segments,
-  const std::vector<const LinearTransferTable*>& tables, double tEnd, double tolerance,
-  RayIntegral& result)
+namespace
+{
+/**
+ * Calls visit(piece) for each piece of segment, clipped to [0, tEnd], in ray
+ * order: split where the scalar crosses the table's breakpoints, so that on
+ * each the opacity and colour are one interval's linear functions. Pieces
+ * without medium are left out.
+ */
+template <typename Visit>
+void ForEachPiece(
+  const RaySegment& segment, const LinearTransferTable& table, double tEnd, Visit&& visit)
+{
+  const double t0 = std::max(segment.TFront, 0.0), t1 = std::min(segment.TBack, tEnd);
+  if (!(t1 > t0))
+  {
+    return;
+  }
+  const double length = segment.TBack - segment.TFront;
+  auto scalarAt = [&](double t) {
+    return length > 0.0
+      ? segment.SFront + (t - segment.TFront) / length * (segment.SBack - segment.SFront)
+      : segment.SFront;
+  };
+  const double s0 = scalarAt(t0), s1 = scalarAt(t1);
+  // Breakpoints strictly inside (low, high): [inside, beyond).
+  const std::vector<double>& kinks = table.Breakpoints();
+  const bool rising = s1 > s0;
+  std::size_t inside = table.Locate(std::min(s0, s1)), beyond = inside;
+  if (s1 != s0)
+  {
+    beyond = static_cast<std::size_t>(
+      std::lower_bound(kinks.begin() + inside, kinks.end(), std::max(s0, s1)) - kinks.begin());
+  }
+  const std::size_t pieces = beyond - inside + 1;
+  double tStart = t0, sStart = s0;
+  for (std::size_t p = 0; p < pieces; ++p)
+  {
+    const bool last = p + 1 == pieces;
+    const std::size_t index = rising ? inside + p : beyond - p;
+    const double sEnd = last ? s1 : (rising ? kinks[index] : kinks[index - 1]);
+    const double tEndOfPiece = last ? t1 : t0 + (sEnd - s0) / (s1 - s0) * (t1 - t0);
+    const double pieceLength = tEndOfPiece - tStart;
+    const LinearTransferTable::Interval& interval = table[index];
+    const double sFrom = sStart;
+    tStart = tEndOfPiece;
+    sStart = sEnd;
+    if (interval.Transparent || !(pieceLength > 0.0))
+    {
+      continue;
+    }
+    LinearPiece piece;
+    piece.Length = pieceLength;
+    piece.Opacity0 = std::min(
+      std::max(interval.Opacity + interval.OpacitySlope * (sFrom - interval.Middle), 0.0),
+      MaximumUnitOpacity);
+    piece.Opacity1 = std::min(
+      std::max(interval.Opacity + interval.OpacitySlope * (sEnd - interval.Middle), 0.0),
+      MaximumUnitOpacity);
+    if (piece.Opacity0 <= 0.0 && piece.Opacity1 <= 0.0)
+    {
+      continue;
+    }
+    piece.InverseUnitDistance = table.GetInverseUnitDistance();
+    for (int c = 0; c < 3; ++c)
+    {
+      piece.Color0[c] = interval.Color[c] + interval.ColorSlope[c] * (sFrom - interval.Middle);
+      piece.Color1[c] = interval.Color[c] + interval.ColorSlope[c] * (sEnd - interval.Middle);
+    }
+    visit(piece);
+  }
+}
+
+/// Adds segment (one medium, nothing else there) behind what ray holds.
+void AccumulateSegment(const RaySegment& segment, const LinearTransferTable& table, double tEnd,
+  double tolerance, RayIntegral& ray)
+{
+  ForEachPiece(segment, table, tEnd, [&](const LinearPiece& piece) {
+    const double tau = PieceOpticalDepthTo(piece, piece.Length);
+    // The piece's share of the tolerance: its weight in the pixel, as
+    // spt::IntegrateRay shares it out.
+    const double weight = -std::expm1(-tau);
+    const std::array<double, 3> emitted =
+      EmissionWithCoverage(piece, std::max(tolerance * weight, 1e-16), tau, weight);
+    for (int c = 0; c < 3; ++c)
+    {
+      ray.Color[c] += ray.Transmittance * emitted[c];
+    }
+    // exp(-tau) from the coverage where that keeps its relative precision.
+    ray.Transmittance *= tau < 1.0 ? 1.0 - weight : std::exp(-tau);
+  });
+}
+
+void SortByFront(std::vector<RaySegment>& segments)
 {
   auto front = [](const RaySegment& a, const RaySegment& b) { return a.TFront < b.TFront; };
   if (!std::is_sorted(segments.begin(), segments.end(), front)) // a walk gives them in order
   {
     std::sort(segments.begin(), segments.end(), front);
   }
+}
+}
+
+//------------------------------------------------------------------------------
+bool IntegrateDisjointSegments(std::vector<RaySegment>& segments,
+  const std::vector<const LinearTransferTable*>& tables, double tEnd, double tolerance,
+  RayIntegral& result)
+{
+  SortByFront(segments);
   const double slack = 1e-9 * tEnd;
   for (std::size_t i = 1; i < segments.size(); ++i)
   {
@@ -184,82 +282,10 @@ bool IntegrateDisjointSegments(std::vector<RaySegment>& segments,
       return false;
     }
   }
-
   RayIntegral ray;
   for (const RaySegment& segment : segments)
   {
-    const double t0 = std::max(segment.TFront, 0.0), t1 = std::min(segment.TBack, tEnd);
-    if (!(t1 > t0))
-    {
-      continue;
-    }
-    const LinearTransferTable& table = *tables[segment.Volume];
-    const double length = segment.TBack - segment.TFront;
-    auto scalarAt = [&](double t) {
-      return length > 0.0
-        ? segment.SFront + (t - segment.TFront) / length * (segment.SBack - segment.SFront)
-        : segment.SFront;
-    };
-    const double s0 = scalarAt(t0), s1 = scalarAt(t1);
-    // Pieces between the breakpoints the scalar crosses, in ray order: on
-    // each the opacity and colour are one interval's linear functions.
-    // Breakpoints strictly inside (low, high): [inside, beyond).
-    const std::vector<double>& kinks = table.Breakpoints();
-    const bool rising = s1 > s0;
-    std::size_t inside = table.Locate(std::min(s0, s1)), beyond = inside;
-    if (s1 != s0)
-    {
-      beyond = static_cast<std::size_t>(
-        std::lower_bound(kinks.begin() + inside, kinks.end(), std::max(s0, s1)) - kinks.begin());
-    }
-    const std::size_t pieces = beyond - inside + 1;
-    double tStart = t0, sStart = s0;
-    for (std::size_t p = 0; p < pieces; ++p)
-    {
-      const bool last = p + 1 == pieces;
-      const std::size_t index = rising ? inside + p : beyond - p;
-      const double sEnd = last ? s1 : (rising ? kinks[index] : kinks[index - 1]);
-      const double tEndOfPiece = last ? t1 : t0 + (sEnd - s0) / (s1 - s0) * (t1 - t0);
-      const double pieceLength = tEndOfPiece - tStart;
-      const LinearTransferTable::Interval& interval = table[index];
-      const double sFrom = sStart;
-      tStart = tEndOfPiece;
-      sStart = sEnd;
-      if (interval.Transparent || !(pieceLength > 0.0))
-      {
-        continue;
-      }
-      LinearPiece piece;
-      piece.Length = pieceLength;
-      piece.Opacity0 = std::min(
-        std::max(interval.Opacity + interval.OpacitySlope * (sFrom - interval.Middle), 0.0),
-        MaximumUnitOpacity);
-      piece.Opacity1 = std::min(
-        std::max(interval.Opacity + interval.OpacitySlope * (sEnd - interval.Middle), 0.0),
-        MaximumUnitOpacity);
-      if (piece.Opacity0 <= 0.0 && piece.Opacity1 <= 0.0)
-      {
-        continue;
-      }
-      piece.InverseUnitDistance = table.GetInverseUnitDistance();
-      for (int c = 0; c < 3; ++c)
-      {
-        piece.Color0[c] = interval.Color[c] + interval.ColorSlope[c] * (sFrom - interval.Middle);
-        piece.Color1[c] = interval.Color[c] + interval.ColorSlope[c] * (sEnd - interval.Middle);
-      }
-      const double tau = PieceOpticalDepthTo(piece, pieceLength);
-      // The piece's share of the tolerance: its weight in the pixel, as
-      // spt::IntegrateRay shares it out.
-      const double weight = -std::expm1(-tau);
-      const std::array<double, 3> emitted =
-        EmissionWithCoverage(piece, std::max(tolerance * weight, 1e-16), tau, weight);
-      for (int c = 0; c < 3; ++c)
-      {
-        ray.Color[c] += ray.Transmittance * emitted[c];
-      }
-      // exp(-tau) from the coverage where that keeps its relative precision.
-      ray.Transmittance *= tau < 1.0 ? 1.0 - weight : std::exp(-tau);
-    }
+    AccumulateSegment(segment, *tables[segment.Volume], tEnd, tolerance, ray);
     if (ray.Transmittance < 1e-3 * tolerance)
     {
       break; // what lies behind adds less than the tolerance
@@ -267,5 +293,64 @@ bool IntegrateDisjointSegments(std::vector<RaySegment>& segments,
   }
   result = ray;
   return true;
+}
+
+//------------------------------------------------------------------------------
+RayIntegral IntegrateSegments(std::vector<RaySegment>& segments,
+  const std::vector<const LinearTransferTable*>& tables,
+  const std::vector<const TransferFunction*>& transferFunctions, double tEnd, double tolerance,
+  std::vector<RaySegment>& cluster)
+{
+  // Each medium's errors are at most tolerance times its weight in the
+  // pixel, so they add up to at most tolerance: a piece's weight is
+  // 1 - exp(-tau) of its depth, a cluster's that of the sum of its
+  // segments' depths (extinctions add where they overlap), known before it
+  // is integrated.
+  SortByFront(segments);
+  const double slack = 1e-9 * tEnd;
+  RayIntegral ray;
+  for (std::size_t i = 0; i < segments.size();)
+  {
+    // The cluster from i: every later segment that starts before the ones
+    // so far end.
+    std::size_t j = i + 1;
+    double back = segments[i].TBack;
+    while (j < segments.size() && segments[j].TFront < back - slack)
+    {
+      back = std::max(back, segments[j].TBack);
+      ++j;
+    }
+    if (j == i + 1)
+    {
+      AccumulateSegment(segments[i], *tables[segments[i].Volume], tEnd, tolerance, ray);
+    }
+    else
+    {
+      double tau = 0.0;
+      for (std::size_t k = i; k < j; ++k)
+      {
+        ForEachPiece(segments[k], *tables[segments[k].Volume], tEnd,
+          [&tau](const LinearPiece& piece) { tau += PieceOpticalDepthTo(piece, piece.Length); });
+      }
+      const double front = std::max(segments[i].TFront, 0.0), end = std::min(back, tEnd);
+      if (tau > 0.0 && end > front)
+      {
+        cluster.assign(segments.begin() + i, segments.begin() + j);
+        const RayIntegral part = IntegrateRay(cluster, transferFunctions, front, end,
+          std::max(tolerance * -std::expm1(-tau), 1e-16));
+        for (int c = 0; c < 3; ++c)
+        {
+          ray.Color[c] += ray.Transmittance * part.Color[c];
+        }
+        ray.Transmittance *= part.Transmittance;
+      }
+    }
+    if (ray.Transmittance < 1e-3 * tolerance)
+    {
+      break; // what lies behind adds less than the tolerance
+    }
+    i = j;
+  }
+  return ray;
 }
 }

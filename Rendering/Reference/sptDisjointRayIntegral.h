@@ -94,6 +94,19 @@ SPTRENDERINGREFERENCE_EXPORT bool IntegrateDisjointSegments(std::vector<RaySegme
 SPTRENDERINGREFERENCE_EXPORT bool IntegrateDisjointSegments(std::vector<RaySegment>& segments,
   const std::vector<const LinearTransferTable*>& tables, double tEnd, double tolerance,
   RayIntegral& result);
+
+/**
+ * The integral over [0, tEnd] of segments that may overlap: where no two
+ * overlap (by more than 1e-9 of tEnd) as above, each cluster of overlapping
+ * segments by the general mixture (spt::IntegrateRay) over the cluster's
+ * stretch, to tolerance times the cluster's weight in the pixel (1 - exp(-tau)
+ * of its exact depth), so that all errors still sum to at most tolerance.
+ * tables[m] and transferFunctions[m] belong to volume m; cluster is scratch.
+ */
+SPTRENDERINGREFERENCE_EXPORT RayIntegral IntegrateSegments(std::vector<RaySegment>& segments,
+  const std::vector<const LinearTransferTable*>& tables,
+  const std::vector<const TransferFunction*>& transferFunctions, double tEnd, double tolerance,
+  std::vector<RaySegment>& cluster);
 }
 
 #include "sptDisjointRayIntegral.txx"

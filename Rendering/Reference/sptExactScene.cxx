@@ -295,12 +295,12 @@ ExactRayResult ExactScene::Integrate(const ExactRay& ray, Workspace& workspace) 
   {
     result.TFirst = std::min(result.TFirst, segment.TFront);
   }
-  // Most rays cross cells that do not overlap: the cheaper exact integral;
-  // where volumes overlap, the general mixture.
-  if (!segments.empty() &&
-    !IntegrateDisjointSegments(segments, tables, tEnd, this->Tolerance, result.Integral))
+  // Most of a ray crosses cells that do not overlap: the cheaper exact
+  // integral; where volumes overlap, the general mixture over that stretch.
+  if (!segments.empty())
   {
-    result.Integral = IntegrateRay(segments, transfers, 0.0, tEnd, this->Tolerance);
+    result.Integral = IntegrateSegments(
+      segments, tables, transfers, tEnd, this->Tolerance, workspace.Cluster);
   }
   return result;
 }

@@ -17,7 +17,8 @@
  *
  * The cells come from the reference's preparation (spt::PrepareTetrahedron:
  * same planes, same face rule) and the segments are integrated as the
- * reference does (spt::IntegrateDisjointSegments, spt::IntegrateRay where
+ * reference does (spt::IntegrateSegments: pieces where segments do not
+ * overlap, spt::IntegrateRay over the stretches where
  * volumes overlap), so the two agree to the integration tolerance; only the
  * way a ray finds its cells differs (the walk through face neighbours).
  *
@@ -111,6 +112,7 @@ public:
     std::vector<RaySegment> Segments;
     std::vector<const TransferFunction*> Transfers;
     std::vector<const LinearTransferTable*> Tables;
+    std::vector<RaySegment> Cluster; ///< overlapping segments, for the mixture
     TetrahedralWalk::Workspace Walk;
   };
 

@@ -10,6 +10,7 @@ add_executable(sptUnitTests
   TestFramePlan.cxx
   TestOpticalModel.cxx
   TestLinearTransferTable.cxx
+  TestMixedRayIntegral.cxx
   TestPieceCoverageSeries.cxx
   TestRayIntegral.cxx
   TestSceneDescription.cxx

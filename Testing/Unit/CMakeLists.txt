@@ -9,6 +9,9 @@ add_executable(sptUnitTests
   TestEstimator.cxx
   TestFramePlan.cxx
   TestOpticalModel.cxx
+  TestLinearTransferTable.cxx
+  TestMixedRayIntegral.cxx
+  TestPieceCoverageSeries.cxx
   TestPiecewiseLinearSampling.cxx
   TestRayIntegral.cxx
   TestSceneDescription.cxx

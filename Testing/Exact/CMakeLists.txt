@@ -14,6 +14,7 @@ set(TestExactMapperBehaviour_ARGS "${_scenes}/bluntfin.json")
 set(TestExactTranslucentSurfaces_ARGS "${_scenes}/bluntfin-isosurface.json" 64)
 set(spt_exact_api_tests
   TestExactMapperBehaviour.cxx,NO_VALID,NO_OUTPUT
+  TestExactClosedForms.cxx,NO_VALID,NO_OUTPUT
   TestExactTranslucentSurfaces.cxx,NO_VALID,NO_OUTPUT)
 
 vtk_add_test_cxx(sptExactCxxTests spt_exact_tests ${spt_exact_image_tests} ${spt_exact_api_tests})

@@ -4,9 +4,13 @@
 vtk_module_add_module(SPT::RemotingStochasticViews
   CLASSES
     vtkExactVolumeRepresentation
-    vtkStochasticVolumeRepresentation)
+    vtkStochasticVolumeRepresentation
+  SOURCES
+    sptViewTranslucentSurfaces.cxx
+  PRIVATE_HEADERS
+    sptViewTranslucentSurfaces.h)
 
 paraview_add_server_manager_xmls(
   XMLS
-    ExactTetra.xml
-    StochasticTetra.xml)
+    StochasticTetra.xml
+    ExactTetra.xml)

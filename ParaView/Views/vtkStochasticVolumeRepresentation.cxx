@@ -1,5 +1,7 @@
 #include "vtkStochasticVolumeRepresentation.h"
 
+#include "sptViewTranslucentSurfaces.h"
+
 #include "vtkAutoInit.h"
 #include "vtkColorTransferFunction.h"
 #include "vtkCommunicator.h"
@@ -24,7 +26,21 @@ VTK_MODULE_INIT(sptRenderingStochasticOpenGL2);
 vtkStandardNewMacro(vtkStochasticVolumeRepresentation);
 
 //------------------------------------------------------------------------------
-vtkStochasticVolumeRepresentation::vtkStochasticVolumeRepresentation() = default;
+vtkStochasticVolumeRepresentation::vtkStochasticVolumeRepresentation()
+{
+  this->Surfaces.reset(new spt::ViewTranslucentSurfaces(this,
+    [this](const std::vector<vtkActor*>& actors)
+    { spt::GiveTranslucentActors(this->StochasticMapper.GetPointer(), actors); }));
+  // Depth compositing across ranks draws the volume on one rank only: the
+  // other ranks' surface pieces would be lost, so ParaView keeps them.
+  this->Surfaces->SetCondition(
+    [this]()
+    {
+      vtkMultiProcessController* global = vtkMultiProcessController::GetGlobalController();
+      return this->ParallelCompositing == Ordered || !global ||
+        global->GetNumberOfProcesses() < 2;
+    });
+}
 
 //------------------------------------------------------------------------------
 vtkStochasticVolumeRepresentation::~vtkStochasticVolumeRepresentation() = default;
@@ -57,6 +73,46 @@ vtkStochasticTetrahedraMapper* vtkStochasticVolumeRepresentation::GetStochasticM
     this->SetStochasticMapper(mapper);
   }
   return this->StochasticMapper;
+}
+
+//------------------------------------------------------------------------------
+bool vtkStochasticVolumeRepresentation::AddToView(vtkView* view)
+{
+  if (!this->Superclass::AddToView(view))
+  {
+    return false;
+  }
+  this->Surfaces->Attach(view);
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkStochasticVolumeRepresentation::RemoveFromView(vtkView* view)
+{
+  this->Surfaces->Detach();
+  return this->Superclass::RemoveFromView(view);
+}
+
+//------------------------------------------------------------------------------
+void vtkStochasticVolumeRepresentation::SetTranslucentSurfaces(int enabled)
+{
+  if (this->Surfaces->GetEnabled() != (enabled != 0))
+  {
+    this->Surfaces->SetEnabled(enabled != 0);
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+int vtkStochasticVolumeRepresentation::GetTranslucentSurfaces()
+{
+  return this->Surfaces->GetEnabled() ? 1 : 0;
+}
+
+//------------------------------------------------------------------------------
+int vtkStochasticVolumeRepresentation::GetNumberOfTranslucentSurfaces()
+{
+  return this->Surfaces->GetNumberOfTakenSurfaces();
 }
 
 //------------------------------------------------------------------------------
@@ -202,4 +258,6 @@ void vtkStochasticVolumeRepresentation::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "StochasticMapper: " << this->StochasticMapper.GetPointer() << "\n";
   static const char* const modes[] = { "Ordered", "DepthPerRepetition", "DepthAllAtOnce" };
   os << indent << "ParallelCompositing: " << modes[this->ParallelCompositing] << "\n";
+  os << indent << "TranslucentSurfaces: " << this->GetTranslucentSurfaces() << " ("
+     << this->GetNumberOfTranslucentSurfaces() << " in the last render)\n";
 }

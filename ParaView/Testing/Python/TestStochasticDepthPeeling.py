@@ -86,6 +86,10 @@ def main():
 
     reader = t.read_grid(args.data_dir)
     volume_display = t.show_stochastic(reader, view, scene["volumes"][0], repetitions=16, seed=1)
+    # The contour left to ParaView's translucent pass, so that the peel calls
+    # the mapper (with TranslucentSurfaces on, the default, the volume takes
+    # the contour and the renderer has no translucent prop left to peel).
+    volume_display.TranslucentSurfaces = 0
     surface = scene["surfaces"][0]
     contour = Contour(Input=reader)
     contour.ContourBy = ["POINTS", "Density"]
@@ -103,6 +107,7 @@ def main():
     # The same view through "Exact Volume (CPU)".
     import TestExactVolume as ev
     volume_display = ev.show_exact(reader, view, scene["volumes"][0])
+    volume_display.TranslucentSurfaces = 0  # as above: the contour stays in the peel
     check_case(args, "exact", view, volume_display, contour_display, peel_volumes)
     print("TestStochasticDepthPeeling: all checks passed")
 

@@ -19,6 +19,7 @@ set(SPT_SLOW_TESTS
   "Cxx-Overlap-"
   "Cxx-TestStochasticStratification$"
   "Cxx-TestStochasticDepthPeeling$"
+  "Cxx-TestStochastic(BluntfinDensity|BluntfinPressure|OpaqueSurface|TwoVolumes|Interpenetrating)$"
   "Cxx-ImageNegativeControl-TestStochastic(Bluntfin|OpaqueSurface|TwoVolumes)"
   "Cxx-EGL-(Convergence-|TestStochasticOpaqueSurface$|TestStochasticCameraInside$)"
   "^Install\\."
@@ -43,6 +44,23 @@ set(SPT_NO_GL_TESTS
   "^Tools\\.BenchGpu\\.No"
   "(^|\\.)Missing\\."
   CACHE INTERNAL "")
+
+# What each long test costs, in seconds (cmake/SPTTestCosts.txt: "NAME
+# SECONDS" lines, measured): ctest's COST, so that with --parallel the long
+# tests start first on a fresh clone too, where ctest has no timings of its
+# own yet (Testing/Temporary/CTestCostData.txt). Without it a fresh clone runs
+# the tests in the order they were added, and a long test that starts late
+# leaves a core idle while it finishes. A test not in the table costs 20 when
+# slow, and ctest's default 0 otherwise.
+file(STRINGS "${CMAKE_CURRENT_LIST_DIR}/SPTTestCosts.txt" _spt_cost_lines REGEX "^[^#]")
+set(SPT_COST_NAMES)
+set(SPT_COST_SECONDS)
+foreach (_spt_line IN LISTS _spt_cost_lines)
+  if (_spt_line MATCHES "^([^ ]+) +([0-9.]+)$")
+    list(APPEND SPT_COST_NAMES "${CMAKE_MATCH_1}")
+    list(APPEND SPT_COST_SECONDS "${CMAKE_MATCH_2}")
+  endif ()
+endforeach ()
 
 function (_spt_matches_any out name)
   set(${out} OFF PARENT_SCOPE)
@@ -82,6 +100,16 @@ function (spt_label_tests)
     endif ()
     if (add)
       set_property(TEST "${test}" APPEND PROPERTY LABELS ${add})
+    endif ()
+    get_test_property("${test}" COST cost)
+    if (NOT cost)
+      list(FIND SPT_COST_NAMES "${test}" index)
+      if (index GREATER -1)
+        list(GET SPT_COST_SECONDS ${index} cost)
+        set_property(TEST "${test}" PROPERTY COST ${cost})
+      elseif ("slow" IN_LIST labels OR "slow" IN_LIST add)
+        set_property(TEST "${test}" PROPERTY COST 20)
+      endif ()
     endif ()
   endforeach ()
 endfunction ()

@@ -206,5 +206,20 @@ if (NOT SPT_PVSERVER)
     "pvserver (package paraview), for ParaView.DepthCompositing.ClientServer" SPT_SKIP_PVSERVER)
 endif ()
 
+# scripts/test-paraview runs ctest with --parallel: a test of N MPI ranks
+# (or a server of N ranks and its client) holds N of its slots, so on two
+# cores it runs alone, and the one-process tests (pvpython, pvbatch, the GUI)
+# share the cores two at a time.
+foreach (_spt_mpi_case IN ITEMS "ParaView.StochasticParallel|2" "ParaView.ExactParallel|2"
+    "ParaView.DepthCompositing.np2|2" "ParaView.DepthCompositing.np3|3"
+    "ParaView.DepthCompositing.RankFails|2" "ParaView.DepthCompositing.ClientServer|3")
+  string(REPLACE "|" ";" _spt_mpi_case "${_spt_mpi_case}")
+  list(GET _spt_mpi_case 0 _spt_test)
+  list(GET _spt_mpi_case 1 _spt_ranks)
+  if (TEST "${_spt_test}")
+    set_tests_properties("${_spt_test}" PROPERTIES PROCESSORS ${_spt_ranks})
+  endif ()
+endforeach ()
+
 # Tiers (fast, slow, statistical, gl, paraview): cmake/SPTTestTiers.cmake.
 spt_label_tests(paraview)

@@ -82,13 +82,11 @@ double TableColorCumulativeDifference(
 void TableSegmentTrack(const TransferFunctionTable& table, double length, double sFront,
   double sBack, double track[4])
 {
-  const double switchWidth = LimitSwitchWidth(table);
   const double ds = sBack - sFront;
-  const bool limit = std::abs(ds) <= switchWidth;
   const double middle = 0.5 * (sFront + sBack);
   // TableSegmentOpticalDepth's pair of scalars.
-  const double a = limit ? std::max(middle - 0.5 * switchWidth, table.ScalarMin) : sFront;
-  const double b = limit ? std::min(middle + 0.5 * switchWidth, table.ScalarMax) : sBack;
+  double a, b;
+  const bool limit = TableSegmentScalars(table, sFront, sBack, a, b);
   double cumulativeFront;
   track[3] = TableSegmentOpticalDepth(table, length, sFront, sBack, cumulativeFront);
   for (int c = 0; c < 3; ++c)

@@ -299,16 +299,25 @@ double TableLimitExtinction(const TransferFunctionTable& table, double s)
 }
 
 //------------------------------------------------------------------------------
+bool TableSegmentScalars(
+  const TransferFunctionTable& table, double sFront, double sBack, double& a, double& b)
+{
+  const double switchWidth = LimitSwitchWidth(table);
+  const bool limit = std::abs(sBack - sFront) <= switchWidth;
+  const double middle = 0.5 * (sFront + sBack);
+  a = limit ? std::max(middle - 0.5 * switchWidth, table.ScalarMin) : sFront;
+  b = limit ? std::min(middle + 0.5 * switchWidth, table.ScalarMax) : sBack;
+  return limit;
+}
+
+//------------------------------------------------------------------------------
 double TableSegmentOpticalDepth(const TransferFunctionTable& table, double length, double sFront,
   double sBack, double& cumulativeFront)
 {
-  const double switchWidth = LimitSwitchWidth(table);
   const double ds = sBack - sFront;
-  const bool limit = std::abs(ds) <= switchWidth;
   const double middle = 0.5 * (sFront + sBack);
-  // TableLimitExtinction's interval, or the segment's ends.
-  const double a = limit ? std::max(middle - 0.5 * switchWidth, table.ScalarMin) : sFront;
-  const double b = limit ? std::min(middle + 0.5 * switchWidth, table.ScalarMax) : sBack;
+  double a, b;
+  const bool limit = TableSegmentScalars(table, sFront, sBack, a, b);
   int i, j;
   double fa, fb;
   Locate(table, a, i, fa);

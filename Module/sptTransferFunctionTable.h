@@ -108,6 +108,16 @@ SPTSTOCHASTICMODEL_EXPORT double LimitSwitchWidth(const TransferFunctionTable& t
 SPTSTOCHASTICMODEL_EXPORT double TableLimitExtinction(const TransferFunctionTable& table, double s);
 
 /**
+ * The pair of scalars a segment from sFront to sBack reads the table at:
+ * where |sBack - sFront| is at most LimitSwitchWidth (the small-ds limit;
+ * returns true), one switch width around the middle, clamped to the table
+ * (TableLimitExtinction's interval); otherwise the segment's ends. Shared by
+ * the optical depth and the track-length colour (sptTrackLength.h).
+ */
+SPTSTOCHASTICMODEL_EXPORT bool TableSegmentScalars(
+  const TransferFunctionTable& table, double sFront, double sBack, double& a, double& b);
+
+/**
  * tau_seg of a segment of length L from sFront to sBack as the shader forms
  * it: segmentOpticalDepth (sptOpticalModel.h) with
  * TableCumulativeDifference(sFront, sBack) and

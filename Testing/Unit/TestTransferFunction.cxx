@@ -414,3 +414,34 @@ TEST(TransferFunctionTable, SegmentOpticalDepthReadsOnePairAndGivesTheSameValue)
   EXPECT_GT(limits, 1000);
   EXPECT_GT(quotients, 1000);
 }
+
+TEST(TransferFunctionTable, SegmentScalarsAreTheEndsOrOneSwitchWidthAroundTheMiddle)
+{
+  // The one pair both the optical depth and the track-length colour read:
+  // a segment longer (in scalar) than the switch width keeps its ends, of
+  // either sign; a shorter one reads one switch width centred on its middle,
+  // clamped to the table.
+  spt::TransferFunction tf;
+  std::string error;
+  ASSERT_TRUE(tf.Build({ { 0.0, 0.5 }, { 1.0, 0.5 } }, { { 0.0, 1.0, 1.0, 1.0 } }, 1.0, true,
+    error));
+  const spt::TransferFunctionTable table = spt::BuildTransferFunctionTable(tf, 0.0, 1.0, 1024);
+  const double width = spt::LimitSwitchWidth(table);
+  double a, b;
+  EXPECT_FALSE(spt::TableSegmentScalars(table, 0.2, 0.7, a, b));
+  EXPECT_EQ(a, 0.2);
+  EXPECT_EQ(b, 0.7);
+  EXPECT_FALSE(spt::TableSegmentScalars(table, 0.7, 0.2, a, b));
+  EXPECT_EQ(a, 0.7);
+  EXPECT_EQ(b, 0.2);
+  EXPECT_TRUE(spt::TableSegmentScalars(table, 0.5, 0.5 + 0.25 * width, a, b));
+  EXPECT_NEAR(a, 0.5 + 0.125 * width - 0.5 * width, 1e-15);
+  EXPECT_NEAR(b, 0.5 + 0.125 * width + 0.5 * width, 1e-15);
+  EXPECT_TRUE(spt::TableSegmentScalars(table, 0.5 + 0.25 * width, 0.5, a, b));
+  EXPECT_NEAR(b - a, width, 1e-15);
+  EXPECT_TRUE(spt::TableSegmentScalars(table, 0.0, 0.0, a, b));
+  EXPECT_EQ(a, 0.0);
+  EXPECT_NEAR(b, 0.5 * width, 1e-15);
+  EXPECT_TRUE(spt::TableSegmentScalars(table, 1.0 + width, 1.0 + width, a, b));
+  EXPECT_GT(a, b); // wholly outside the table: an empty interval
+}

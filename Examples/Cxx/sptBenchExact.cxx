@@ -6,63 +6,12 @@
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtkSMPTools.h"
-#include "vtkStochasticMultiVolume.h"
-#include "vtkStochasticScene.h"
 #include "vtkTimerLog.h"
-#include "vtkUnstructuredGrid.h"
-#include "vtkVolume.h"
 
 #include <cstdio>
 
 namespace spt
 {
-//------------------------------------------------------------------------------
-bool AddExactVolumes(const BenchInput& input,
-  const std::vector<vtkSmartPointer<vtkUnstructuredGrid>>& parts,
-  vtkExactTetrahedraMapper* mapper, vtkRenderer* renderer, std::string& error)
-{
-  vtkStochasticScene* scene = input.Scene;
-  vtkSmartPointer<vtkVolume> volume;
-  if (input.Split > 1)
-  {
-    auto multi = vtkSmartPointer<vtkStochasticMultiVolume>::New();
-    for (int part = 0; part < input.Split; ++part)
-    {
-      vtkNew<vtkVolume> shown;
-      shown->SetProperty(scene->GetVolumeProperty(0));
-      if (scene->GetVolumeMatrix(0))
-      {
-        shown->SetUserMatrix(scene->GetVolumeMatrix(0));
-      }
-      mapper->SetInputDataObject(part, parts[part]);
-      mapper->SelectInputScalarArray(part, scene->GetVolumeArrayName(0),
-        scene->GetVolumeAssociation(0) == 1 ? vtkDataObject::FIELD_ASSOCIATION_CELLS
-                                            : vtkDataObject::FIELD_ASSOCIATION_POINTS,
-        scene->GetVolumeComponent(0));
-      multi->SetVolume(shown, part);
-    }
-    multi->SetMapper(mapper);
-    volume = multi;
-  }
-  else
-  {
-    const bool several = scene->GetNumberOfVolumes() > 1;
-    volume = vtkSmartPointer<vtkVolume>::Take(
-      several ? scene->NewMultiVolume(mapper) : scene->NewVolume(0, mapper));
-    if (!volume)
-    {
-      error = "the scene's volumes cannot share one mapper";
-      return false;
-    }
-    for (int v = 0; v < scene->GetNumberOfVolumes(); ++v)
-    {
-      mapper->SetInputDataObject(v, input.Grids[v]);
-    }
-  }
-  renderer->AddVolume(volume);
-  return true;
-}
-
 //------------------------------------------------------------------------------
 OneThreadScope::OneThreadScope(bool one)
   : Before(vtkSMPTools::GetEstimatedNumberOfThreads())

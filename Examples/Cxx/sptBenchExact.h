@@ -1,32 +1,21 @@
 /**
  * @file sptBenchExact.h
  * @brief spt-bench's cpu-exact methods (vtkExactTetrahedraMapper): the
- *        scene's volumes wired into one mapper as for spt, the one-thread
- *        baseline, and the camera-move timings of the row's note.
+ *        one-thread baseline and the camera-move timings of the row's note
+ *        (the scene's volumes are wired into the mapper as for spt, in
+ *        sptBenchMethods.cxx).
  */
 #ifndef sptBenchExact_h
 #define sptBenchExact_h
 
-#include "sptBenchMethods.h"
-
-#include "vtkSmartPointer.h"
-
 #include <string>
-#include <vector>
 
 class vtkExactTetrahedraMapper;
 class vtkRenderWindow;
 class vtkRenderer;
-class vtkUnstructuredGrid;
 
 namespace spt
 {
-/// The scene's volumes (or --split's parts) through mapper, added to
-/// renderer: a vtkStochasticMultiVolume for several; false with error.
-bool AddExactVolumes(const BenchInput& input,
-  const std::vector<vtkSmartPointer<vtkUnstructuredGrid>>& parts,
-  vtkExactTetrahedraMapper* mapper, vtkRenderer* renderer, std::string& error);
-
 /// vtkSMPTools on one thread while it lives (when one is true); the count
 /// it found afterwards (Initialize(0) does not restore it with TBB).
 class OneThreadScope

@@ -123,6 +123,57 @@ bool BuildWindow(vtkStochasticScene* scene, bool stochastic, Setup& setup, std::
   return true;
 }
 
+/// The scene's volumes (or --split's parts, N ports of one multi-volume, each
+/// with the scene volume's property and array) through mapper, either of the
+/// two (they share the port interface), added to renderer; false with error.
+template <class Mapper>
+bool AddSceneVolumes(const BenchInput& input,
+  const std::vector<vtkSmartPointer<vtkUnstructuredGrid>>& parts, Mapper* mapper,
+  vtkRenderer* renderer, std::string& error)
+{
+  vtkStochasticScene* scene = input.Scene;
+  vtkSmartPointer<vtkVolume> volume;
+  if (input.Split > 1)
+  {
+    auto multi = vtkSmartPointer<vtkStochasticMultiVolume>::New();
+    for (int part = 0; part < input.Split; ++part)
+    {
+      vtkNew<vtkVolume> shown;
+      shown->SetProperty(scene->GetVolumeProperty(0));
+      if (scene->GetVolumeMatrix(0))
+      {
+        shown->SetUserMatrix(scene->GetVolumeMatrix(0));
+      }
+      mapper->SetInputDataObject(part, parts[part]);
+      mapper->SelectInputScalarArray(part, scene->GetVolumeArrayName(0),
+        scene->GetVolumeAssociation(0) == 1 ? vtkDataObject::FIELD_ASSOCIATION_CELLS
+                                            : vtkDataObject::FIELD_ASSOCIATION_POINTS,
+        scene->GetVolumeComponent(0));
+      multi->SetVolume(shown, part);
+    }
+    multi->SetMapper(mapper);
+    volume = multi;
+  }
+  else
+  {
+    const bool several = scene->GetNumberOfVolumes() > 1;
+    volume = vtkSmartPointer<vtkVolume>::Take(
+      several ? scene->NewMultiVolume(mapper) : scene->NewVolume(0, mapper));
+    if (!volume)
+    {
+      error = "the scene's volumes cannot share one mapper";
+      return false;
+    }
+    // The scene's own grids, or their refinement.
+    for (int v = 0; v < scene->GetNumberOfVolumes(); ++v)
+    {
+      mapper->SetInputDataObject(v, input.Grids[v]);
+    }
+  }
+  renderer->AddVolume(volume);
+  return true;
+}
+
 bool BuildStochastic(const BenchInput& input, int mode, int repetitions,
   const std::vector<vtkSmartPointer<vtkUnstructuredGrid>>& parts, Setup& setup, std::string& error)
 {
@@ -143,47 +194,7 @@ bool BuildStochastic(const BenchInput& input, int mode, int repetitions,
   }
   setup.Stochastic->ProgressiveRefinementOff();
   scene->AddTranslucentSurfaceActors(setup.Stochastic);
-  vtkSmartPointer<vtkVolume> volume;
-  if (input.Split > 1)
-  {
-    // N ports of one multi-volume, each with the scene volume's property and array.
-    auto multi = vtkSmartPointer<vtkStochasticMultiVolume>::New();
-    for (int part = 0; part < input.Split; ++part)
-    {
-      vtkNew<vtkVolume> shown;
-      shown->SetProperty(scene->GetVolumeProperty(0));
-      if (scene->GetVolumeMatrix(0))
-      {
-        shown->SetUserMatrix(scene->GetVolumeMatrix(0));
-      }
-      setup.Stochastic->SetInputDataObject(part, parts[part]);
-      setup.Stochastic->SelectInputScalarArray(part, scene->GetVolumeArrayName(0),
-        scene->GetVolumeAssociation(0) == 1 ? vtkDataObject::FIELD_ASSOCIATION_CELLS
-                                            : vtkDataObject::FIELD_ASSOCIATION_POINTS,
-        scene->GetVolumeComponent(0));
-      multi->SetVolume(shown, part);
-    }
-    multi->SetMapper(setup.Stochastic);
-    volume = multi;
-  }
-  else
-  {
-    const bool several = scene->GetNumberOfVolumes() > 1;
-    volume = vtkSmartPointer<vtkVolume>::Take(
-      several ? scene->NewMultiVolume(setup.Stochastic) : scene->NewVolume(0, setup.Stochastic));
-    if (!volume)
-    {
-      error = "the scene's volumes cannot share one mapper";
-      return false;
-    }
-    // The scene's own grids, or their refinement.
-    for (int v = 0; v < scene->GetNumberOfVolumes(); ++v)
-    {
-      setup.Stochastic->SetInputDataObject(v, input.Grids[v]);
-    }
-  }
-  setup.Renderer->AddVolume(volume);
-  return true;
+  return AddSceneVolumes(input, parts, setup.Stochastic.Get(), setup.Renderer, error);
 }
 
 bool Build(const BenchInput& input, const std::string& method, int mode, int repetitions,
@@ -234,7 +245,7 @@ bool Build(const BenchInput& input, const std::string& method, int mode, int rep
   {
     setup.Exact = vtkSmartPointer<vtkExactTetrahedraMapper>::New();
     setup.Exact->AddObserver(vtkCommand::ErrorEvent, setup.ErrorObserver);
-    return AddExactVolumes(input, parts, setup.Exact, setup.Renderer, error);
+    return AddSceneVolumes(input, parts, setup.Exact.Get(), setup.Renderer, error);
   }
   if (method == "vtk-resample")
   {

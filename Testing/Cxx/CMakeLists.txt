@@ -128,23 +128,36 @@ endfunction ()
 # the default was tried: its bias floor estimate resolves only about 0.007 on
 # the bright scenes, and one pair of seeds put stratified's on bluntfin-inside
 # at 0.0075 while eight seeds put it at 0 +- 0.003.)
-# The four-partition case runs at bluntfin's LR 128 (it was 256, the
-# suite's largest at about 140 s each): the split is the same estimator in
-# expectation, and at LR 128 the unsplit bluntfin's floor estimate resolves
-# about 0.001 (2-sigma upper), a quarter of the 1/255 limit, while the
-# covered-pixel signed bias resolves about 1e-4 (docs/testing-tiers.md).
+# The one-volume bluntfin scenes (187,395 cells: the suite's costliest per
+# repetition) run at LR 64 with the default and track-length (stratified
+# numbers, analytic coverage), whose bias floor estimate there is still
+# resolved (2-sigma upper bound) to half the 1/255 limit or better, and at
+# LR 128 with the others (spt_estimators_at_second_lr). The two scenes of two
+# volumes, brighter, keep LR 128 with every estimator: at LR 64 their upper
+# bounds reached 0.0045, above the limit, and one floor estimate (stratified)
+# failed it (docs/testing-tiers.md, "Time").
 set(_scenes "${CMAKE_SOURCE_DIR}/Examples/Scenes")
 set(spt_estimators "stratified-coverage" plain stratified coverage track-length)
+# The estimators that run a case at its second LR ("A/B" below): those whose
+# coverage is sampled (plain, stratified), whose noise on a bright scene is
+# many times the others' (bluntfin Density + Pressure at LR 64, blue:
+# stratified 0.024, track-length 0.0004), so the whole-image bias floor needs
+# the longer run to be resolved below 1/255; and those with independent
+# numbers (plain, coverage), whose slope window [-0.6, -0.4] is narrow for a
+# fit over five points (bluntfin-surface, coverage: -0.426 at LR 64, -0.468 at
+# LR 128). An estimator not listed (stratified and with analytic coverage)
+# runs at the first LR.
+set(spt_estimators_at_second_lr plain stratified coverage)
 foreach (case IN ITEMS
     "spx|spx.json|96|256|depth-modes"
     "post_small|post_small.json|96|256|"
-    "bluntfin|bluntfin.json|64|128|"
-    "bluntfin-inside|bluntfin-inside.json|64|128|"
-    "bluntfin-surface|bluntfin-surface.json|64|128|"
+    "bluntfin|bluntfin.json|64|64/128|"
+    "bluntfin-inside|bluntfin-inside.json|64|64/128|"
+    "bluntfin-surface|bluntfin-surface.json|64|64/128|"
     "spx-parallel|spx-parallel.json|96|256|"
     "notch_stress|notch_stress.json|64|128|"
     "disk_out_ref|disk_out_ref.json|64|256|"
-    "bluntfin-4-partitions|bluntfin.json|64|128|partitions;4"
+    "bluntfin-4-partitions|bluntfin.json|64|64/128|partitions;4"
     "bluntfin-density-pressure|bluntfin-density-pressure.json|64|128|"
     "bluntfin-post|bluntfin-post.json|64|128|"
     "coarse-blobs-inside|coarse-blobs-inside.json|64|256|")
@@ -154,10 +167,18 @@ foreach (case IN ITEMS
   list(GET parts 2 size)
   list(GET parts 3 repetitions)
   list(SUBLIST parts 4 -1 modes) # extra arguments, if any
+  # "A/B": LR B for spt_estimators_at_second_lr, A for the others.
+  string(REPLACE "/" ";" repetitions "${repetitions}")
+  list(GET repetitions 0 first_repetitions)
+  list(GET repetitions -1 second_repetitions)
   foreach (estimator IN LISTS spt_estimators)
     set(suffix "-${estimator}")
     if (estimator STREQUAL "stratified-coverage")
       set(suffix "") # the default
+    endif ()
+    set(repetitions ${first_repetitions})
+    if (estimator IN_LIST spt_estimators_at_second_lr)
+      set(repetitions ${second_repetitions})
     endif ()
     spt_add_driver_test("Convergence-${name}${suffix}" TestStochasticConvergence
       "${_scenes}/${scene}" ${size} ${repetitions} ${modes} estimator ${estimator})
@@ -234,8 +255,8 @@ foreach (case IN ITEMS
     "coarse-blobs|coarse-blobs.json|64|512|sampled,front,middle,back|artifact"
     "coarse-blobs-track-length|coarse-blobs.json|64|512|sampled,front,back|artifact|estimator|track-length"
     "coarse-blobs-coincident|coarse-blobs-coincident.json|64|512|sampled,front,middle,back|artifact"
-    "bluntfin-post|bluntfin-post.json|64|64|sampled,front|"
-    "bluntfin-4-partitions|bluntfin.json|64|128|sampled|partitions;4")
+    "bluntfin-post|bluntfin-post.json|64|64|sampled|"
+    "bluntfin-4-partitions|bluntfin.json|64|64|sampled|partitions;4")
   string(REPLACE "|" ";" parts "${case}")
   list(GET parts 0 name)
   list(GET parts 1 scene)

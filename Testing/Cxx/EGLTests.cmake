@@ -56,7 +56,7 @@ endforeach ()
 # is left out: two volumes are here and in the pixel comparisons).
 foreach (case IN ITEMS
     "spx|spx.json|96|256|depth-modes"
-    "bluntfin-surface|bluntfin-surface.json|64|128|"
+    "bluntfin-surface|bluntfin-surface.json|64|64|"
     "bluntfin-post-plane|bluntfin-post-plane.json|64|64|")
   string(REPLACE "|" ";" parts "${case}")
   list(GET parts 0 name)

@@ -128,11 +128,11 @@ endfunction ()
 # the default was tried: its bias floor estimate resolves only about 0.007 on
 # the bright scenes, and one pair of seeds put stratified's on bluntfin-inside
 # at 0.0075 while eight seeds put it at 0 +- 0.003.)
-# The one-volume bluntfin scenes (187,395 cells: the suite's costliest per
-# repetition) run at LR 64 with the default and track-length (stratified
-# numbers, analytic coverage), whose bias floor estimate there is still
-# resolved (2-sigma upper bound) to half the 1/255 limit or better, and at
-# LR 128 with the others (spt_estimators_at_second_lr). The two scenes of two
+# "A/B" (LR): the default and track-length (stratified numbers, analytic
+# coverage) run at A, half the LR the others need (spt_estimators_at_second_lr):
+# their bias floor estimate at A is still resolved (2-sigma upper bound) to
+# half the 1/255 limit or better (measured: at most 0.00177 on the one-volume
+# bluntfin scenes at LR 64, 0.00175 on the others at LR 128). The two scenes of two
 # volumes, brighter, keep LR 128 with every estimator: at LR 64 their upper
 # bounds reached 0.0045, above the limit, and one floor estimate (stratified)
 # failed it (docs/testing-tiers.md, "Time").
@@ -149,18 +149,18 @@ set(spt_estimators "stratified-coverage" plain stratified coverage track-length)
 # runs at the first LR.
 set(spt_estimators_at_second_lr plain stratified coverage)
 foreach (case IN ITEMS
-    "spx|spx.json|96|256|depth-modes"
-    "post_small|post_small.json|96|256|"
+    "spx|spx.json|96|128/256|depth-modes"
+    "post_small|post_small.json|96|128/256|"
     "bluntfin|bluntfin.json|64|64/128|"
     "bluntfin-inside|bluntfin-inside.json|64|64/128|"
     "bluntfin-surface|bluntfin-surface.json|64|64/128|"
-    "spx-parallel|spx-parallel.json|96|256|"
+    "spx-parallel|spx-parallel.json|96|128/256|"
     "notch_stress|notch_stress.json|64|128|"
-    "disk_out_ref|disk_out_ref.json|64|256|"
+    "disk_out_ref|disk_out_ref.json|64|128/256|"
     "bluntfin-4-partitions|bluntfin.json|64|64/128|partitions;4"
     "bluntfin-density-pressure|bluntfin-density-pressure.json|64|128|"
     "bluntfin-post|bluntfin-post.json|64|128|"
-    "coarse-blobs-inside|coarse-blobs-inside.json|64|256|")
+    "coarse-blobs-inside|coarse-blobs-inside.json|64|128/256|")
   string(REPLACE "|" ";" parts "${case}")
   list(GET parts 0 name)
   list(GET parts 1 scene)

@@ -7,6 +7,7 @@ vtk_module_add_module(SPT::StochasticModel
     sptDepthComposite.cxx
     sptImageMetrics.cxx
     sptScreenBounds.cxx
+    sptShading.cxx
     sptTetrahedralMesh.cxx
     sptTransferFunction.cxx
     sptTransferFunctionTable.cxx
@@ -19,6 +20,7 @@ vtk_module_add_module(SPT::StochasticModel
     sptOpticalModel.h
     sptRandom.h
     sptScreenBounds.h
+    sptShading.h
     sptTetrahedralMesh.h
     sptTransferFunction.h
     sptTransferFunctionTable.h

@@ -159,6 +159,9 @@ void vtkExactTetrahedraMapper::IntegrateImage(
     camera->GetCompositeProjectionTransformMatrix(renderer->GetTiledAspectRatio(), -1.0, 1.0));
   vtkMatrix4x4::Invert(project, unproject);
   const std::vector<float>& opaque = internal.OpaqueDepth;
+  // The headlight of shaded volumes (sptShading.h).
+  double light[3];
+  spt::HeadlightDirection(camera->GetPosition(), camera->GetFocalPoint(), light);
 
   auto integrateRows = [&](vtkIdType rowBegin, vtkIdType rowEnd) {
     spt::ExactScene::Workspace workspace;
@@ -207,7 +210,7 @@ void vtkExactTetrahedraMapper::IntegrateImage(
             ray.TEnd = std::max(0.0, std::min(length, t));
           }
         }
-        const spt::ExactRayResult result = internal.Scene.Integrate(ray, workspace);
+        const spt::ExactRayResult result = internal.Scene.Integrate(ray, light, workspace);
         const std::size_t pixel = static_cast<std::size_t>(row) * imageWidth + column;
         float* rgba = &internal.Image[4 * pixel];
         for (int c = 0; c < 3; ++c)

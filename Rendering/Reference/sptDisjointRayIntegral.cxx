@@ -148,6 +148,20 @@ bool IntegrateDisjointSegments(std::vector<RaySegment>& segments,
     }
   }
 
+  // Shading keeps the colour linear on a piece only with one normal per
+  // segment (cell normals) and where the clamp at 1 cannot bind: otherwise
+  // spt::IntegrateRay integrates the shaded colour as it varies.
+  for (const RaySegment& segment : segments)
+  {
+    if (segment.Shading &&
+      (segment.GradientFront != segment.GradientBack ||
+        ShadingMayClamp(ComputeShadingFactors(segment.Shading->Coefficients,
+          segment.GradientFront.data(), segment.Shading->Light.data()))))
+    {
+      return false;
+    }
+  }
+
   RayIntegral ray;
   thread_local std::vector<double> cuts; // this segment's piece ends, in t (no allocation per ray)
   for (const RaySegment& segment : segments)
@@ -165,9 +179,15 @@ bool IntegrateDisjointSegments(std::vector<RaySegment>& segments,
         : segment.SFront;
     };
     const double s0 = scalarAt(t0), s1 = scalarAt(t1);
-    if (tf.IsTransparentOn(s0, s1))
+    if (!(segment.ExtinctionScale > 0.0) || tf.IsTransparentOn(s0, s1))
     {
       continue;
+    }
+    ShadingFactors shading; // the identity when unshaded
+    if (segment.Shading)
+    {
+      shading = ComputeShadingFactors(
+        segment.Shading->Coefficients, segment.GradientFront.data(), segment.Shading->Light.data());
     }
     // Pieces between the breakpoints the scalar crosses: opacity and colour
     // are linear on each.
@@ -207,11 +227,11 @@ bool IntegrateDisjointSegments(std::vector<RaySegment>& segments,
       piece.Length = pieceLength;
       piece.Opacity0 = std::min(std::max(1.5 * aA - 0.5 * aB, 0.0), MaximumUnitOpacity);
       piece.Opacity1 = std::min(std::max(1.5 * aB - 0.5 * aA, 0.0), MaximumUnitOpacity);
-      piece.InverseUnitDistance = 1.0 / tf.GetUnitDistance();
+      piece.InverseUnitDistance = segment.ExtinctionScale / tf.GetUnitDistance();
       for (int c = 0; c < 3; ++c)
       {
-        piece.Color0[c] = 1.5 * cA[c] - 0.5 * cB[c];
-        piece.Color1[c] = 1.5 * cB[c] - 0.5 * cA[c];
+        piece.Color0[c] = shading.Scale * (1.5 * cA[c] - 0.5 * cB[c]) + shading.Offset;
+        piece.Color1[c] = shading.Scale * (1.5 * cB[c] - 0.5 * cA[c]) + shading.Offset;
       }
       const double tau = PieceOpticalDepthTo(piece, pieceLength);
       // The piece's share of the tolerance: its weight in the pixel, as

@@ -85,6 +85,7 @@ struct ExactScene::Volume
   double Bounds[6] = { 0, -1, 0, -1, 0, -1 };
   std::vector<Cells> Parts;
   TransferFunction Transfer;
+  VolumeShading Shading; // read with the transfer function
   vtkIdType Skipped = 0;
 };
 
@@ -225,6 +226,13 @@ bool ExactScene::Prepare(
     {
       warning += (warning.empty() ? "" : "; ") + transferWarning;
     }
+    std::string shadingWarning;
+    volume.TransferReady = volume.TransferReady &&
+      ReadShading(source.Property, volume.Shading, error, shadingWarning);
+    if (!shadingWarning.empty())
+    {
+      warning += (warning.empty() ? "" : "; ") + shadingWarning;
+    }
     if (!volume.TransferReady)
     {
       return false;
@@ -244,12 +252,20 @@ bool ExactScene::TakeChanged()
 //------------------------------------------------------------------------------
 ExactRayResult ExactScene::Integrate(const ExactRay& ray, Workspace& workspace) const
 {
+  return this->Integrate(ray, nullptr, workspace);
+}
+
+//------------------------------------------------------------------------------
+ExactRayResult ExactScene::Integrate(
+  const ExactRay& ray, const double light[3], Workspace& workspace) const
+{
   ExactRayResult result;
   result.TFirst = std::numeric_limits<double>::infinity();
   std::vector<RaySegment>& segments = workspace.Segments;
   segments.clear();
   std::vector<const TransferFunction*>& transfers = workspace.Transfers;
   transfers.assign(this->Volumes.size(), nullptr);
+  workspace.Shadings.resize(this->Volumes.size());
   const Vec3 direction = { ray.Direction[0], ray.Direction[1], ray.Direction[2] };
   double inverse[3];
   for (int i = 0; i < 3; ++i)
@@ -265,6 +281,15 @@ ExactRayResult ExactScene::Integrate(const ExactRay& ray, Workspace& workspace) 
       continue;
     }
     transfers[m] = &volume->Transfer;
+    // Shaded volumes (docs/model.md section 8) under the headlight, if given.
+    SegmentShading& shading = workspace.Shadings[m];
+    const bool shaded = volume->Shading.Shade && light;
+    if (shaded)
+    {
+      shading.Coefficients = volume->Shading.Coefficients;
+      shading.Light = { light[0], light[1], light[2] };
+    }
+    const bool perCell = shaded || volume->Shading.GradientOpacity;
     const Vec3 origin = { ray.Origin[0] - volume->Anchor[0], ray.Origin[1] - volume->Anchor[1],
       ray.Origin[2] - volume->Anchor[2] };
     for (const Cells& cells : volume->Parts)
@@ -277,6 +302,11 @@ ExactRayResult ExactScene::Integrate(const ExactRay& ray, Workspace& workspace) 
           {
             segments.push_back(
               { crossing.TIn, crossing.TOut, crossing.SIn, crossing.SOut, static_cast<int>(m) });
+            if (perCell)
+            {
+              ShadeSegmentByCell(volume->Shading, shaded ? &shading : nullptr,
+                cells.Walk.ScalarGradient(crossing.Cell), segments.back());
+            }
           }
         },
         [&]() { segments.resize(start); });

@@ -109,11 +109,18 @@ public:
   {
     std::vector<RaySegment> Segments;
     std::vector<const TransferFunction*> Transfers;
+    std::vector<SegmentShading> Shadings; // per volume (Shading pointers stay valid)
     TetrahedralWalk::Workspace Walk;
   };
 
-  /// The integral along ray through every volume.
+  /// The integral along ray through every volume, unshaded.
   ExactRayResult Integrate(const ExactRay& ray, Workspace& workspace) const;
+  /**
+   * The same, with the volumes whose property has Shade on lit by the
+   * headlight light (unit, world axes: camera position - focal point), cell
+   * normals; the gradient opacity applies either way.
+   */
+  ExactRayResult Integrate(const ExactRay& ray, const double light[3], Workspace& workspace) const;
 
   /// World bounds of every prepared cell; false when there are none.
   bool GetBounds(double bounds[6]) const;

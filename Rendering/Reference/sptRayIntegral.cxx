@@ -15,8 +15,10 @@ namespace
 struct LinearMedium
 {
   double OpacityStart, OpacitySlope; // a(x) = OpacityStart + OpacitySlope * x
-  double InverseUnitDistance;
+  double InverseUnitDistance; // with the segment's gradient-opacity multiplier
   Vector3 ColorStart, ColorSlope;
+  const SegmentShading* Shading = nullptr; // unshaded when null
+  Vector3 GradientStart{}, GradientSlope{};
 
   double OpacityAt(double x) const
   {
@@ -33,7 +35,30 @@ struct LinearMedium
     return x * this->InverseUnitDistance *
       meanExtinctionOfLinearOpacity(this->OpacityStart, this->OpacityAt(x));
   }
-  Vector3 ColorAt(double x) const { return this->ColorStart + x * this->ColorSlope; }
+  Vector3 ColorAt(double x) const
+  {
+    Vector3 color = this->ColorStart + x * this->ColorSlope;
+    if (this->Shading)
+    {
+      const Vector3 gradient = this->GradientStart + x * this->GradientSlope;
+      const ShadingFactors factors =
+        ComputeShadingFactors(this->Shading->Coefficients, gradient.data(), this->Shading->Light.data());
+      for (double& channel : color)
+      {
+        channel = ShadeChannel(channel, factors);
+      }
+    }
+    return color;
+  }
+  /// Whether the colour is constant on the piece.
+  bool UniformColor() const
+  {
+    const bool flatGradient = !this->Shading ||
+      (this->GradientSlope[0] == 0.0 && this->GradientSlope[1] == 0.0 &&
+        this->GradientSlope[2] == 0.0);
+    return flatGradient && this->ColorSlope[0] == 0.0 && this->ColorSlope[1] == 0.0 &&
+      this->ColorSlope[2] == 0.0;
+  }
 };
 
 double OpticalDepthTo(const std::vector<LinearMedium>& media, double x)
@@ -117,6 +142,19 @@ double Interpolate(const RaySegment& segment, double t)
   }
   return segment.SFront + (t - segment.TFront) / length * (segment.SBack - segment.SFront);
 }
+
+/// The segment's gradient at t (linear between its ends).
+Vector3 GradientAt(const RaySegment& segment, double t)
+{
+  const double length = segment.TBack - segment.TFront;
+  const double f = length > 0.0 ? (t - segment.TFront) / length : 0.0;
+  Vector3 g;
+  for (int i = 0; i < 3; ++i)
+  {
+    g[i] = segment.GradientFront[i] + f * (segment.GradientBack[i] - segment.GradientFront[i]);
+  }
+  return g;
+}
 }
 
 //------------------------------------------------------------------------------
@@ -138,7 +176,15 @@ RayIntegral IntegrateRay(std::vector<RaySegment>& segments,
     }
     clipped.SFront = Interpolate(segment, clipped.TFront);
     clipped.SBack = Interpolate(segment, clipped.TBack);
-    if (transferFunctions[segment.Volume]->IsTransparentOn(clipped.SFront, clipped.SBack))
+    if (segment.Shading)
+    {
+      const Vector3 front = GradientAt(segment, clipped.TFront);
+      const Vector3 back = GradientAt(segment, clipped.TBack);
+      std::copy(front.begin(), front.end(), clipped.GradientFront.begin());
+      std::copy(back.begin(), back.end(), clipped.GradientBack.begin());
+    }
+    if (!(segment.ExtinctionScale > 0.0) ||
+      transferFunctions[segment.Volume]->IsTransparentOn(clipped.SFront, clipped.SBack))
     {
       continue;
     }
@@ -214,11 +260,22 @@ RayIntegral IntegrateRay(std::vector<RaySegment>& segments,
       medium.OpacitySlope = 2.0 * (aB - aA) / length;
       medium.OpacityStart =
         std::min(std::max(aA - 0.25 * length * medium.OpacitySlope, 0.0), MaximumUnitOpacity);
-      medium.InverseUnitDistance = 1.0 / tf.GetUnitDistance();
+      medium.InverseUnitDistance = segment->ExtinctionScale / tf.GetUnitDistance();
       for (int c = 0; c < 3; ++c)
       {
         medium.ColorSlope[c] = 2.0 * (cB[c] - cA[c]) / length;
         medium.ColorStart[c] = cA[c] - 0.25 * length * medium.ColorSlope[c];
+      }
+      if (segment->Shading)
+      {
+        // The gradient is linear along the whole segment.
+        medium.Shading = segment->Shading;
+        medium.GradientStart = GradientAt(*segment, t0);
+        const Vector3 end = GradientAt(*segment, t1);
+        for (int i = 0; i < 3; ++i)
+        {
+          medium.GradientSlope[i] = (end[i] - medium.GradientStart[i]) / length;
+        }
       }
       media.push_back(medium);
     }
@@ -233,11 +290,10 @@ RayIntegral IntegrateRay(std::vector<RaySegment>& segments,
       continue;
     }
     Vector3 emitted;
-    const bool uniform = media.size() == 1 && media[0].ColorSlope[0] == 0.0 &&
-      media[0].ColorSlope[1] == 0.0 && media[0].ColorSlope[2] == 0.0;
+    const bool uniform = media.size() == 1 && media[0].UniformColor();
     if (uniform)
     {
-      emitted = weight * media[0].ColorStart; // exact: c (1 - exp(-tau))
+      emitted = weight * media[0].ColorAt(0.0); // exact: c (1 - exp(-tau))
     }
     else
     {

@@ -16,22 +16,59 @@
 #define sptRayIntegral_h
 
 #include "sptRenderingReferenceModule.h" // For export macro
+#include "sptShading.h"
 
 #include <array>
+#include <cmath>
 #include <vector>
 
 namespace spt
 {
 class TransferFunction;
 
+/// How a volume's segments are shaded (docs/model.md section 8): the
+/// coefficients and the unit headlight direction, in the rays' axes.
+struct SegmentShading
+{
+  ShadingCoefficients Coefficients;
+  std::array<double, 3> Light = { 0.0, 0.0, 1.0 };
+};
+
 /// A ray's crossing of one cell: the scalar goes linearly from SFront at
-/// TFront to SBack at TBack.
+/// TFront to SBack at TBack. Shaded segments (Shading not null) carry the
+/// scalar's gradient at both ends (linear in between: equal ends for cell
+/// normals); ExtinctionScale is the gradient-opacity multiplier.
 struct RaySegment
 {
   double TFront, TBack;
   double SFront, SBack;
   int Volume;
+  double ExtinctionScale = 1.0;
+  const SegmentShading* Shading = nullptr;
+  std::array<double, 3> GradientFront = { 0.0, 0.0, 0.0 };
+  std::array<double, 3> GradientBack = { 0.0, 0.0, 0.0 };
 };
+
+/**
+ * Gives segment its cell's shading: the gradient-opacity multiplier of the
+ * cell's gradient (world axes) and, when shaded (not null), the shading with
+ * that gradient at both ends (cell normals).
+ */
+inline void ShadeSegmentByCell(const VolumeShading& volume, const SegmentShading* shaded,
+  const double gradient[3], RaySegment& segment)
+{
+  if (volume.GradientOpacity)
+  {
+    segment.ExtinctionScale = volume.GradientOpacityMultiplier.Evaluate(std::sqrt(
+      gradient[0] * gradient[0] + gradient[1] * gradient[1] + gradient[2] * gradient[2]));
+  }
+  if (shaded)
+  {
+    segment.Shading = shaded;
+    segment.GradientFront = { gradient[0], gradient[1], gradient[2] };
+    segment.GradientBack = segment.GradientFront;
+  }
+}
 
 struct RayIntegral
 {

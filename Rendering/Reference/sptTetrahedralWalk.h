@@ -53,6 +53,7 @@ public:
   {
     double TIn, TOut;
     double SIn, SOut; ///< the scalar at TIn and TOut
+    std::uint32_t Cell; ///< which cell (ScalarGradient)
   };
 
   /// One boundary face the ray crosses (per-thread scratch).
@@ -86,6 +87,8 @@ public:
     double tEnd, Workspace& workspace, Emit&& emit, Restart&& restart) const;
 
   std::size_t GetNumberOfCells() const { return this->Field.size(); }
+  /// The scalar's gradient in cell (world axes): constant in a linear tetrahedron.
+  const double* ScalarGradient(std::uint32_t cell) const { return &this->Field[cell][1]; }
   std::size_t GetNumberOfBoundaryFaces() const { return this->Boundary.size(); }
   /// Faces matched by three or more cells (treated as boundary faces).
   std::size_t GetNumberOfNonManifoldFaces() const { return this->NonManifoldFaces; }
@@ -260,7 +263,7 @@ bool TetrahedralWalk::Walk(const double origin[3], const double direction[3],
       }
       emit(Crossing{ crossing.TIn, crossing.TOut,
         this->ScalarAt(cell, origin, direction, crossing.TIn),
-        this->ScalarAt(cell, origin, direction, crossing.TOut) });
+        this->ScalarAt(cell, origin, direction, crossing.TOut), cell });
       if (crossing.ExitFace < 0)
       {
         reached = crossing.TOut; // the ray ends inside
@@ -304,7 +307,7 @@ void TetrahedralWalk::Trace(const double origin[3], const double direction[3],
     {
       emit(Crossing{ crossing.TIn, crossing.TOut,
         this->ScalarAt(cell, origin, direction, crossing.TIn),
-        this->ScalarAt(cell, origin, direction, crossing.TOut) });
+        this->ScalarAt(cell, origin, direction, crossing.TOut), cell });
     }
   });
 }

@@ -95,6 +95,8 @@ const char* const SurfaceColorsName = "sptSurfaceColors";
 struct PreparedVolume
 {
   spt::TransferFunction Transfer;
+  spt::VolumeShading Shading; // Shade and gradient opacity (sptShading.h), cell normals
+  spt::SegmentShading Lit;    // its coefficients under the headlight
   std::vector<spt::PreparedTetrahedron> Cells;
   spt::BoundingVolumeHierarchy Hierarchy;
 };
@@ -114,10 +116,12 @@ bool PrepareVolume(const VolumeInput& input, const Vec3& origin, PreparedVolume&
   vtkIdType& skipped, std::string& error)
 {
   std::string warning;
-  if (!prepared.Transfer.Build(input.Property, error, warning))
+  if (!prepared.Transfer.Build(input.Property, error, warning) ||
+    !spt::ReadShading(input.Property, prepared.Shading, error, warning))
   {
     return false;
   }
+  prepared.Lit.Coefficients = prepared.Shading.Coefficients;
   spt::TetrahedralMesh mesh;
   if (!spt::BuildTetrahedralMesh(input.Grid, input.Selection, mesh, error))
   {
@@ -448,6 +452,7 @@ int vtkStochasticReferenceRenderer::RequestData(
       return 0;
     }
     transfers.push_back(&volumes[m].Transfer);
+    spt::HeadlightDirection(origin.data(), camera->GetFocalPoint(), volumes[m].Lit.Light.data());
   }
   if (this->NumberOfSkippedCells > 0)
   {
@@ -543,6 +548,8 @@ int vtkStochasticReferenceRenderer::RequestData(
                 spt::ScalarAlongRay(cell, rayOrigin.data(), direction.data(), crossing.TIn),
                 spt::ScalarAlongRay(cell, rayOrigin.data(), direction.data(), crossing.TOut),
                 static_cast<int>(m) });
+              spt::ShadeSegmentByCell(volume.Shading, volume.Shading.Shade ? &volume.Lit : nullptr,
+                &cell.Field[4], segments.back());
             }
           });
         }

@@ -1,5 +1,6 @@
 #include "sptSceneData.h"
 
+#include "sptSceneDescription.h"
 #include "sptTransferFunction.h"
 
 #include "vtkDataObject.h"
@@ -14,6 +15,32 @@
 
 namespace spt
 {
+//------------------------------------------------------------------------------
+bool ApplySceneShading(const SceneVolume& volume, vtkVolumeProperty* property, std::string& error)
+{
+  if (volume.Shade && volume.PointNormals)
+  {
+    error = "shade.normals: \"point\" is not supported by this version's renderers (use \"cell\")";
+    return false;
+  }
+  property->SetShade(0, volume.Shade ? 1 : 0);
+  property->SetAmbient(0, volume.Ambient);
+  property->SetDiffuse(0, volume.Diffuse);
+  property->SetSpecular(0, volume.Specular);
+  property->SetSpecularPower(0, volume.SpecularPower);
+  if (!volume.GradientOpacity.empty())
+  {
+    vtkNew<vtkPiecewiseFunction> gradientOpacity;
+    for (const auto& node : volume.GradientOpacity)
+    {
+      gradientOpacity->AddPoint(node[0], node[1]);
+    }
+    property->SetGradientOpacity(0, gradientOpacity);
+    property->SetDisableGradientOpacity(0, 0);
+  }
+  return true;
+}
+
 //------------------------------------------------------------------------------
 vtkSmartPointer<vtkVolumeProperty> NewExtinctionProperty(vtkVolumeProperty* property)
 {

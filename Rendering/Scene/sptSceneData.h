@@ -15,6 +15,8 @@ class vtkVolumeProperty;
 
 namespace spt
 {
+struct SceneVolume;
+
 /**
  * The same colours, with the opacity a(s) replaced by a'(s) = -ln(1 - a(s)),
  * sampled at every breakpoint and 512 points between: what
@@ -23,6 +25,12 @@ namespace spt
  * with a' it gives 1 - (1 - a)^(l / u), as the reference does.
  */
 vtkSmartPointer<vtkVolumeProperty> NewExtinctionProperty(vtkVolumeProperty* property);
+
+/**
+ * Gives property a scene volume's "shade" and "gradient_opacity" (component
+ * 0). False with error for what the renderers cannot do ("normals": "point").
+ */
+bool ApplySceneShading(const SceneVolume& volume, vtkVolumeProperty* property, std::string& error);
 
 /// Reads a VTK XML (.vt?) or legacy (.vtk) dataset; nullptr with error set.
 vtkSmartPointer<vtkDataObject> ReadDataObject(const std::string& path, std::string& error);

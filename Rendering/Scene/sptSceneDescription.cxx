@@ -206,11 +206,59 @@ SceneCamera ParseCamera(const Json::Value& value)
   return camera;
 }
 
+/// A volume's "shade" and "gradient_opacity" (docs/scene-format.md).
+void ParseShading(const Json::Value& value, const std::string& key, SceneVolume& volume)
+{
+  if (value.isMember("shade"))
+  {
+    const std::string shadeKey = key + ".shade";
+    const Json::Value& shade = value["shade"];
+    CheckKeys(shade, shadeKey, { "ambient", "diffuse", "specular", "specular_power", "normals" });
+    volume.Shade = true;
+    const std::pair<const char*, double*> coefficients[4] = { { "ambient", &volume.Ambient },
+      { "diffuse", &volume.Diffuse }, { "specular", &volume.Specular },
+      { "specular_power", &volume.SpecularPower } };
+    for (const auto& coefficient : coefficients)
+    {
+      if (shade.isMember(coefficient.first))
+      {
+        const std::string name = shadeKey + "." + coefficient.first;
+        *coefficient.second = Number(shade[coefficient.first], name);
+        if (*coefficient.second < 0.0)
+        {
+          Fail(name, "must not be negative");
+        }
+      }
+    }
+    if (shade.isMember("normals"))
+    {
+      const std::string normals = Text(shade["normals"], shadeKey + ".normals");
+      if (normals != "cell" && normals != "point")
+      {
+        Fail(shadeKey + ".normals", "expected \"cell\" or \"point\"");
+      }
+      volume.PointNormals = normals == "point";
+    }
+  }
+  if (value.isMember("gradient_opacity"))
+  {
+    const std::string name = key + ".gradient_opacity";
+    volume.GradientOpacity = Nodes<2>(value["gradient_opacity"], name, "[|g|, m]");
+    for (std::size_t i = 0; i < volume.GradientOpacity.size(); ++i)
+    {
+      if (volume.GradientOpacity[i][1] < 0.0)
+      {
+        Fail(name + "[" + std::to_string(i) + "]", "the multiplier must not be negative");
+      }
+    }
+  }
+}
+
 SceneVolume ParseVolume(const Json::Value& value, const std::string& key)
 {
   CheckKeys(value, key,
     { "file", "array", "association", "component", "color", "opacity", "unit_distance",
-      "transform" });
+      "transform", "shade", "gradient_opacity" });
   SceneVolume volume;
   for (const char* required : { "file", "array", "opacity" })
   {
@@ -271,6 +319,7 @@ SceneVolume ParseVolume(const Json::Value& value, const std::string& key)
     volume.HasTransform = true;
     volume.Transform = Numbers<16>(value["transform"], key + ".transform", "16 numbers (row-major 4x4)");
   }
+  ParseShading(value, key, volume);
   return volume;
 }
 }

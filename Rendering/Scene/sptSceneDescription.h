@@ -44,6 +44,12 @@ struct SceneVolume
   double UnitDistance = 1.0;
   bool HasTransform = false;
   std::array<double, 16> Transform = { 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1 };
+  /// "shade": lit by the headlight (absent: unshaded, VTK's ShadeOff).
+  bool Shade = false;
+  double Ambient = 0.1, Diffuse = 0.7, Specular = 0.2, SpecularPower = 10.0; ///< VTK's defaults
+  bool PointNormals = false; ///< "normals": "point" (default "cell")
+  /// "gradient_opacity": [|g|, m] nodes; empty when absent.
+  std::vector<std::array<double, 2>> GradientOpacity;
 };
 
 struct SceneSurface

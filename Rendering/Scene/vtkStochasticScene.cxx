@@ -180,6 +180,11 @@ bool vtkStochasticScene::Load(const std::string& text, const std::string& baseDi
     loaded.Property->SetScalarOpacityUnitDistance(volume.UnitDistance);
     loaded.Property->SetInterpolationTypeToLinear();
     loaded.Property->ShadeOff();
+    if (!spt::ApplySceneShading(volume, loaded.Property, error))
+    {
+      internal.Error = key + "." + error;
+      return false;
+    }
     if (volume.HasTransform)
     {
       loaded.Matrix = vtkSmartPointer<vtkMatrix4x4>::New();

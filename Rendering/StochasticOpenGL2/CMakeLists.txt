@@ -14,6 +14,7 @@ set(shader_files
   glsl/sptEnsembleCompositeFS.glsl
   glsl/sptRandomNumbers.glsl
   glsl/sptRasterLimitFS.glsl
+  glsl/sptShadingFS.glsl
   glsl/sptStochasticTetrahedraFS.glsl
   glsl/sptStochasticTetrahedraVS.glsl
   glsl/sptTranslucentSurfaceFS.glsl

@@ -18,6 +18,7 @@
 #include "vtk_glew.h"
 
 #include "sptRandomNumbers.h"
+#include "sptShadingFS.h"
 #include "sptRasterLimitFS.h"
 #include "sptStochasticTetrahedraFS.h"
 #include "sptStochasticTetrahedraVS.h"
@@ -113,8 +114,11 @@ vtkShaderProgram* EnsemblePasses::ReadyProgram(
   this->ShaderDefines = defines;
   // The benchmark's raster limit: the same vertex stage, no fragment work.
   std::string fragment = variant.RasterLimit ? sptRasterLimitFS : sptStochasticTetrahedraFS;
+  // The shading functions only in the variants that use them.
+  const bool shading = variant.Shade || variant.GradientOpacity;
   for (const auto& splice : { std::make_pair(std::string("//SPT::Defines"), defines),
-         std::make_pair(std::string("//SPT::Random"), std::string(sptRandomNumbers)) })
+         std::make_pair(std::string("//SPT::Random"), std::string(sptRandomNumbers)),
+         std::make_pair(std::string("//SPT::Shading"), std::string(shading ? sptShadingFS : "")) })
   {
     const std::size_t at = fragment.find(splice.first);
     if (at != std::string::npos)

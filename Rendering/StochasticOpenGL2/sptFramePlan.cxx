@@ -24,6 +24,12 @@ ShaderVariant PlanVariant(const FrameSettings& settings, const FrameScene& scene
   // agreement's offset), so that no two ranks share random numbers.
   variant.MultiVolume = scene.Inputs.size() > 1 || scene.CellBatches > 1 || scene.Parallel;
   variant.RasterLimit = settings.RasterLimit;
+  // Shading and gradient opacity only when some volume uses them (a volume
+  // without them gets uniforms that leave it as it is).
+  variant.Shade = std::any_of(scene.Inputs.begin(), scene.Inputs.end(),
+    [](const PlannedInput& input) { return input.Shade; });
+  variant.GradientOpacity = std::any_of(scene.Inputs.begin(), scene.Inputs.end(),
+    [](const PlannedInput& input) { return input.GradientOpacity; });
   variant.Stratified = vtkStochasticTetrahedraMapper::IsStratified(settings.Estimator);
   if (!settings.ShaderVariants)
   {

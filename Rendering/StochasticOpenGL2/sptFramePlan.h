@@ -48,6 +48,8 @@ struct PlannedInput
   vtkMTimeType PropertyTime = 0;
   double Matrix[16] = { 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1 };
   bool CellScalars = false;
+  bool Shade = false;           ///< its property has Shade on
+  bool GradientOpacity = false; ///< its property has a gradient opacity in use
 };
 
 /// What the scene of this frame holds.

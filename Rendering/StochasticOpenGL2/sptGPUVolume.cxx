@@ -149,7 +149,7 @@ bool GPUVolume::PrepareTables(vtkVolumeProperty* property, vtkOpenGLRenderWindow
   }
   this->CullTransparent = cullTransparent;
   TransferFunction tf;
-  if (!tf.Build(property, error, warning))
+  if (!tf.Build(property, error, warning) || !this->PrepareShading(property, error, warning))
   {
     this->TablesValid = false;
     return false;
@@ -323,6 +323,7 @@ void GPUVolume::Draw(vtkOpenGLState* state, vtkShaderProgram* program,
     this->GuideTexture->Activate();
     program->SetUniformi("guideTable", this->GuideTexture->GetTextureUnit());
   }
+  this->SetShadingUniforms(program, variant);
   const bool colorCumulative = variant.TrackPass && !variant.CellScalars && this->ColorCumulativeUploaded;
   if (colorCumulative)
   {
@@ -348,6 +349,60 @@ void GPUVolume::Draw(vtkOpenGLState* state, vtkShaderProgram* program,
   this->ColorTexture->Deactivate();
   this->ExtinctionTexture->Deactivate();
   this->Cells.Release();
+}
+
+//------------------------------------------------------------------------------
+bool GPUVolume::PrepareShading(
+  vtkVolumeProperty* property, std::string& error, std::string& warning)
+{
+  std::string shadingWarning;
+  if (!ReadShading(property, this->Shading, error, shadingWarning))
+  {
+    return false;
+  }
+  const std::size_t nodes = this->Shading.GradientOpacityMultiplier.GetNodes().size();
+  if (this->Shading.GradientOpacity && nodes > ShaderVariant::MaximumGradientOpacityNodes)
+  {
+    error = "the gradient opacity function has " + std::to_string(nodes) + " nodes; at most " +
+      std::to_string(ShaderVariant::MaximumGradientOpacityNodes) + " are supported";
+    return false;
+  }
+  if (!shadingWarning.empty())
+  {
+    warning += (warning.empty() ? "" : "; ") + shadingWarning;
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+void GPUVolume::SetShadingUniforms(vtkShaderProgram* program, const ShaderVariant& variant) const
+{
+  // A volume without shading in a shaded scene: the identity (1 c + 0).
+  if (variant.Shade)
+  {
+    const ShadingCoefficients& k = this->Shading.Coefficients;
+    const float shading[4] = { static_cast<float>(this->Shading.Shade ? k.Ambient : 1.0),
+      static_cast<float>(this->Shading.Shade ? k.Diffuse : 0.0),
+      static_cast<float>(this->Shading.Shade ? k.Specular : 0.0),
+      static_cast<float>(this->Shading.Shade ? k.SpecularPower : 0.0) };
+    program->SetUniform4f("shading", shading);
+  }
+  if (variant.GradientOpacity)
+  {
+    float nodes[ShaderVariant::MaximumGradientOpacityNodes][2] = {};
+    int count = 0;
+    if (this->Shading.GradientOpacity)
+    {
+      for (const auto& node : this->Shading.GradientOpacityMultiplier.GetNodes())
+      {
+        nodes[count][0] = static_cast<float>(node[0]);
+        nodes[count][1] = static_cast<float>(node[1]);
+        ++count;
+      }
+    }
+    program->SetUniformi("gradientOpacityCount", count);
+    program->SetUniform2fv("gradientOpacity", ShaderVariant::MaximumGradientOpacityNodes, nodes);
+  }
 }
 
 //------------------------------------------------------------------------------

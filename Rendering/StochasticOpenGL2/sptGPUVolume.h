@@ -20,6 +20,7 @@
 
 #include "sptCellBuffers.h"
 #include "sptShaderVariant.h"
+#include "sptShading.h"
 #include "sptTetrahedralMesh.h"
 #include "sptTransferFunctionTable.h"
 
@@ -100,6 +101,9 @@ public:
   long long GetNumberOfCellUploads() const { return this->CellUploads; }
   long long GetNumberOfTableUploads() const { return this->TableUploads; }
 
+  /// Shading and gradient opacity, read with the tables (sptShading.h).
+  const VolumeShading& GetShading() const { return this->Shading; }
+
   /// One scalar per cell (the cell-scalar shader variant applies).
   bool HasCellScalars() const { return this->Mesh.CellScalars; }
 
@@ -115,6 +119,9 @@ public:
   void ReleaseGraphicsResources(vtkWindow* window);
 
 private:
+  bool PrepareShading(vtkVolumeProperty* property, std::string& error, std::string& warning);
+  void SetShadingUniforms(vtkShaderProgram* program, const ShaderVariant& variant) const;
+
   TetrahedralMesh Mesh;
   vtkMTimeType MeshTime = 0;
   std::string SelectionKey;
@@ -123,6 +130,7 @@ private:
   double Bounds[6] = { 0.0, 0.0, 0.0, 0.0, 0.0, 0.0 };
 
   TransferFunctionTable Table;
+  VolumeShading Shading;
   std::vector<unsigned char> Visible; // per cell: can its scalars give any opacity?
   vtkMTimeType TableTime = 0;
   bool TablesValid = false;      // built for the current property and mesh

@@ -85,6 +85,8 @@ void GPUVolumes::Describe(const std::vector<DrawnInput>& drawn, FrameScene& scen
     planned.PropertyTime = input.Volume->GetProperty()->GetMTime();
     std::copy_n(input.Volume->GetMatrix()->GetData(), 16, planned.Matrix);
     planned.CellScalars = gpu.HasCellScalars();
+    planned.Shade = gpu.GetShading().Shade;
+    planned.GradientOpacity = gpu.GetShading().GradientOpacity;
     scene.Inputs.push_back(planned);
     volumes.push_back({ &gpu, input.Volume->GetMatrix() });
   }

@@ -38,6 +38,15 @@ std::string ShaderVariant::Defines() const
   {
     defines += "#define SPT_TRACK_PASS\n";
   }
+  if (this->Shade && !this->RasterLimit)
+  {
+    defines += "#define SPT_SHADE\n";
+  }
+  if (this->GradientOpacity && !this->RasterLimit)
+  {
+    defines += "#define SPT_GRADIENT_OPACITY\n#define SPT_GRADIENT_OPACITY_NODES " +
+      std::to_string(MaximumGradientOpacityNodes) + "\n";
+  }
   return defines;
 }
 }

@@ -32,6 +32,11 @@ struct ShaderVariant
   bool Stratified = false;         ///< stratified numbers over the repetitions (the estimator)
   bool CoveragePass = false;       ///< the analytic-coverage pass: optical depth sums, no particles
   bool TrackPass = false;          ///< the track-length pass: (c sigma, sigma) up to the particle
+  bool Shade = false;              ///< some volume is shaded (sptShadingFS.glsl)
+  bool GradientOpacity = false;    ///< some volume scales its extinction by the gradient
+
+  /// Gradient-opacity nodes a volume may have (the shader's uniform array).
+  static constexpr int MaximumGradientOpacityNodes = 32;
 
   /// The #define lines this variant injects at the shader's //SPT::Defines.
   std::string Defines() const;

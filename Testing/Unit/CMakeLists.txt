@@ -13,6 +13,7 @@ add_executable(sptUnitTests
   TestSceneDescription.cxx
   TestSceneParserFuzz.cxx
   TestScreenBounds.cxx
+  TestShading.cxx
   TestSurfaceModel.cxx
   TestTetrahedralMesh.cxx
   TestTetrahedralWalk.cxx

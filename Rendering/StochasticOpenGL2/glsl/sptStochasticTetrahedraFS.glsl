@@ -24,7 +24,9 @@
 // 16 repetitions, which writes, for every segment, the sum over the batch of
 // the integral of (c sigma, sigma) from its entry up to each repetition's
 // nearest particle (Module/sptTrackLength.h: trackClip, TableSegmentTrack),
-// with no random number and no particle.
+// with no random number and no particle. SPT_SHADE and SPT_GRADIENT_OPACITY
+// (sptShadingFS.glsl, spliced at //SPT::Shading) shade the colour and scale the
+// extinction by the cell's gradient (docs/model.md section 8).
 //SPT::Defines
 
 uniform samplerBuffer cells;        // 5 texels per cell: vertex 0 xyz (model, shifted) and the
@@ -72,6 +74,8 @@ in vec3 eyePosition;
 
 // ---- sptRandom.h: sptRandomNumbers.glsl, spliced in by the mapper -------
 //SPT::Random
+
+//SPT::Shading
 
 // ---- sptOpticalModel.h --------------------------------------------------
 float exponentialSample(float u)
@@ -207,6 +211,9 @@ float ownParticleFraction(vec2 pixel, uint randomCell, uint r, float tauSegment,
   float u = fragmentUniform(uint(pixel.x), uint(pixel.y), randomCell, r, uint(seed));
 #endif
   float tauStar = exponentialSample(u);
+#ifdef SPT_GRADIENT_OPACITY
+  tauStar /= sptExtinctionScale; // tau* < m tau_seg, and the inverse at tau* / m
+#endif
   if (!(tauStar < tauSegment))
   {
     return -1.0;
@@ -284,10 +291,16 @@ void main()
   vec4 weightAtOrigin;
   vec4 weightRate;
   float s[4];
+#ifdef SPT_CELL_GRADIENT
+  vec3 gradientModel = vec3(0.0); // sum of (s_k - s_0) g_k: exactly 0 for cell scalars
+#endif
   for (int k = 0; k < 4; ++k)
   {
     vec4 plane = texelFetch(cells, texel + 1 + k);
     s[k] = plane.w; // the same four times for cell scalars
+#ifdef SPT_CELL_GRADIENT
+    gradientModel += (plane.w - s[0]) * plane.xyz;
+#endif
     float inside = dot(plane.xyz, origin) + (k == 0 ? 1.0 : 0.0);
     float rate = dot(plane.xyz, along);
     weightAtOrigin[k] = inside;
@@ -340,6 +353,13 @@ void main()
   }
 
   float len = tOut - tIn;
+#ifdef SPT_CELL_GRADIENT
+  setCellShading(gradientModel, eyeToModel);
+  if (!(sptExtinctionScale > 0.0))
+  {
+    discard; // no medium here: no particle, no optical depth
+  }
+#endif
 #ifdef SPT_MULTI_VOLUME
   uint randomCell = uint(cell + cellOffset);
 #else
@@ -432,6 +452,9 @@ void main()
     }
   }
   vec4 track = partial + behind * whole;
+#ifdef SPT_CELL_GRADIENT
+  track = shadedTrack(track);
+#endif
   if (!(track.a > 0.0) && !(dot(track.rgb, vec3(1.0)) > 0.0))
   {
     discard;
@@ -447,6 +470,9 @@ void main()
 #endif
 #ifndef SPT_COVERAGE_PASS
   float tauStar = exponentialSample(u);
+#ifdef SPT_GRADIENT_OPACITY
+  tauStar /= sptExtinctionScale; // tau* < m tau_seg, and the inverse at tau* / m
+#endif
 #endif
 
 #ifdef SPT_CELL_SCALARS
@@ -455,7 +481,11 @@ void main()
   float sParticle = s[0];
   float tauSegment = len * tableExtinction(sParticle);
 #ifdef SPT_COVERAGE_PASS
+#ifdef SPT_CELL_GRADIENT
+  gl_FragData[0] = shadedCoverage(tauSegment, tableColor(sParticle));
+#else
   gl_FragData[0] = vec4(tauSegment * tableColor(sParticle), tauSegment);
+#endif
   return;
 #else
   if (!(tauStar < tauSegment))
@@ -492,7 +522,11 @@ void main()
     : b > a                 ? len * (difference / (b - a))
                             : len * (sMiddle < tableMin ? extinctionEnds.x : extinctionEnds.y);
 #ifdef SPT_COVERAGE_PASS
+#ifdef SPT_CELL_GRADIENT
+  gl_FragData[0] = shadedCoverage(tauSegment, tableColor(sMiddle));
+#else
   gl_FragData[0] = vec4(tauSegment * tableColor(sMiddle), tauSegment);
+#endif
   return;
 #else
   if (!(tauStar < tauSegment))
@@ -529,7 +563,11 @@ void main()
 #endif
   vec4 clip = eyeToClip * vec4(rayStart + (tBase + tIn + w * len) * direction, 1.0);
   gl_FragDepth = clamp(0.5 * clip.z / clip.w + 0.5, 0.0, 1.0);
+#ifdef SPT_SHADE
+  gl_FragData[0] = vec4(shadeColor(tableColor(sParticle)), 1.0);
+#else
   gl_FragData[0] = vec4(tableColor(sParticle), 1.0);
+#endif
 #endif
 #endif
 }

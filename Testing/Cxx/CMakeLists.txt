@@ -38,6 +38,7 @@ set(spt_api_tests
   TestStochasticMapperBehaviour.cxx,NO_VALID,NO_OUTPUT
   TestStochasticEstimators.cxx,NO_VALID,NO_OUTPUT
   TestStochasticMapperSpecialization.cxx,NO_VALID,NO_OUTPUT
+  TestStochasticShading.cxx,NO_VALID,NO_OUTPUT
   TestStochasticMapperResources.cxx,NO_VALID,NO_OUTPUT
   TestStochasticMultiVolumeAPI.cxx,NO_VALID,NO_OUTPUT
   TestStochasticBadInput.cxx,NO_VALID,NO_OUTPUT

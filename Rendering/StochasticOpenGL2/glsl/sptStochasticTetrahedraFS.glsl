@@ -25,7 +25,7 @@
 // the integral of (c sigma, sigma) from its entry up to each repetition's
 // nearest particle (Module/sptTrackLength.h: trackClip, TableSegmentTrack),
 // with no random number and no particle. SPT_SHADE and SPT_GRADIENT_OPACITY
-// (sptShadingFS.glsl, spliced at //SPT::Shading) shade the colour and scale the
+// (sptShadingFS.glsl, spliced in below the uniforms) shade the colour and scale the
 // extinction by the cell's gradient (docs/model.md section 8).
 //SPT::Defines
 

@@ -165,6 +165,21 @@ foreach (case IN ITEMS
   endforeach ()
 endforeach ()
 
+# Shading (cell normals) and gradient opacity on bluntfin (docs/model.md
+# section 8): the default estimator, and track length for the shaded one.
+foreach (case IN ITEMS "bluntfin-shaded|" "bluntfin-shaded|-track-length"
+    "bluntfin-gradient-opacity|")
+  string(REPLACE "|" ";" parts "${case}")
+  list(GET parts 0 name)
+  list(GET parts 1 suffix)
+  set(estimator "stratified-coverage")
+  if (suffix)
+    string(SUBSTRING "${suffix}" 1 -1 estimator)
+  endif ()
+  spt_add_driver_test("Convergence-${name}${suffix}" TestStochasticConvergence
+    "${_scenes}/${name}.json" 64 128 estimator ${estimator})
+endforeach ()
+
 # Stratified numbers must lower the noise at the same LR, one scene per
 # family (tetrahedra of three meshes, hexahedra and wedges, hexahedra, the
 # coarse blobs): each estimator with stratified numbers against the same one

@@ -12,6 +12,7 @@ add_executable(sptUnitTests
   TestRayIntegral.cxx
   TestSceneDescription.cxx
   TestSceneParserFuzz.cxx
+  TestSceneShading.cxx
   TestScreenBounds.cxx
   TestShading.cxx
   TestSurfaceModel.cxx

@@ -87,13 +87,15 @@ vtkExactTetrahedraMapper::vtkExactTetrahedraMapper()
 vtkExactTetrahedraMapper::~vtkExactTetrahedraMapper() = default;
 
 //------------------------------------------------------------------------------
-bool vtkExactTetrahedraMapper::PrepareVolumes(vtkVolume* volume)
+bool vtkExactTetrahedraMapper::PrepareVolumes(vtkRenderer* renderer, vtkVolume* volume)
 {
   Internals& internal = *this->Internal;
   internal.Scene.SetTolerance(this->Tolerance);
   internal.Scene.SetNumberOfVolumes(MaximumNumberOfInputs);
   bool drawn[MaximumNumberOfInputs] = {};
-  for (const DrawnInput& input : this->ResolveDrawnInputs(volume))
+  const std::vector<DrawnInput> inputs = this->ResolveDrawnInputs(volume);
+  this->WarnUnmodelledLighting(renderer, inputs);
+  for (const DrawnInput& input : inputs)
   {
     vtkDataObject* data = this->GetInputDataObject(input.Port, 0);
     spt::ExactVolumeSource source;
@@ -273,7 +275,7 @@ void vtkExactTetrahedraMapper::Render(vtkRenderer* renderer, vtkVolume* volume)
     return;
   }
   // 1. Cells and transfer functions of every input (rebuilt only on change).
-  if (!this->PrepareVolumes(volume))
+  if (!this->PrepareVolumes(renderer, volume))
   {
     return;
   }

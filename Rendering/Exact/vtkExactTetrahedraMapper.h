@@ -106,7 +106,7 @@ private:
   struct Internals;
   std::unique_ptr<Internals> Internal;
 
-  bool PrepareVolumes(vtkVolume* volume);
+  bool PrepareVolumes(vtkRenderer* renderer, vtkVolume* volume);
   int ChoosePixelSize(vtkRenderer* renderer, vtkVolume* volume, int width, int height);
   void IntegrateImage(vtkRenderer* renderer, int width, int height, int pixelSize);
 };

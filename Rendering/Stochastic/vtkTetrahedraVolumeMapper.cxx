@@ -10,11 +10,15 @@
 #include "vtkDataSet.h"
 #include "vtkFieldData.h"
 #include "vtkInformation.h"
+#include "vtkLight.h"
+#include "vtkLightCollection.h"
 #include "vtkMath.h"
 #include "vtkMultiVolume.h"
 #include "vtkPointData.h"
+#include "vtkRenderer.h"
 #include "vtkStochasticMultiVolume.h"
 #include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
 
 #include <algorithm>
 
@@ -235,6 +239,41 @@ void vtkTetrahedraVolumeMapper::ReportInput(
   if (!ready && !error.empty())
   {
     vtkErrorMacro("Nothing is drawn for " << where << ": " << error << ".");
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkTetrahedraVolumeMapper::WarnUnmodelledLighting(
+  vtkRenderer* renderer, const std::vector<DrawnInput>& inputs)
+{
+  if (this->WarnedLighting || !renderer)
+  {
+    return;
+  }
+  const bool shaded = std::any_of(inputs.begin(), inputs.end(), [](const DrawnInput& input) {
+    return input.Volume && input.Volume->GetProperty()->GetShade(0);
+  });
+  if (!shaded)
+  {
+    return;
+  }
+  int switchedOn = 0;
+  bool headlight = true;
+  vtkLightCollection* lights = renderer->GetLights();
+  lights->InitTraversal();
+  while (vtkLight* light = lights->GetNextItem())
+  {
+    if (light->GetSwitch())
+    {
+      ++switchedOn;
+      headlight = headlight && light->LightTypeIsHeadlight();
+    }
+  }
+  if (switchedOn > 1 || !headlight)
+  {
+    vtkWarningMacro("Shading uses one white headlight at the camera; the renderer's "
+      << switchedOn << " light(s) are not modelled (their number, position and colour).");
+    this->WarnedLighting = true;
   }
 }
 

@@ -130,6 +130,14 @@ protected:
   void ReportInput(
     const DrawnInput& input, bool ready, const std::string& error, const std::string& warning);
 
+  /**
+   * One warning (per mapper) when a drawn input is shaded and the renderer's
+   * lights are not the one headlight the model lights with (several lights,
+   * or one that is not a headlight): the image is lit by the camera's
+   * headlight alone (sptShading.h).
+   */
+  void WarnUnmodelledLighting(vtkRenderer* renderer, const std::vector<DrawnInput>& inputs);
+
   int ArrayComponent = -1;
   /// Components set by SelectInputScalarArray; -1 (magnitude) by default.
   int InputComponents[MaximumNumberOfInputs];
@@ -139,6 +147,7 @@ private:
   void operator=(const vtkTetrahedraVolumeMapper&) = delete;
 
   bool WarnedPlainVolume = false;
+  bool WarnedLighting = false;
 };
 
 #endif

@@ -37,6 +37,7 @@ bool vtkOpenGLStochasticTetrahedraMapper::PrepareFrame(
   {
     return false;
   }
+  this->WarnUnmodelledLighting(renderer, internal.Inputs);
   auto* window = vtkOpenGLRenderWindow::SafeDownCast(renderer->GetRenderWindow());
   if (!window)
   {

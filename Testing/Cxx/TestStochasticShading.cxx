@@ -11,7 +11,9 @@
 // - what the scene does not need is left out: no SPT_SHADE or
 //   SPT_GRADIENT_OPACITY define without them, each only with its own feature;
 //   a shaded scene with the identity coefficients (ambient 1, the rest 0)
-//   draws the unshaded image (to float rounding).
+//   draws the unshaded image (to float rounding);
+// - stability: zero gradients (no normal: c (ambient + diffuse)) and huge
+//   ones (1e30 per unit length: the normal is still found).
 #include "sptMapperView.h"
 
 #include "vtkCamera.h"
@@ -122,7 +124,7 @@ struct View
  * the mean of Size^2 binomial pixels.
  */
 void Check(const std::vector<float>& mean, const double rgb[3], double alpha, int estimator,
-  int repetitions, const std::string& what)
+  int repetitions, const std::string& what, double exactTolerance = 2e-5)
 {
   if (mean.size() != 4u * Size * Size)
   {
@@ -147,7 +149,7 @@ void Check(const std::vector<float>& mean, const double rgb[3], double alpha, in
   coverage /= Size * Size;
   const bool analytic = Mapper::UsesAnalyticCoverage(estimator);
   const double sigma = std::sqrt(alpha * (1.0 - alpha) / (repetitions * Size * Size));
-  const double coverageTolerance = analytic ? 2e-5 : 5.0 * sigma;
+  const double coverageTolerance = analytic ? exactTolerance : 5.0 * sigma;
   std::cout << what << " " << Mapper::GetEstimatorName(estimator) << ": colour error "
             << worstColor << ", coverage " << coverage << " (exact " << alpha << ", tolerance "
             << coverageTolerance << ")\n";
@@ -243,6 +245,46 @@ int TestStochasticShading(int, char*[])
     }
     std::cout << "tilted slab: colour error " << worst << "\n";
     Expect(!mean.empty() && worst <= 2e-5, "the tilted slab's shaded colour");
+  }
+  {
+    // Stability: a constant scalar has no gradient (c (ambient + diffuse));
+    // a huge one (1e30 per unit) still has its normal (d = 1), and a
+    // gradient-opacity function evaluated there takes its last node.
+    // (A constant scalar takes the tables' constant-scalar limit, whose
+    // optical depth is good to about 1e-4 relative: docs/model.md section 5.)
+    const struct
+    {
+      double Slope;
+      double Factor; // of c, with no specular term for the constant field
+      double Offset;
+      const char* What;
+      double Tolerance;
+    } cases[] = { { 0.0, 0.7, 0.0, "zero gradient", 1e-4 },
+      { 1e30, 0.7, 0.3, "huge gradient", 2e-5 } };
+    for (const auto& c : cases)
+    {
+      const double slope = c.Slope;
+      auto grid = Layers({ 0.0, 1.0 }, [slope](double z) { return 1.0 + slope * z; });
+      View view(grid, a, u, rgb, 1.0 + std::max(slope, 1.0));
+      view.Property->ShadeOn();
+      view.Property->SetAmbient(0.2);
+      view.Property->SetDiffuse(0.5);
+      view.Property->SetSpecular(0.3);
+      vtkNew<vtkPiecewiseFunction> gradientOpacity;
+      gradientOpacity->AddPoint(0.0, 1.0);
+      gradientOpacity->AddPoint(10.0, 1.0);
+      view.Property->SetGradientOpacity(gradientOpacity);
+      double shaded[3];
+      for (int k = 0; k < 3; ++k)
+      {
+        shaded[k] = rgb[k] * c.Factor + c.Offset;
+      }
+      const double alpha = 1.0 - std::pow(1.0 - a, 1.0 / u);
+      for (int e : { int(Mapper::Plain), int(Mapper::TrackLength) })
+      {
+        Check(view.Render(e, repetitions), shaded, alpha, e, repetitions, c.What, c.Tolerance);
+      }
+    }
   }
   {
     // Gradient opacity: |g| = 2 on [0, 0.5], 6 on [0.5, 1].

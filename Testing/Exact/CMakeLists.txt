@@ -5,11 +5,15 @@ set(_vtk_build_test SPT::RenderingExact)
 set(spt_exact_image_tests
   TestExactBluntfin,TestExactMapperScene.cxx
   TestExactTwoVolumes,TestExactMapperScene.cxx
-  TestExactOpaqueSurface,TestExactMapperScene.cxx)
+  TestExactOpaqueSurface,TestExactMapperScene.cxx
+  TestExactBluntfinShaded,TestExactMapperScene.cxx
+  TestExactBluntfinGradientOpacity,TestExactMapperScene.cxx)
 set(_scenes "${CMAKE_SOURCE_DIR}/Examples/Scenes")
 set(TestExactBluntfin_ARGS "${_scenes}/bluntfin.json" 96)
 set(TestExactTwoVolumes_ARGS "${_scenes}/bluntfin-post.json" 96)
 set(TestExactOpaqueSurface_ARGS "${_scenes}/bluntfin-surface.json" 96)
+set(TestExactBluntfinShaded_ARGS "${_scenes}/bluntfin-shaded.json" 96)
+set(TestExactBluntfinGradientOpacity_ARGS "${_scenes}/bluntfin-gradient-opacity.json" 96)
 set(TestExactMapperBehaviour_ARGS "${_scenes}/bluntfin.json")
 set(spt_exact_api_tests
   TestExactMapperBehaviour.cxx,NO_VALID,NO_OUTPUT)

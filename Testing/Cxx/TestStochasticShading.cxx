@@ -13,10 +13,14 @@
 //   a shaded scene with the identity coefficients (ambient 1, the rest 0)
 //   draws the unshaded image (to float rounding);
 // - stability: zero gradients (no normal: c (ambient + diffuse)) and huge
-//   ones (1e30 per unit length: the normal is still found).
+//   ones (1e30 per unit length: the normal is still found);
+// - a renderer with a second light: one warning.
 #include "sptMapperView.h"
 
+#include "vtkCallbackCommand.h"
 #include "vtkCamera.h"
+#include "vtkCommand.h"
+#include "vtkLight.h"
 #include "vtkColorTransferFunction.h"
 #include "vtkDoubleArray.h"
 #include "vtkMath.h"
@@ -201,6 +205,23 @@ int TestStochasticShading(int, char*[])
       }
       Check(view.Render(e, repetitions), shaded, alpha, e, repetitions, "facing slab");
     }
+    // Lights other than the one headlight: one warning, not one per frame.
+    vtkNew<vtkCallbackCommand> counter;
+    int warnings = 0;
+    counter->SetClientData(&warnings);
+    counter->SetCallback([](vtkObject*, unsigned long, void* data, void*) { ++*static_cast<int*>(data); });
+    view.Stochastic->AddObserver(vtkCommand::WarningEvent, counter);
+    view.Render(Mapper::StratifiedCoverage, 1);
+    Expect(warnings == 0, "no warning under the default headlight");
+    vtkNew<vtkLight> second;
+    second->SetLightTypeToSceneLight();
+    view.Renderer->AddLight(second);
+    view.Render(Mapper::StratifiedCoverage, 1);
+    view.Render(Mapper::StratifiedCoverage, 2);
+    std::cout << "warnings with a second light: " << warnings << "\n";
+    Expect(warnings == 1, "one warning for a second light");
+    view.Renderer->RemoveLight(second);
+
     // The clamp: coefficients over 1, the blue channel saturates.
     view.Property->SetAmbient(0.5);
     view.Property->SetDiffuse(0.6);

@@ -9,7 +9,9 @@
 // - gradient opacity on two slabs of gradient magnitudes 2 and 6: the
 //   coverage is 1 - exp(-sigma (m(2) L1 + m(6) L2));
 // - what the scene does not need is left out: no SPT_SHADE or
-//   SPT_GRADIENT_OPACITY define without them, each only with its own feature;
+//   SPT_GRADIENT_OPACITY define without them, each only with its own feature,
+//   and no GPU memory or cell upload for them (cell normals come from the
+//   cells' texels);
 //   a shaded scene with the identity coefficients (ambient 1, the rest 0)
 //   draws the unshaded image (to float rounding);
 // - stability: zero gradients (no normal: c (ambient + diffuse)) and huge
@@ -176,12 +178,21 @@ int TestStochasticShading(int, char*[])
     Expect(!view.Has("SPT_SHADE") && !view.Has("SPT_GRADIENT_OPACITY"),
       "no shading define in an unshaded scene");
     const std::vector<float> unshaded = view.Render(Mapper::StratifiedCoverage, 4);
+    auto* gl = vtkOpenGLStochasticTetrahedraMapper::SafeDownCast(view.Stochastic);
+    const vtkIdType bytes = gl ? gl->GetGPUMemoryInBytes() : -1;
+    const vtkIdType cellUploads = gl ? gl->GetNumberOfCellUploads() : -1;
     // Identity coefficients: the shaded program draws the same image.
     view.Property->ShadeOn();
     view.Property->SetAmbient(1.0);
     view.Property->SetDiffuse(0.0);
     view.Property->SetSpecular(0.0);
     const std::vector<float> identity = view.Render(Mapper::StratifiedCoverage, 4);
+    // Cell normals come from the cells' texels already on the GPU: no
+    // normal or gradient buffer, no new upload of the cells.
+    std::cout << "GPU bytes unshaded " << bytes << ", shaded "
+              << (gl ? gl->GetGPUMemoryInBytes() : -1) << "\n";
+    Expect(gl && gl->GetGPUMemoryInBytes() == bytes, "no GPU memory for shading");
+    Expect(gl && gl->GetNumberOfCellUploads() == cellUploads, "no cell upload for shading");
     Expect(view.Has("SPT_SHADE") && !view.Has("SPT_GRADIENT_OPACITY"), "SPT_SHADE alone");
     double identityDifference = identity.size() == unshaded.size() && !identity.empty() ? 0.0 : 1.0;
     for (std::size_t i = 0; i < identity.size() && i < unshaded.size(); ++i)

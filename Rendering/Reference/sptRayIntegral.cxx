@@ -19,6 +19,8 @@ struct LinearMedium
   Vector3 ColorStart, ColorSlope;
   const SegmentShading* Shading = nullptr; // unshaded when null
   Vector3 GradientStart{}, GradientSlope{};
+  bool ConstantShading = false; // one normal on the piece (cell normals): Factors
+  ShadingFactors Factors;
 
   double OpacityAt(double x) const
   {
@@ -41,8 +43,10 @@ struct LinearMedium
     if (this->Shading)
     {
       const Vector3 gradient = this->GradientStart + x * this->GradientSlope;
-      const ShadingFactors factors =
-        ComputeShadingFactors(this->Shading->Coefficients, gradient.data(), this->Shading->Light.data());
+      const ShadingFactors factors = this->ConstantShading
+        ? this->Factors
+        : ComputeShadingFactors(
+            this->Shading->Coefficients, gradient.data(), this->Shading->Light.data());
       for (double& channel : color)
       {
         channel = ShadeChannel(channel, factors);
@@ -276,6 +280,9 @@ RayIntegral IntegrateRay(std::vector<RaySegment>& segments,
         {
           medium.GradientSlope[i] = (end[i] - medium.GradientStart[i]) / length;
         }
+        medium.ConstantShading = segment->GradientFront == segment->GradientBack;
+        medium.Factors = ComputeShadingFactors(segment->Shading->Coefficients,
+          medium.GradientStart.data(), segment->Shading->Light.data());
       }
       media.push_back(medium);
     }

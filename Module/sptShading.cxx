@@ -251,7 +251,11 @@ bool ReadShading(
       error = "the volume property's " + error;
       return false;
     }
-    shading.GradientOpacity = !shading.GradientOpacityMultiplier.IsEmpty();
+    // VTK's default function (created by any GetGradientOpacity call) is 1
+    // everywhere: a multiplier of 1 is no gradient opacity at all.
+    const auto& nodes = shading.GradientOpacityMultiplier.GetNodes();
+    shading.GradientOpacity = std::any_of(
+      nodes.begin(), nodes.end(), [](const std::array<double, 2>& node) { return node[1] != 1.0; });
   }
   return true;
 }

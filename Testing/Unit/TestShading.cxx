@@ -175,6 +175,12 @@ TEST(Shading, ReadsTheVolumePropertyAndRejectsBadInput)
   property->DisableGradientOpacityOn();
   ASSERT_TRUE(spt::ReadShading(property, shading, error, warning));
   EXPECT_FALSE(shading.GradientOpacity);
+  // VTK's default function (1 everywhere) is no gradient opacity.
+  vtkNew<vtkVolumeProperty> defaulted;
+  defaulted->GetGradientOpacity(0);
+  ASSERT_TRUE(defaulted->HasGradientOpacity(0));
+  ASSERT_TRUE(spt::ReadShading(defaulted, shading, error, warning));
+  EXPECT_FALSE(shading.GradientOpacity);
 
   property->IndependentComponentsOff();
   ASSERT_TRUE(spt::ReadShading(property, shading, error, warning));

@@ -8,6 +8,7 @@ vtk_module_add_module(SPT::StochasticModel
     sptImageMetrics.cxx
     sptPiecewiseLinearSampling.cxx
     sptScreenBounds.cxx
+    sptShading.cxx
     sptTetrahedralMesh.cxx
     sptTransferFunction.cxx
     sptTransferFunctionNodes.cxx
@@ -22,6 +23,7 @@ vtk_module_add_module(SPT::StochasticModel
     sptPiecewiseLinearSampling.h
     sptRandom.h
     sptScreenBounds.h
+    sptShading.h
     sptTetrahedralMesh.h
     sptTransferFunction.h
     sptTransferFunctionNodes.h

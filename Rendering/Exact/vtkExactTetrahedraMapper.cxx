@@ -140,13 +140,15 @@ vtkActorCollection* vtkExactTetrahedraMapper::GetTranslucentActors()
 }
 
 //------------------------------------------------------------------------------
-bool vtkExactTetrahedraMapper::PrepareVolumes(vtkVolume* volume)
+bool vtkExactTetrahedraMapper::PrepareVolumes(vtkRenderer* renderer, vtkVolume* volume)
 {
   Internals& internal = *this->Internal;
   internal.Scene.SetTolerance(this->Tolerance);
   internal.Scene.SetNumberOfVolumes(MaximumNumberOfInputs);
   bool drawn[MaximumNumberOfInputs] = {};
-  for (const DrawnInput& input : this->ResolveDrawnInputs(volume))
+  const std::vector<DrawnInput> inputs = this->ResolveDrawnInputs(volume);
+  this->WarnUnmodelledLighting(renderer, inputs);
+  for (const DrawnInput& input : inputs)
   {
     vtkDataObject* data = this->GetInputDataObject(input.Port, 0);
     spt::ExactVolumeSource source;
@@ -212,6 +214,9 @@ void vtkExactTetrahedraMapper::IntegrateImage(
     camera->GetCompositeProjectionTransformMatrix(renderer->GetTiledAspectRatio(), -1.0, 1.0));
   vtkMatrix4x4::Invert(project, unproject);
   const std::vector<float>& opaque = internal.OpaqueDepth;
+  // The headlight of shaded volumes (sptShading.h).
+  double light[3];
+  spt::HeadlightDirection(camera->GetPosition(), camera->GetFocalPoint(), light);
 
   auto integrateBlock = [&](int rowBegin, int rowEnd, int columnBegin, int columnEnd,
                           spt::ExactScene::Workspace& workspace) {
@@ -260,7 +265,7 @@ void vtkExactTetrahedraMapper::IntegrateImage(
             ray.TEnd = std::max(0.0, std::min(length, t));
           }
         }
-        spt::ExactRayResult result = internal.Scene.Integrate(ray, workspace);
+        spt::ExactRayResult result = internal.Scene.Integrate(ray, light, workspace);
         internal.Surfaces.Apply(ray, workspace, this->Tolerance, result);
         const std::size_t pixel = static_cast<std::size_t>(row) * imageWidth + column;
         float* rgba = &internal.Image[4 * pixel];
@@ -340,7 +345,7 @@ void vtkExactTetrahedraMapper::Render(vtkRenderer* renderer, vtkVolume* volume)
     return;
   }
   // 1. Cells and transfer functions of every input (rebuilt only on change).
-  if (!this->PrepareVolumes(volume))
+  if (!this->PrepareVolumes(renderer, volume))
   {
     return;
   }

@@ -169,6 +169,19 @@ bool IntegrateDisjointSegments(std::vector<RaySegment>& segments,
 namespace
 {
 /**
+ * Shading keeps the colour linear on a piece only with one normal per
+ * segment (cell normals) and where the clamp at 1 cannot bind: otherwise
+ * spt::IntegrateRay integrates the shaded colour as it varies.
+ */
+bool NeedsGeneralIntegral(const RaySegment& segment)
+{
+  return segment.Shading &&
+    (segment.GradientFront != segment.GradientBack ||
+      ShadingMayClamp(ComputeShadingFactors(segment.Shading->Coefficients,
+        segment.GradientFront.data(), segment.Shading->Light.data())));
+}
+
+/**
  * Calls visit(piece) for each piece of segment, clipped to [0, tEnd], in ray
  * order: split where the scalar crosses the table's breakpoints, so that on
  * each the opacity and colour are one interval's linear functions. Pieces
@@ -190,6 +203,16 @@ void ForEachPiece(
       : segment.SFront;
   };
   const double s0 = scalarAt(t0), s1 = scalarAt(t1);
+  if (!(segment.ExtinctionScale > 0.0))
+  {
+    return; // gradient opacity took the medium away
+  }
+  ShadingFactors shading; // the identity when unshaded
+  if (segment.Shading)
+  {
+    shading = ComputeShadingFactors(
+      segment.Shading->Coefficients, segment.GradientFront.data(), segment.Shading->Light.data());
+  }
   // Breakpoints strictly inside (low, high): [inside, beyond).
   const std::vector<double>& kinks = table.Breakpoints();
   const bool rising = s1 > s0;
@@ -228,11 +251,15 @@ void ForEachPiece(
     {
       continue;
     }
-    piece.InverseUnitDistance = table.GetInverseUnitDistance();
+    piece.InverseUnitDistance = segment.ExtinctionScale * table.GetInverseUnitDistance();
     for (int c = 0; c < 3; ++c)
     {
-      piece.Color0[c] = interval.Color[c] + interval.ColorSlope[c] * (sFrom - interval.Middle);
-      piece.Color1[c] = interval.Color[c] + interval.ColorSlope[c] * (sEnd - interval.Middle);
+      piece.Color0[c] = shading.Scale *
+          (interval.Color[c] + interval.ColorSlope[c] * (sFrom - interval.Middle)) +
+        shading.Offset;
+      piece.Color1[c] = shading.Scale *
+          (interval.Color[c] + interval.ColorSlope[c] * (sEnd - interval.Middle)) +
+        shading.Offset;
     }
     visit(piece);
   }
@@ -282,6 +309,18 @@ bool IntegrateDisjointSegments(std::vector<RaySegment>& segments,
       return false;
     }
   }
+
+  // Shading keeps the colour linear on a piece only with one normal per
+  // segment (cell normals) and where the clamp at 1 cannot bind: otherwise
+  // spt::IntegrateRay integrates the shaded colour as it varies.
+  for (const RaySegment& segment : segments)
+  {
+    if (NeedsGeneralIntegral(segment))
+    {
+      return false;
+    }
+  }
+
   RayIntegral ray;
   for (const RaySegment& segment : segments)
   {
@@ -320,7 +359,7 @@ RayIntegral IntegrateSegments(std::vector<RaySegment>& segments,
       back = std::max(back, segments[j].TBack);
       ++j;
     }
-    if (j == i + 1)
+    if (j == i + 1 && !NeedsGeneralIntegral(segments[i]))
     {
       AccumulateSegment(segments[i], *tables[segments[i].Volume], tEnd, tolerance, ray);
     }

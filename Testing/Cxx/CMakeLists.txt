@@ -38,6 +38,7 @@ set(spt_api_tests
   TestStochasticMapperBehaviour.cxx,NO_VALID,NO_OUTPUT
   TestStochasticEstimators.cxx,NO_VALID,NO_OUTPUT
   TestStochasticMapperSpecialization.cxx,NO_VALID,NO_OUTPUT
+  TestStochasticShading.cxx,NO_VALID,NO_OUTPUT
   TestStochasticMapperResources.cxx,NO_VALID,NO_OUTPUT
   TestStochasticMultiVolumeAPI.cxx,NO_VALID,NO_OUTPUT
   TestStochasticBadInput.cxx,NO_VALID,NO_OUTPUT
@@ -184,6 +185,21 @@ foreach (case IN ITEMS
     spt_add_driver_test("Convergence-${name}${suffix}" TestStochasticConvergence
       "${_scenes}/${scene}" ${size} ${repetitions} ${modes} estimator ${estimator})
   endforeach ()
+endforeach ()
+
+# Shading (cell normals) and gradient opacity on bluntfin (docs/model.md
+# section 8): the default estimator, and track length for the shaded one.
+foreach (case IN ITEMS "bluntfin-shaded|" "bluntfin-shaded|-track-length"
+    "bluntfin-gradient-opacity|")
+  string(REPLACE "|" ";" parts "${case}")
+  list(GET parts 0 name)
+  list(GET parts 1 suffix)
+  set(estimator "stratified-coverage")
+  if (suffix)
+    string(SUBSTRING "${suffix}" 1 -1 estimator)
+  endif ()
+  spt_add_driver_test("Convergence-${name}${suffix}" TestStochasticConvergence
+    "${_scenes}/${name}.json" 64 128 estimator ${estimator})
 endforeach ()
 
 # Stratified numbers must lower the noise at the same LR, one scene per

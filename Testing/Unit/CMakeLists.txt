@@ -16,7 +16,9 @@ add_executable(sptUnitTests
   TestRayIntegral.cxx
   TestSceneDescription.cxx
   TestSceneParserFuzz.cxx
+  TestSceneShading.cxx
   TestScreenBounds.cxx
+  TestShading.cxx
   TestSurfaceModel.cxx
   TestTetrahedralMesh.cxx
   TestTetrahedralWalk.cxx

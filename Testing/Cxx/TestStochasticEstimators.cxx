@@ -46,8 +46,9 @@ int TestStochasticEstimators(int argc, char* argv[])
 
   // The setting, VTK style.
   {
-    View view(grid, 4);
-    Expect(view.Mapper->GetEstimator() == Mapper::StratifiedCoverage,
+    View view(grid, 4); // names its estimator: the default is a fresh mapper's
+    auto fresh = vtkSmartPointer<Mapper>::Take(Mapper::New());
+    Expect(fresh->GetEstimator() == Mapper::StratifiedCoverage,
       "StratifiedCoverage to be the default estimator");
     view.Mapper->SetEstimatorToPlain();
     Expect(view.Mapper->GetEstimator() == Mapper::Plain, "SetEstimatorToPlain");

@@ -44,6 +44,9 @@ struct MapperView
   {
     this->Mapper->SetRepetitionCount(repetitions);
     this->Mapper->SetSeed(seed);
+    // Named, never the mapper's default: a change of the default must not
+    // change what the behaviour tests check (a test names another one).
+    this->Mapper->SetEstimatorToStratifiedCoverage();
     this->Window->SetSize(64, 64);
     this->Renderer = NewStochasticScene(grid, this->Mapper);
     this->Window->AddRenderer(this->Renderer);
@@ -79,6 +82,7 @@ struct SideBySideViews
         vtkSmartPointer<vtkStochasticTetrahedraMapper>::Take(vtkStochasticTetrahedraMapper::New());
       this->Mappers[h]->SetSeed(5);
       this->Mappers[h]->SetRepetitionCount(4);
+      this->Mappers[h]->SetEstimatorToStratifiedCoverage(); // named, as MapperView's
       this->Renderers[h] = NewStochasticScene(grid, this->Mappers[h]);
       this->Renderers[h]->SetViewport(0.5 * h, 0.0, 0.5 * (h + 1), 1.0);
       this->Window->AddRenderer(this->Renderers[h]);

@@ -222,8 +222,8 @@ inline std::vector<float> ReferenceImage(const StabilityScene& scene)
 
 /// The mapper's mean image (float RGBA over black) after LR repetitions;
 /// configure, if given, sees the mapper before the render, inspect after it.
-/// The estimator StochasticImage sets before its configure (-1: the mapper's
-/// default); RunNamedCase's "estimator NAME" sets it.
+/// The estimator StochasticImage sets before its configure (-1:
+/// stratified-coverage); RunNamedCase's "estimator NAME" sets it.
 inline int& EstimatorOverride()
 {
   static int estimator = -1;
@@ -247,10 +247,10 @@ inline std::vector<float> StochasticImage(const StabilityScene& scene, int repet
   mapper->SetMaximumRepetitionCount(repetitions);
   mapper->SetSeed(seed);
   mapper->SetDepthMode(depthMode);
-  if (EstimatorOverride() >= 0)
-  {
-    mapper->SetEstimator(EstimatorOverride());
-  }
+  // Named, never the mapper's default: a change of the default must not change
+  // what the tests that name no estimator check.
+  mapper->SetEstimator(EstimatorOverride() >= 0 ? EstimatorOverride()
+                                                : vtkStochasticTetrahedraMapper::StratifiedCoverage);
   vtkSmartPointer<vtkVolume> volume;
   if (scene.Grids.size() == 1)
   {

@@ -200,6 +200,8 @@ struct StochasticRun
     this->Mapper->SetDepthMode(mode);
     this->Mapper->SetSeed(seed);
     this->Mapper->SetMaximumRepetitionCount(maximum);
+    // Named, never the mapper's default (a test names another one explicitly).
+    this->Mapper->SetEstimatorToStratifiedCoverage();
     scene->AddTranslucentSurfaceActors(this->Mapper);
     // Several volumes: one mapper, one shared buffer (vtkStochasticMultiVolume).
     auto volume = vtkSmartPointer<vtkVolume>::Take(scene->GetNumberOfVolumes() > 1

@@ -86,15 +86,18 @@ foreach (case IN ITEMS
   endif ()
   set(file "${_work}/renders-${name}.png")
   set(close)
+  set(estimator)
   if (output STREQUAL "--raw")
     set(file "${_work}/renders-${name}.vti")
+    # Named, never the default: the bound was measured with this estimator.
+    set(estimator --estimator stratified-coverage)
     # The float image's content (the PNG-only cases count renders only: a
     # --raw there would change the count they check).
     set(close CLOSE_TO "${file}" "${_work}/${scene}.vti" 0.04 FIXTURES "raw-${scene}")
   endif ()
   spt_add_cli_test("RenderCountsWindowRenders.${name}"
     COMMAND $<TARGET_FILE:spt-render> "${CMAKE_SOURCE_DIR}/Examples/Scenes/${scene}.json"
-            --method ${method} --size 40x32 --repetitions 4 ${output} "${file}"
+            --method ${method} --size 40x32 --repetitions 4 ${estimator} ${output} "${file}"
     OUTPUT "${method} 40x32 in [0-9.]+ s \\(window, uploads, ${renders} read-back\\)"
     FILES "${file}" ${close})
 endforeach ()
@@ -117,7 +120,7 @@ spt_add_cli_test(BadInput.GoodControlSPT
 spt_add_cli_test(RenderStochastic
   COMMAND $<TARGET_FILE:spt-render> "${CMAKE_SOURCE_DIR}/Examples/Scenes/spx.json"
           --method spt --size 40x32 --repetitions 8 --depth-mode middle --seed 3
-          -o "${_work}/spx-spt.png" --raw "${_work}/spx-spt.vti"
+          --estimator stratified-coverage -o "${_work}/spx-spt.png" --raw "${_work}/spx-spt.vti"
   OUTPUT "spt 40x32 in" FILES "${_work}/spx-spt.png" "${_work}/spx-spt.vti"
   CLOSE_TO "${_work}/spx-spt.vti" "${_work}/spx.vti" 0.03 FIXTURES raw-spx)
 foreach (case_and_message IN ITEMS
@@ -146,10 +149,15 @@ foreach (case_and_message IN ITEMS
   endforeach ()
 endforeach ()
 # Several volumes: one shared buffer (spt), one vtkVolume each (vtk-pt).
+# spt's estimator is named, never the default: the bounds were measured with it.
 foreach (method IN ITEMS spt vtk-pt)
+  set(estimator)
+  if (method STREQUAL "spt")
+    set(estimator --estimator stratified-coverage)
+  endif ()
   spt_add_cli_test("RenderSeveralVolumes.${method}"
     COMMAND $<TARGET_FILE:spt-render> "${CMAKE_SOURCE_DIR}/Examples/Scenes/bluntfin-post.json"
-            --method ${method} --size 40x32 --repetitions 4
+            --method ${method} --size 40x32 --repetitions 4 ${estimator}
             -o "${_work}/bluntfin-post-${method}.png" --raw "${_work}/bluntfin-post-${method}.vti"
     OUTPUT "${method} 40x32 in"
     FILES "${_work}/bluntfin-post-${method}.png" "${_work}/bluntfin-post-${method}.vti"
@@ -159,9 +167,13 @@ endforeach ()
 # Translucent surfaces: in the mapper's buffer (spt), by VTK's
 # depth peeling next to projected tetrahedra (vtk-pt).
 foreach (method IN ITEMS spt vtk-pt)
+  set(estimator)
+  if (method STREQUAL "spt")
+    set(estimator --estimator stratified-coverage)
+  endif ()
   spt_add_cli_test("RenderTranslucentSurface.${method}"
     COMMAND $<TARGET_FILE:spt-render> "${CMAKE_SOURCE_DIR}/Examples/Scenes/post_small-plane.json"
-            --method ${method} --size 40x32 --repetitions 4
+            --method ${method} --size 40x32 --repetitions 4 ${estimator}
             -o "${_work}/post_small-plane-${method}.png"
             --raw "${_work}/post_small-plane-${method}.vti"
     OUTPUT "${method} 40x32 in"
@@ -212,7 +224,7 @@ spt_add_cli_test(Bench
   COMMAND $<TARGET_FILE:spt-bench> "${CMAKE_SOURCE_DIR}/Examples/Scenes/coarse-blobs.json"
           --size 32x32 --methods spt,spt-raster,vtk-pt,vtk-zsweep,vtk-raycast,vtk-resample
           --repetitions 1,4 --resample-dims 24 --depth-modes sampled,front --frames 1
-          --cache "${_work}/bench-cache" --csv "${_work}/bench.csv" --plot "${_work}/bench.png"
+          --estimators stratified-coverage --cache "${_work}/bench-cache" --csv "${_work}/bench.csv" --plot "${_work}/bench.png"
           --images "${_work}/bench-images" --progressive
   OUTPUT "\\| spt \\| Front \\| stratified-coverage \\| 4 \\| 2 \\| 640 \\|${_nine_numbers} - \\|.*\\| spt-raster \\| - \\| - \\| 4 \\| 2 \\| 640 \\|.*\\| vtk-raycast \\| - \\| - \\| - \\| 2 \\|.*\\| vtk-resample \\| - \\| - \\| - \\| 2 \\| 640 \\| [0-9.]+ \\|.*24x24x24 images, vtkMultiVolume.*spt curve against.*\\| Sampled \\| stratified-coverage \\| vtk-resample \\|.*\\| 0.0050 \\| "
   FILES "${_work}/bench.csv" "${_work}/bench.png" "${_work}/bench-images/vtk-resample-v2-640.png")

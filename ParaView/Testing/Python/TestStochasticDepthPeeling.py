@@ -85,7 +85,9 @@ def main():
             "ParaView's defaults: %s and %s on" % (peeling, peel_volumes))
 
     reader = t.read_grid(args.data_dir)
-    volume_display = t.show_stochastic(reader, view, scene["volumes"][0], repetitions=16, seed=1)
+    # The representation's default estimator, deliberately: the peel must hold for what users get.
+    volume_display = t.show_stochastic(reader, view, scene["volumes"][0], repetitions=16, seed=1,
+                                       estimator=None)
     surface = scene["surfaces"][0]
     contour = Contour(Input=reader)
     contour.ContourBy = ["POINTS", "Density"]

@@ -68,7 +68,7 @@ def main():
     reader = t.read_grid(args.data_dir)
 
     # The representation and its properties.
-    display = t.show_stochastic(reader, view, volume, reps, seed=1)
+    display = t.show_stochastic(reader, view, volume, reps, seed=1, estimator=None)
     available = display.GetProperty("Representation").Available
     t.check("Stochastic Volume" in available and "Volume" in available,
             "an unstructured grid offers 'Stochastic Volume' next to 'Volume'")
@@ -79,6 +79,8 @@ def main():
             == ["Plain", "Stratified", "Coverage", "Stratified Coverage", "Track Length"]
             and display.Estimator == "Stratified Coverage",
             "Estimator offers Plain, Stratified, Coverage, Stratified Coverage (the default), Track Length")
+    # The images below (and TestStochasticParallel.py's serial reference) name theirs.
+    display.Estimator = "Stratified Coverage"
     t.check((display.RepetitionCount, display.Seed, display.ProgressiveRefinement) == (reps, 1, 0),
             "RepetitionCount, Seed, ProgressiveRefinement are properties of the display")
 
@@ -95,7 +97,7 @@ def main():
     t.check(covered > 0.15 and image.max() > 0.5,
             "the volume is visible: %.0f%% of the pixels, brightest %.2f" % (100 * covered, image.max()))
 
-    # Another seed: other noise. (These two images, of the default estimator,
+    # Another seed: other noise. (These two images, of stratified-coverage,
     # are also the serial reference of TestStochasticParallel.py.)
     display.Seed = 2
     other = t.screenshot(view, out("bluntfin-seed2.png"))
@@ -105,7 +107,7 @@ def main():
             % " / ".join("%.4f" % n for n in rmse))
 
     # The baseline was rendered with the paper's plain estimator (before the
-    # estimators existed): plain's images must match it, and the default's
+    # estimators existed): plain's images must match it, and stratified-coverage's
     # must agree with it within both estimators' noise.
     display.Estimator = "Plain"
     plain_pngs = []
@@ -116,9 +118,10 @@ def main():
     display.Estimator = "Stratified Coverage"
     default_rmse = ((noise[1] - noise[0]) ** 2).mean() ** 0.5
     plain_rmse = ((plain_noise[1] - plain_noise[0]) ** 2).mean() ** 0.5
-    print("      noise RMSE between seeds: default %.4f, plain %.4f" % (default_rmse, plain_rmse))
+    print("      noise RMSE between seeds: stratified-coverage %.4f, plain %.4f"
+          % (default_rmse, plain_rmse))
     t.check(default_rmse < 0.5 * plain_rmse,
-            "the default estimator's noise is below half of plain's at the same LR")
+            "stratified-coverage's noise is below half of plain's at the same LR")
     for png in plain_pngs:
         baseline_check(args, png, "StochasticVolumeBluntfin.png", plain_noise)
     for png in (first, other):

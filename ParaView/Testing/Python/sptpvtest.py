@@ -106,9 +106,12 @@ def two_volumes(reader):
     return GroupDatasets(Input=[reader, moved])
 
 
-def show_stochastic(source, view, volume, repetitions=16, seed=1, unit_scale=1.0):
+def show_stochastic(source, view, volume, repetitions=16, seed=1, unit_scale=1.0,
+                    estimator="Stratified Coverage"):
     """Shows source as "Stochastic Volume" with the transfer functions of one
-    volume of a scene file; unit_scale multiplies its unit distance."""
+    volume of a scene file; unit_scale multiplies its unit distance. The
+    estimator is named (a change of the representation's default must not
+    change what a test checks); None keeps the default."""
     display = Show(source, view)
     display.SetRepresentationType("Stochastic Volume")
     array = volume["array"]
@@ -126,6 +129,8 @@ def show_stochastic(source, view, volume, repetitions=16, seed=1, unit_scale=1.0
     display.Seed = seed
     display.ProgressiveRefinement = 0
     display.DepthMode = "Sampled"
+    if estimator is not None:
+        display.Estimator = estimator
     return display
 
 

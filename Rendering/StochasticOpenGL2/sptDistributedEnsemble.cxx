@@ -119,6 +119,81 @@ bool DistributedEnsemble::Composite(EnsembleBuffers& ensemble)
 }
 
 //------------------------------------------------------------------------------
+void DistributedEnsemble::BeginTrackFrame(vtkMultiProcessController* controller, int regionPixels)
+{
+  this->Controller = controller;
+  this->Rank = controller->GetLocalProcessId();
+  this->Pixels = regionPixels;
+  this->Batched = 0;
+  const std::size_t n = static_cast<std::size_t>(regionPixels);
+  this->TrackDepths.resize(n * EnsembleBuffers::TrackBatch);
+  this->NearestDepths.resize(n * EnsembleBuffers::TrackBatch);
+  this->SumBefore.resize(4 * n);
+  this->SumAfter.resize(4 * n);
+}
+
+//------------------------------------------------------------------------------
+void DistributedEnsemble::ReadRepetitionDepth(EnsembleBuffers& ensemble, int slot)
+{
+  const std::size_t n = static_cast<std::size_t>(this->Pixels);
+  if (n > 0)
+  {
+    ensemble.ReadParticles(nullptr, this->TrackDepths.data() + n * slot);
+  }
+}
+
+//------------------------------------------------------------------------------
+bool DistributedEnsemble::ShareTrackDepths(EnsembleBuffers& ensemble, int count, bool& written)
+{
+  const std::size_t n = static_cast<std::size_t>(this->Pixels);
+  written = n == 0;
+  if (n == 0)
+  {
+    return true;
+  }
+  // t* is the nearest particle over every rank's cells and surfaces; window
+  // depths compare across ranks (the agreement checked the projection).
+  const vtkIdType values = static_cast<vtkIdType>(n * count);
+  this->Bytes += 4LL * values;
+  if (!this->Controller->AllReduce(this->TrackDepths.data(), this->NearestDepths.data(), values,
+        vtkCommunicator::MIN_OP))
+  {
+    return false;
+  }
+  written = ensemble.WriteParticleDepths(this->NearestDepths.data(), count);
+  ensemble.ReadSum(this->SumBefore.data());
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool DistributedEnsemble::ReduceTrack(EnsembleBuffers& ensemble)
+{
+  const std::size_t n = static_cast<std::size_t>(this->Pixels);
+  if (n == 0)
+  {
+    return true;
+  }
+  // This rank's tracks of the batch: what its pass added to its sum (rank 0's
+  // are in its sum already, so it hands in zeros).
+  ensemble.ReadSum(this->SumAfter.data());
+  for (std::size_t i = 0; i < 4 * n; ++i)
+  {
+    this->SumAfter[i] = this->Rank == 0 ? 0.0f : this->SumAfter[i] - this->SumBefore[i];
+  }
+  this->Bytes += 16LL * static_cast<long long>(n);
+  if (!this->Controller->Reduce(this->SumAfter.data(), this->SumBefore.data(),
+        static_cast<vtkIdType>(4 * n), vtkCommunicator::SUM_OP, 0))
+  {
+    return false;
+  }
+  if (this->Rank == 0)
+  {
+    ensemble.AddToSum(this->SumBefore.data());
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
 bool DistributedEnsemble::ReduceCoverage(
   vtkMultiProcessController* controller, EnsembleBuffers& ensemble)
 {

@@ -34,7 +34,9 @@
  * Parallel depth compositing (sptDistributedEnsemble.h) reads each
  * repetition's particles back (ReadParticles, between BeginRepetition and
  * EndRepetition(false)) and adds what the ranks composited to the sum
- * (AddToSum); the coverage sum is read and replaced the same way.
+ * (AddToSum); the coverage sum is read and replaced the same way. With the
+ * track-length estimator the ranks' nearest depths replace the batch's
+ * (WriteParticleDepths) and the other ranks' tracks are added (ReadSum, AddToSum).
  *
  * Every pass (clears, accumulation, composite, the opaque-depth copy) is
  * scissored to SetRegion()'s rectangle: the pixels the volumes can cover
@@ -94,8 +96,10 @@ public:
   }
 
   /// The region's particles of the repetition being drawn: RGBA (alpha 1
-  /// where a particle won) and window depth (1 where none did).
+  /// where a particle won; skipped where rgba is null) and window depth (1 where none did).
   void ReadParticles(float* rgba, float* depth);
+  /// The region of the sum as RGBA floats.
+  void ReadSum(float* rgba);
 
   /// Adds rgba (the region's RGBA floats, e.g. several repetitions composited
   /// across the ranks) to the sum with one accumulation pass.
@@ -127,6 +131,9 @@ public:
   static constexpr int TrackBatch = 16;
   /// Copies the repetition's nearest-particle depth to slot (after EndRepetition(false)).
   bool StoreParticleDepth(int slot);
+  /// Writes the region of slots 0 to count - 1 from depths (count region images, one per slot;
+  /// in parallel the ranks' nearest, sptDistributedEnsemble.h).
+  bool WriteParticleDepths(const float* depths, int count);
   /// Binds the sum for additive drawing of a batch's track.
   void BeginTrack();
   void EndTrack();
@@ -155,6 +162,8 @@ private:
   void AccumulateParticles();
   /// Writes the region of texture from rgba.
   void WriteRegion(vtkTextureObject* texture, const float* rgba);
+  /// Allocates the batch's depth textures for the current size (a no-op while they fit).
+  bool AllocateParticleDepths();
 
   /// Where the mean is: the sum (over count), or the one repetition's particles.
   vtkTextureObject* Mean();

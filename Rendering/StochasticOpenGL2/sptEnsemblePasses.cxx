@@ -227,7 +227,11 @@ bool EnsemblePasses::DrawRepetitions(
     frame.Window->GetShaderCache()->ReadyShaderProgram(frame.Program);
     this->SetViewUniforms(frame, frame.Program, frame.Plan.Variant);
   }
-  if (parallel)
+  if (parallel && frame.Plan.TrackLength)
+  {
+    this->Distributed.BeginTrackFrame(frame.Controller, this->Ensemble.GetRegionPixels());
+  }
+  else if (parallel)
   {
     this->Distributed.BeginFrame(frame.Controller, this->Ensemble.GetRegionPixels(),
       CompositingBatch(frame.Compositing == vtkStochasticTetrahedraMapper::AllAtOnce, repetitions,
@@ -251,7 +255,31 @@ bool EnsemblePasses::DrawRepetitions(
       this->DrawVolumes(frame, frame.Program, frame.Plan.Variant);
     }
     const bool drawn = this->DrawSurfaces(frame, frame.Plan.Variant, repetition);
-    if (parallel)
+    if (parallel && frame.Plan.TrackLength)
+    {
+      // The ranks' nearest depths, then each rank's tracks up to them, added
+      // on rank 0 (sptDistributedEnsemble.h). A rank whose surfaces failed
+      // still runs every collective.
+      this->Distributed.ReadRepetitionDepth(this->Ensemble, trackBatch++);
+      this->Ensemble.EndRepetition(false);
+      if (trackBatch == EnsembleBuffers::TrackBatch || r + 1 == repetitions)
+      {
+        const int count = std::exchange(trackBatch, 0);
+        bool written = false;
+        bool shared = this->Distributed.ShareTrackDepths(this->Ensemble, count, written);
+        if (written && this->Ensemble.GetRegionPixels() > 0)
+        {
+          this->DrawTrack(frame, count, repetition + 1 - count);
+        }
+        else if (shared && !written)
+        {
+          errors.push_back("Could not allocate the track-length estimator's depths");
+        }
+        shared = shared && this->Distributed.ReduceTrack(this->Ensemble) && written;
+        composited = shared && composited;
+      }
+    }
+    else if (parallel)
     {
       // The ranks' particles meet in the sum (sptDistributedEnsemble.h).
       this->Distributed.ReadRepetition(this->Ensemble);

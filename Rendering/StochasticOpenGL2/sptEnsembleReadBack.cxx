@@ -23,8 +23,29 @@ void EnsembleBuffers::ReadParticles(float* rgba, float* depth)
   }
   this->ParticleFramebuffer->ActivateReadBuffer(0);
   glPixelStorei(GL_PACK_ALIGNMENT, 4);
-  glReadPixels(r[0], r[1], w, h, GL_RGBA, GL_FLOAT, rgba);
+  if (rgba) // (the track-length estimator needs the depth only)
+  {
+    glReadPixels(r[0], r[1], w, h, GL_RGBA, GL_FLOAT, rgba);
+  }
   glReadPixels(r[0], r[1], w, h, GL_DEPTH_COMPONENT, GL_FLOAT, depth);
+}
+
+//------------------------------------------------------------------------------
+void EnsembleBuffers::ReadSum(float* rgba)
+{
+  const int* r = this->Region;
+  const int w = r[2] - r[0], h = r[3] - r[1];
+  if (w <= 0 || h <= 0)
+  {
+    return;
+  }
+  vtkOpenGLState* state = this->Window->GetState();
+  state->PushFramebufferBindings();
+  this->SumFramebuffer->Bind();
+  this->SumFramebuffer->ActivateReadBuffer(0);
+  glPixelStorei(GL_PACK_ALIGNMENT, 4);
+  glReadPixels(r[0], r[1], w, h, GL_RGBA, GL_FLOAT, rgba);
+  state->PopFramebufferBindings();
 }
 
 //------------------------------------------------------------------------------

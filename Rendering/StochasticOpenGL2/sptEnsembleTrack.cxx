@@ -16,10 +16,12 @@
 
 #include "sptTrackDepthFS.h"
 
+#include <vector>
+
 namespace spt
 {
 //------------------------------------------------------------------------------
-bool EnsembleBuffers::StoreParticleDepth(int slot)
+bool EnsembleBuffers::AllocateParticleDepths()
 {
   vtkOpenGLState* state = this->Window->GetState();
   state->PushFramebufferBindings();
@@ -41,6 +43,44 @@ bool EnsembleBuffers::StoreParticleDepth(int slot)
       this->TrackDepthFramebuffers[i]->AddColorAttachment(0, texture);
     }
   }
+  state->PopFramebufferBindings();
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool EnsembleBuffers::WriteParticleDepths(const float* depths, int count)
+{
+  if (!this->AllocateParticleDepths())
+  {
+    return false;
+  }
+  const std::size_t n = static_cast<std::size_t>(this->GetRegionPixels());
+  std::vector<float> rgba(4 * n);
+  for (int i = 0; 4 * i < count; ++i)
+  {
+    // Slot 4 i + c into channel c; slots past count read as "no particle".
+    for (int c = 0; c < 4; ++c)
+    {
+      const int slot = 4 * i + c;
+      for (std::size_t p = 0; p < n; ++p)
+      {
+        rgba[4 * p + c] = slot < count ? depths[n * slot + p] : 1.0f;
+      }
+    }
+    this->WriteRegion(this->TrackDepths[i], rgba.data());
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool EnsembleBuffers::StoreParticleDepth(int slot)
+{
+  if (!this->AllocateParticleDepths())
+  {
+    return false;
+  }
+  vtkOpenGLState* state = this->Window->GetState();
+  state->PushFramebufferBindings();
   // The depth into channel slot % 4 of texture slot / 4 (the colour mask).
   this->BindRegion(this->TrackDepthFramebuffers[slot / 4]);
   state->vtkglDisable(GL_DEPTH_TEST);

@@ -66,11 +66,10 @@ FramePlan PlanFrame(
   // The raster limit measures rasterization alone: no coverage pass.
   plan.AnalyticCoverage =
     vtkStochasticTetrahedraMapper::UsesAnalyticCoverage(settings.Estimator) && !settings.RasterLimit;
-  // The track-length pass, serial only: in parallel each rank would need the
-  // ranks' composited nearest depths back first (there it is the
-  // stratified-coverage estimator).
+  // The track-length pass (in parallel the ranks share each batch's nearest
+  // depths before it and add their sums after it: sptDistributedEnsemble.h).
   plan.TrackLength = vtkStochasticTetrahedraMapper::UsesTrackLength(settings.Estimator) &&
-    plan.AnalyticCoverage && !scene.Parallel;
+    plan.AnalyticCoverage;
   plan.Key = PlanKey(settings, scene, plan.Variant);
   // (A single repetition kept without a sum cannot be added to.)
   plan.Keep = settings.ProgressiveRefinement && !scene.Rebuilt && plan.Key == lastKey &&

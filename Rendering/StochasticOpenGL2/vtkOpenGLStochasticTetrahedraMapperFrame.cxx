@@ -72,12 +72,6 @@ bool vtkOpenGLStochasticTetrahedraMapper::PrepareFrame(
 
   // 3. The frame's plan (sptFramePlan.h) and its programs.
   this->PlanThisFrame(renderer, volume, frame);
-  if (UsesTrackLength(this->Estimator) && frame.Controller && !internal.WarnedParallelTrack)
-  {
-    vtkWarningMacro("The track-length estimator is not composited across ranks yet; "
-                    "stratified-coverage is used in parallel.");
-    internal.WarnedParallelTrack = true;
-  }
   // Before the agreement: a rank whose shader fails, or whose coverage
   // buffer cannot be allocated, says so there and every rank aborts.
   std::string error;

@@ -32,7 +32,6 @@ struct vtkOpenGLStochasticTetrahedraMapper::Internals
   vtkOpenGLRenderWindow* Window = nullptr;
   double SecondsPerRepetition = 0.0;
   std::vector<DrawnInput> Inputs; // drawn this frame
-  bool WarnedParallelTrack = false;
 };
 
 

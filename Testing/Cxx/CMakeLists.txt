@@ -43,7 +43,8 @@ set(spt_api_tests
   TestStochasticBadInput.cxx,NO_VALID,NO_OUTPUT
   TestStochasticTranslucentSurfaces.cxx,NO_VALID,NO_OUTPUT
   TestStochasticDepthPeeling.cxx,NO_VALID
-  TestStochasticRankFails.cxx,NO_VALID,NO_OUTPUT)
+  TestStochasticRankFails.cxx,NO_VALID,NO_OUTPUT
+  TestStochasticTrackParallel.cxx,NO_VALID,NO_OUTPUT)
 
 vtk_add_test_cxx(sptRenderingCxxTests spt_tests ${spt_image_tests} ${spt_api_tests})
 # Registered by hand below, but compiled into the same driver.

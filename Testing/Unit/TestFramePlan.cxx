@@ -219,7 +219,7 @@ TEST(FramePlan, DirectOnlyForOneRepetitionThatNothingAddsTo)
   EXPECT_FALSE(spt::PlanFrame(settings, Scene(), spt::EnsembleKey()).Direct);
 }
 
-TEST(FramePlan, TrackLengthIsSerialAnalyticCoverageAndNeverDirect)
+TEST(FramePlan, TrackLengthIsAnalyticCoverageAndNeverDirect)
 {
   spt::FrameSettings settings = Settings();
   settings.Estimator = vtkStochasticTetrahedraMapper::TrackLength;
@@ -228,10 +228,10 @@ TEST(FramePlan, TrackLengthIsSerialAnalyticCoverageAndNeverDirect)
   EXPECT_TRUE(plan.TrackLength && plan.AnalyticCoverage && plan.Variant.Stratified);
   EXPECT_FALSE(plan.Direct); // its tracks go to the sum even at LR 1
   spt::FrameScene scene = Scene();
-  scene.Parallel = true; // not composited across ranks: stratified-coverage there
+  scene.Parallel = true; // composited across ranks too (sptDistributedEnsemble.h)
   plan = spt::PlanFrame(settings, scene, spt::EnsembleKey());
-  EXPECT_FALSE(plan.TrackLength);
-  EXPECT_TRUE(plan.AnalyticCoverage);
+  EXPECT_TRUE(plan.TrackLength && plan.AnalyticCoverage);
+  EXPECT_FALSE(plan.Direct);
   settings.RasterLimit = true;
   EXPECT_FALSE(spt::PlanFrame(settings, Scene(), spt::EnsembleKey()).TrackLength);
   settings = Settings();

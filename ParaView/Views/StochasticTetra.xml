@@ -43,7 +43,7 @@
       <IntVectorProperty name="Estimator"
                          command="SetEstimator"
                          number_of_elements="1"
-                         default_values="3">
+                         default_values="4">
         <EnumerationDomain name="enum">
           <Entry value="0" text="Plain" />
           <Entry value="1" text="Stratified" />
@@ -58,11 +58,11 @@
           Stratified spreads each cell's random numbers evenly over the
           repetitions; Coverage adds one pass per frame that computes the
           exact opacity of every pixel and keeps only the colour from the
-          particles. Stratified Coverage (the default) does both and needs
-          several times fewer repetitions for the same error. Track Length
+          particles. Stratified Coverage does both and needs several times
+          fewer repetitions for the same error. Track Length (the default)
           also integrates the colour up to each repetition's nearest particle
-          (one more pass per repetition) instead of sampling it: much less
-          colour noise where volumes overlap.
+          (one more pass per 16 repetitions) instead of sampling it: much less
+          colour noise, most where volumes overlap.
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="Seed"

@@ -22,7 +22,9 @@
  * fragment's numbers over the repetitions from a scrambled low-discrepancy
  * sequence; Coverage adds one order-free pass per frame that sums the optical
  * depth along every ray, and multiplies the particles' mean colour by the
- * analytic coverage 1 - exp(-tau); StratifiedCoverage (the default) does both.
+ * analytic coverage 1 - exp(-tau); StratifiedCoverage does both. TrackLength
+ * (the default) integrates the colour up to each repetition's nearest
+ * particle instead of sampling it (docs/estimator-track-length.md).
  * docs/benchmark.md measures them side by side.
  *
  * The input is one vtkUnstructuredGrid, or a composite dataset of them
@@ -110,16 +112,16 @@ public:
     Plain = 0,          ///< the paper's: independent numbers, coverage from the particles
     Stratified,         ///< scrambled radical inverse over the repetitions per (pixel, cell)
     Coverage,           ///< analytic coverage from one additive pass, particle colour over count
-    StratifiedCoverage, ///< both (the default)
+    StratifiedCoverage, ///< both
     /// stratified particles give each repetition's nearest depth t*; a pass
     /// per batch of repetitions integrates colour and extinction up to t* (docs/model.md
-    /// section 7), normalised by analytic coverage
+    /// section 7), normalised by analytic coverage (the default)
     TrackLength,
     NumberOfEstimators
   };
 
   ///@{
-  /// The estimator; StratifiedCoverage by default (docs/estimators.md).
+  /// The estimator; TrackLength by default (docs/estimators.md).
   vtkSetClampMacro(Estimator, int, Plain, TrackLength);
   vtkGetMacro(Estimator, int);
   void SetEstimatorToPlain() { this->SetEstimator(Plain); }
@@ -258,7 +260,7 @@ protected:
   ~vtkStochasticTetrahedraMapper() override;
 
   int DepthMode = Sampled;
-  int Estimator = StratifiedCoverage;
+  int Estimator = TrackLength;
   int RepetitionCount = 32;
   int MaximumRepetitionCount = 1024;
   bool ProgressiveRefinement = true;

@@ -48,8 +48,7 @@ int TestStochasticEstimators(int argc, char* argv[])
   {
     View view(grid, 4); // names its estimator: the default is a fresh mapper's
     auto fresh = vtkSmartPointer<Mapper>::Take(Mapper::New());
-    Expect(fresh->GetEstimator() == Mapper::StratifiedCoverage,
-      "StratifiedCoverage to be the default estimator");
+    Expect(fresh->GetEstimator() == Mapper::TrackLength, "TrackLength to be the default estimator");
     view.Mapper->SetEstimatorToPlain();
     Expect(view.Mapper->GetEstimator() == Mapper::Plain, "SetEstimatorToPlain");
     view.Mapper->SetEstimator(99);

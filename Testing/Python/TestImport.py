@@ -14,10 +14,10 @@ checks = {
     "the window factory is wrapped":
         vtkspt.vtkOffscreenRenderWindowFactory.GetBackendName(1) == "glx",
 }
-checks["the estimator defaults to stratified-coverage"] = (
-    mapper.GetEstimator() == vtkspt.vtkStochasticTetrahedraMapper.StratifiedCoverage
+checks["the estimator defaults to track-length"] = (
+    mapper.GetEstimator() == vtkspt.vtkStochasticTetrahedraMapper.TrackLength
     and vtkspt.vtkStochasticTetrahedraMapper.GetEstimatorName(mapper.GetEstimator())
-    == "stratified-coverage")
+    == "track-length")
 mapper.SetEstimatorToPlain()
 checks["SetEstimatorToPlain is wrapped"] = (
     mapper.GetEstimator() == vtkspt.vtkStochasticTetrahedraMapper.Plain)

@@ -260,7 +260,7 @@ spt_add_cli_test(BenchSpecializations
           --size 32x32
           --methods spt,spt-no-culling,spt-no-variants,spt-no-direct,spt-no-region,spt-no-cache,spt-general
           --repetitions 1 --frames 1 --cache "${_work}/bench-cache"
-  OUTPUT "\\| spt-no-cache \\| Sampled \\| stratified-coverage \\| 1 \\|.*x spt's time.*\\| spt-general \\| Sampled \\| stratified-coverage \\| 1 \\|.*x spt's time"
+  OUTPUT "\\| spt-no-cache \\| Sampled \\| track-length \\| 1 \\|.*x spt's time.*\\| spt-general \\| Sampled \\| track-length \\| 1 \\|.*x spt's time"
   FIXTURES bench-cache)
 # The estimators side by side: a row each, and each one's RMSE and time as
 # ratios to plain's (at the same LR, and at the same time on plain's curve).

@@ -77,8 +77,8 @@ def main():
             "DepthMode offers Sampled, Front, Middle, Back")
     t.check(display.GetProperty("Estimator").Available
             == ["Plain", "Stratified", "Coverage", "Stratified Coverage", "Track Length"]
-            and display.Estimator == "Stratified Coverage",
-            "Estimator offers Plain, Stratified, Coverage, Stratified Coverage (the default), Track Length")
+            and display.Estimator == "Track Length",
+            "Estimator offers Plain, Stratified, Coverage, Stratified Coverage, Track Length (the default)")
     # The images below (and TestStochasticParallel.py's serial reference) name theirs.
     display.Estimator = "Stratified Coverage"
     t.check((display.RepetitionCount, display.Seed, display.ProgressiveRefinement) == (reps, 1, 0),

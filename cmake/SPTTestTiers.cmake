@@ -19,6 +19,7 @@ set(SPT_SLOW_TESTS
   "Cxx-Overlap-"
   "Cxx-TestStochasticStratification$"
   "Cxx-TestStochasticDepthPeeling$"
+  "Cxx-TestStochasticTrackParallel$"
   "Cxx-ImageNegativeControl-TestStochastic(Bluntfin|OpaqueSurface|TwoVolumes)"
   "Cxx-EGL-(Convergence-|TestStochasticOpaqueSurface$|TestStochasticCameraInside$)"
   "^Install\\."

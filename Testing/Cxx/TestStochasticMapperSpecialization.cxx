@@ -304,7 +304,7 @@ protected:
 };
 vtkStandardNewMacro(WholeViewportMapper);
 
-void TestScreenRegion(vtkUnstructuredGrid* grid)
+void TestScreenRegion(vtkUnstructuredGrid* grid, int estimator)
 {
   std::vector<float> ensembles[2];
   std::vector<unsigned char> pixels[2];
@@ -312,9 +312,11 @@ void TestScreenRegion(vtkUnstructuredGrid* grid)
   for (int whole = 0; whole < 2; ++whole)
   {
     spt::test::MapperView view(grid, 4, 8);
+    view.Mapper->SetEstimator(estimator);
     if (whole)
     {
       vtkNew<WholeViewportMapper> mapper;
+      mapper->SetEstimator(estimator);
       mapper->SetRepetitionCount(4);
       mapper->SetSeed(8);
       mapper->SetInputData(grid);
@@ -510,7 +512,8 @@ int TestStochasticMapperSpecialization(int argc, char* argv[])
   TestCellScalarVariant(grid);
   TestMultiVolumeVariant(grid);
   TestSingleRepetition(grid);
-  TestScreenRegion(grid);
+  TestScreenRegion(grid, vtkStochasticTetrahedraMapper::StratifiedCoverage);
+  TestScreenRegion(grid, vtkStochasticTetrahedraMapper::TrackLength);
   TestOpaqueDepthInSecondViewport(grid);
   TestRasterLimit(grid);
   TestGeneralPath(grid);

@@ -51,8 +51,8 @@ foreach (case IN ITEMS
 endforeach ()
 
 # Convergence to the exact reference through the EGL window: depth modes (spx),
-# an opaque surface, two volumes with a translucent surface (default
-# estimator). Measured seconds: 61, 127, 67 (bluntfin-density-pressure, 189 s,
+# an opaque surface, two volumes with a translucent surface
+# (stratified-coverage, which the convergence test names where a case names none). Measured seconds: 61, 127, 67 (bluntfin-density-pressure, 189 s,
 # is left out: two volumes are here and in the pixel comparisons).
 foreach (case IN ITEMS
     "spx|spx.json|96|256|depth-modes"

@@ -20,6 +20,7 @@ set(SPT_SLOW_TESTS
   "Cxx-TestStochasticStratification$"
   "Cxx-TestStochasticDepthPeeling$"
   "Cxx-TestStochastic(BluntfinDensity|BluntfinPressure|OpaqueSurface|TwoVolumes|Interpenetrating)$"
+  "Cxx-TestStochasticTrackParallel$"
   "Cxx-ImageNegativeControl-TestStochastic(Bluntfin|OpaqueSurface|TwoVolumes)"
   "Cxx-EGL-(Convergence-|TestStochasticOpaqueSurface$|TestStochasticCameraInside$)"
   "^Install\\."

@@ -85,7 +85,9 @@ def main():
             "ParaView's defaults: %s and %s on" % (peeling, peel_volumes))
 
     reader = t.read_grid(args.data_dir)
-    volume_display = t.show_stochastic(reader, view, scene["volumes"][0], repetitions=16, seed=1)
+    # The representation's default estimator, deliberately: the peel must hold for what users get.
+    volume_display = t.show_stochastic(reader, view, scene["volumes"][0], repetitions=16, seed=1,
+                                       estimator=None)
     # The contour left to ParaView's translucent pass, so that the peel calls
     # the mapper (with TranslucentSurfaces on, the default, the volume takes
     # the contour and the renderer has no translucent prop left to peel).

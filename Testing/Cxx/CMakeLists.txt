@@ -125,8 +125,9 @@ endfunction ()
 
 # Convergence to the exact reference: slope and bias floor (statistical, fixed
 # seed; see the test's header). Scene, image size, largest LR. Every scene
-# runs with each estimator the mapper offers (test name suffix: none for the
-# default, "-plain", ...), so each one is checked for consistency on each,
+# runs with each estimator the mapper offers (test name suffix: none for
+# stratified-coverage, the default when these names were given; "-plain",
+# "-track-length" for today's default, ...), so each one is checked for consistency on each,
 # at the same size and LR. (A cheaper 48 x 48, LR 64 run of the two halves of
 # the default was tried: its bias floor estimate resolves only about 0.007 on
 # the bright scenes, and one pair of seeds put stratified's on bluntfin-inside
@@ -177,7 +178,7 @@ foreach (case IN ITEMS
   foreach (estimator IN LISTS spt_estimators)
     set(suffix "-${estimator}")
     if (estimator STREQUAL "stratified-coverage")
-      set(suffix "") # the default
+      set(suffix "") # the default before track length
     endif ()
     set(repetitions ${first_repetitions})
     if (estimator IN_LIST spt_estimators_at_second_lr)
@@ -189,7 +190,8 @@ foreach (case IN ITEMS
 endforeach ()
 
 # Shading (cell normals) and gradient opacity on bluntfin (docs/model.md
-# section 8): the default estimator, and track length for the shaded one.
+# section 8): stratified-coverage, and track length for the shaded one, at
+# LR 64 as the other one-volume bluntfin scenes with these two estimators.
 foreach (case IN ITEMS "bluntfin-shaded|" "bluntfin-shaded|-track-length"
     "bluntfin-gradient-opacity|")
   string(REPLACE "|" ";" parts "${case}")
@@ -200,7 +202,7 @@ foreach (case IN ITEMS "bluntfin-shaded|" "bluntfin-shaded|-track-length"
     string(SUBSTRING "${suffix}" 1 -1 estimator)
   endif ()
   spt_add_driver_test("Convergence-${name}${suffix}" TestStochasticConvergence
-    "${_scenes}/${name}.json" 64 128 estimator ${estimator})
+    "${_scenes}/${name}.json" 64 64 estimator ${estimator})
 endforeach ()
 
 # Stratified numbers must lower the noise at the same LR, one scene per

@@ -3,6 +3,7 @@
 # tests. The GLSL mirrors sptOpticalModel.h line for line.
 vtk_module_add_module(SPT::StochasticModel
   SOURCES
+    sptClipping.cxx
     sptCompositeLeaves.cxx
     sptDepthComposite.cxx
     sptImageMetrics.cxx
@@ -12,6 +13,7 @@ vtk_module_add_module(SPT::StochasticModel
     sptTransferFunctionTable.cxx
     sptTrackLength.cxx
   HEADERS
+    sptClipping.h
     sptCompositeLeaves.h
     sptDepthComposite.h
     sptEstimator.h

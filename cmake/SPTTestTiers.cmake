@@ -32,6 +32,7 @@ set(SPT_STATISTICAL_TESTS
   "Cxx-Stability-"
   "Cxx-TestStochasticEstimators$"
   "Cxx-TestStochasticTranslucentSurfaces$"
+  "Cxx-TestStochasticClipping$"
   "Cxx-TestStochasticStratification$"
   "Cxx-BiasNegativeControl-"
   "^ParaView\\.(StochasticVolume|StochasticParallel|DepthCompositing\\.np)"

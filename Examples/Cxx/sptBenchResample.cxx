@@ -6,6 +6,7 @@
 #include "vtkDataArray.h"
 #include "vtkFloatArray.h"
 #include "vtkGPUVolumeRayCastMapper.h"
+#include "vtkPlaneCollection.h"
 #include "vtkImageData.h"
 #include "vtkMatrix4x4.h"
 #include "vtkMultiVolume.h"
@@ -153,6 +154,10 @@ vtkSmartPointer<vtkGPUVolumeRayCastMapper> AddRayCastVolumes(
   mapper->UseJitteringOff();
   mapper->SetSampleDistance(static_cast<float>(resampled.SampleDistance));
   mapper->SetBlendModeToComposite();
+  if (scene->GetClippingPlanes()->GetNumberOfItems() > 0)
+  {
+    mapper->SetClippingPlanes(scene->GetClippingPlanes()); // the scene's, as the others get
+  }
   const int count = static_cast<int>(resampled.Images.size());
   std::vector<vtkSmartPointer<vtkVolume>> volumes;
   for (int v = 0; v < count; ++v)

@@ -308,9 +308,10 @@ void ConfigureReference(vtkStochasticScene* scene, vtkStochasticReferenceRendere
   {
     if (only < 0 || only == v)
     {
-      reference->AddVolume(scene->GetVolumeGrid(v), scene->GetVolumeArrayName(v),
-        scene->GetVolumeAssociation(v), scene->GetVolumeComponent(v),
-        scene->GetVolumeProperty(v), scene->GetVolumeMatrix(v));
+      const int index = reference->AddVolume(scene->GetVolumeGrid(v),
+        scene->GetVolumeArrayName(v), scene->GetVolumeAssociation(v),
+        scene->GetVolumeComponent(v), scene->GetVolumeProperty(v), scene->GetVolumeMatrix(v));
+      reference->SetVolumeClippingPlanes(index, scene->GetClippingPlanes());
     }
   }
   for (int s = 0; s < scene->GetNumberOfSurfaces(); ++s)

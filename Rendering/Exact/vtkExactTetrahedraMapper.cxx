@@ -91,6 +91,13 @@ bool vtkExactTetrahedraMapper::PrepareVolumes(vtkVolume* volume)
 {
   Internals& internal = *this->Internal;
   internal.Scene.SetTolerance(this->Tolerance);
+  // The clipping planes clip every port's volume (a bad plane: nothing drawn).
+  std::vector<spt::HalfSpace> clipping;
+  if (!this->GetClipHalfSpaces(clipping))
+  {
+    return false;
+  }
+  internal.Scene.SetClipping(clipping);
   internal.Scene.SetNumberOfVolumes(MaximumNumberOfInputs);
   bool drawn[MaximumNumberOfInputs] = {};
   for (const DrawnInput& input : this->ResolveDrawnInputs(volume))

@@ -55,6 +55,25 @@ std::vector<vtkDataSet*> Leaves(vtkDataObject* data)
   return leaves;
 }
 
+/// Clips a segment (scalar linear along it) to [tFrom, tTo]: false when
+/// nothing is left; an end that is not clipped keeps its scalar.
+bool ClipToInterval(RaySegment& segment, double tFrom, double tTo)
+{
+  const double tIn = std::max(segment.TFront, tFrom), tOut = std::min(segment.TBack, tTo);
+  if (!(tOut > tIn))
+  {
+    return false;
+  }
+  const double length = segment.TBack - segment.TFront, ds = segment.SBack - segment.SFront;
+  const double sIn = tIn > segment.TFront ? segment.SFront + ds * ((tIn - segment.TFront) / length)
+                                          : segment.SFront;
+  const double sOut = tOut < segment.TBack
+    ? segment.SFront + ds * ((tOut - segment.TFront) / length)
+    : segment.SBack;
+  segment = { tIn, tOut, sIn, sOut, segment.Volume };
+  return true;
+}
+
 std::string SelectionKey(const ScalarSelection& selection)
 {
   return selection.ArrayName + "/" + std::to_string(selection.Association) + "/" +
@@ -234,6 +253,21 @@ bool ExactScene::Prepare(
 }
 
 //------------------------------------------------------------------------------
+void ExactScene::SetClipping(const std::vector<HalfSpace>& planes)
+{
+  const auto same = [](const HalfSpace& a, const HalfSpace& b) {
+    return a.Normal[0] == b.Normal[0] && a.Normal[1] == b.Normal[1] &&
+      a.Normal[2] == b.Normal[2] && a.Offset == b.Offset;
+  };
+  if (planes.size() != this->Clipping.size() ||
+    !std::equal(planes.begin(), planes.end(), this->Clipping.begin(), same))
+  {
+    this->Clipping = planes;
+    this->Changed = true;
+  }
+}
+
+//------------------------------------------------------------------------------
 bool ExactScene::TakeChanged()
 {
   const bool changed = this->Changed;
@@ -257,6 +291,15 @@ ExactRayResult ExactScene::Integrate(const ExactRay& ray, Workspace& workspace) 
     inverse[i] = 1.0 / direction[i];
   }
   const double tEnd = ray.TEnd;
+  // The part of the ray the clipping planes keep: one interval, [tFrom, tTo].
+  double tFrom = 0.0, tTo = tEnd;
+  const bool clipped = !this->Clipping.empty();
+  if (clipped &&
+    !ClipSegmentToHalfSpaces(this->Clipping.data(), static_cast<int>(this->Clipping.size()),
+      ray.Origin, ray.Direction, tFrom, tTo))
+  {
+    return result; // nothing of any volume is kept on this ray
+  }
   for (std::size_t m = 0; m < this->Volumes.size(); ++m)
   {
     const Volume* volume = this->Volumes[m].get();
@@ -271,12 +314,17 @@ ExactRayResult ExactScene::Integrate(const ExactRay& ray, Workspace& workspace) 
     {
       const std::size_t start = segments.size();
       cells.Walk.Trace(
-        origin.data(), direction.data(), inverse, tEnd, workspace.Walk,
+        origin.data(), direction.data(), inverse, tTo, workspace.Walk,
         [&](const TetrahedralWalk::Crossing& crossing) {
-          if (!volume->Transfer.IsTransparentOn(crossing.SIn, crossing.SOut))
+          RaySegment segment = { crossing.TIn, crossing.TOut, crossing.SIn, crossing.SOut,
+            static_cast<int>(m) };
+          if (clipped && !ClipToInterval(segment, tFrom, tTo))
           {
-            segments.push_back(
-              { crossing.TIn, crossing.TOut, crossing.SIn, crossing.SOut, static_cast<int>(m) });
+            return;
+          }
+          if (!volume->Transfer.IsTransparentOn(segment.SFront, segment.SBack))
+          {
+            segments.push_back(segment);
           }
         },
         [&]() { segments.resize(start); });

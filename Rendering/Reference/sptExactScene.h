@@ -28,6 +28,7 @@
 
 #include "sptRenderingReferenceModule.h" // For export macro
 
+#include "sptClipping.h"
 #include "sptRayIntegral.h"
 #include "sptTetrahedralWalk.h"
 #include "sptTetrahedralMesh.h"
@@ -100,6 +101,13 @@ public:
   /// Whether the last Prepare of any volume rebuilt something; resets it.
   bool TakeChanged();
 
+  /**
+   * Half-spaces that clip every volume (world coordinates; empty: none).
+   * Marks the scene changed when they differ from the last ones.
+   */
+  void SetClipping(const std::vector<HalfSpace>& planes);
+  const std::vector<HalfSpace>& GetClipping() const { return this->Clipping; }
+
   /// Absolute error allowed per colour channel (spt::IntegrateRay).
   void SetTolerance(double tolerance) { this->Tolerance = tolerance; }
   double GetTolerance() const { return this->Tolerance; }
@@ -133,6 +141,7 @@ public:
 
 private:
   std::vector<std::unique_ptr<Volume>> Volumes;
+  std::vector<HalfSpace> Clipping;
   double Tolerance = 1e-6;
   bool Changed = false;
   int CellBuilds = 0;

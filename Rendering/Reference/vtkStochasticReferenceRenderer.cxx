@@ -1,6 +1,7 @@
 #include "vtkStochasticReferenceRenderer.h"
 
 #include "sptBoundingVolumeHierarchy.h"
+#include "sptClipping.h"
 #include "sptRayIntegral.h"
 #include "sptSurfaceCrossings.h"
 #include "sptTetrahedronCells.h"
@@ -20,6 +21,8 @@
 #include "vtkMatrix4x4.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
+#include "vtkPlane.h"
+#include "vtkPlaneCollection.h"
 #include "vtkPointData.h"
 #include "vtkMapper.h"
 #include "vtkPolyData.h"
@@ -74,6 +77,7 @@ struct VolumeInput
   spt::ScalarSelection Selection;
   vtkSmartPointer<vtkVolumeProperty> Property;
   vtkSmartPointer<vtkMatrix4x4> Matrix;
+  vtkSmartPointer<vtkPlaneCollection> ClippingPlanes; // world coordinates
 };
 
 struct SurfaceInput
@@ -97,6 +101,7 @@ struct PreparedVolume
   spt::TransferFunction Transfer;
   std::vector<spt::PreparedTetrahedron> Cells;
   spt::BoundingVolumeHierarchy Hierarchy;
+  std::vector<spt::HalfSpace> Clip; // relative to the camera
 };
 
 struct PreparedSurfaces
@@ -114,6 +119,14 @@ bool PrepareVolume(const VolumeInput& input, const Vec3& origin, PreparedVolume&
   vtkIdType& skipped, std::string& error)
 {
   std::string warning;
+  if (!spt::HalfSpacesFromPlanes(input.ClippingPlanes, prepared.Clip, error))
+  {
+    return false;
+  }
+  for (spt::HalfSpace& plane : prepared.Clip)
+  {
+    plane = spt::TranslateHalfSpace(plane, origin.data());
+  }
   if (!prepared.Transfer.Build(input.Property, error, warning))
   {
     return false;
@@ -268,8 +281,23 @@ int vtkStochasticReferenceRenderer::AddVolume(vtkVolume* volume)
     mode == VTK_SCALAR_MODE_USE_CELL_DATA || mode == VTK_SCALAR_MODE_USE_CELL_FIELD_DATA;
   const bool byName =
     mode == VTK_SCALAR_MODE_USE_POINT_FIELD_DATA || mode == VTK_SCALAR_MODE_USE_CELL_FIELD_DATA;
-  return this->AddVolume(mapper->GetDataSetInput(), byName ? mapper->GetArrayName() : nullptr,
-    cells ? CellData : PointData, -1, volume->GetProperty(), volume->GetMatrix());
+  const int index = this->AddVolume(mapper->GetDataSetInput(),
+    byName ? mapper->GetArrayName() : nullptr, cells ? CellData : PointData, -1,
+    volume->GetProperty(), volume->GetMatrix());
+  this->SetVolumeClippingPlanes(index, mapper->GetClippingPlanes());
+  return index;
+}
+
+//------------------------------------------------------------------------------
+void vtkStochasticReferenceRenderer::SetVolumeClippingPlanes(int index, vtkPlaneCollection* planes)
+{
+  if (index < 0 || index >= this->GetNumberOfVolumes())
+  {
+    vtkErrorMacro("SetVolumeClippingPlanes: no volume " << index << ".");
+    return;
+  }
+  this->Internal->Volumes[index].ClippingPlanes = planes;
+  this->Modified();
 }
 
 //------------------------------------------------------------------------------
@@ -392,7 +420,13 @@ vtkMTimeType vtkStochasticReferenceRenderer::GetMTime()
   for (const VolumeInput& volume : this->Internal->Volumes)
   {
     time = std::max({ time, volume.Grid ? volume.Grid->GetMTime() : 0,
-      volume.Property ? volume.Property->GetMTime() : 0 });
+      volume.Property ? volume.Property->GetMTime() : 0,
+      volume.ClippingPlanes ? volume.ClippingPlanes->GetMTime() : 0 });
+    for (int i = 0; volume.ClippingPlanes && i < volume.ClippingPlanes->GetNumberOfItems(); ++i)
+    {
+      vtkPlane* plane = volume.ClippingPlanes->GetItem(i);
+      time = std::max(time, plane ? plane->GetMTime() : 0);
+    }
   }
   return time;
 }
@@ -533,11 +567,18 @@ int vtkStochasticReferenceRenderer::RequestData(
         for (std::size_t m = 0; m < volumes.size(); ++m)
         {
           const PreparedVolume& volume = volumes[m];
-          volume.Hierarchy.Traverse(rayOrigin.data(), inverse, 0.0, tEnd, [&](std::uint32_t t) {
+          // The part of the ray the volume's clipping planes keep (one interval).
+          double tFrom = 0.0, tTo = tEnd;
+          if (!spt::ClipSegmentToHalfSpaces(volume.Clip.data(), static_cast<int>(volume.Clip.size()),
+                rayOrigin.data(), direction.data(), tFrom, tTo))
+          {
+            continue;
+          }
+          volume.Hierarchy.Traverse(rayOrigin.data(), inverse, tFrom, tTo, [&](std::uint32_t t) {
             const spt::PreparedTetrahedron& cell = volume.Cells[t];
             spt::CellCrossing crossing;
             if (spt::ClipRayToTetrahedron(
-                  cell, rayOrigin.data(), direction.data(), 0.0, tEnd, crossing))
+                  cell, rayOrigin.data(), direction.data(), tFrom, tTo, crossing))
             {
               segments.push_back({ crossing.TIn, crossing.TOut,
                 spt::ScalarAlongRay(cell, rayOrigin.data(), direction.data(), crossing.TIn),

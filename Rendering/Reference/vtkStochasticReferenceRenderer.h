@@ -39,6 +39,7 @@ class vtkActor;
 class vtkCamera;
 class vtkDataSet;
 class vtkMatrix4x4;
+class vtkPlaneCollection;
 class vtkPolyData;
 class vtkVolume;
 class vtkVolumeProperty;
@@ -68,9 +69,18 @@ public:
 
   /**
    * Add the volume a vtkVolume shows: its mapper's input and array selection
-   * (ScalarMode, ArrayName), its property and its matrix.
+   * (ScalarMode, ArrayName), its property, its matrix and its mapper's
+   * clipping planes.
    */
   int AddVolume(vtkVolume* volume);
+
+  /**
+   * Clip volume index by planes (world coordinates, as
+   * vtkAbstractMapper::SetClippingPlanes: what is kept is
+   * (x - origin) . normal >= 0; at most 6; nullptr: none). Read at each run:
+   * a bad plane is an error then.
+   */
+  void SetVolumeClippingPlanes(int index, vtkPlaneCollection* planes);
 
   void RemoveAllVolumes();
   int GetNumberOfVolumes();

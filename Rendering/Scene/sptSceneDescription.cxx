@@ -114,6 +114,41 @@ std::vector<std::array<double, N>> Nodes(const Json::Value& value, const std::st
   return nodes;
 }
 
+/// "clip": a list of up to 6 {"origin": [x, y, z], "normal": [x, y, z]}, both required.
+std::vector<SceneClipPlane> ParseClip(const Json::Value& value)
+{
+  if (!value.isArray())
+  {
+    Fail("clip", "expected a list of planes");
+  }
+  if (value.size() > 6)
+  {
+    Fail("clip", "at most 6 clipping planes, as VTK's volume mappers take");
+  }
+  std::vector<SceneClipPlane> planes;
+  for (Json::ArrayIndex i = 0; i < value.size(); ++i)
+  {
+    const std::string key = "clip[" + std::to_string(i) + "]";
+    CheckKeys(value[i], key, { "origin", "normal" });
+    for (const char* name : { "origin", "normal" })
+    {
+      if (!value[i].isMember(name))
+      {
+        Fail(key + "." + name, "missing");
+      }
+    }
+    SceneClipPlane plane;
+    plane.Origin = Numbers<3>(value[i]["origin"], key + ".origin", "[x, y, z]");
+    plane.Normal = Numbers<3>(value[i]["normal"], key + ".normal", "[x, y, z]");
+    if (plane.Normal[0] == 0.0 && plane.Normal[1] == 0.0 && plane.Normal[2] == 0.0)
+    {
+      Fail(key + ".normal", "must not be zero");
+    }
+    planes.push_back(plane);
+  }
+  return planes;
+}
+
 SceneCamera ParseCamera(const Json::Value& value)
 {
   SceneCamera camera;
@@ -301,7 +336,7 @@ bool ParseSceneDescription(const std::string& text, SceneDescription& scene, std
     {
       Fail("(top level)", "expected an object");
     }
-    CheckKeys(root, "", { "size", "background", "camera", "volumes", "surfaces" });
+    CheckKeys(root, "", { "size", "background", "camera", "volumes", "surfaces", "clip" });
     if (root.isMember("size"))
     {
       const auto size = Numbers<2>(root["size"], "size", "[width, height]");
@@ -329,6 +364,10 @@ bool ParseSceneDescription(const std::string& text, SceneDescription& scene, std
     for (Json::ArrayIndex i = 0; i < root["volumes"].size(); ++i)
     {
       scene.Volumes.push_back(ParseVolume(root["volumes"][i], "volumes[" + std::to_string(i) + "]"));
+    }
+    if (root.isMember("clip"))
+    {
+      scene.Clip = ParseClip(root["clip"]);
     }
     if (root.isMember("surfaces"))
     {

@@ -54,6 +54,13 @@ struct SceneSurface
   double Opacity = 1.0;
 };
 
+/// A clipping plane (vtkPlane): what is kept is (x - origin) . normal >= 0, world coordinates.
+struct SceneClipPlane
+{
+  std::array<double, 3> Origin = { 0.0, 0.0, 0.0 };
+  std::array<double, 3> Normal = { 0.0, 0.0, 1.0 };
+};
+
 struct SceneDescription
 {
   std::array<int, 2> Size = { 512, 512 };
@@ -61,6 +68,7 @@ struct SceneDescription
   SceneCamera Camera;
   std::vector<SceneVolume> Volumes;
   std::vector<SceneSurface> Surfaces;
+  std::vector<SceneClipPlane> Clip; ///< clips every volume (not the surfaces); at most 6
 };
 
 /// Parses JSON text; false with the offending key named in error.

@@ -16,6 +16,8 @@
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPiecewiseFunction.h"
+#include "vtkPlane.h"
+#include "vtkPlaneCollection.h"
 #include "vtkPolyData.h"
 #include "vtkPolyDataMapper.h"
 #include "vtkProjectedTetrahedraMapper.h"
@@ -66,6 +68,7 @@ struct vtkStochasticScene::Internals
   spt::SceneDescription Description;
   std::vector<LoadedVolume> Volumes;
   std::vector<LoadedSurface> Surfaces;
+  vtkNew<vtkPlaneCollection> ClippingPlanes;
   std::string Error;
 };
 
@@ -132,11 +135,19 @@ bool vtkStochasticScene::ReadString(const char* json, const char* baseDirectory)
 bool vtkStochasticScene::Load(const std::string& text, const std::string& baseDirectory)
 {
   Internals& internal = *this->Internal;
+  internal.ClippingPlanes->RemoveAllItems();
   if (!spt::ParseSceneDescription(text, internal.Description, internal.Error))
   {
     return false;
   }
   const std::string data = this->GetEffectiveDataDirectory();
+  for (const spt::SceneClipPlane& clip : internal.Description.Clip)
+  {
+    vtkNew<vtkPlane> plane;
+    plane->SetOrigin(clip.Origin.data());
+    plane->SetNormal(clip.Normal.data());
+    internal.ClippingPlanes->AddItem(plane);
+  }
   for (std::size_t i = 0; i < internal.Description.Volumes.size(); ++i)
   {
     const spt::SceneVolume& volume = internal.Description.Volumes[i];
@@ -443,7 +454,17 @@ vtkVolume* vtkStochasticScene::NewVolume(int index, vtkAbstractVolumeMapper* map
   {
     volume->SetUserMatrix(loaded.Matrix);
   }
+  if (this->Internal->ClippingPlanes->GetNumberOfItems() > 0)
+  {
+    mapper->SetClippingPlanes(this->Internal->ClippingPlanes);
+  }
   return volume;
+}
+
+//------------------------------------------------------------------------------
+vtkPlaneCollection* vtkStochasticScene::GetClippingPlanes()
+{
+  return this->Internal->ClippingPlanes;
 }
 
 //------------------------------------------------------------------------------
@@ -478,6 +499,10 @@ vtkVolume* vtkStochasticScene::NewMultiVolumeOf(Mapper* mapper)
     multiVolume->SetVolume(volume, index);
   }
   multiVolume->SetMapper(mapper);
+  if (this->Internal->ClippingPlanes->GetNumberOfItems() > 0)
+  {
+    mapper->SetClippingPlanes(this->Internal->ClippingPlanes); // for every port's volume
+  }
   return multiVolume;
 }
 

@@ -22,6 +22,7 @@
 #include <memory> // For the internals
 #include <string> // For the error message
 
+class vtkPlaneCollection;
 class vtkAbstractVolumeMapper;
 class vtkStochasticTetrahedraMapper;
 class vtkExactTetrahedraMapper;
@@ -90,6 +91,15 @@ public:
   /// In [0, 1]: the fraction absorbed at each crossing; 1 is opaque (1 for a bad index).
   double GetSurfaceOpacity(int index);
   ///@}
+
+  /**
+   * The scene's clipping planes ("clip"; world coordinates, the side the
+   * normal points to kept), which clip every volume and no surface: an empty
+   * collection when the scene has none. NewVolume and NewMultiVolume give
+   * them to the mapper (vtkAbstractMapper::SetClippingPlanes); give them to
+   * the reference with SetVolumeClippingPlanes.
+   */
+  vtkPlaneCollection* GetClippingPlanes();
 
   /// Union of the volumes' bounds after their transforms.
   void GetVolumeBounds(double bounds[6]);

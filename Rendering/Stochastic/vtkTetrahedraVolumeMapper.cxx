@@ -1,5 +1,6 @@
 #include "vtkTetrahedraVolumeMapper.h"
 
+#include "sptClipping.h"
 #include "sptCompositeLeaves.h"
 #include "sptTetrahedralMesh.h"
 
@@ -236,6 +237,18 @@ void vtkTetrahedraVolumeMapper::ReportInput(
   {
     vtkErrorMacro("Nothing is drawn for " << where << ": " << error << ".");
   }
+}
+
+//------------------------------------------------------------------------------
+bool vtkTetrahedraVolumeMapper::GetClipHalfSpaces(std::vector<spt::HalfSpace>& planes)
+{
+  std::string error;
+  if (!spt::HalfSpacesFromPlanes(this->ClippingPlanes, planes, error))
+  {
+    vtkErrorMacro("Nothing is drawn: " << error << ".");
+    return false;
+  }
+  return true;
 }
 
 //------------------------------------------------------------------------------

@@ -35,6 +35,7 @@ class vtkAlgorithm;
 class vtkImageData;
 namespace spt
 {
+struct HalfSpace;
 struct ScalarSelection;
 }
 
@@ -129,6 +130,15 @@ protected:
    */
   void ReportInput(
     const DrawnInput& input, bool ready, const std::string& error, const std::string& warning);
+
+  /**
+   * The half-spaces the mapper's clipping planes keep
+   * (vtkAbstractMapper::SetClippingPlanes, world coordinates; (x - origin) .
+   * normal >= 0 is kept, as VTK's volume mappers keep it). They clip the
+   * volume of every input port alike. False, after an error naming the
+   * plane, for more than 6 planes or a zero normal: nothing is drawn then.
+   */
+  bool GetClipHalfSpaces(std::vector<spt::HalfSpace>& planes);
 
   int ArrayComponent = -1;
   /// Components set by SelectInputScalarArray; -1 (magnitude) by default.

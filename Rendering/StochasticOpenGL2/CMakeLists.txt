@@ -10,6 +10,7 @@ vtk_object_factory_configure(
 
 # Shaders live in glsl/ and are embedded as C strings at build time.
 set(shader_files
+  glsl/sptClipPlanes.glsl
   glsl/sptEnsembleAccumulateFS.glsl
   glsl/sptEnsembleCompositeFS.glsl
   glsl/sptRandomNumbers.glsl

@@ -17,6 +17,7 @@
 #include "vtkTimerLog.h"
 #include "vtk_glew.h"
 
+#include "sptClipPlanes.h"
 #include "sptRandomNumbers.h"
 #include "sptRasterLimitFS.h"
 #include "sptStochasticTetrahedraFS.h"
@@ -113,8 +114,11 @@ vtkShaderProgram* EnsemblePasses::ReadyProgram(
   this->ShaderDefines = defines;
   // The benchmark's raster limit: the same vertex stage, no fragment work.
   std::string fragment = variant.RasterLimit ? sptRasterLimitFS : sptStochasticTetrahedraFS;
+  // The clipping code only where the variant clips (sptClipPlanes.glsl).
+  const std::string clip = variant.ClipPlanes > 0 ? std::string(sptClipPlanes) : std::string();
   for (const auto& splice : { std::make_pair(std::string("//SPT::Defines"), defines),
-         std::make_pair(std::string("//SPT::Random"), std::string(sptRandomNumbers)) })
+         std::make_pair(std::string("//SPT::Random"), std::string(sptRandomNumbers)),
+         std::make_pair(std::string("//SPT::Clip"), clip) })
   {
     const std::size_t at = fragment.find(splice.first);
     if (at != std::string::npos)
@@ -357,6 +361,31 @@ void EnsemblePasses::SetViewUniforms(
   }
   program->SetUniformf("nearDistance", static_cast<float>(frame.Camera->GetClippingRange()[0]));
   program->SetUniformi("seed", static_cast<int>(frame.Seed));
+  if (of.ClipPlanes > 0 && !of.RasterLimit)
+  {
+    this->SetClipUniforms(frame, program);
+  }
+}
+
+//------------------------------------------------------------------------------
+void EnsemblePasses::SetClipUniforms(const EnsembleFrame& frame, vtkShaderProgram* program)
+{
+  // The planes from world to eye coordinates, where the shader's rays are
+  // (in double; the view matrix is rigid, so distances are kept).
+  vtkNew<vtkMatrix4x4> eyeToWorld;
+  vtkMatrix4x4::Invert(frame.Camera->GetViewTransformMatrix(), eyeToWorld);
+  float planes[MaximumClipPlanes][4];
+  const int count = static_cast<int>(std::min<std::size_t>(frame.Clip.size(), MaximumClipPlanes));
+  for (int k = 0; k < count; ++k)
+  {
+    const HalfSpace eye = TransformHalfSpace(frame.Clip[k], eyeToWorld->GetData());
+    for (int i = 0; i < 3; ++i)
+    {
+      planes[k][i] = static_cast<float>(eye.Normal[i]);
+    }
+    planes[k][3] = static_cast<float>(eye.Offset);
+  }
+  program->SetUniform4fv("clipPlanes", count, planes);
 }
 
 //------------------------------------------------------------------------------

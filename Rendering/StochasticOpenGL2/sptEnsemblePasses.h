@@ -76,6 +76,7 @@ struct EnsembleFrame
   int CellOffset = 0;                   ///< this rank's first cell number
   vtkMultiProcessController* Controller = nullptr; ///< non-null in parallel
   int Compositing = 0; ///< vtkStochasticTetrahedraMapper::ParallelCompositingModes
+  std::vector<HalfSpace> Clip; ///< the mapper's clipping planes (world), for every volume
 
   /// Whether the frame draws (or, in parallel, takes part in) repetitions.
   bool DrawsRepetitions() const
@@ -130,6 +131,8 @@ private:
   bool DrawTrack(const EnsembleFrame& frame, int count, int first);
   /// The camera's and viewport's uniforms of program (bound).
   void SetViewUniforms(const EnsembleFrame& frame, vtkShaderProgram* program, const ShaderVariant& of);
+  /// The clipping planes in eye coordinates (SPT_CLIP_PLANES).
+  void SetClipUniforms(const EnsembleFrame& frame, vtkShaderProgram* program);
   /// Every volume's cells with program (bound and set up).
   void DrawVolumes(const EnsembleFrame& frame, vtkShaderProgram* program, const ShaderVariant& of);
   /// The translucent actors, into the same buffer; false when their shader failed.

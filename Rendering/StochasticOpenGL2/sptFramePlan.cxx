@@ -25,6 +25,8 @@ ShaderVariant PlanVariant(const FrameSettings& settings, const FrameScene& scene
   variant.MultiVolume = scene.Inputs.size() > 1 || scene.CellBatches > 1 || scene.Parallel;
   variant.RasterLimit = settings.RasterLimit;
   variant.Stratified = vtkStochasticTetrahedraMapper::IsStratified(settings.Estimator);
+  // Clipping code only for clipping planes (the raster limit has none).
+  variant.ClipPlanes = settings.RasterLimit ? 0 : static_cast<int>(scene.Clip.size());
   if (!settings.ShaderVariants)
   {
     variant.OpaqueDepth = true; // the most general program
@@ -49,6 +51,11 @@ EnsembleKey PlanKey(const FrameSettings& settings, const FrameScene& scene, cons
     // The matrix by value, not by time: ParaView's LOD prop (vtkLODProp3D)
     // sets the same matrix on its inner volume, modifying both, every render.
     matrices.insert(matrices.end(), input.Matrix, input.Matrix + 16);
+  }
+  // The planes by value (their number is in the defines).
+  for (const HalfSpace& plane : scene.Clip)
+  {
+    matrices.insert(matrices.end(), { plane.Normal[0], plane.Normal[1], plane.Normal[2], plane.Offset });
   }
   key.Settings = settingsKey + key.Settings;
   key.Times.insert(key.Times.begin(), times.begin(), times.end());

@@ -14,6 +14,7 @@
 #ifndef sptFramePlan_h
 #define sptFramePlan_h
 
+#include "sptClipping.h"
 #include "sptDepthComposite.h"
 #include "sptEnsembleKey.h"
 #include "sptShaderVariant.h"
@@ -65,6 +66,7 @@ struct FrameScene
   vtkMTimeType CameraTime = 0;
   double AllocatedRenderTime = 0.0;  ///< VTK's time for this prop (seconds)
   double SecondsPerRepetition = 0.0; ///< measured by the last frame (0: unknown)
+  std::vector<HalfSpace> Clip;       ///< the clipping planes (world), of every volume
   /// The rest of the key (surfaces, viewport, region, window), filled by the caller.
   EnsembleKey Key;
 };

@@ -38,6 +38,10 @@ std::string ShaderVariant::Defines() const
   {
     defines += "#define SPT_TRACK_PASS\n";
   }
+  if (this->ClipPlanes > 0 && !this->RasterLimit)
+  {
+    defines += "#define SPT_CLIP_PLANES " + std::to_string(this->ClipPlanes) + "\n";
+  }
   return defines;
 }
 }

@@ -32,6 +32,7 @@ struct ShaderVariant
   bool Stratified = false;         ///< stratified numbers over the repetitions (the estimator)
   bool CoveragePass = false;       ///< the analytic-coverage pass: optical depth sums, no particles
   bool TrackPass = false;          ///< the track-length pass: (c sigma, sigma) up to the particle
+  int ClipPlanes = 0;              ///< the mapper's clipping planes (0: none, no clipping code)
 
   /// The #define lines this variant injects at the shader's //SPT::Defines.
   std::string Defines() const;

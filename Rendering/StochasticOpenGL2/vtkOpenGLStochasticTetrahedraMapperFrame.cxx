@@ -28,7 +28,11 @@ bool vtkOpenGLStochasticTetrahedraMapper::PrepareFrame(
   // A rank that owns no cells draws nothing but takes part.
   const bool emptyRank = frame.Controller && spt::HasNoCells(this->GetInputDataObject(0, 0));
   // 1. Tetrahedra and scalars of every input (no GL needed: bad input is
-  //    reported first).
+  //    reported first), and the clipping planes, which clip every input.
+  if (!this->GetClipHalfSpaces(frame.Clip))
+  {
+    return false;
+  }
   if (emptyRank)
   {
     internal.Inputs.clear();
@@ -127,6 +131,7 @@ void vtkOpenGLStochasticTetrahedraMapper::PlanThisFrame(
   scene.CameraTime = frame.Camera->GetMTime();
   scene.AllocatedRenderTime = volume->GetAllocatedRenderTime();
   scene.SecondsPerRepetition = internal.SecondsPerRepetition;
+  scene.Clip = frame.Clip;
   internal.Surfaces.AddToKey(scene.Key);
   const int viewport[4] = { frame.Origin[0], frame.Origin[1], frame.Size[0], frame.Size[1] };
   std::copy(viewport, viewport + 4, scene.Key.Viewport);

@@ -17,7 +17,8 @@ set(spt_image_tests
   TestStochasticParallel,TestStochasticMapperScene.cxx
   TestStochasticTwoVolumes,TestStochasticMapperScene.cxx
   TestStochasticInterpenetrating,TestStochasticMapperScene.cxx
-  TestStochasticTranslucentPlane,TestStochasticMapperScene.cxx)
+  TestStochasticTranslucentPlane,TestStochasticMapperScene.cxx
+  TestStochasticClippedBlobs,TestStochasticMapperScene.cxx)
 # The mapper's baselines: scene, width, repetitions (fixed seed), and the
 # estimator the baseline was rendered with (named, never the mapper's default,
 # which may change). Each is also compared strictly (sptStrictImageCompare.h).
@@ -33,6 +34,7 @@ set(TestStochasticParallel_ARGS "${_scenes}/spx-parallel.json" 200 16 stratified
 set(TestStochasticTwoVolumes_ARGS "${_scenes}/bluntfin-density-pressure.json" 200 16 stratified-coverage)
 set(TestStochasticInterpenetrating_ARGS "${_scenes}/bluntfin-post.json" 200 16 stratified-coverage)
 set(TestStochasticTranslucentPlane_ARGS "${_scenes}/post_small-plane.json" 200 16 stratified-coverage)
+set(TestStochasticClippedBlobs_ARGS "${_scenes}/coarse-blobs-clip.json" 200 16 stratified-coverage)
 set(spt_api_tests
   TestStochasticMapperAPI.cxx,NO_VALID,NO_OUTPUT
   TestStochasticMapperBehaviour.cxx,NO_VALID,NO_OUTPUT
@@ -42,6 +44,7 @@ set(spt_api_tests
   TestStochasticMultiVolumeAPI.cxx,NO_VALID,NO_OUTPUT
   TestStochasticBadInput.cxx,NO_VALID,NO_OUTPUT
   TestStochasticTranslucentSurfaces.cxx,NO_VALID,NO_OUTPUT
+  TestStochasticClipping.cxx,NO_VALID,NO_OUTPUT
   TestStochasticDepthPeeling.cxx,NO_VALID
   TestStochasticRankFails.cxx,NO_VALID,NO_OUTPUT)
 
@@ -147,7 +150,8 @@ foreach (case IN ITEMS
     "bluntfin-4-partitions|bluntfin.json|64|128|partitions;4"
     "bluntfin-density-pressure|bluntfin-density-pressure.json|64|128|"
     "bluntfin-post|bluntfin-post.json|64|128|"
-    "coarse-blobs-inside|coarse-blobs-inside.json|64|256|")
+    "coarse-blobs-inside|coarse-blobs-inside.json|64|256|"
+    "coarse-blobs-clip|coarse-blobs-clip.json|64|256|")
   string(REPLACE "|" ";" parts "${case}")
   list(GET parts 0 name)
   list(GET parts 1 scene)

@@ -12,6 +12,8 @@
 //   camera inside, and the same image as a mapper that runs them over the
 //   whole viewport (which shows nothing outside the rectangle); the opaque
 //   depth is copied right for a viewport away from the window's origin.
+// - Clipping planes: the clipping variant only with planes, the same image
+//   for a plane that keeps everything.
 // - (What it uploads and the memory it holds: TestStochasticMapperResources.)
 // - The raster-limit mode (the same geometry with a trivial fragment shader:
 //   constant colour wherever a cell covers the pixel).
@@ -30,6 +32,7 @@
 #include "vtkCubeSource.h"
 #include "vtkIdList.h"
 #include "vtkOpenGLStochasticTetrahedraMapper.h"
+#include "vtkPlane.h"
 #include "vtkPointDataToCellData.h"
 #include "vtkPolyDataMapper.h"
 #include "vtkShrinkFilter.h"
@@ -124,6 +127,27 @@ void TestOpaqueDepthVariant(vtkUnstructuredGrid* grid)
   Expect(Has(view.Mapper, "SPT_OPAQUE_DEPTH") &&
       ColorRMSE(spt::test::EnsembleOf(view.Mapper), farImage) > 1e-3,
     "a cube inside the volume to cut it");
+}
+
+// Clipping code (SPT_CLIP_PLANES, its uniforms in sptClipPlanes.glsl) only
+// while the mapper has planes; a plane that keeps everything draws the same image.
+void TestClipPlaneVariant(vtkUnstructuredGrid* grid)
+{
+  spt::test::MapperView view(grid, 4, 3);
+  view.Window->Render();
+  const std::vector<float> without = spt::test::EnsembleOf(view.Mapper);
+  Expect(!Has(view.Mapper, "SPT_CLIP"), "no clipping variant without clipping planes");
+  vtkNew<vtkPlane> below;
+  below->SetOrigin(0.0, 0.0, grid->GetBounds()[4] - grid->GetLength());
+  below->SetNormal(0.0, 0.0, 1.0);
+  view.Mapper->AddClippingPlane(below);
+  view.Window->Render();
+  const double rmse = ColorRMSE(spt::test::EnsembleOf(view.Mapper), without);
+  Expect(Has(view.Mapper, "#define SPT_CLIP_PLANES 1\n") && rmse < 1e-6,
+    "the one-plane variant, the same image for a plane that keeps everything");
+  view.Mapper->RemoveAllClippingPlanes();
+  view.Window->Render();
+  Expect(!Has(view.Mapper, "SPT_CLIP"), "no clipping variant once the planes are removed");
 }
 
 void TestCellScalarVariant(vtkUnstructuredGrid* grid)
@@ -508,6 +532,7 @@ int TestStochasticMapperSpecialization(int argc, char* argv[])
   }
   TestOpaqueDepthVariant(grid);
   TestCellScalarVariant(grid);
+  TestClipPlaneVariant(grid);
   TestMultiVolumeVariant(grid);
   TestSingleRepetition(grid);
   TestScreenRegion(grid);

@@ -89,9 +89,10 @@ inline std::vector<float> RenderReference(vtkStochasticScene* scene, vtkCamera* 
   {
     if (only.empty() || std::find(only.begin(), only.end(), v) != only.end())
     {
-      reference->AddVolume(scene->GetVolumeGrid(v), scene->GetVolumeArrayName(v),
-        scene->GetVolumeAssociation(v), scene->GetVolumeComponent(v),
-        scene->GetVolumeProperty(v), scene->GetVolumeMatrix(v));
+      const int index = reference->AddVolume(scene->GetVolumeGrid(v),
+        scene->GetVolumeArrayName(v), scene->GetVolumeAssociation(v),
+        scene->GetVolumeComponent(v), scene->GetVolumeProperty(v), scene->GetVolumeMatrix(v));
+      reference->SetVolumeClippingPlanes(index, scene->GetClippingPlanes());
     }
   }
   const bool opaqueOnly = only == SurfacesOnly;

@@ -4,6 +4,7 @@
 # in, so that the tests need no GL library.
 set(_spt_gl_dir "${CMAKE_SOURCE_DIR}/Rendering/StochasticOpenGL2")
 add_executable(sptUnitTests
+  TestClipping.cxx
   TestDisjointRayIntegral.cxx
   TestDepthComposite.cxx
   TestEstimator.cxx

@@ -24,7 +24,10 @@
 // 16 repetitions, which writes, for every segment, the sum over the batch of
 // the integral of (c sigma, sigma) from its entry up to each repetition's
 // nearest particle (Module/sptTrackLength.h: trackClip, TableSegmentTrack),
-// with no random number and no particle.
+// with no random number and no particle. SPT_CLIP_PLANES (their number) when
+// the mapper has clipping planes: each segment is clipped to what they keep
+// before anything is computed on it (sptClipPlanes.glsl, spliced at
+// SPT::Clip).
 //SPT::Defines
 
 uniform samplerBuffer cells;        // 5 texels per cell: vertex 0 xyz (model, shifted) and the
@@ -72,6 +75,7 @@ in vec3 eyePosition;
 
 // ---- sptRandom.h: sptRandomNumbers.glsl, spliced in by the mapper -------
 //SPT::Random
+//SPT::Clip
 
 // ---- sptOpticalModel.h --------------------------------------------------
 float exponentialSample(float u)
@@ -313,6 +317,14 @@ void main()
       tOut = min(tOut, -inside / rate);
     }
   }
+
+#ifdef SPT_CLIP_PLANES
+  // The clipping planes keep one piece of the segment (or none).
+  if (!clipSegmentToHalfSpaces(rayStart + tBase * direction, direction, tIn, tOut))
+  {
+    discard;
+  }
+#endif
 
   vec2 pixel = gl_FragCoord.xy;
 #ifdef SPT_OPAQUE_DEPTH

@@ -1,0 +1,31 @@
+// ---- sptClipping.h: spliced in by the mapper only under SPT_CLIP_PLANES ----
+// The mapper's clipping planes in eye coordinates, unit normals: what is kept
+// is dot(plane.xyz, x) + plane.w >= 0 (vtkAbstractMapper's planes keep the
+// side their normal points to, as VTK's volume mappers do).
+uniform vec4 clipPlanes[SPT_CLIP_PLANES];
+
+// ClipSegmentToHalfSpaces: clips [tIn, tOut] of the ray base + t direction
+// to every plane; false when nothing is left. The kept part of a line is one
+// interval, so the segment keeps one piece, and everything after (the
+// scalars at its ends, tau_seg, the particle, the track) is that piece's.
+bool clipSegmentToHalfSpaces(vec3 base, vec3 direction, inout float tIn, inout float tOut)
+{
+  for (int k = 0; k < SPT_CLIP_PLANES; ++k)
+  {
+    float at = dot(clipPlanes[k].xyz, base) + clipPlanes[k].w;
+    float rate = dot(clipPlanes[k].xyz, direction);
+    if (rate > 0.0)
+    {
+      tIn = max(tIn, -at / rate);
+    }
+    else if (rate < 0.0)
+    {
+      tOut = min(tOut, -at / rate);
+    }
+    else if (at < 0.0)
+    {
+      return false; // parallel, on the clipped side
+    }
+  }
+  return tOut > tIn;
+}

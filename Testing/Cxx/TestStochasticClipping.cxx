@@ -386,7 +386,11 @@ int TestStochasticClipping(int, char*[])
       Planes({ { { 0, 0, 0 }, { 0, 0, 1 } }, { { 0, 0, 0 }, { 0, 0, 0 } } }), Overhead, &zero);
     Expect(zero.Errors >= 1 && zero.Text.find("clipping plane 1") != std::string::npos && b.empty(),
       "a zero normal: an error naming plane 1, nothing drawn");
-    std::cout << "errors: " << tooMany.Text << zero.Text;
+    for (const std::string* text : { &tooMany.Text, &zero.Text })
+    {
+      const std::size_t at = text->find("Nothing is drawn");
+      std::cout << "the error says: " << (at == std::string::npos ? *text : text->substr(at));
+    }
   }
   return Expect.Failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
 }

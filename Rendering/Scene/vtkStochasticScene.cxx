@@ -63,6 +63,24 @@ struct LoadedSurface
 }
 
 //------------------------------------------------------------------------------
+namespace
+{
+/// A mapper's own copy of the scene's planes: what it does to them (e.g.
+/// RemoveAllClippingPlanes) leaves the scene and the other mappers alone.
+vtkSmartPointer<vtkPlaneCollection> CopyPlanes(vtkPlaneCollection* planes)
+{
+  auto copy = vtkSmartPointer<vtkPlaneCollection>::New();
+  for (int i = 0; i < planes->GetNumberOfItems(); ++i)
+  {
+    vtkNew<vtkPlane> plane;
+    plane->SetOrigin(planes->GetItem(i)->GetOrigin());
+    plane->SetNormal(planes->GetItem(i)->GetNormal());
+    copy->AddItem(plane);
+  }
+  return copy;
+}
+}
+
 struct vtkStochasticScene::Internals
 {
   spt::SceneDescription Description;
@@ -456,7 +474,7 @@ vtkVolume* vtkStochasticScene::NewVolume(int index, vtkAbstractVolumeMapper* map
   }
   if (this->Internal->ClippingPlanes->GetNumberOfItems() > 0)
   {
-    mapper->SetClippingPlanes(this->Internal->ClippingPlanes);
+    mapper->SetClippingPlanes(CopyPlanes(this->Internal->ClippingPlanes));
   }
   return volume;
 }
@@ -501,7 +519,7 @@ vtkVolume* vtkStochasticScene::NewMultiVolumeOf(Mapper* mapper)
   multiVolume->SetMapper(mapper);
   if (this->Internal->ClippingPlanes->GetNumberOfItems() > 0)
   {
-    mapper->SetClippingPlanes(this->Internal->ClippingPlanes); // for every port's volume
+    mapper->SetClippingPlanes(CopyPlanes(this->Internal->ClippingPlanes)); // every port's volume
   }
   return multiVolume;
 }

@@ -96,7 +96,8 @@ public:
    * The scene's clipping planes ("clip"; world coordinates, the side the
    * normal points to kept), which clip every volume and no surface: an empty
    * collection when the scene has none. NewVolume and NewMultiVolume give
-   * them to the mapper (vtkAbstractMapper::SetClippingPlanes); give them to
+   * the mapper a copy of them (vtkAbstractMapper::SetClippingPlanes: what
+   * is done to the mapper's planes leaves the scene's alone); give them to
    * the reference with SetVolumeClippingPlanes.
    */
   vtkPlaneCollection* GetClippingPlanes();

@@ -1,6 +1,6 @@
 # The reference renderer as a whole (cameras, cells, transforms, surfaces)
 # against closed forms and against itself under exact equivalences. No GL.
-add_executable(sptReferenceTests TestReferenceRenderer.cxx)
+add_executable(sptReferenceTests TestReferenceRenderer.cxx TestReferenceClipping.cxx)
 target_link_libraries(sptReferenceTests
   PRIVATE
     SPT::RenderingReference

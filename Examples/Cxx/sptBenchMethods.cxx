@@ -22,6 +22,7 @@
 #include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
+#include "vtkPlaneCollection.h"
 #include "vtkProjectedTetrahedraMapper.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
@@ -387,6 +388,14 @@ bool MeasureRow(const BenchInput& input, int depthMode, const std::vector<float>
   {
     row.PrepareMilliseconds = 1000.0 * setup.Resampled.Seconds;
     row.Note = DescribeResampling(setup.Resampled);
+  }
+  // Every method is given the scene's clipping planes; VTK 9.1's
+  // unstructured-grid mappers do not apply them (measured: their error against
+  // the clipped reference grows while vtk-resample's does not), so say so.
+  if (input.Scene->GetClippingPlanes()->GetNumberOfItems() > 0 &&
+    (row.Method == "vtk-pt" || row.Method == "vtk-zsweep" || row.Method == "vtk-raycast"))
+  {
+    row.Note = "given the clipping planes, which this VTK mapper ignores";
   }
   if (auto* opengl = vtkOpenGLStochasticTetrahedraMapper::SafeDownCast(setup.Stochastic))
   {

@@ -3,8 +3,9 @@
  * @brief Clipping planes as the model sees them: half-spaces that keep
  *        (x - origin) . normal >= 0 in world coordinates, and the part of a
  *        ray segment [tIn, tOut] that they keep. What
- *        sptStochasticTetrahedraFS.glsl's SPT_CLIP_PLANES computes, line for
- *        line, and what the reference and the exact mapper apply in double.
+ *        sptStochasticTetrahedraFS.glsl's SPT_CLIP_PLANES computes (in
+ *        sptClipPlanes.glsl, with selects for the branches: the same results),
+ *        and what the reference and the exact mapper apply in double.
  *
  * The convention is VTK's (vtkAbstractMapper::SetClippingPlanes, a
  * vtkPlaneCollection of vtkPlane): vtkOpenGLGPUVolumeRayCastMapper drops a

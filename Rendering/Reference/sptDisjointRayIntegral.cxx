@@ -1,6 +1,8 @@
 #include "sptDisjointRayIntegral.h"
 
+#include "sptLinearTransferTable.h"
 #include "sptOpticalModel.h"
+#include "sptPieceCoverageSeries.h"
 #include "sptTransferFunction.h"
 
 #include <algorithm>
@@ -81,10 +83,15 @@ double PieceCoverageByGauss(const LinearPiece& piece)
 double PieceCoverageIntegral(const LinearPiece& piece, double tolerance, double tau)
 {
   // The fixed rule where its proven bound is within the tolerance (thin
-  // pieces, most of them); adaptive Gauss-Kronrod elsewhere.
-  if (PieceGaussErrorBound(piece, tau) <= tolerance)
+  // pieces, most of them), its nodes from series where their remainders fit
+  // too (no exp or log: sptPieceCoverageSeries.h); adaptive Gauss-Kronrod elsewhere.
+  const double bound = PieceGaussErrorBound(piece, tau);
+  if (bound <= tolerance)
   {
-    return PieceCoverageByGauss(piece);
+    double coverage;
+    return PieceCoverageBySeries(piece, tau, bound, tolerance, coverage)
+      ? coverage
+      : PieceCoverageByGauss(piece);
   }
   // 1 - exp rather than expm1: J is wanted to an absolute tolerance, and exp is cheaper.
   auto coverage = [&piece](double x) { return 1.0 - std::exp(-PieceOpticalDepthTo(piece, x)); };
@@ -103,10 +110,12 @@ std::array<double, 3> PieceEmission(const LinearPiece& piece, double tolerance)
   return PieceEmission(piece, tolerance, PieceOpticalDepthTo(piece, piece.Length));
 }
 
-//------------------------------------------------------------------------------
-std::array<double, 3> PieceEmission(const LinearPiece& piece, double tolerance, double tau)
+namespace
 {
-  const double coverage = -std::expm1(-tau);
+/// PieceEmission, given also coverage = 1 - exp(-tau).
+std::array<double, 3> EmissionWithCoverage(
+  const LinearPiece& piece, double tolerance, double tau, double coverage)
+{
   std::array<double, 3> slope;
   double steepest = 0.0;
   for (int c = 0; c < 3; ++c)
@@ -131,14 +140,140 @@ std::array<double, 3> PieceEmission(const LinearPiece& piece, double tolerance, 
   }
   return emission;
 }
+}
+
+//------------------------------------------------------------------------------
+std::array<double, 3> PieceEmission(const LinearPiece& piece, double tolerance, double tau)
+{
+  return EmissionWithCoverage(piece, tolerance, tau, -std::expm1(-tau));
+}
 
 //------------------------------------------------------------------------------
 bool IntegrateDisjointSegments(std::vector<RaySegment>& segments,
   const std::vector<const TransferFunction*>& transferFunctions, double tEnd, double tolerance,
   RayIntegral& result)
 {
-  std::sort(segments.begin(), segments.end(),
-    [](const RaySegment& a, const RaySegment& b) { return a.TFront < b.TFront; });
+  std::vector<LinearTransferTable> tables(transferFunctions.size());
+  std::vector<const LinearTransferTable*> pointers(transferFunctions.size(), nullptr);
+  for (std::size_t m = 0; m < transferFunctions.size(); ++m)
+  {
+    if (transferFunctions[m])
+    {
+      tables[m].Build(*transferFunctions[m]);
+      pointers[m] = &tables[m];
+    }
+  }
+  return IntegrateDisjointSegments(segments, pointers, tEnd, tolerance, result);
+}
+
+namespace
+{
+/**
+ * Calls visit(piece) for each piece of segment, clipped to [0, tEnd], in ray
+ * order: split where the scalar crosses the table's breakpoints, so that on
+ * each the opacity and colour are one interval's linear functions. Pieces
+ * without medium are left out.
+ */
+template <typename Visit>
+void ForEachPiece(
+  const RaySegment& segment, const LinearTransferTable& table, double tEnd, Visit&& visit)
+{
+  const double t0 = std::max(segment.TFront, 0.0), t1 = std::min(segment.TBack, tEnd);
+  if (!(t1 > t0))
+  {
+    return;
+  }
+  const double length = segment.TBack - segment.TFront;
+  auto scalarAt = [&](double t) {
+    return length > 0.0
+      ? segment.SFront + (t - segment.TFront) / length * (segment.SBack - segment.SFront)
+      : segment.SFront;
+  };
+  const double s0 = scalarAt(t0), s1 = scalarAt(t1);
+  // Breakpoints strictly inside (low, high): [inside, beyond).
+  const std::vector<double>& kinks = table.Breakpoints();
+  const bool rising = s1 > s0;
+  std::size_t inside = table.Locate(std::min(s0, s1)), beyond = inside;
+  if (s1 != s0)
+  {
+    beyond = static_cast<std::size_t>(
+      std::lower_bound(kinks.begin() + inside, kinks.end(), std::max(s0, s1)) - kinks.begin());
+  }
+  const std::size_t pieces = beyond - inside + 1;
+  double tStart = t0, sStart = s0;
+  for (std::size_t p = 0; p < pieces; ++p)
+  {
+    const bool last = p + 1 == pieces;
+    const std::size_t index = rising ? inside + p : beyond - p;
+    const double sEnd = last ? s1 : (rising ? kinks[index] : kinks[index - 1]);
+    const double tEndOfPiece = last ? t1 : t0 + (sEnd - s0) / (s1 - s0) * (t1 - t0);
+    const double pieceLength = tEndOfPiece - tStart;
+    const LinearTransferTable::Interval& interval = table[index];
+    const double sFrom = sStart;
+    tStart = tEndOfPiece;
+    sStart = sEnd;
+    if (interval.Transparent || !(pieceLength > 0.0))
+    {
+      continue;
+    }
+    LinearPiece piece;
+    piece.Length = pieceLength;
+    piece.Opacity0 = std::min(
+      std::max(interval.Opacity + interval.OpacitySlope * (sFrom - interval.Middle), 0.0),
+      MaximumUnitOpacity);
+    piece.Opacity1 = std::min(
+      std::max(interval.Opacity + interval.OpacitySlope * (sEnd - interval.Middle), 0.0),
+      MaximumUnitOpacity);
+    if (piece.Opacity0 <= 0.0 && piece.Opacity1 <= 0.0)
+    {
+      continue;
+    }
+    piece.InverseUnitDistance = table.GetInverseUnitDistance();
+    for (int c = 0; c < 3; ++c)
+    {
+      piece.Color0[c] = interval.Color[c] + interval.ColorSlope[c] * (sFrom - interval.Middle);
+      piece.Color1[c] = interval.Color[c] + interval.ColorSlope[c] * (sEnd - interval.Middle);
+    }
+    visit(piece);
+  }
+}
+
+/// Adds segment (one medium, nothing else there) behind what ray holds.
+void AccumulateSegment(const RaySegment& segment, const LinearTransferTable& table, double tEnd,
+  double tolerance, RayIntegral& ray)
+{
+  ForEachPiece(segment, table, tEnd, [&](const LinearPiece& piece) {
+    const double tau = PieceOpticalDepthTo(piece, piece.Length);
+    // The piece's share of the tolerance: its weight in the pixel, as
+    // spt::IntegrateRay shares it out.
+    const double weight = -std::expm1(-tau);
+    const std::array<double, 3> emitted =
+      EmissionWithCoverage(piece, std::max(tolerance * weight, 1e-16), tau, weight);
+    for (int c = 0; c < 3; ++c)
+    {
+      ray.Color[c] += ray.Transmittance * emitted[c];
+    }
+    // exp(-tau) from the coverage where that keeps its relative precision.
+    ray.Transmittance *= tau < 1.0 ? 1.0 - weight : std::exp(-tau);
+  });
+}
+
+void SortByFront(std::vector<RaySegment>& segments)
+{
+  auto front = [](const RaySegment& a, const RaySegment& b) { return a.TFront < b.TFront; };
+  if (!std::is_sorted(segments.begin(), segments.end(), front)) // a walk gives them in order
+  {
+    std::sort(segments.begin(), segments.end(), front);
+  }
+}
+}
+
+//------------------------------------------------------------------------------
+bool IntegrateDisjointSegments(std::vector<RaySegment>& segments,
+  const std::vector<const LinearTransferTable*>& tables, double tEnd, double tolerance,
+  RayIntegral& result)
+{
+  SortByFront(segments);
   const double slack = 1e-9 * tEnd;
   for (std::size_t i = 1; i < segments.size(); ++i)
   {
@@ -147,84 +282,10 @@ bool IntegrateDisjointSegments(std::vector<RaySegment>& segments,
       return false;
     }
   }
-
   RayIntegral ray;
-  thread_local std::vector<double> cuts; // this segment's piece ends, in t (no allocation per ray)
   for (const RaySegment& segment : segments)
   {
-    const double t0 = std::max(segment.TFront, 0.0), t1 = std::min(segment.TBack, tEnd);
-    if (!(t1 > t0))
-    {
-      continue;
-    }
-    const TransferFunction& tf = *transferFunctions[segment.Volume];
-    const double length = segment.TBack - segment.TFront;
-    auto scalarAt = [&](double t) {
-      return length > 0.0
-        ? segment.SFront + (t - segment.TFront) / length * (segment.SBack - segment.SFront)
-        : segment.SFront;
-    };
-    const double s0 = scalarAt(t0), s1 = scalarAt(t1);
-    if (tf.IsTransparentOn(s0, s1))
-    {
-      continue;
-    }
-    // Pieces between the breakpoints the scalar crosses: opacity and colour
-    // are linear on each.
-    cuts.clear();
-    cuts.push_back(t0);
-    if (s1 != s0)
-    {
-      const double low = std::min(s0, s1), high = std::max(s0, s1);
-      for (double kink : tf.Breakpoints())
-      {
-        if (kink > low && kink < high)
-        {
-          cuts.push_back(t0 + (kink - s0) / (s1 - s0) * (t1 - t0));
-        }
-      }
-      std::sort(cuts.begin() + 1, cuts.end());
-    }
-    cuts.push_back(t1);
-    for (std::size_t p = 0; p + 1 < cuts.size(); ++p)
-    {
-      const double pieceLength = cuts[p + 1] - cuts[p];
-      if (!(pieceLength > 0.0))
-      {
-        continue;
-      }
-      // Sampled inside the piece (at 1/4 and 3/4) so that a step at a node
-      // takes this side's value, then extended to the ends (as spt::IntegrateRay).
-      const double sA = scalarAt(cuts[p] + 0.25 * pieceLength);
-      const double sB = scalarAt(cuts[p] + 0.75 * pieceLength);
-      const double aA = tf.Opacity(sA), aB = tf.Opacity(sB);
-      if (aA <= 0.0 && aB <= 0.0)
-      {
-        continue;
-      }
-      const TransferFunction::Color cA = tf.ColorAt(sA), cB = tf.ColorAt(sB);
-      LinearPiece piece;
-      piece.Length = pieceLength;
-      piece.Opacity0 = std::min(std::max(1.5 * aA - 0.5 * aB, 0.0), MaximumUnitOpacity);
-      piece.Opacity1 = std::min(std::max(1.5 * aB - 0.5 * aA, 0.0), MaximumUnitOpacity);
-      piece.InverseUnitDistance = 1.0 / tf.GetUnitDistance();
-      for (int c = 0; c < 3; ++c)
-      {
-        piece.Color0[c] = 1.5 * cA[c] - 0.5 * cB[c];
-        piece.Color1[c] = 1.5 * cB[c] - 0.5 * cA[c];
-      }
-      const double tau = PieceOpticalDepthTo(piece, pieceLength);
-      // The piece's share of the tolerance: its weight in the pixel, as
-      // spt::IntegrateRay shares it out.
-      const double weight = -std::expm1(-tau);
-      const std::array<double, 3> emitted =
-        PieceEmission(piece, std::max(tolerance * weight, 1e-16), tau);
-      for (int c = 0; c < 3; ++c)
-      {
-        ray.Color[c] += ray.Transmittance * emitted[c];
-      }
-      ray.Transmittance *= std::exp(-tau);
-    }
+    AccumulateSegment(segment, *tables[segment.Volume], tEnd, tolerance, ray);
     if (ray.Transmittance < 1e-3 * tolerance)
     {
       break; // what lies behind adds less than the tolerance
@@ -232,5 +293,64 @@ bool IntegrateDisjointSegments(std::vector<RaySegment>& segments,
   }
   result = ray;
   return true;
+}
+
+//------------------------------------------------------------------------------
+RayIntegral IntegrateSegments(std::vector<RaySegment>& segments,
+  const std::vector<const LinearTransferTable*>& tables,
+  const std::vector<const TransferFunction*>& transferFunctions, double tEnd, double tolerance,
+  std::vector<RaySegment>& cluster)
+{
+  // Each medium's errors are at most tolerance times its weight in the
+  // pixel, so they add up to at most tolerance: a piece's weight is
+  // 1 - exp(-tau) of its depth, a cluster's that of the sum of its
+  // segments' depths (extinctions add where they overlap), known before it
+  // is integrated.
+  SortByFront(segments);
+  const double slack = 1e-9 * tEnd;
+  RayIntegral ray;
+  for (std::size_t i = 0; i < segments.size();)
+  {
+    // The cluster from i: every later segment that starts before the ones
+    // so far end.
+    std::size_t j = i + 1;
+    double back = segments[i].TBack;
+    while (j < segments.size() && segments[j].TFront < back - slack)
+    {
+      back = std::max(back, segments[j].TBack);
+      ++j;
+    }
+    if (j == i + 1)
+    {
+      AccumulateSegment(segments[i], *tables[segments[i].Volume], tEnd, tolerance, ray);
+    }
+    else
+    {
+      double tau = 0.0;
+      for (std::size_t k = i; k < j; ++k)
+      {
+        ForEachPiece(segments[k], *tables[segments[k].Volume], tEnd,
+          [&tau](const LinearPiece& piece) { tau += PieceOpticalDepthTo(piece, piece.Length); });
+      }
+      const double front = std::max(segments[i].TFront, 0.0), end = std::min(back, tEnd);
+      if (tau > 0.0 && end > front)
+      {
+        cluster.assign(segments.begin() + i, segments.begin() + j);
+        const RayIntegral part = IntegrateRay(cluster, transferFunctions, front, end,
+          std::max(tolerance * -std::expm1(-tau), 1e-16));
+        for (int c = 0; c < 3; ++c)
+        {
+          ray.Color[c] += ray.Transmittance * part.Color[c];
+        }
+        ray.Transmittance *= part.Transmittance;
+      }
+    }
+    if (ray.Transmittance < 1e-3 * tolerance)
+    {
+      break; // what lies behind adds less than the tolerance
+    }
+    i = j;
+  }
+  return ray;
 }
 }

@@ -104,6 +104,7 @@ struct ExactScene::Volume
   double Bounds[6] = { 0, -1, 0, -1, 0, -1 };
   std::vector<Cells> Parts;
   TransferFunction Transfer;
+  LinearTransferTable Table; // Transfer per interval between its breakpoints
   vtkIdType Skipped = 0;
 };
 
@@ -240,6 +241,10 @@ bool ExactScene::Prepare(
     volume.PropertyTime = propertyTime;
     std::string transferWarning;
     volume.TransferReady = volume.Transfer.Build(source.Property, error, transferWarning);
+    if (volume.TransferReady)
+    {
+      volume.Table.Build(volume.Transfer);
+    }
     if (!transferWarning.empty())
     {
       warning += (warning.empty() ? "" : "; ") + transferWarning;
@@ -284,6 +289,8 @@ ExactRayResult ExactScene::Integrate(const ExactRay& ray, Workspace& workspace) 
   segments.clear();
   std::vector<const TransferFunction*>& transfers = workspace.Transfers;
   transfers.assign(this->Volumes.size(), nullptr);
+  std::vector<const LinearTransferTable*>& tables = workspace.Tables;
+  tables.assign(this->Volumes.size(), nullptr);
   const Vec3 direction = { ray.Direction[0], ray.Direction[1], ray.Direction[2] };
   double inverse[3];
   for (int i = 0; i < 3; ++i)
@@ -308,6 +315,7 @@ ExactRayResult ExactScene::Integrate(const ExactRay& ray, Workspace& workspace) 
       continue;
     }
     transfers[m] = &volume->Transfer;
+    tables[m] = &volume->Table;
     const Vec3 origin = { ray.Origin[0] - volume->Anchor[0], ray.Origin[1] - volume->Anchor[1],
       ray.Origin[2] - volume->Anchor[2] };
     for (const Cells& cells : volume->Parts)
@@ -322,7 +330,7 @@ ExactRayResult ExactScene::Integrate(const ExactRay& ray, Workspace& workspace) 
           {
             return;
           }
-          if (!volume->Transfer.IsTransparentOn(segment.SFront, segment.SBack))
+          if (!volume->Table.IsTransparentOn(segment.SFront, segment.SBack))
           {
             segments.push_back(segment);
           }
@@ -335,12 +343,12 @@ ExactRayResult ExactScene::Integrate(const ExactRay& ray, Workspace& workspace) 
   {
     result.TFirst = std::min(result.TFirst, segment.TFront);
   }
-  // Most rays cross cells that do not overlap: the cheaper exact integral;
-  // where volumes overlap, the general mixture.
-  if (!segments.empty() &&
-    !IntegrateDisjointSegments(segments, transfers, tEnd, this->Tolerance, result.Integral))
+  // Most of a ray crosses cells that do not overlap: the cheaper exact
+  // integral; where volumes overlap, the general mixture over that stretch.
+  if (!segments.empty())
   {
-    result.Integral = IntegrateRay(segments, transfers, 0.0, tEnd, this->Tolerance);
+    result.Integral = IntegrateSegments(
+      segments, tables, transfers, tEnd, this->Tolerance, workspace.Cluster);
   }
   return result;
 }

@@ -10,6 +10,10 @@ add_executable(sptUnitTests
   TestEstimator.cxx
   TestFramePlan.cxx
   TestOpticalModel.cxx
+  TestLinearTransferTable.cxx
+  TestMixedRayIntegral.cxx
+  TestPieceCoverageSeries.cxx
+  TestPiecewiseLinearSampling.cxx
   TestRayIntegral.cxx
   TestSceneDescription.cxx
   TestSceneParserFuzz.cxx
@@ -20,6 +24,7 @@ add_executable(sptUnitTests
   TestTetrahedronCells.cxx
   TestTrackLength.cxx
   TestTransferFunction.cxx
+  TestTransferFunctionNodes.cxx
   "${_spt_gl_dir}/sptFramePlan.cxx"
   "${_spt_gl_dir}/sptShaderVariant.cxx")
 target_include_directories(sptUnitTests PRIVATE "${_spt_gl_dir}")

@@ -34,6 +34,7 @@ set(SPT_STATISTICAL_TESTS
   "Cxx-Stability-"
   "Cxx-TestStochasticEstimators$"
   "Cxx-TestStochasticTranslucentSurfaces$"
+  "Cxx-TestStochasticClipping$"
   "Cxx-TestStochasticStratification$"
   "Cxx-BiasNegativeControl-"
   "Cxx-ColorMaps-"

@@ -144,6 +144,13 @@ bool vtkExactTetrahedraMapper::PrepareVolumes(vtkRenderer* renderer, vtkVolume* 
 {
   Internals& internal = *this->Internal;
   internal.Scene.SetTolerance(this->Tolerance);
+  // The clipping planes clip every port's volume (a bad plane: nothing drawn).
+  std::vector<spt::HalfSpace> clipping;
+  if (!this->GetClipHalfSpaces(clipping))
+  {
+    return false;
+  }
+  internal.Scene.SetClipping(clipping);
   internal.Scene.SetNumberOfVolumes(MaximumNumberOfInputs);
   bool drawn[MaximumNumberOfInputs] = {};
   const std::vector<DrawnInput> inputs = this->ResolveDrawnInputs(volume);

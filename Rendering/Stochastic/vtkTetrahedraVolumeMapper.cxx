@@ -1,5 +1,6 @@
 #include "vtkTetrahedraVolumeMapper.h"
 
+#include "sptClipping.h"
 #include "sptCompositeLeaves.h"
 #include "sptTetrahedralMesh.h"
 
@@ -275,6 +276,18 @@ void vtkTetrahedraVolumeMapper::WarnUnmodelledLighting(
       << switchedOn << " light(s) are not modelled (their number, position and colour).");
     this->WarnedLighting = true;
   }
+}
+
+//------------------------------------------------------------------------------
+bool vtkTetrahedraVolumeMapper::GetClipHalfSpaces(std::vector<spt::HalfSpace>& planes)
+{
+  std::string error;
+  if (!spt::HalfSpacesFromPlanes(this->ClippingPlanes, planes, error))
+  {
+    vtkErrorMacro("Nothing is drawn: " << error << ".");
+    return false;
+  }
+  return true;
 }
 
 //------------------------------------------------------------------------------

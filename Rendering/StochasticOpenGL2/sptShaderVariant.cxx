@@ -51,6 +51,10 @@ std::string ShaderVariant::Defines() const
     defines += "#define SPT_GRADIENT_OPACITY\n#define SPT_GRADIENT_OPACITY_NODES " +
       std::to_string(MaximumGradientOpacityNodes) + "\n";
   }
+  if (this->ClipPlanes > 0 && !this->RasterLimit)
+  {
+    defines += "#define SPT_CLIP_PLANES " + std::to_string(this->ClipPlanes) + "\n";
+  }
   return defines;
 }
 }

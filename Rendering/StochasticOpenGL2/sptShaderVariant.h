@@ -38,6 +38,7 @@ struct ShaderVariant
 
   /// Gradient-opacity nodes a volume may have (the shader's uniform array).
   static constexpr int MaximumGradientOpacityNodes = 32;
+  int ClipPlanes = 0;              ///< the mapper's clipping planes (0: none, no clipping code)
 
   /// The #define lines this variant injects at the shader's //SPT::Defines.
   std::string Defines() const;

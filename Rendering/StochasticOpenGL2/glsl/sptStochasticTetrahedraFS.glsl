@@ -27,6 +27,9 @@
 // with no random number and no particle. SPT_SHADE and SPT_GRADIENT_OPACITY
 // (sptShadingFS.glsl, spliced in below the uniforms) shade the colour and scale the
 // extinction by the cell's gradient (docs/model.md section 8).
+// SPT_CLIP_PLANES (their number) when the mapper has clipping planes: each
+// segment is clipped to what they keep before anything is computed on it
+// (sptClipPlanes.glsl, spliced at SPT::Clip).
 //SPT::Defines
 
 uniform samplerBuffer cells;        // 5 texels per cell: vertex 0 xyz (model, shifted) and the
@@ -74,6 +77,7 @@ in vec3 eyePosition;
 
 // ---- sptRandom.h: sptRandomNumbers.glsl, spliced in by the mapper -------
 //SPT::Random
+//SPT::Clip
 
 //SPT::Shading
 
@@ -326,6 +330,14 @@ void main()
       tOut = min(tOut, -inside / rate);
     }
   }
+
+#ifdef SPT_CLIP_PLANES
+  // The clipping planes keep one piece of the segment (or none).
+  if (!clipSegmentToHalfSpaces(rayStart + tBase * direction, direction, tIn, tOut))
+  {
+    discard;
+  }
+#endif
 
   vec2 pixel = gl_FragCoord.xy;
 #ifdef SPT_OPAQUE_DEPTH

@@ -244,13 +244,13 @@ spt_add_cli_test(BenchSplit
   COMMAND $<TARGET_FILE:spt-bench> "${CMAKE_SOURCE_DIR}/Examples/Scenes/spx.json"
           --size 32x32 --methods spt,vtk-pt,vtk-resample --resample-dims 16 --repetitions 2
           --split 1,3 --frames 1 --cache "${_work}/bench-cache"
-  OUTPUT "\\| spt \\| Sampled \\| stratified-coverage \\| 2 \\| 3 \\|.*\\| vtk-pt \\| - \\| - \\| - \\| 3 \\|.*vtk-resample is not split \\(--split 3\\)")
+  OUTPUT "\\| spt \\| Sampled \\| track-length \\| 2 \\| 3 \\|.*\\| vtk-pt \\| - \\| - \\| - \\| 3 \\|.*vtk-resample is not split \\(--split 3\\)")
 # Cell-count growth: spx's tetrahedra refined once (x 8), the exponent per method.
 spt_add_cli_test(BenchSubdivide
   COMMAND $<TARGET_FILE:spt-bench> "${CMAKE_SOURCE_DIR}/Examples/Scenes/spx.json"
           --size 32x32 --methods spt,vtk-pt,vtk-resample --resample-dims 16 --repetitions 2
           --subdivide 0,1 --frames 1 --cache "${_work}/bench-cache"
-  OUTPUT "\\| spt \\| Sampled \\| stratified-coverage \\| 2 \\| 1 \\| 103488 \\|.*fitted exponent.*\\| spt \\| Sampled \\| 2 \\| 12936 / 103488 \\| [0-9.]+ / [0-9.]+ \\| [0-9.-]+ \\|.*\\| vtk-resample \\| - \\| - \\| 12936 / 103488 \\|")
+  OUTPUT "\\| spt \\| Sampled \\| track-length \\| 2 \\| 1 \\| 103488 \\|.*fitted exponent.*\\| spt \\| Sampled \\| 2 \\| 12936 / 103488 \\| [0-9.]+ / [0-9.]+ \\| [0-9.-]+ \\|.*\\| vtk-resample \\| - \\| - \\| 12936 / 103488 \\|")
 spt_add_cli_test(BenchBadResampleDimensions FAIL
   COMMAND $<TARGET_FILE:spt-bench> "${CMAKE_SOURCE_DIR}/Examples/Scenes/spx.json"
           --methods vtk-resample --resample-dims 1x2

@@ -215,6 +215,97 @@ void TetrahedralWalk::Build(const TetrahedralMesh& mesh,
 }
 
 //------------------------------------------------------------------------------
+double TetrahedralWalk::LeastInside(std::uint32_t cell, const double point[3], int& face) const
+{
+  // The planes Clip reads (a face's two cells see bitwise opposite values),
+  // so a point strictly inside here is where Clip starts the ray.
+  double least = std::numeric_limits<double>::infinity();
+  face = -1;
+  for (int f = 0; f < 4; ++f)
+  {
+    const std::uint32_t reference = this->Records[cell].Faces[f];
+    const double* plane = this->FacePlanes[reference >> 1].data();
+    double inside = plane[0] * point[0] + plane[1] * point[1] + plane[2] * point[2] + plane[3];
+    if (reference & 1u)
+    {
+      inside = -inside;
+    }
+    if (inside < least || face < 0)
+    {
+      least = inside;
+      face = f;
+    }
+  }
+  return least;
+}
+
+//------------------------------------------------------------------------------
+TetrahedralWalk::Location TetrahedralWalk::Locate(const double point[3], const double inverse[3],
+  Workspace& workspace, std::uint32_t& cell) const
+{
+  if (this->Records.empty())
+  {
+    return Location::Outside;
+  }
+  // First a walk toward the point from where the thread's last start was,
+  // across the face the point is furthest outside of (neighbouring rays start
+  // in the same cell or close by); it ends at the mesh's boundary, or after
+  // a few steps in a mesh where such a walk can cycle.
+  if (workspace.Owner == this && workspace.StartCell < this->Records.size())
+  {
+    std::uint32_t current = workspace.StartCell;
+    for (int step = 0; step < 64; ++step)
+    {
+      int face = -1;
+      const double least = this->LeastInside(current, point, face);
+      if (least > 0.0)
+      {
+        cell = current;
+        workspace.StartCell = current;
+        return Location::Inside;
+      }
+      if (least == 0.0)
+      {
+        return Location::Unsure; // on a face, an edge or a vertex of this cell
+      }
+      const std::int32_t next = this->Records[current].Neighbours[face];
+      if (next < 0)
+      {
+        break;
+      }
+      current = static_cast<std::uint32_t>(next);
+    }
+  }
+  // Else every cell whose box holds the point (a ray of length 0).
+  std::size_t holding = 0;
+  bool touching = false;
+  this->CellHierarchy.Traverse(point, inverse, 0.0, 0.0, [&](std::uint32_t c) {
+    int face = -1;
+    const double least = this->LeastInside(c, point, face);
+    if (least > 0.0)
+    {
+      ++holding;
+      cell = c;
+    }
+    else if (least == 0.0)
+    {
+      touching = true;
+    }
+  });
+  if (touching || holding > 1)
+  {
+    return Location::Unsure;
+  }
+  if (holding == 0)
+  {
+    return Location::Outside;
+  }
+  workspace.Owner = this;
+  workspace.StartCell = cell;
+  return Location::Inside;
+}
+
+//------------------------------------------------------------------------------
 std::size_t TetrahedralWalk::GetMemoryBytes() const
 {
   return this->FacePlanes.capacity() * sizeof(this->FacePlanes[0]) +

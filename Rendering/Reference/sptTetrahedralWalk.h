@@ -17,9 +17,13 @@
  * The cells are the ones spt::PrepareTetrahedronCells makes, with the same
  * planes (one per face, shared bitwise by the face's two cells) and the same
  * fill rule, so the walk finds exactly the cells, and the crossings, that a
- * test of every cell would. Where it could not be sure of that (a ray that
- * starts inside the mesh, leaves a cell through an edge or a vertex, or meets
- * a crossing that does not continue where the last one ended), it falls back
+ * test of every cell would. A ray that starts inside the mesh (the camera
+ * inside) walks from the cell that holds its origin, found by a walk toward
+ * the origin from the cell the thread's last such ray started in (neighbouring
+ * rays start in the same cell or the next), else through the cell hierarchy.
+ * Where it could not be sure of that (an origin on a face, an edge or a vertex
+ * of a cell, a ray that leaves a cell through an edge or a vertex, or a
+ * crossing that does not continue where the last one ended), it falls back
  * to that test, through a hierarchy over every cell: same segments, slower.
  *
  * Host memory: 64 bytes per cell (four face references, four neighbours,
@@ -69,6 +73,11 @@ public:
   {
     std::vector<BoundaryEvent> Events;
     std::size_t Walks = 0, Fallbacks = 0; ///< rays per path, for tests and tuning
+    std::size_t InsideStarts = 0; ///< walked rays that started inside a cell
+    /// The cell the last ray that started inside a cell of Owner started in:
+    /// where the search for the next one's starts.
+    const TetrahedralWalk* Owner = nullptr;
+    std::uint32_t StartCell = 0;
   };
 
   /// Prepares mesh, each vertex through place(const double*) -> Vec3;
@@ -104,6 +113,19 @@ private:
     bool& entering) const;
   double ScalarAt(std::uint32_t cell, const double origin[3], const double direction[3],
     double t) const;
+  /// Where a point lies: strictly inside one cell, outside every cell, or
+  /// unsure (on a face, an edge or a vertex of a cell, or in two cells).
+  enum class Location
+  {
+    Inside,
+    Outside,
+    Unsure
+  };
+  /// The cell that holds point strictly inside it (the ray's start).
+  Location Locate(const double point[3], const double inverse[3], Workspace& workspace,
+    std::uint32_t& cell) const;
+  /// The smallest of cell's four inward plane values at point, and the face.
+  double LeastInside(std::uint32_t cell, const double point[3], int& face) const;
   template <typename Emit>
   bool Walk(const double origin[3], const double direction[3], const double inverse[3],
     double tEnd, Workspace& workspace, Emit& emit) const;
@@ -210,18 +232,14 @@ bool TetrahedralWalk::Walk(const double origin[3], const double direction[3],
   {
     return false;
   }
-  if (events.empty())
+  bool inBox = true; // only a start inside the mesh's box can be inside a cell
+  for (int axis = 0; axis < 3; ++axis)
   {
-    // No boundary crossed: outside the mesh all along, unless the ray starts
-    // inside it (which only a start inside the mesh's box allows).
-    for (int axis = 0; axis < 3; ++axis)
-    {
-      if (!(origin[axis] >= this->Box[2 * axis] && origin[axis] <= this->Box[2 * axis + 1]))
-      {
-        return true;
-      }
-    }
-    return false;
+    inBox = inBox && origin[axis] >= this->Box[2 * axis] && origin[axis] <= this->Box[2 * axis + 1];
+  }
+  if (events.empty() && !inBox)
+  {
+    return true; // outside the mesh all along
   }
   // Few events per ray (two for a convex mesh): insertion sort, exits first at a tie.
   for (std::size_t i = 1; i < events.size(); ++i)
@@ -244,23 +262,9 @@ bool TetrahedralWalk::Walk(const double origin[3], const double direction[3],
     events.end());
   const std::size_t limit = this->Records.size();
   double reached = -1.0;
-  for (const BoundaryEvent& event : events)
-  {
-    if (event.Exit)
-    {
-      if (event.T > reached)
-      {
-        return false; // left a part the walk never entered: the ray starts inside
-      }
-      continue;
-    }
-    if (event.T < reached)
-    {
-      return false; // cells that overlap: not a mesh the walk can trust
-    }
-    std::uint32_t cell = event.Cell;
-    CellCrossing crossing;
-    this->Clip(cell, origin, direction, tEnd, crossing);
+  // From cell (crossing: its clip) to where the ray leaves the mesh or ends;
+  // false where the next cell is not sure.
+  auto walkFrom = [&](std::uint32_t cell, CellCrossing crossing) {
     for (std::size_t steps = 0;; ++steps)
     {
       if (steps > limit)
@@ -290,6 +294,72 @@ bool TetrahedralWalk::Walk(const double origin[3], const double direction[3],
       cell = static_cast<std::uint32_t>(next);
       crossing = after;
     }
+    return true;
+  };
+  // A ray whose first boundary crossing leaves the mesh (or that crosses
+  // none inside the box) may start inside a cell: walk from there.
+  const bool mayStartInside = inBox && (events.empty() || events.front().Exit);
+  bool startedInside = false;
+  if (mayStartInside)
+  {
+    std::uint32_t start = 0;
+    const Location location = this->Locate(origin, inverse, workspace, start);
+    if (location == Location::Unsure)
+    {
+      return false;
+    }
+    if (location == Location::Outside)
+    {
+      // In a hole: nothing before the first entry. A first crossing that
+      // leaves the mesh from outside every cell is not a mesh to trust.
+      return events.empty();
+    }
+    CellCrossing crossing;
+    if (!this->Clip(start, origin, direction, tEnd, crossing) || crossing.TIn != 0.0 ||
+      !walkFrom(start, crossing))
+    {
+      return false;
+    }
+    // The walk must leave where the first boundary crossing is (or end
+    // inside when there is none).
+    if (events.empty() ? reached != tEnd
+                       : (!events.front().Exit || events.front().T != reached))
+    {
+      return false;
+    }
+    startedInside = true;
+  }
+  std::size_t exits = 0, entries = 0;
+  for (const BoundaryEvent& event : events)
+  {
+    if (event.Exit)
+    {
+      ++exits;
+      if (event.T > reached)
+      {
+        return false; // left a part the walk never entered
+      }
+      continue;
+    }
+    ++entries;
+    if (event.T < reached)
+    {
+      return false; // cells that overlap: not a mesh the walk can trust
+    }
+    CellCrossing crossing;
+    this->Clip(event.Cell, origin, direction, tEnd, crossing);
+    if (!walkFrom(event.Cell, crossing))
+    {
+      return false;
+    }
+  }
+  if (startedInside)
+  {
+    if (exits > entries + 1)
+    {
+      return false; // left more parts than it entered: overlapping cells at the start
+    }
+    ++workspace.InsideStarts;
   }
   return true;
 }

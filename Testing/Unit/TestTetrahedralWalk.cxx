@@ -1,7 +1,9 @@
 // The walk through face neighbours (sptTetrahedralWalk.h) against closed forms
 // and against the test of every cell: a block of cubes with a hole (not
 // convex), two components, rays through edges and vertices, rays that start
-// inside, and a non-conforming mesh whose hanging faces the walk re-enters.
+// inside (a camera inside: from the cell that holds the eye, or the fallback
+// where the eye is on a face, an edge or a vertex), and a non-conforming
+// mesh whose hanging faces the walk re-enters.
 #include "sptTetrahedralWalk.h"
 #include "sptTetrahedralMesh.h"
 
@@ -272,4 +274,122 @@ TEST(TetrahedralWalk, HangingFacesAreLeftAndReentered)
     ExpectSameCrossings(traced, TraceEveryCell(mesh, origin, direction, 20.0), "ray " + std::to_string(r));
   }
   EXPECT_EQ(workspace.Fallbacks, 0u) << "the hanging faces are re-entered, not fallen back on";
+}
+
+namespace
+{
+/// Rays from one eye (perspective) or from a plane (parallel) toward +x with
+/// a spread of directions: the camera at eye.
+struct CameraRays
+{
+  std::size_t Rays = 0;
+};
+
+CameraRays TraceCamera(const spt::TetrahedralMesh& mesh, const spt::TetrahedralWalk& walk,
+  const double eye[3], bool parallel, spt::TetrahedralWalk::Workspace& workspace)
+{
+  CameraRays counts;
+  const int side = 24;
+  for (int row = 0; row < side; ++row)
+  {
+    for (int column = 0; column < side; ++column)
+    {
+      const double u = (column + 0.5) / side - 0.5, v = (row + 0.5) / side - 0.5;
+      double origin[3] = { eye[0], eye[1], eye[2] };
+      double direction[3] = { 1.0, 0.9 * u + 0.013, 0.7 * v - 0.021 };
+      if (parallel)
+      {
+        // Rays side by side from a near plane through the eye.
+        origin[1] += 0.6 * u;
+        origin[2] += 0.6 * v;
+        direction[1] = 0.113;
+        direction[2] = -0.071;
+      }
+      const double norm = std::sqrt(
+        direction[0] * direction[0] + direction[1] * direction[1] + direction[2] * direction[2]);
+      for (double& d : direction)
+      {
+        d /= norm;
+      }
+      const double tEnd = 3.0 + 6.0 * (row % 3) / 2.0; // some end inside the mesh
+      ExpectSameCrossings(Trace(walk, origin, direction, tEnd, workspace),
+        TraceEveryCell(mesh, origin, direction, tEnd),
+        std::string(parallel ? "parallel" : "perspective") + " ray " + std::to_string(row) + "," +
+          std::to_string(column));
+      ++counts.Rays;
+    }
+  }
+  return counts;
+}
+}
+
+TEST(TetrahedralWalk, CameraInsideAConvexMeshWalksEveryRay)
+{
+  // A 4 x 4 x 4 block (convex), the eye strictly inside a cell.
+  spt::TetrahedralMesh mesh;
+  std::vector<std::array<int, 3>> corners;
+  for (int x = 0; x < 4; ++x)
+    for (int y = 0; y < 4; ++y)
+      for (int z = 0; z < 4; ++z)
+        corners.push_back({ x, y, z });
+  AddCubes(mesh, corners);
+  spt::TetrahedralWalk walk;
+  double bounds[6] = { 1e30, -1e30, 1e30, -1e30, 1e30, -1e30 };
+  walk.Build(mesh, Identity, { 0, 0, 0 }, bounds);
+  const double eye[3] = { 1.31, 2.17, 1.73 };
+  for (bool parallel : { false, true })
+  {
+    spt::TetrahedralWalk::Workspace workspace;
+    const CameraRays counts = TraceCamera(mesh, walk, eye, parallel, workspace);
+    EXPECT_EQ(workspace.Fallbacks, 0u) << (parallel ? "parallel" : "perspective");
+    EXPECT_EQ(workspace.Walks, counts.Rays);
+    EXPECT_EQ(workspace.InsideStarts, counts.Rays);
+  }
+}
+
+TEST(TetrahedralWalk, CameraInsideANonConvexMeshReentersAndFallsBackOnFaces)
+{
+  const spt::TetrahedralMesh mesh = BlockWithHoles();
+  spt::TetrahedralWalk walk;
+  double bounds[6] = { 1e30, -1e30, 1e30, -1e30, 1e30, -1e30 };
+  walk.Build(mesh, Identity, { 0, 0, 0 }, bounds);
+  // The eye in a cell before the hole at (1, 1, 1) and the tunnel: the rays
+  // leave and re-enter through the boundary hierarchy, and reach the second
+  // block; all of them walk.
+  {
+    const double eye[3] = { 0.41, 1.37, 1.53 };
+    spt::TetrahedralWalk::Workspace workspace;
+    const CameraRays counts = TraceCamera(mesh, walk, eye, false, workspace);
+    EXPECT_EQ(workspace.Fallbacks, 0u);
+    EXPECT_EQ(workspace.InsideStarts, counts.Rays);
+  }
+  // The eye in the hole (outside every cell, inside the mesh's box): the
+  // path of rays from outside, no start inside.
+  {
+    const double eye[3] = { 1.43, 1.61, 1.37 };
+    spt::TetrahedralWalk::Workspace workspace;
+    TraceCamera(mesh, walk, eye, false, workspace);
+    EXPECT_EQ(workspace.Fallbacks, 0u);
+    EXPECT_EQ(workspace.InsideStarts, 0u);
+  }
+  // The eye on a shared face (x = y inside a cube), on an edge (the cube's
+  // diagonal) and on vertices of the lattice inside the mesh: the same
+  // crossings, through the fallback.
+  for (const std::array<double, 3>& eye : { std::array<double, 3>{ 0.5, 0.5, 0.25 },
+         std::array<double, 3>{ 0.5, 0.5, 0.5 }, std::array<double, 3>{ 1.0, 3.0, 2.0 },
+         std::array<double, 3>{ 3.0, 1.0, 2.0 } })
+  {
+    spt::TetrahedralWalk::Workspace workspace;
+    const CameraRays counts = TraceCamera(mesh, walk, eye.data(), false, workspace);
+    EXPECT_EQ(workspace.Fallbacks, counts.Rays) << eye[0] << " " << eye[1] << " " << eye[2];
+  }
+  // Parallel rays from a plane through an inside eye: origins in several
+  // cells, each found from the last one's.
+  {
+    const double eye[3] = { 0.41, 1.37, 1.53 };
+    spt::TetrahedralWalk::Workspace workspace;
+    const CameraRays counts = TraceCamera(mesh, walk, eye, true, workspace);
+    EXPECT_EQ(workspace.Fallbacks, 0u);
+    EXPECT_EQ(workspace.InsideStarts, counts.Rays);
+  }
 }

@@ -10,6 +10,7 @@ vtk_module_add_module(SPT::RenderingReference
     sptLinearTransferTable.cxx
     sptPieceCoverageSeries.cxx
     sptRayIntegral.cxx
+    sptReferenceSurfaces.cxx
     sptSurfaceCrossings.cxx
     sptTetrahedralWalk.cxx
     sptTetrahedronCells.cxx
@@ -20,6 +21,7 @@ vtk_module_add_module(SPT::RenderingReference
     sptLinearTransferTable.h
     sptPieceCoverageSeries.h
     sptRayIntegral.h
+    sptReferenceSurfaces.h
     sptSurfaceCrossings.h
     sptTetrahedralWalk.h
     sptTetrahedronCells.h

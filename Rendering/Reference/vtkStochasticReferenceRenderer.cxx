@@ -3,6 +3,7 @@
 #include "sptBoundingVolumeHierarchy.h"
 #include "sptClipping.h"
 #include "sptRayIntegral.h"
+#include "sptReferenceSurfaces.h"
 #include "sptSurfaceCrossings.h"
 #include "sptTetrahedronCells.h"
 #include "sptTetrahedralMesh.h"
@@ -50,26 +51,9 @@ using spt::Cross;
 using spt::Dot;
 using spt::Subtract;
 using spt::Vec3;
-
-/// p' = M p - origin, in double; the origin (the camera position) keeps the
-/// numbers small where the rays are, whatever offset the mesh has.
-Vec3 ToEyeCentered(vtkMatrix4x4* matrix, const double p[3], const Vec3& origin)
-{
-  double in[4] = { p[0], p[1], p[2], 1.0 }, out[4];
-  if (matrix)
-  {
-    matrix->MultiplyPoint(in, out);
-    for (int i = 0; i < 3; ++i)
-    {
-      out[i] /= out[3];
-    }
-  }
-  else
-  {
-    std::copy(in, in + 3, out);
-  }
-  return { out[0] - origin[0], out[1] - origin[1], out[2] - origin[2] };
-}
+using spt::PreparedSurfaces;
+using spt::SurfaceInput;
+using spt::ToEyeCentered;
 
 struct VolumeInput
 {
@@ -79,20 +63,6 @@ struct VolumeInput
   vtkSmartPointer<vtkMatrix4x4> Matrix;
   vtkSmartPointer<vtkPlaneCollection> ClippingPlanes; // world coordinates
 };
-
-struct SurfaceInput
-{
-  vtkSmartPointer<vtkPolyData> Surface;
-  Vec3 Color;
-  vtkSmartPointer<vtkMatrix4x4> Matrix;
-  double Opacity = 1.0;
-  /// RGBA per point or per cell (an actor's mapped scalars), or none.
-  vtkSmartPointer<vtkUnsignedCharArray> Colors;
-  bool CellColors = false;
-};
-
-/// The name the mapped colours travel under through the triangle filter.
-const char* const SurfaceColorsName = "sptSurfaceColors";
 
 /// A volume ready for rays: its tetrahedra (spt::PrepareTetrahedronCells)
 /// and a hierarchy over their boxes.
@@ -104,17 +74,6 @@ struct PreparedVolume
   std::vector<spt::PreparedTetrahedron> Cells;
   spt::BoundingVolumeHierarchy Hierarchy;
   std::vector<spt::HalfSpace> Clip; // relative to the camera
-};
-
-struct PreparedSurfaces
-{
-  using RGBA = std::array<double, 4>;
-  std::vector<std::array<Vec3, 3>> Triangles;
-  std::vector<std::array<RGBA, 3>> Colors; // per triangle vertex, opacity in [3]
-  std::vector<int> Surface;                // which input each triangle is from
-  std::vector<bool> Opaque;                // opacity 1 at all three vertices: ends the ray
-  spt::BoundingVolumeHierarchy Hierarchy;
-  bool AnyTranslucent = false;
 };
 
 bool PrepareVolume(const VolumeInput& input, const Vec3& origin, PreparedVolume& prepared,
@@ -148,85 +107,6 @@ bool PrepareVolume(const VolumeInput& input, const Vec3& origin, PreparedVolume&
     prepared.Cells, source, boxes);
   prepared.Hierarchy.Build(boxes);
   return true;
-}
-
-void PrepareSurfaces(
-  const std::vector<SurfaceInput>& inputs, const Vec3& origin, PreparedSurfaces& prepared)
-{
-  std::vector<spt::BoundingVolumeHierarchy::Box> boxes;
-  for (std::size_t index = 0; index < inputs.size(); ++index)
-  {
-    const SurfaceInput& input = inputs[index];
-    vtkNew<vtkPolyData> coloured;
-    coloured->ShallowCopy(input.Surface);
-    if (input.Colors)
-    {
-      vtkNew<vtkUnsignedCharArray> colors;
-      colors->DeepCopy(input.Colors);
-      colors->SetName(SurfaceColorsName);
-      (input.CellColors ? static_cast<vtkDataSetAttributes*>(coloured->GetCellData())
-                        : coloured->GetPointData())
-        ->AddArray(colors);
-    }
-    vtkNew<vtkTriangleFilter> triangles;
-    triangles->SetInputData(coloured);
-    triangles->PassVertsOff();
-    triangles->PassLinesOff();
-    triangles->Update();
-    vtkPolyData* mesh = triangles->GetOutput();
-    vtkCellArray* polys = mesh->GetPolys();
-    auto* colors = vtkUnsignedCharArray::SafeDownCast(input.CellColors
-        ? mesh->GetCellData()->GetArray(SurfaceColorsName)
-        : mesh->GetPointData()->GetArray(SurfaceColorsName));
-    // Cell colours follow the output's cells: verts and lines come first.
-    vtkIdType cellId = mesh->GetNumberOfVerts() + mesh->GetNumberOfLines();
-    vtkIdType npts;
-    const vtkIdType* ids;
-    for (polys->InitTraversal(); polys->GetNextCell(npts, ids); ++cellId)
-    {
-      if (npts != 3)
-      {
-        continue;
-      }
-      std::array<PreparedSurfaces::RGBA, 3> vertexColors;
-      bool opaque = true;
-      for (int v = 0; v < 3; ++v)
-      {
-        PreparedSurfaces::RGBA& rgba = vertexColors[v];
-        if (colors && colors->GetNumberOfComponents() == 4)
-        {
-          const vtkIdType at = input.CellColors ? cellId : ids[v];
-          for (int c = 0; c < 4; ++c)
-          {
-            rgba[c] = colors->GetTypedComponent(at, c) / 255.0;
-          }
-        }
-        else
-        {
-          rgba = { input.Color[0], input.Color[1], input.Color[2], input.Opacity };
-        }
-        opaque = opaque && rgba[3] >= 1.0;
-      }
-      std::array<Vec3, 3> triangle;
-      spt::BoundingVolumeHierarchy::Box box;
-      for (int v = 0; v < 3; ++v)
-      {
-        triangle[v] = ToEyeCentered(input.Matrix, mesh->GetPoint(ids[v]), origin);
-      }
-      for (int axis = 0; axis < 3; ++axis)
-      {
-        box[2 * axis] = std::min({ triangle[0][axis], triangle[1][axis], triangle[2][axis] });
-        box[2 * axis + 1] = std::max({ triangle[0][axis], triangle[1][axis], triangle[2][axis] });
-      }
-      prepared.Triangles.push_back(triangle);
-      prepared.Colors.push_back(vertexColors);
-      prepared.Surface.push_back(static_cast<int>(index));
-      prepared.Opaque.push_back(opaque);
-      prepared.AnyTranslucent = prepared.AnyTranslucent || !opaque;
-      boxes.push_back(box);
-    }
-  }
-  prepared.Hierarchy.Build(boxes);
 }
 
 }

@@ -86,6 +86,17 @@ set_tests_properties(ParaView.TranslucentSurfaces PROPERTIES
   PASS_REGULAR_EXPRESSION "TestStochasticTranslucentSurfaces: all checks passed"
   FAIL_REGULAR_EXPRESSION "FAIL: ;${_spt_fail_output}")
 
+# Shade and the lighting coefficients: the Stochastic Volume against the exact
+# reference of Examples/Scenes/bluntfin-shaded.json within the noise, Shade
+# off as its negative control, and the Exact Volume (CPU) to 2/255.
+add_test(NAME ParaView.StochasticShading
+  COMMAND "${SPT_PVBATCH}" "${_spt_scripts}/TestShadedVolume.py"
+    --plugin "${_spt_plugin}" --data-dir "${SPT_DATA_DIR}" --output-dir "${_spt_out}/shading")
+set_tests_properties(ParaView.StochasticShading PROPERTIES
+  ENVIRONMENT "${_spt_env}" LABELS "paraview;gl;statistical" TIMEOUT 600
+  PASS_REGULAR_EXPRESSION "TestShadedVolume: all checks passed"
+  FAIL_REGULAR_EXPRESSION "FAIL: ;${_spt_fail_output}")
+
 # Two MPI ranks on this machine (shared memory, the launcher on the loopback
 # interface only); the plugin loaded from PV_PLUGIN_PATH on every rank.
 if (NOT MPIEXEC_EXECUTABLE)

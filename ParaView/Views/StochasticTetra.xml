@@ -193,6 +193,62 @@
           draws them, in front of or behind the whole volume.
         </Documentation>
       </IntVectorProperty>
+      <!-- Lighting, as ParaView's Volume representation of image data has it:
+           the same names, defaults and ranges; the coefficients are shared
+           with the Surface representation's (its Lighting group). -->
+      <IntVectorProperty name="Shade"
+                         command="SetShade"
+                         number_of_elements="1"
+                         default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Off (the default): the volume emits its transfer function's colour.
+          On: the colour is lit by one white headlight at the camera, with the
+          scalar's gradient in each cell as the normal (two-sided) and the
+          Ambient, Diffuse, Specular and Specular Power of the Lighting group.
+          Opacity is not shaded.
+        </Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="Ambient"
+                            command="SetAmbient"
+                            number_of_elements="1"
+                            default_values="0.0">
+        <DoubleRangeDomain name="range" min="0" max="1" />
+        <Documentation>
+          With Shade on: the share of the colour that does not depend on the
+          light, 0 to 1 (default 0).
+        </Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Diffuse"
+                            command="SetDiffuse"
+                            number_of_elements="1"
+                            default_values="1.0">
+        <DoubleRangeDomain name="range" min="0" max="1" />
+        <Documentation>
+          With Shade on: the share of the colour scaled by the cosine between
+          the normal and the light, 0 to 1 (default 1).
+        </Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Specular"
+                            command="SetSpecular"
+                            number_of_elements="1"
+                            default_values="0.0">
+        <DoubleRangeDomain name="range" min="0" max="1" />
+        <Documentation>
+          With Shade on: the white highlight added where the normal faces the
+          light, 0 to 1 (default 0).
+        </Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="SpecularPower"
+                            command="SetSpecularPower"
+                            number_of_elements="1"
+                            default_values="100.0">
+        <DoubleRangeDomain name="range" min="0" max="100" />
+        <Documentation>
+          With Shade on: the exponent of the highlight, 0 to 100 (default
+          100); larger values give a narrower highlight.
+        </Documentation>
+      </DoubleVectorProperty>
       <IntVectorProperty name="NumberOfTranslucentSurfaces"
                          command="GetNumberOfTranslucentSurfaces"
                          information_only="1">
@@ -258,6 +314,25 @@
                                        mode="visibility"
                                        property="Representation"
                                        value="Stochastic Volume" />
+            </Hints>
+          </PropertyGroup>
+          <!-- Shade where ParaView's Volume has it; the coefficients are the
+               Surface's Lighting group (shared), shown for these representations. -->
+          <PropertyGroup label="Volume Rendering">
+            <Property name="Shade" />
+            <Hints>
+              <PropertyWidgetDecorator type="CompositeDecorator">
+                <Expression type="or">
+                  <PropertyWidgetDecorator type="GenericDecorator"
+                                           mode="visibility"
+                                           property="Representation"
+                                           value="Stochastic Volume" />
+                  <PropertyWidgetDecorator type="GenericDecorator"
+                                           mode="visibility"
+                                           property="Representation"
+                                           value="Exact Volume (CPU)" />
+                </Expression>
+              </PropertyWidgetDecorator>
             </Hints>
           </PropertyGroup>
         </ExposedProperties>

@@ -100,10 +100,44 @@ void vtkExactVolumeRepresentation::UpdateMapperParameters()
 }
 
 //------------------------------------------------------------------------------
+void vtkExactVolumeRepresentation::SetShade(bool shade)
+{
+  this->Property->SetShade(shade ? 1 : 0);
+}
+
+//------------------------------------------------------------------------------
+void vtkExactVolumeRepresentation::SetAmbient(double ambient)
+{
+  this->Property->SetAmbient(ambient);
+}
+
+//------------------------------------------------------------------------------
+void vtkExactVolumeRepresentation::SetDiffuse(double diffuse)
+{
+  this->Property->SetDiffuse(diffuse);
+}
+
+//------------------------------------------------------------------------------
+void vtkExactVolumeRepresentation::SetSpecular(double specular)
+{
+  this->Property->SetSpecular(specular);
+}
+
+//------------------------------------------------------------------------------
+void vtkExactVolumeRepresentation::SetSpecularPower(double power)
+{
+  this->Property->SetSpecularPower(power);
+}
+
+//------------------------------------------------------------------------------
 void vtkExactVolumeRepresentation::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "ExactMapper: " << this->ExactMapper.GetPointer() << "\n";
   os << indent << "TranslucentSurfaces: " << this->GetTranslucentSurfaces() << " ("
      << this->GetNumberOfTranslucentSurfaces() << " in the last render)\n";
+  os << indent << "Shade: " << this->Property->GetShade() << " (Ambient "
+     << this->Property->GetAmbient() << ", Diffuse " << this->Property->GetDiffuse()
+     << ", Specular " << this->Property->GetSpecular() << ", SpecularPower "
+     << this->Property->GetSpecularPower() << ")\n";
 }

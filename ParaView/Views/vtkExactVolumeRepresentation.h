@@ -64,6 +64,21 @@ public:
   /// Surface representations the last render integrated with this volume.
   int GetNumberOfTranslucentSurfaces();
 
+  ///@{
+  /**
+   * vtkVolumeProperty's lighting, as ParaView's Volume representation of image
+   * data sets it: Shade (off by default) and the coefficients (component 0
+   * and every other), forwarded to the property the mapper reads. The
+   * mapper shades with the cell's scalar gradient under one headlight at the
+   * camera (docs/model.md, section 8).
+   */
+  void SetShade(bool shade);
+  void SetAmbient(double ambient);
+  void SetDiffuse(double diffuse);
+  void SetSpecular(double specular);
+  void SetSpecularPower(double power);
+  ///@}
+
 protected:
   bool AddToView(vtkView* view) override;
   bool RemoveFromView(vtkView* view) override;

@@ -252,6 +252,36 @@ void vtkStochasticVolumeRepresentation::PrepareDepthCompositing()
 }
 
 //------------------------------------------------------------------------------
+void vtkStochasticVolumeRepresentation::SetShade(bool shade)
+{
+  this->Property->SetShade(shade ? 1 : 0);
+}
+
+//------------------------------------------------------------------------------
+void vtkStochasticVolumeRepresentation::SetAmbient(double ambient)
+{
+  this->Property->SetAmbient(ambient);
+}
+
+//------------------------------------------------------------------------------
+void vtkStochasticVolumeRepresentation::SetDiffuse(double diffuse)
+{
+  this->Property->SetDiffuse(diffuse);
+}
+
+//------------------------------------------------------------------------------
+void vtkStochasticVolumeRepresentation::SetSpecular(double specular)
+{
+  this->Property->SetSpecular(specular);
+}
+
+//------------------------------------------------------------------------------
+void vtkStochasticVolumeRepresentation::SetSpecularPower(double power)
+{
+  this->Property->SetSpecularPower(power);
+}
+
+//------------------------------------------------------------------------------
 void vtkStochasticVolumeRepresentation::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
@@ -260,4 +290,8 @@ void vtkStochasticVolumeRepresentation::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ParallelCompositing: " << modes[this->ParallelCompositing] << "\n";
   os << indent << "TranslucentSurfaces: " << this->GetTranslucentSurfaces() << " ("
      << this->GetNumberOfTranslucentSurfaces() << " in the last render)\n";
+  os << indent << "Shade: " << this->Property->GetShade() << " (Ambient "
+     << this->Property->GetAmbient() << ", Diffuse " << this->Property->GetDiffuse()
+     << ", Specular " << this->Property->GetSpecular() << ", SpecularPower "
+     << this->Property->GetSpecularPower() << ")\n";
 }

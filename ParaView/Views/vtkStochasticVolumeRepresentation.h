@@ -105,6 +105,21 @@ public:
   /// Surface representations the last render drew in this volume's buffer.
   int GetNumberOfTranslucentSurfaces();
 
+  ///@{
+  /**
+   * vtkVolumeProperty's lighting, as ParaView's Volume representation of image
+   * data sets it: Shade (off by default) and the coefficients (component 0
+   * and every other), forwarded to the property the mapper reads. The
+   * mapper shades with the cell's scalar gradient under one headlight at the
+   * camera (docs/model.md, section 8).
+   */
+  void SetShade(bool shade);
+  void SetAmbient(double ambient);
+  void SetDiffuse(double diffuse);
+  void SetSpecular(double specular);
+  void SetSpecularPower(double power);
+  ///@}
+
   /// Depth mode: keeps the data partitions as they are (no redistribution).
   int ProcessViewRequest(vtkInformationRequestKey* request_type, vtkInformation* inInfo,
     vtkInformation* outInfo) override;

@@ -3,6 +3,10 @@ proxy's XML in pvpython: the "Stochastic Tetrahedra" group of the
 representation holds them in order, each with its label, domain (range,
 enumeration entries, boolean), default, panel visibility, and a documentation
 (the panel's tooltip) that states the default and, for a range, its bounds.
+The lighting (Shade, Ambient, Diffuse, Specular, Specular Power) is where
+ParaView's Volume of image data has it: the same names, labels, panel groups
+("Volume Rendering", "Lighting"), domains and defaults, read from ParaView's
+own XML; the coefficients are the Surface representation's, shared.
 
 Labels are ParaView's, made from the property names; they are also the
 Python names (display.RepetitionCount), so they are not renamed.
@@ -59,7 +63,7 @@ def domain_of(prop):
     while not iterator.IsAtEnd():
         domain = iterator.GetDomain()
         kind = domain.GetClassName()
-        if kind == "vtkSMIntRangeDomain":
+        if kind in ("vtkSMIntRangeDomain", "vtkSMDoubleRangeDomain"):
             found.append(("range", domain.GetMinimum(0) if domain.GetMinimumExists(0) else None,
                           domain.GetMaximum(0) if domain.GetMaximumExists(0) else None))
         elif kind == "vtkSMEnumerationDomain":
@@ -73,6 +77,66 @@ def domain_of(prop):
             found.append((kind,))
         iterator.Next()
     return found[0] if len(found) == 1 else tuple(found)
+
+
+# The lighting: name, what our documentation says.
+LIGHTING = [
+    ("Shade", ["Off (the default)", "headlight", "gradient"]),
+    ("Ambient", ["default 0", "0 to 1"]),
+    ("Diffuse", ["default 1", "0 to 1"]),
+    ("Specular", ["default 0", "0 to 1"]),
+    ("SpecularPower", ["default 100", "0 to 100"]),
+]
+
+
+def default_of(prop):
+    """A prototype's property holds its default (the double properties'
+    GetDefaultValue is not wrapped)."""
+    return prop.GetElement(0)
+
+
+def group_of(proxy, name):
+    """The label of the property group of proxy that lists name, or None."""
+    for i in range(proxy.GetNumberOfPropertyGroups()):
+        group = proxy.GetPropertyGroup(i)
+        if name in [proxy.GetPropertyName(group.GetProperty(k)) for k in range(group.GetNumberOfProperties())]:
+            return group.GetXMLLabel()
+    return None
+
+
+def check_lighting(manager, display):
+    """The lighting as ParaView's Volume of image data shows it."""
+    image = manager.GetPrototypeProxy("representations", "UniformGridRepresentation")
+    image_volume = manager.GetPrototypeProxy("representations", "UniformGridVolumeRepresentation")
+    ours = [manager.GetPrototypeProxy("representations", n)
+            for n in ("StochasticVolumeRepresentation", "ExactVolumeRepresentation")]
+    t.check(image is not None and image_volume is not None and None not in ours,
+            "ParaView's image representations and both of ours exist")
+    for name, words in LIGHTING:
+        theirs, mine = image.GetProperty(name), display.GetProperty(name)
+        t.check(theirs is not None and mine is not None and mine.GetXMLLabel() == theirs.GetXMLLabel(),
+                "%s is labelled as in ParaView's Volume (%r; got %r)"
+                % (name, theirs and theirs.GetXMLLabel(), mine and mine.GetXMLLabel()))
+        wanted_group = group_of(image, name)
+        t.check(wanted_group is not None and group_of(display, name) == wanted_group,
+                "%s is in the group %r, as in ParaView's Volume (got %r)"
+                % (name, wanted_group, group_of(display, name)))
+        reference = image_volume.GetProperty(name)
+        for sub in ours:
+            prop = sub.GetProperty(name)
+            t.check(prop is not None and domain_of(prop) == domain_of(reference)
+                    and default_of(prop) == default_of(reference),
+                    "%s of %s: the domain %s and default %s of ParaView's (got %s, %s)"
+                    % (name, sub.GetXMLName(), domain_of(reference), default_of(reference),
+                       prop and domain_of(prop), prop and default_of(prop)))
+            documentation = prop.GetDocumentation()
+            text = re.sub(r"\s+", " ", documentation.GetDescription() if documentation else "").strip()
+            missing = [w for w in words if w not in text]
+            t.check(text.endswith(".") and not missing,
+                    "%s of %s: the documentation says %s (missing %s)"
+                    % (name, sub.GetXMLName(), words, missing))
+    t.check(display.GetProperty("Shade").GetPanelVisibility() == "default",
+            "Shade is shown by default for these representations")
 
 
 def main():
@@ -111,6 +175,7 @@ def main():
         t.check(len(text) > 40 and text.endswith(".") and not missing,
                 "%s's documentation is sentences saying %s (missing %s): %r"
                 % (name, words, missing, text))
+    check_lighting(manager, display)
     print("TestPropertyPanel: all checks passed")
 
 

@@ -312,6 +312,7 @@ void ConfigureReference(vtkStochasticScene* scene, vtkStochasticReferenceRendere
         scene->GetVolumeArrayName(v), scene->GetVolumeAssociation(v),
         scene->GetVolumeComponent(v), scene->GetVolumeProperty(v), scene->GetVolumeMatrix(v));
       reference->SetVolumeClippingPlanes(index, scene->GetClippingPlanes());
+      reference->SetVolumePointNormals(index, scene->GetVolumePointNormals(v));
     }
   }
   for (int s = 0; s < scene->GetNumberOfSurfaces(); ++s)

@@ -163,6 +163,7 @@ bool vtkExactTetrahedraMapper::PrepareVolumes(vtkRenderer* renderer, vtkVolume* 
     source.Selection = this->GetScalarSelection(input.Port, data);
     source.Property = input.Volume->GetProperty();
     source.Matrix = input.Volume->GetMatrix()->GetData(); // by value: see sptExactScene
+    source.PointNormals = this->PointNormals != 0;
     std::string error, warning;
     drawn[input.Port] = internal.Scene.Prepare(input.Port, source, error, warning);
     this->ReportInput(input, drawn[input.Port], error, warning.empty() ? "" : warning + ".");

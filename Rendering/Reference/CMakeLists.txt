@@ -9,6 +9,7 @@ vtk_module_add_module(SPT::RenderingReference
     sptExactScene.cxx
     sptLinearTransferTable.cxx
     sptPieceCoverageSeries.cxx
+    sptPointNormals.cxx
     sptRayIntegral.cxx
     sptReferenceSurfaces.cxx
     sptSurfaceCrossings.cxx
@@ -20,6 +21,7 @@ vtk_module_add_module(SPT::RenderingReference
     sptExactScene.h
     sptLinearTransferTable.h
     sptPieceCoverageSeries.h
+    sptPointNormals.h
     sptRayIntegral.h
     sptReferenceSurfaces.h
     sptSurfaceCrossings.h

@@ -1,6 +1,7 @@
 #include "sptExactScene.h"
 
 #include "sptDisjointRayIntegral.h"
+#include "sptPointNormals.h"
 #include "sptTetrahedralWalk.h"
 
 #include "vtkCompositeDataIterator.h"
@@ -87,6 +88,7 @@ std::string SelectionKey(const ScalarSelection& selection)
 struct ExactScene::Cells
 {
   TetrahedralWalk Walk;
+  std::vector<CellGradientField> Normals; // per walk cell, only under point normals
 };
 
 struct ExactScene::Volume
@@ -96,6 +98,7 @@ struct ExactScene::Volume
   vtkMTimeType DataTime = 0;
   std::string Selection;
   std::vector<double> Matrix;
+  bool PointNormals = false;
   vtkVolumeProperty* Property = nullptr;
   vtkMTimeType PropertyTime = 0;
   bool CellsReady = false, TransferReady = false;
@@ -114,11 +117,25 @@ namespace
 /// Fills cells from mesh, every vertex through matrix and relative to anchor;
 /// bounds grows by the world box of each kept cell.
 void PrepareCells(const TetrahedralMesh& mesh, const double* matrix, const Vec3& anchor,
-  ExactScene::Cells& cells, double bounds[6])
+  bool pointNormals, ExactScene::Cells& cells, double bounds[6])
 {
-  cells.Walk.Build(mesh,
-    [&](const double* point) { return Subtract(ToWorld(matrix, point), anchor); }, anchor,
-    bounds);
+  const auto place = [&](const double* point) { return Subtract(ToWorld(matrix, point), anchor); };
+  cells.Walk.Build(mesh, place, anchor, bounds);
+  cells.Normals.clear();
+  if (pointNormals)
+  {
+    std::vector<Vec3> placed(mesh.Points.size() / 3);
+    for (std::size_t p = 0; p < placed.size(); ++p)
+    {
+      placed[p] = place(&mesh.Points[3 * p]);
+    }
+    std::vector<vtkIdType> tetrahedra(cells.Walk.GetNumberOfCells());
+    for (std::size_t c = 0; c < tetrahedra.size(); ++c)
+    {
+      tetrahedra[c] = cells.Walk.SourceTetrahedron(static_cast<std::uint32_t>(c));
+    }
+    PrepareCellGradientFields(mesh, placed, tetrahedra, cells.Normals);
+  }
 }
 }
 
@@ -168,7 +185,8 @@ bool ExactScene::Prepare(
   const std::string selection = SelectionKey(source.Selection);
   const vtkMTimeType dataTime = source.Data ? source.Data->GetMTime() : 0;
   if (!volume.CellsReady || volume.Data != source.Data || volume.DataTime != dataTime ||
-    volume.Selection != selection || volume.Matrix != matrix)
+    volume.Selection != selection || volume.Matrix != matrix ||
+    volume.PointNormals != source.PointNormals)
   {
     this->Changed = true;
     volume.CellsReady = false;
@@ -178,6 +196,7 @@ bool ExactScene::Prepare(
     volume.DataTime = dataTime;
     volume.Selection = selection;
     volume.Matrix = matrix;
+    volume.PointNormals = source.PointNormals;
     const std::vector<vtkDataSet*> leaves = Leaves(source.Data);
     if (leaves.empty())
     {
@@ -222,7 +241,8 @@ bool ExactScene::Prepare(
     volume.Parts.resize(meshes.size());
     for (std::size_t l = 0; l < meshes.size(); ++l)
     {
-      PrepareCells(meshes[l], source.Matrix, volume.Anchor, volume.Parts[l], volume.Bounds);
+      PrepareCells(meshes[l], source.Matrix, volume.Anchor, source.PointNormals, volume.Parts[l],
+        volume.Bounds);
     }
     if (volume.Skipped > 0)
     {
@@ -358,10 +378,16 @@ ExactRayResult ExactScene::Integrate(
           if (!volume->Table.IsTransparentOn(segment.SFront, segment.SBack))
           {
             segments.push_back(segment);
-            if (perCell)
+            if (perCell && cells.Normals.empty())
             {
               ShadeSegmentByCell(volume->Shading, shaded ? &shading : nullptr,
                 cells.Walk.ScalarGradient(crossing.Cell), segments.back());
+            }
+            else if (perCell)
+            {
+              ShadeSegmentByPoints(volume->Shading, shaded ? &shading : nullptr,
+                cells.Walk.ScalarGradient(crossing.Cell), cells.Normals[crossing.Cell],
+                origin.data(), direction.data(), segments.back());
             }
           }
         },

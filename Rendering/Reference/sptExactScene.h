@@ -57,6 +57,9 @@ struct ExactVolumeSource
   ScalarSelection Selection;
   vtkVolumeProperty* Property = nullptr;
   const double* Matrix = nullptr;
+  /// Shade with point normals (the vertex gradients interpolated in the
+  /// cell, sptPointNormals.h) instead of the cell's own gradient.
+  bool PointNormals = false;
 };
 
 /// One ray in world coordinates: origin + t * direction (unit), t in [0, TEnd].
@@ -129,8 +132,9 @@ public:
   ExactRayResult Integrate(const ExactRay& ray, Workspace& workspace) const;
   /**
    * The same, with the volumes whose property has Shade on lit by the
-   * headlight light (unit, world axes: camera position - focal point), cell
-   * normals; the gradient opacity applies either way.
+   * headlight light (unit, world axes: camera position - focal point), with
+   * cell normals or, for a source with PointNormals, point normals; the
+   * gradient opacity applies either way.
    */
   ExactRayResult Integrate(const ExactRay& ray, const double light[3], Workspace& workspace) const;
 

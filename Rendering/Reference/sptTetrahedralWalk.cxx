@@ -111,6 +111,7 @@ void TetrahedralWalk::Build(const TetrahedralMesh& mesh,
   empty.Neighbours = { -1, -1, -1, -1 };
   empty.Field = { 0.0, 0.0, 0.0, 0.0 };
   this->Records.assign(count, empty);
+  this->Sources.assign(count, 0u);
   this->FacePlanes.clear();
   this->FacePlanes.reserve(keys.size() / 2 + 1);
   this->Boundary.clear();
@@ -171,6 +172,7 @@ void TetrahedralWalk::Build(const TetrahedralMesh& mesh,
     const std::array<double, 7>& field = cell.Field;
     this->Records[c].Field = { field[3] - (field[4] * field[0] + field[5] * field[1] + field[6] * field[2]),
       field[4], field[5], field[6] };
+    this->Sources[c] = static_cast<std::uint32_t>(source[order[c]]);
   }
   this->FacePlanes.shrink_to_fit();
 
@@ -311,6 +313,6 @@ std::size_t TetrahedralWalk::GetMemoryBytes() const
   return this->FacePlanes.capacity() * sizeof(this->FacePlanes[0]) +
     this->Records.capacity() * sizeof(this->Records[0]) +
     this->Boundary.capacity() * sizeof(this->Boundary[0]) +
-    this->BoundaryHierarchy.GetMemoryBytes() + this->CellHierarchy.GetMemoryBytes();
+    this->Sources.capacity() * sizeof(this->Sources[0]) + this->BoundaryHierarchy.GetMemoryBytes() + this->CellHierarchy.GetMemoryBytes();
 }
 }

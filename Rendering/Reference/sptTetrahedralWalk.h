@@ -98,6 +98,8 @@ public:
   std::size_t GetNumberOfCells() const { return this->Records.size(); }
   /// The scalar's gradient in cell (world axes): constant in a linear tetrahedron.
   const double* ScalarGradient(std::uint32_t cell) const { return &this->Records[cell].Field[1]; }
+  /// The mesh tetrahedron (index into TetrahedralMesh::Tetrahedra / 4) cell was built from.
+  vtkIdType SourceTetrahedron(std::uint32_t cell) const { return this->Sources[cell]; }
   std::size_t GetNumberOfBoundaryFaces() const { return this->Boundary.size(); }
   /// Faces matched by three or more cells (treated as boundary faces).
   std::size_t GetNumberOfNonManifoldFaces() const { return this->NonManifoldFaces; }
@@ -140,6 +142,7 @@ private:
   static_assert(sizeof(CellRecord) == 64, "one cache line per cell");
   std::vector<std::array<double, 4>> FacePlanes; ///< canonical (global-id order) plane
   std::vector<CellRecord> Records;               ///< per cell, in Z order of their centres
+  std::vector<std::uint32_t> Sources;            ///< per cell, its mesh tetrahedron
   std::vector<std::uint32_t> Boundary;                 ///< cell << 2 | face, per boundary face
   BoundingVolumeHierarchy BoundaryHierarchy;           ///< over Boundary's faces
   BoundingVolumeHierarchy CellHierarchy;               ///< over every cell: the fallback

@@ -2,6 +2,7 @@
 
 #include "sptBoundingVolumeHierarchy.h"
 #include "sptClipping.h"
+#include "sptPointNormals.h"
 #include "sptRayIntegral.h"
 #include "sptReferenceSurfaces.h"
 #include "sptSurfaceCrossings.h"
@@ -62,6 +63,7 @@ struct VolumeInput
   vtkSmartPointer<vtkVolumeProperty> Property;
   vtkSmartPointer<vtkMatrix4x4> Matrix;
   vtkSmartPointer<vtkPlaneCollection> ClippingPlanes; // world coordinates
+  bool PointNormals = false;                          // shade with point normals
 };
 
 /// A volume ready for rays: its tetrahedra (spt::PrepareTetrahedronCells)
@@ -69,9 +71,10 @@ struct VolumeInput
 struct PreparedVolume
 {
   spt::TransferFunction Transfer;
-  spt::VolumeShading Shading; // Shade and gradient opacity (sptShading.h), cell normals
+  spt::VolumeShading Shading; // Shade and gradient opacity (sptShading.h)
   spt::SegmentShading Lit;    // its coefficients under the headlight
   std::vector<spt::PreparedTetrahedron> Cells;
+  std::vector<spt::CellGradientField> Normals; // per cell, only under point normals
   spt::BoundingVolumeHierarchy Hierarchy;
   std::vector<spt::HalfSpace> Clip; // relative to the camera
 };
@@ -102,9 +105,20 @@ bool PrepareVolume(const VolumeInput& input, const Vec3& origin, PreparedVolume&
   skipped += mesh.SkippedNonFinite;
   std::vector<vtkIdType> source;
   std::vector<spt::BoundingVolumeHierarchy::Box> boxes;
-  spt::PrepareTetrahedronCells(mesh,
-    [&](const double* point) { return ToEyeCentered(input.Matrix, point, origin); },
-    prepared.Cells, source, boxes);
+  const auto place = [&](const double* point) {
+    return ToEyeCentered(input.Matrix, point, origin);
+  };
+  spt::PrepareTetrahedronCells(mesh, place, prepared.Cells, source, boxes);
+  prepared.Normals.clear();
+  if (input.PointNormals && prepared.Shading.Shade)
+  {
+    std::vector<spt::Vec3> placed(mesh.Points.size() / 3);
+    for (std::size_t p = 0; p < placed.size(); ++p)
+    {
+      placed[p] = place(&mesh.Points[3 * p]);
+    }
+    spt::PrepareCellGradientFields(mesh, placed, source, prepared.Normals);
+  }
   prepared.Hierarchy.Build(boxes);
   return true;
 }
@@ -181,6 +195,18 @@ void vtkStochasticReferenceRenderer::SetVolumeClippingPlanes(int index, vtkPlane
     return;
   }
   this->Internal->Volumes[index].ClippingPlanes = planes;
+  this->Modified();
+}
+
+//------------------------------------------------------------------------------
+void vtkStochasticReferenceRenderer::SetVolumePointNormals(int index, bool pointNormals)
+{
+  if (index < 0 || index >= this->GetNumberOfVolumes())
+  {
+    vtkErrorMacro("SetVolumePointNormals: no volume " << index << ".");
+    return;
+  }
+  this->Internal->Volumes[index].PointNormals = pointNormals;
   this->Modified();
 }
 
@@ -469,8 +495,16 @@ int vtkStochasticReferenceRenderer::RequestData(
                 spt::ScalarAlongRay(cell, rayOrigin.data(), direction.data(), crossing.TIn),
                 spt::ScalarAlongRay(cell, rayOrigin.data(), direction.data(), crossing.TOut),
                 static_cast<int>(m) });
-              spt::ShadeSegmentByCell(volume.Shading, volume.Shading.Shade ? &volume.Lit : nullptr,
-                &cell.Field[4], segments.back());
+              if (volume.Normals.empty())
+              {
+                spt::ShadeSegmentByCell(volume.Shading,
+                  volume.Shading.Shade ? &volume.Lit : nullptr, &cell.Field[4], segments.back());
+              }
+              else
+              {
+                spt::ShadeSegmentByPoints(volume.Shading, &volume.Lit, &cell.Field[4],
+                  volume.Normals[t], rayOrigin.data(), direction.data(), segments.back());
+              }
             }
           });
         }

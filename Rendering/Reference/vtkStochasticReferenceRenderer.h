@@ -82,6 +82,14 @@ public:
    */
   void SetVolumeClippingPlanes(int index, vtkPlaneCollection* planes);
 
+  /**
+   * Shade volume index with point normals (the vertex gradients, each the
+   * volume-weighted mean of its cells' gradients, interpolated linearly in
+   * the cell) instead of the cell's own gradient (the default). Only a
+   * property with Shade on uses it; the gradient opacity keeps the cell's.
+   */
+  void SetVolumePointNormals(int index, bool pointNormals);
+
   void RemoveAllVolumes();
   int GetNumberOfVolumes();
 

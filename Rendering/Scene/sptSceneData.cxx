@@ -18,11 +18,6 @@ namespace spt
 //------------------------------------------------------------------------------
 bool ApplySceneShading(const SceneVolume& volume, vtkVolumeProperty* property, std::string& error)
 {
-  if (volume.Shade && volume.PointNormals)
-  {
-    error = "shade.normals: \"point\" is not supported by this version's renderers (use \"cell\")";
-    return false;
-  }
   property->SetShade(0, volume.Shade ? 1 : 0);
   property->SetAmbient(0, volume.Ambient);
   property->SetDiffuse(0, volume.Diffuse);

@@ -28,7 +28,8 @@ vtkSmartPointer<vtkVolumeProperty> NewExtinctionProperty(vtkVolumeProperty* prop
 
 /**
  * Gives property a scene volume's "shade" and "gradient_opacity" (component
- * 0). False with error for what the renderers cannot do ("normals": "point").
+ * 0). False with error on bad input. "normals": "point" is a mapper setting
+ * (vtkTetrahedraVolumeMapper::SetPointNormals), not the property's.
  */
 bool ApplySceneShading(const SceneVolume& volume, vtkVolumeProperty* property, std::string& error);
 

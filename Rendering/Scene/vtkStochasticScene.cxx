@@ -329,6 +329,17 @@ vtkMatrix4x4* vtkStochasticScene::GetVolumeMatrix(int index)
                                                           : nullptr;
 }
 
+//------------------------------------------------------------------------------
+bool vtkStochasticScene::GetVolumePointNormals(int index)
+{
+  if (index < 0 || index >= this->GetNumberOfVolumes())
+  {
+    return false;
+  }
+  const spt::SceneVolume& description = this->Internal->Description.Volumes[index];
+  return description.Shade && description.PointNormals;
+}
+
 int vtkStochasticScene::GetNumberOfSurfaces()
 {
   return static_cast<int>(this->Internal->Surfaces.size());
@@ -452,10 +463,12 @@ vtkVolume* vtkStochasticScene::NewVolume(int index, vtkAbstractVolumeMapper* map
   if (auto* stochastic = vtkStochasticTetrahedraMapper::SafeDownCast(mapper))
   {
     stochastic->SetArrayComponent(description.Component);
+    stochastic->SetPointNormals(description.Shade && description.PointNormals);
   }
   if (auto* exact = vtkExactTetrahedraMapper::SafeDownCast(mapper))
   {
     exact->SetArrayComponent(description.Component);
+    exact->SetPointNormals(description.Shade && description.PointNormals);
   }
   vtkVolume* volume = vtkVolume::New();
   volume->SetMapper(mapper);
@@ -522,6 +535,20 @@ vtkVolume* vtkStochasticScene::NewMultiVolumeOf(Mapper* mapper)
     multiVolume->SetVolume(volume, index);
   }
   multiVolume->SetMapper(mapper);
+  // PointNormals is the mapper's, for every port: it changes only the shaded
+  // volumes, so shaded volumes must agree on it.
+  bool pointNormals = false, cellNormals = false;
+  for (const spt::SceneVolume& description : this->Internal->Description.Volumes)
+  {
+    pointNormals = pointNormals || (description.Shade && description.PointNormals);
+    cellNormals = cellNormals || (description.Shade && !description.PointNormals);
+  }
+  if (pointNormals && cellNormals)
+  {
+    vtkWarningMacro("NewMultiVolume: the shaded volumes ask for both cell and point normals; "
+                    "one mapper shades every port alike: point normals.");
+  }
+  mapper->SetPointNormals(pointNormals);
   if (this->Internal->ClippingPlanes->GetNumberOfItems() > 0)
   {
     mapper->SetClippingPlanes(CopyPlanes(this->Internal->ClippingPlanes)); // every port's volume

@@ -81,6 +81,9 @@ public:
   int GetVolumeComponent(int index);   ///< -1 magnitude
   vtkVolumeProperty* GetVolumeProperty(int index);
   vtkMatrix4x4* GetVolumeMatrix(int index); ///< nullptr when the scene gives no transform
+  /// Shaded with "normals": "point" (the mapper's PointNormals; the
+  /// reference's SetVolumePointNormals).
+  bool GetVolumePointNormals(int index);
   ///@}
 
   ///@{

@@ -58,6 +58,21 @@ public:
   vtkGetMacro(ArrayComponent, int);
   ///@}
 
+  ///@{
+  /**
+   * Shade with point normals: at a point of a cell the normal is the linear
+   * interpolation of the vertices' gradients, a vertex's gradient the
+   * volume-weighted mean of its cells' gradients. Off (the default): the
+   * cell's own gradient, constant in a linear tetrahedron. Only a property
+   * with Shade on uses it; the gradient opacity keeps the cell's gradient.
+   * The exact mapper integrates it exactly; the stochastic mapper does not
+   * implement it yet and shades with cell normals, with a warning.
+   */
+  vtkSetMacro(PointNormals, vtkTypeBool);
+  vtkGetMacro(PointNormals, vtkTypeBool);
+  vtkBooleanMacro(PointNormals, vtkTypeBool);
+  ///@}
+
   /**
    * The array the input on port shows, when the ports of a vtkMultiVolume
    * differ: name, vtkDataObject::FIELD_ASSOCIATION_POINTS or _CELLS, and the
@@ -140,6 +155,12 @@ protected:
   void WarnUnmodelledLighting(vtkRenderer* renderer, const std::vector<DrawnInput>& inputs);
 
   /**
+   * One warning (per mapper) when PointNormals is on and a drawn input is
+   * shaded, for a subclass that shades with cell normals only.
+   */
+  void WarnCellNormalsOnly(const std::vector<DrawnInput>& inputs);
+
+  /**
    * The half-spaces the mapper's clipping planes keep
    * (vtkAbstractMapper::SetClippingPlanes, world coordinates; (x - origin) .
    * normal >= 0 is kept, as VTK's volume mappers keep it). They clip the
@@ -149,6 +170,7 @@ protected:
   bool GetClipHalfSpaces(std::vector<spt::HalfSpace>& planes);
 
   int ArrayComponent = -1;
+  vtkTypeBool PointNormals = 0;
   /// Components set by SelectInputScalarArray; -1 (magnitude) by default.
   int InputComponents[MaximumNumberOfInputs];
 
@@ -158,6 +180,7 @@ private:
 
   bool WarnedPlainVolume = false;
   bool WarnedLighting = false;
+  bool WarnedPointNormals = false;
 };
 
 #endif

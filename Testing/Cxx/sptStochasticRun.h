@@ -93,6 +93,7 @@ inline std::vector<float> RenderReference(vtkStochasticScene* scene, vtkCamera* 
         scene->GetVolumeArrayName(v), scene->GetVolumeAssociation(v),
         scene->GetVolumeComponent(v), scene->GetVolumeProperty(v), scene->GetVolumeMatrix(v));
       reference->SetVolumeClippingPlanes(index, scene->GetClippingPlanes());
+      reference->SetVolumePointNormals(index, scene->GetVolumePointNormals(v));
     }
   }
   const bool opaqueOnly = only == SurfacesOnly;

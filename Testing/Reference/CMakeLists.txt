@@ -1,7 +1,7 @@
 # The reference renderer as a whole (cameras, cells, transforms, surfaces)
 # against closed forms and against itself under exact equivalences. No GL.
 add_executable(sptReferenceTests TestReferenceRenderer.cxx TestReferenceShading.cxx
-  TestReferenceClipping.cxx)
+  TestReferenceClipping.cxx TestReferencePointNormals.cxx)
 target_link_libraries(sptReferenceTests
   PRIVATE
     SPT::RenderingReference

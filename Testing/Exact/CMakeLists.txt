@@ -7,12 +7,14 @@ set(spt_exact_image_tests
   TestExactTwoVolumes,TestExactMapperScene.cxx
   TestExactOpaqueSurface,TestExactMapperScene.cxx
   TestExactBluntfinShaded,TestExactMapperScene.cxx
+  TestExactBluntfinShadedPoint,TestExactMapperScene.cxx
   TestExactBluntfinGradientOpacity,TestExactMapperScene.cxx)
 set(_scenes "${CMAKE_SOURCE_DIR}/Examples/Scenes")
 set(TestExactBluntfin_ARGS "${_scenes}/bluntfin.json" 96)
 set(TestExactTwoVolumes_ARGS "${_scenes}/bluntfin-post.json" 96)
 set(TestExactOpaqueSurface_ARGS "${_scenes}/bluntfin-surface.json" 96)
 set(TestExactBluntfinShaded_ARGS "${_scenes}/bluntfin-shaded.json" 96)
+set(TestExactBluntfinShadedPoint_ARGS "${_scenes}/bluntfin-shaded-point.json" 96)
 set(TestExactBluntfinGradientOpacity_ARGS "${_scenes}/bluntfin-gradient-opacity.json" 96)
 set(TestExactMapperBehaviour_ARGS "${_scenes}/bluntfin.json")
 set(TestExactTranslucentSurfaces_ARGS "${_scenes}/bluntfin-isosurface.json" 64)

@@ -16,7 +16,7 @@
 //   draws the unshaded image (to float rounding);
 // - stability: zero gradients (no normal: c (ambient + diffuse)) and huge
 //   ones (1e30 per unit length: the normal is still found);
-// - a renderer with a second light: one warning.
+// - a renderer with a second light: one warning; PointNormals on: one warning.
 #include "sptMapperView.h"
 
 #include "vtkCallbackCommand.h"
@@ -232,6 +232,20 @@ int TestStochasticShading(int, char*[])
     std::cout << "warnings with a second light: " << warnings << "\n";
     Expect(warnings == 1, "one warning for a second light");
     view.Renderer->RemoveLight(second);
+    // Point normals are not implemented here: one warning, and the image
+    // shaded with cell normals (the same on this slab), not a black one.
+    view.Stochastic->PointNormalsOn();
+    double facing[3];
+    for (int c = 0; c < 3; ++c)
+    {
+      facing[c] = std::min(1.0, rgb[c] * 0.7 + 0.3);
+    }
+    Check(view.Render(Mapper::StratifiedCoverage, repetitions), facing, alpha,
+      Mapper::StratifiedCoverage, repetitions, "point normals (cell normals drawn)");
+    view.Render(Mapper::StratifiedCoverage, 1);
+    std::cout << "warnings with point normals: " << warnings << "\n";
+    Expect(warnings == 2, "one warning for point normals");
+    view.Stochastic->PointNormalsOff();
 
     // The clamp: coefficients over 1, the blue channel saturates.
     view.Property->SetAmbient(0.5);

@@ -464,7 +464,8 @@ std::size_t ExactScene::GetMemoryBytes() const
   {
     for (std::size_t p = 0; volume && p < volume->Parts.size(); ++p)
     {
-      bytes += volume->Parts[p].Walk.GetMemoryBytes();
+      bytes += volume->Parts[p].Walk.GetMemoryBytes() +
+        volume->Parts[p].Normals.capacity() * sizeof(CellGradientField);
     }
   }
   return bytes;

@@ -1,5 +1,6 @@
 #include "vtkStochasticScene.h"
 
+#include "sptSceneCamera.h"
 #include "sptSceneData.h"
 #include "sptSceneDescription.h"
 #include "sptTransferFunction.h"
@@ -402,42 +403,7 @@ void vtkStochasticScene::ConfigureCamera(vtkCamera* camera)
   const spt::SceneCamera& description = this->Internal->Description.Camera;
   double bounds[6];
   this->GetVolumeBounds(bounds);
-  // A renderer of the scene's size does VTK's own reset arithmetic.
-  vtkNew<vtkRenderer> renderer;
-  vtkNew<vtkCamera> fresh;
-  renderer->SetActiveCamera(fresh);
-  if (description.Reset)
-  {
-    renderer->ResetCamera(bounds);
-    fresh->Azimuth(description.Azimuth);
-    fresh->Elevation(description.Elevation);
-    fresh->OrthogonalizeViewUp();
-    fresh->Zoom(description.Zoom);
-  }
-  else
-  {
-    fresh->SetPosition(description.Position.data());
-    fresh->SetFocalPoint(description.FocalPoint.data());
-    fresh->SetViewUp(description.ViewUp.data());
-    if (description.Parallel)
-    {
-      fresh->ParallelProjectionOn();
-      fresh->SetParallelScale(description.ParallelScale);
-    }
-    else
-    {
-      fresh->SetViewAngle(description.ViewAngle);
-    }
-  }
-  if (description.HasClippingRange)
-  {
-    fresh->SetClippingRange(description.ClippingRange[0], description.ClippingRange[1]);
-  }
-  else
-  {
-    renderer->ResetCameraClippingRange(bounds);
-  }
-  camera->DeepCopy(fresh);
+  spt::ConfigureSceneCamera(description, bounds, camera);
 }
 
 //------------------------------------------------------------------------------

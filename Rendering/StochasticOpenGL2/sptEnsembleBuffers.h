@@ -162,6 +162,8 @@ private:
   void AccumulateParticles();
   /// Writes the region of texture from rgba.
   void WriteRegion(vtkTextureObject* texture, const float* rgba);
+  /// Reads the region of framebuffer's first colour attachment into rgba.
+  void ReadRegion(vtkOpenGLFramebufferObject* framebuffer, float* rgba);
   /// Allocates the batch's depth textures for the current size (a no-op while they fit).
   bool AllocateParticleDepths();
 

@@ -31,7 +31,7 @@ void EnsembleBuffers::ReadParticles(float* rgba, float* depth)
 }
 
 //------------------------------------------------------------------------------
-void EnsembleBuffers::ReadSum(float* rgba)
+void EnsembleBuffers::ReadRegion(vtkOpenGLFramebufferObject* framebuffer, float* rgba)
 {
   const int* r = this->Region;
   const int w = r[2] - r[0], h = r[3] - r[1];
@@ -41,11 +41,17 @@ void EnsembleBuffers::ReadSum(float* rgba)
   }
   vtkOpenGLState* state = this->Window->GetState();
   state->PushFramebufferBindings();
-  this->SumFramebuffer->Bind();
-  this->SumFramebuffer->ActivateReadBuffer(0);
+  framebuffer->Bind();
+  framebuffer->ActivateReadBuffer(0);
   glPixelStorei(GL_PACK_ALIGNMENT, 4);
   glReadPixels(r[0], r[1], w, h, GL_RGBA, GL_FLOAT, rgba);
   state->PopFramebufferBindings();
+}
+
+//------------------------------------------------------------------------------
+void EnsembleBuffers::ReadSum(float* rgba)
+{
+  this->ReadRegion(this->SumFramebuffer, rgba);
 }
 
 //------------------------------------------------------------------------------
@@ -79,19 +85,7 @@ void EnsembleBuffers::AddToSum(const float* rgba)
 //------------------------------------------------------------------------------
 void EnsembleBuffers::ReadCoverage(float* rgba)
 {
-  const int* r = this->Region;
-  const int w = r[2] - r[0], h = r[3] - r[1];
-  if (w <= 0 || h <= 0)
-  {
-    return;
-  }
-  vtkOpenGLState* state = this->Window->GetState();
-  state->PushFramebufferBindings();
-  this->CoverageFramebuffer->Bind();
-  this->CoverageFramebuffer->ActivateReadBuffer(0);
-  glPixelStorei(GL_PACK_ALIGNMENT, 4);
-  glReadPixels(r[0], r[1], w, h, GL_RGBA, GL_FLOAT, rgba);
-  state->PopFramebufferBindings();
+  this->ReadRegion(this->CoverageFramebuffer, rgba);
 }
 
 //------------------------------------------------------------------------------

@@ -35,7 +35,8 @@
 //   the unsplit grid, so the split must converge to the same image;
 // - with "depth-modes", Front, Middle and Back give the same image as Exact
 //   (one conforming mesh: segments are disjoint, docs/model.md section 4), to
-//   RMSE 1e-3 at LR = 64;
+//   RMSE 1e-3 at LR = 16 (the same seed in every mode, so the noise cancels
+//   and a mode that ordered or weighted differently shows at any LR);
 // - a scene of several volumes goes through one mapper and a
 //   vtkStochasticMultiVolume (one shared buffer); the reference renders the
 //   mixture of all volumes exactly (docs/model.md section 1).
@@ -315,24 +316,26 @@ int TestStochasticConvergence(int argc, char* argv[])
 
   if (allModes)
   {
-    spt::test::StochasticRun exactMode(scene, camera, size, background, 0, 99, 64);
+    const int modeRepetitions = 16;
+    spt::test::StochasticRun exactMode(scene, camera, size, background, 0, 99, modeRepetitions);
     exactMode.Mapper->SetEstimator(estimator);
-    if (!exactMode.Render(64))
+    if (!exactMode.Render(modeRepetitions))
     {
       return EXIT_FAILURE;
     }
     for (int mode = 1; mode < 4; ++mode)
     {
-      spt::test::StochasticRun fixed(scene, camera, size, background, mode, 99, 64);
+      spt::test::StochasticRun fixed(
+        scene, camera, size, background, mode, 99, modeRepetitions);
       fixed.Mapper->SetEstimator(estimator);
-      if (!fixed.Render(64))
+      if (!fixed.Render(modeRepetitions))
       {
         return EXIT_FAILURE;
       }
       const double difference =
         spt::CompareImages(fixed.Image.data(), exactMode.Image.data(), pixels, mask).ColorRMSE(true);
-      std::printf("%s vs Exact at LR=64: RMSE %.6f\n",
-        vtkStochasticTetrahedraMapper::GetDepthModeName(mode), difference);
+      std::printf("%s vs Exact at LR=%d: RMSE %.6f\n",
+        vtkStochasticTetrahedraMapper::GetDepthModeName(mode), modeRepetitions, difference);
       if (!(difference <= 1e-3))
       {
         std::cerr << "ERROR: depth mode " << vtkStochasticTetrahedraMapper::GetDepthModeName(mode)

@@ -127,67 +127,75 @@ function (spt_add_driver_test name)
 endfunction ()
 
 # Convergence to the exact reference: slope and bias floor (statistical, fixed
-# seed; see the test's header). Scene, image size, largest LR. Every scene
+# seed; see the test's header). Scene, image size and largest LR. Every scene
 # runs with each estimator the mapper offers (test name suffix: none for
 # stratified-coverage, the default when these names were given; "-plain",
-# "-track-length" for today's default, ...), so each one is checked for consistency on each,
-# at the same size and LR. (A cheaper 48 x 48, LR 64 run of the two halves of
-# the default was tried: its bias floor estimate resolves only about 0.007 on
+# "-track-length" for today's default, ...), so each one is checked for
+# consistency on each. (A cheaper 48 x 48, LR 64 run of the two halves of the
+# default was tried: its bias floor estimate resolves only about 0.007 on
 # the bright scenes, and one pair of seeds put stratified's on bluntfin-inside
 # at 0.0075 while eight seeds put it at 0 +- 0.003.)
-# "A/B" (LR): the default and track-length (stratified numbers, analytic
-# coverage) run at A, half the LR the others need (spt_estimators_at_second_lr):
-# their bias floor estimate at A is still resolved (2-sigma upper bound) to
-# half the 1/255 limit or better (measured: at most 0.00177 on the one-volume
-# bluntfin scenes at LR 64, 0.00175 on the others at LR 128). The two scenes of two
-# volumes, brighter, keep LR 128 with every estimator: at LR 64 their upper
-# bounds reached 0.0045, above the limit, and one floor estimate (stratified)
-# failed it (docs/testing-tiers.md, "Time").
+# Each case gives SIZE x LR per estimator, in the order of spt_estimators.
+# The default and track-length (stratified numbers, analytic coverage) run at
+# half the LR plain and stratified (sampled coverage) need: their bias floor
+# estimate there is still resolved (2-sigma upper bound) to half the 1/255
+# limit or better (measured: at most 0.00177 on the one-volume bluntfin scenes
+# at LR 64, 0.00175 on the others at LR 128). What the floor resolves goes with
+# LR x side where the pixels' noises are independent (the estimate's standard
+# error falls about like 1 / (LR x side)), and a run costs LR x (the geometry
+# + the pixels): on bluntfin's 187,395 cells a repetition is mostly geometry,
+# so there a larger image at a smaller LR resolves as much for less CPU. The
+# one-volume bluntfin scenes run the default and track-length at 96 x 96,
+# LR 32 (floor upper bounds at most 0.00136 measured) and coverage at 96 x 96,
+# LR 64 (at most 0.00163; slopes -0.52 to -0.54, inside [-0.6, -0.4] with more
+# margin than at 64 x 64, LR 128: -0.468 on bluntfin-surface). Plain and stratified keep 64 x 64, LR 128:
+# their noise is mostly each cell's own existence test, one draw for all the
+# pixels the cell covers, so more pixels add little: at 128 x 128, LR 64
+# (LR x side unchanged) stratified's floor estimate on bluntfin was 0.00455
+# in blue, above the limit. The two scenes of two volumes, brighter, keep
+# 64 x 64, LR 128 with every estimator but track-length: at LR 64 their upper
+# bounds reached 0.0045, and 96 x 96 and 128 x 128 at LR 64 gave 0.0027 and
+# 0.0024 (the default) against 0.0018. Track-length, whose noise there is a
+# fraction of the others' (blue at LR 64: 0.0004 against stratified's 0.024),
+# runs them at LR 32 (upper bounds at most 0.00126). Measured:
+# docs/testing-tiers.md, "Time" and "Made cheaper".
 set(_scenes "${CMAKE_SOURCE_DIR}/Examples/Scenes")
 set(spt_estimators "stratified-coverage" plain stratified coverage track-length)
-# The estimators that run a case at its second LR ("A/B" below): those whose
-# coverage is sampled (plain, stratified), whose noise on a bright scene is
-# many times the others' (bluntfin Density + Pressure at LR 64, blue:
-# stratified 0.024, track-length 0.0004), so the whole-image bias floor needs
-# the longer run to be resolved below 1/255; and those with independent
-# numbers (plain, coverage), whose slope window [-0.6, -0.4] is narrow for a
-# fit over five points (bluntfin-surface, coverage: -0.426 at LR 64, -0.468 at
-# LR 128). An estimator not listed (stratified and with analytic coverage)
-# runs at the first LR.
-set(spt_estimators_at_second_lr plain stratified coverage)
+# Name | scene | SIZExLR for each of spt_estimators | extra arguments.
+set(_bluntfin_one_volume "96x32 64x128 64x128 96x64 96x32")
+set(_bluntfin_two_volumes "64x128 64x128 64x128 64x128 64x32")
+set(_small_meshes_96 "96x128 96x256 96x256 96x256 96x128")
+set(_small_meshes_64 "64x128 64x256 64x256 64x256 64x128")
 foreach (case IN ITEMS
-    "spx|spx.json|96|128/256|depth-modes"
-    "post_small|post_small.json|96|128/256|"
-    "bluntfin|bluntfin.json|64|64/128|"
-    "bluntfin-inside|bluntfin-inside.json|64|64/128|"
-    "bluntfin-surface|bluntfin-surface.json|64|64/128|"
-    "spx-parallel|spx-parallel.json|96|128/256|"
-    "notch_stress|notch_stress.json|64|128|"
-    "disk_out_ref|disk_out_ref.json|64|128/256|"
-    "bluntfin-4-partitions|bluntfin.json|64|64/128|partitions;4"
-    "bluntfin-density-pressure|bluntfin-density-pressure.json|64|128|"
-    "bluntfin-post|bluntfin-post.json|64|128|"
-    "coarse-blobs-inside|coarse-blobs-inside.json|64|128/256|"
-    "coarse-blobs-clip|coarse-blobs-clip.json|64|128/256|")
+    "spx|spx.json|${_small_meshes_96}|depth-modes"
+    "post_small|post_small.json|${_small_meshes_96}|"
+    "bluntfin|bluntfin.json|${_bluntfin_one_volume}|"
+    "bluntfin-inside|bluntfin-inside.json|${_bluntfin_one_volume}|"
+    "bluntfin-surface|bluntfin-surface.json|${_bluntfin_one_volume}|"
+    "spx-parallel|spx-parallel.json|${_small_meshes_96}|"
+    "notch_stress|notch_stress.json|64x128 64x128 64x128 64x128 64x128|"
+    "disk_out_ref|disk_out_ref.json|${_small_meshes_64}|"
+    "bluntfin-4-partitions|bluntfin.json|${_bluntfin_one_volume}|partitions;4"
+    "bluntfin-density-pressure|bluntfin-density-pressure.json|${_bluntfin_two_volumes}|"
+    "bluntfin-post|bluntfin-post.json|${_bluntfin_two_volumes}|"
+    "coarse-blobs-inside|coarse-blobs-inside.json|${_small_meshes_64}|"
+    "coarse-blobs-clip|coarse-blobs-clip.json|${_small_meshes_64}|")
   string(REPLACE "|" ";" parts "${case}")
   list(GET parts 0 name)
   list(GET parts 1 scene)
-  list(GET parts 2 size)
-  list(GET parts 3 repetitions)
-  list(SUBLIST parts 4 -1 modes) # extra arguments, if any
-  # "A/B": LR B for spt_estimators_at_second_lr, A for the others.
-  string(REPLACE "/" ";" repetitions "${repetitions}")
-  list(GET repetitions 0 first_repetitions)
-  list(GET repetitions -1 second_repetitions)
+  list(GET parts 2 settings)
+  list(SUBLIST parts 3 -1 modes) # extra arguments, if any
+  string(REPLACE " " ";" settings "${settings}")
   foreach (estimator IN LISTS spt_estimators)
     set(suffix "-${estimator}")
     if (estimator STREQUAL "stratified-coverage")
       set(suffix "") # the default before track length
     endif ()
-    set(repetitions ${first_repetitions})
-    if (estimator IN_LIST spt_estimators_at_second_lr)
-      set(repetitions ${second_repetitions})
-    endif ()
+    list(FIND spt_estimators "${estimator}" index)
+    list(GET settings ${index} setting)
+    string(REPLACE "x" ";" setting "${setting}")
+    list(GET setting 0 size)
+    list(GET setting 1 repetitions)
     spt_add_driver_test("Convergence-${name}${suffix}" TestStochasticConvergence
       "${_scenes}/${scene}" ${size} ${repetitions} ${modes} estimator ${estimator})
   endforeach ()
@@ -195,7 +203,9 @@ endforeach ()
 
 # Shading (cell normals) and gradient opacity on bluntfin (docs/model.md
 # section 8): stratified-coverage, and track length for the shaded one, at
-# LR 64 as the other one-volume bluntfin scenes with these two estimators.
+# 96 x 96, LR 32 as the other one-volume bluntfin scenes with these two
+# estimators (measured: floor upper bounds at most 0.00151, covered ratios at
+# most 0.215; docs/testing-tiers.md, "Made cheaper").
 foreach (case IN ITEMS "bluntfin-shaded|" "bluntfin-shaded|-track-length"
     "bluntfin-gradient-opacity|")
   string(REPLACE "|" ";" parts "${case}")
@@ -206,7 +216,7 @@ foreach (case IN ITEMS "bluntfin-shaded|" "bluntfin-shaded|-track-length"
     string(SUBSTRING "${suffix}" 1 -1 estimator)
   endif ()
   spt_add_driver_test("Convergence-${name}${suffix}" TestStochasticConvergence
-    "${_scenes}/${name}.json" 64 64 estimator ${estimator})
+    "${_scenes}/${name}.json" 96 32 estimator ${estimator})
 endforeach ()
 
 # Stratified numbers must lower the noise at the same LR, one scene per
@@ -259,9 +269,12 @@ endforeach ()
 # 0.5 through post_small inside bluntfin. The default estimator only (each
 # run costs about half a minute on llvmpipe; every estimator is checked on
 # closed forms in TestStochasticTranslucentSurfaces, and the others were run
-# on these scenes by hand: docs/translucent-surfaces.md).
+# on these scenes by hand: docs/translucent-surfaces.md). The isosurface in
+# one volume at 96 x 96, LR 32 as the one-volume bluntfin scenes; the plane
+# through two volumes, bright, keeps 64 x 64, LR 64 with the default (on the
+# two-volume scenes a larger image at half the LR resolved less: above).
 foreach (case IN ITEMS
-    "bluntfin-isosurface|bluntfin-isosurface.json|64|64"
+    "bluntfin-isosurface|bluntfin-isosurface.json|96|32"
     "bluntfin-post-plane|bluntfin-post-plane.json|64|64")
   string(REPLACE "|" ";" parts "${case}")
   list(GET parts 0 name)
@@ -272,7 +285,9 @@ foreach (case IN ITEMS
     "${_scenes}/${scene}" ${size} ${repetitions} estimator stratified-coverage)
 endforeach ()
 # The track-length estimator on the translucent plane through two volumes
-# (its surfaces' track: docs/model.md section 7).
+# (its surfaces' track: docs/model.md section 7). It keeps LR 64: at LR 32
+# its floor upper bound was 0.00261 against 0.00198 at LR 64 (a floor of
+# about 0.001 is resolved there, the plane's).
 spt_add_driver_test("Convergence-bluntfin-post-plane-track-length" TestStochasticConvergence
   "${_scenes}/bluntfin-post-plane.json" 64 64 estimator track-length)
 

@@ -158,7 +158,7 @@ endfunction ()
 # 0.0024 (the default) against 0.0018. Track-length, whose noise there is a
 # fraction of the others' (blue at LR 64: 0.0004 against stratified's 0.024),
 # runs them at LR 32 (upper bounds at most 0.00126). Measured:
-# docs/testing-tiers.md, "Time" and "Made cheaper".
+# docs/testing-image-size.md (and docs/testing-tiers.md, "Time").
 set(_scenes "${CMAKE_SOURCE_DIR}/Examples/Scenes")
 set(spt_estimators "stratified-coverage" plain stratified coverage track-length)
 # Name | scene | SIZExLR for each of spt_estimators | extra arguments.
@@ -205,7 +205,7 @@ endforeach ()
 # section 8): stratified-coverage, and track length for the shaded one, at
 # 96 x 96, LR 32 as the other one-volume bluntfin scenes with these two
 # estimators (measured: floor upper bounds at most 0.00151, covered ratios at
-# most 0.215; docs/testing-tiers.md, "Made cheaper").
+# most 0.215; docs/testing-image-size.md).
 foreach (case IN ITEMS "bluntfin-shaded|" "bluntfin-shaded|-track-length"
     "bluntfin-gradient-opacity|")
   string(REPLACE "|" ";" parts "${case}")

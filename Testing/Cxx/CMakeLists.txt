@@ -148,9 +148,10 @@ endfunction ()
 # one-volume bluntfin scenes run the default and track-length at 96 x 96,
 # LR 32 (floor upper bounds at most 0.00136 measured) and coverage at 96 x 96,
 # LR 64 (at most 0.00163; slopes -0.52 to -0.54, inside [-0.6, -0.4] with more
-# margin than at 64 x 64, LR 128: -0.468 on bluntfin-surface). Plain and stratified keep 64 x 64, LR 128:
-# their noise is mostly each cell's own existence test, one draw for all the
-# pixels the cell covers, so more pixels add little: at 128 x 128, LR 64
+# margin than at 64 x 64, LR 128: -0.468 on bluntfin-surface). Plain and
+# stratified keep 64 x 64, LR 128: their noise is mostly each cell's own
+# existence test, one draw for all the pixels the cell covers, so more pixels
+# add little: at 128 x 128, LR 64
 # (LR x side unchanged) stratified's floor estimate on bluntfin was 0.00455
 # in blue, above the limit. The two scenes of two volumes, brighter, keep
 # 64 x 64, LR 128 with every estimator but track-length: at LR 64 their upper

@@ -158,15 +158,16 @@ endfunction ()
 # bounds reached 0.0045, and 96 x 96 and 128 x 128 at LR 64 gave 0.0027 and
 # 0.0024 (the default) against 0.0018. Track-length, whose noise there is a
 # fraction of the others' (blue at LR 64: 0.0004 against stratified's 0.024),
-# runs them at LR 32 (upper bounds at most 0.00126). Measured:
+# runs them at LR 32 (upper bounds at most 0.00126), and the smaller meshes at
+# half the default's LR (at most 0.00112: spx-parallel). Measured:
 # docs/testing-image-size.md (and docs/testing-tiers.md, "Time").
 set(_scenes "${CMAKE_SOURCE_DIR}/Examples/Scenes")
 set(spt_estimators "stratified-coverage" plain stratified coverage track-length)
 # Name | scene | SIZExLR for each of spt_estimators | extra arguments.
 set(_bluntfin_one_volume "96x32 64x128 64x128 96x64 96x32")
 set(_bluntfin_two_volumes "64x128 64x128 64x128 64x128 64x32")
-set(_small_meshes_96 "96x128 96x256 96x256 96x256 96x128")
-set(_small_meshes_64 "64x128 64x256 64x256 64x256 64x128")
+set(_small_meshes_96 "96x128 96x256 96x256 96x256 96x64")
+set(_small_meshes_64 "64x128 64x256 64x256 64x256 64x64")
 foreach (case IN ITEMS
     "spx|spx.json|${_small_meshes_96}|depth-modes"
     "post_small|post_small.json|${_small_meshes_96}|"
@@ -174,7 +175,7 @@ foreach (case IN ITEMS
     "bluntfin-inside|bluntfin-inside.json|${_bluntfin_one_volume}|"
     "bluntfin-surface|bluntfin-surface.json|${_bluntfin_one_volume}|"
     "spx-parallel|spx-parallel.json|${_small_meshes_96}|"
-    "notch_stress|notch_stress.json|64x128 64x128 64x128 64x128 64x128|"
+    "notch_stress|notch_stress.json|64x128 64x128 64x128 64x128 64x64|"
     "disk_out_ref|disk_out_ref.json|${_small_meshes_64}|"
     "bluntfin-4-partitions|bluntfin.json|${_bluntfin_one_volume}|partitions;4"
     "bluntfin-density-pressure|bluntfin-density-pressure.json|${_bluntfin_two_volumes}|"

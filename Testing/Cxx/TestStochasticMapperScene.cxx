@@ -6,23 +6,24 @@
 // The estimator is named by the test (never the mapper's default, which may
 // change): the baseline was rendered with it.
 //
-// Two comparisons with the baseline must pass: vtkRegressionTestImage (VTK's
-// convention, its failure images), and a strict one (spt::test::CompareStrict,
+// Two comparisons with the baseline must pass: VTK's regression comparison
+// (vtkRegressionTestImage's, on the image already rendered:
+// sptRegressionImage.h; its failure images), and a strict one (spt::test::CompareStrict,
 // sptStrictImageCompare.h), because VTK 9.1's threshold (0.15 of its fuzzy
 // error) lets twice the extinction pass on most scenes.
 //
 // "extinction FACTOR" is the negative control: the volumes' extinction times
 // FACTOR (their ScalarOpacityUnitDistance divided by it). Then the strict
 // comparison must fail, and the test passes only if it does (by the margins
-// it prints); vtkRegressionTestImage is not run.
+// it prints); VTK's comparison is not run.
 //
 // "write FILE.png" writes the image to FILE.png (to render a baseline).
+#include "sptRegressionImage.h"
 #include "sptStrictImageCompare.h"
 #include "sptTestSupport.h"
 
 #include "vtkCamera.h"
 #include "vtkNew.h"
-#include "vtkRegressionTestImage.h"
 #include "vtkRenderer.h"
 #include "vtkStochasticScene.h"
 #include "vtkStochasticTetrahedraMapper.h"
@@ -140,11 +141,11 @@ int TestStochasticMapperScene(int argc, char* argv[])
     std::cout << "negative control fails the strict comparison, as it must\n";
     return EXIT_SUCCESS;
   }
-  const int result = vtkRegressionTestImage(window);
+  const int result = spt::test::RegressionTestRenderedImage(argc, argv, window);
   if (!strict.Passes())
   {
     std::cerr << "ERROR: the image differs from the baseline beyond the strict limits\n";
     return EXIT_FAILURE;
   }
-  return result == vtkRegressionTester::FAILED ? EXIT_FAILURE : EXIT_SUCCESS;
+  return result == vtkTesting::FAILED ? EXIT_FAILURE : EXIT_SUCCESS;
 }

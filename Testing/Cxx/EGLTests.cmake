@@ -54,8 +54,13 @@ endforeach ()
 # an opaque surface, two volumes with a translucent surface
 # (stratified-coverage, which the convergence test names where a case names none). Measured seconds: 61, 127, 67 (bluntfin-density-pressure, 189 s,
 # is left out: two volumes are here and in the pixel comparisons).
+# Each at the LR of its OSMesa twin (Convergence-spx runs this estimator at
+# 128): the same numbers to the digit (spx at LR 128: slope -0.623, floor
+# 2-sigma upper bounds 0.00040 / 0.00037 / 0.00042, covered-pixel ratios
+# 0.135 and 0.454 in both; 11.6 s CPU, half of LR 256's), so the EGL window
+# is checked on what the OSMesa test resolves.
 foreach (case IN ITEMS
-    "spx|spx.json|96|256|depth-modes"
+    "spx|spx.json|96|128|depth-modes"
     "bluntfin-surface|bluntfin-surface.json|64|64|"
     "bluntfin-post-plane|bluntfin-post-plane.json|64|64|")
   string(REPLACE "|" ";" parts "${case}")

@@ -281,13 +281,20 @@ spt_add_driver_test("Convergence-bluntfin-post-plane-track-length" TestStochasti
 # and Back keep a clear bias (see the test's header). With the track-length
 # estimator, which integrates the colour up to the (fixed) particle depth,
 # Middle's bias on coarse-blobs is 0.0014 (2-sigma upper 0.0016): real but
-# below the test's margin (3x Exact's upper bound 0.00065, and 2/255), so
+# below the test's margin (3x Exact's upper bound, 0.00065 at LR 512, and 2/255), so
 # that case checks Front and Back. Scene, image size, LR,
 # depth modes, extra arguments.
+# LR 256 where it resolves what is asserted with room (measured at 256,
+# docs/testing-tiers.md): -coincident, Exact's floor 0.00112 (limit 1/255),
+# the fixed modes' 0.0476, over 2/255 by 6.1 and over 3x Exact's upper bound
+# (0.00308) by 5.2; -track-length, Front's 0.0128 over 2/255 by 1.6 (a bias,
+# the same at any LR) and over 3x Exact's upper bound (0.00111) by 3.8. The
+# default estimator keeps 512: at 256 Middle's 0.0137 was over 3x Exact's
+# upper bound (0.00314) by only 1.46.
 foreach (case IN ITEMS
     "coarse-blobs|coarse-blobs.json|64|512|sampled,front,middle,back|artifact"
-    "coarse-blobs-track-length|coarse-blobs.json|64|512|sampled,front,back|artifact|estimator|track-length"
-    "coarse-blobs-coincident|coarse-blobs-coincident.json|64|512|sampled,front,middle,back|artifact"
+    "coarse-blobs-track-length|coarse-blobs.json|64|256|sampled,front,back|artifact|estimator|track-length"
+    "coarse-blobs-coincident|coarse-blobs-coincident.json|64|256|sampled,front,middle,back|artifact"
     "bluntfin-post|bluntfin-post.json|64|64|sampled|"
     "bluntfin-4-partitions|bluntfin.json|64|64|sampled|partitions;4")
   string(REPLACE "|" ";" parts "${case}")

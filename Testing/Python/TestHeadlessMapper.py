@@ -103,15 +103,32 @@ def strictly_matches(window, name):
     return rmse <= 1.0 and steps <= 0.005
 
 
+def compare_image(window):
+    """Testing.compareImage on the image already drawn: its comparison (the back
+    buffer, then the front buffer), without the render its window-to-image
+    filter adds before each read (the mapper would draw its ensemble again)."""
+    grab = vtkWindowToImageFilter()
+    grab.SetInput(window)
+    grab.ReadFrontBufferOff()
+    grab.ShouldRerenderOff()
+    grab.Update()
+    try:
+        Testing.compareImageWithSavedImage(grab, baseline, threshold=THRESHOLD)
+    except RuntimeError:
+        grab.ReadFrontBufferOn()
+        grab.Update()
+        Testing.compareImageWithSavedImage(grab, baseline, threshold=THRESHOLD)
+
+
 def matches(window, name):
     """VTK's regression comparison against the C++ baseline, and the strict one."""
     try:
-        Testing.compareImage(window, baseline, threshold=THRESHOLD)
+        compare_image(window)
     except RuntimeError as error:
         print("      %s: %s" % (name, str(error).strip()))
         return False
     finally:
-        sys.tracebacklimit = 1000  # compareImage sets it to 0 on a failure
+        sys.tracebacklimit = 1000  # the comparison sets it to 0 on a failure
     return strictly_matches(window, name)
 
 
@@ -134,6 +151,7 @@ dims = ensemble.GetDimensions()
 grab = vtkWindowToImageFilter()
 grab.SetInput(window)
 grab.ReadFrontBufferOff()
+grab.ShouldRerenderOff()  # the image the ensemble was drawn into
 grab.Update()
 pixels = vtk_to_numpy(grab.GetOutput().GetPointData().GetScalars()).astype(float)
 check(rgba.dtype == numpy.float32 and rgba.shape == (SIZE * SIZE, 4)

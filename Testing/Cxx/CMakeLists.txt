@@ -35,6 +35,13 @@ set(TestStochasticTwoVolumes_ARGS "${_scenes}/bluntfin-density-pressure.json" 20
 set(TestStochasticInterpenetrating_ARGS "${_scenes}/bluntfin-post.json" 200 16 stratified-coverage)
 set(TestStochasticTranslucentPlane_ARGS "${_scenes}/post_small-plane.json" 200 16 stratified-coverage)
 set(TestStochasticClippedBlobs_ARGS "${_scenes}/coarse-blobs-clip.json" 200 16 stratified-coverage)
+# Shading through the mapper: spx shaded with cell normals (track-length),
+# and the same cut by a plane (stratified-coverage).
+list(APPEND spt_image_tests
+  TestStochasticShadedSPX,TestStochasticMapperScene.cxx
+  TestStochasticShadedClippedSPX,TestStochasticMapperScene.cxx)
+set(TestStochasticShadedSPX_ARGS "${_scenes}/spx-shaded.json" 160 16 track-length)
+set(TestStochasticShadedClippedSPX_ARGS "${_scenes}/spx-shaded-clip.json" 160 16 stratified-coverage)
 set(spt_api_tests
   TestStochasticMapperAPI.cxx,NO_VALID,NO_OUTPUT
   TestStochasticMapperBehaviour.cxx,NO_VALID,NO_OUTPUT
@@ -250,6 +257,23 @@ foreach (test_spec IN LISTS spt_image_tests)
   endif ()
   spt_add_driver_test("ImageNegativeControl-${test_name}" TestStochasticMapperScene
     ${${test_name}_ARGS} extinction 2
+    -D "${SPT_DATA_DIR}" -T "${_vtk_build_TEST_OUTPUT_DIRECTORY}"
+    -V "${CMAKE_CURRENT_SOURCE_DIR}/../Data/Baseline/${test_name}.png")
+endforeach ()
+
+# The shaded and clipped baselines see their shading and their planes: the
+# same test unshaded ("shade off") or without the scene's planes ("clip off")
+# must fail its strict comparison with the baseline.
+foreach (case IN ITEMS
+    "TestStochasticShadedSPX|shade"
+    "TestStochasticShadedClippedSPX|shade"
+    "TestStochasticShadedClippedSPX|clip"
+    "TestStochasticClippedBlobs|clip")
+  string(REPLACE "|" ";" parts "${case}")
+  list(GET parts 0 test_name)
+  list(GET parts 1 feature)
+  spt_add_driver_test("ImageNegativeControl-${test_name}-${feature}-off" TestStochasticMapperScene
+    ${${test_name}_ARGS} ${feature} off
     -D "${SPT_DATA_DIR}" -T "${_vtk_build_TEST_OUTPUT_DIRECTORY}"
     -V "${CMAKE_CURRENT_SOURCE_DIR}/../Data/Baseline/${test_name}.png")
 endforeach ()

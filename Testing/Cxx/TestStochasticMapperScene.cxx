@@ -1,5 +1,6 @@
 // Regression baseline of the mapper on a scene file:
 //   TestStochasticMapperScene SCENE.json SIZE LR ESTIMATOR [extinction FACTOR]
+//     [shade off] [clip off]
 //   (-D, -T, -V BASELINE.png from the driver)
 // A fixed seed makes the image the same run after run; the scene's
 // agreement with the exact reference is TestStochasticConvergence's job.
@@ -14,7 +15,10 @@
 // "extinction FACTOR" is the negative control: the volumes' extinction times
 // FACTOR (their ScalarOpacityUnitDistance divided by it). Then the strict
 // comparison must fail, and the test passes only if it does (by the margins
-// it prints); vtkRegressionTestImage is not run.
+// it prints); vtkRegressionTestImage is not run. "shade off" (every volume
+// unshaded) and "clip off" (the scene's clipping planes removed from the
+// mapper) are negative controls of the same kind for a shaded or a clipped
+// scene: the baseline must see its shading and its planes.
 //
 // "write FILE.png" writes the image to FILE.png (to render a baseline).
 #include "sptStrictImageCompare.h"
@@ -22,6 +26,7 @@
 
 #include "vtkCamera.h"
 #include "vtkNew.h"
+#include "vtkPlaneCollection.h"
 #include "vtkRegressionTestImage.h"
 #include "vtkRenderer.h"
 #include "vtkStochasticScene.h"
@@ -37,7 +42,7 @@ int TestStochasticMapperScene(int argc, char* argv[])
   if (argc < 5)
   {
     std::cerr << "ERROR: usage: TestStochasticMapperScene SCENE.json SIZE LR ESTIMATOR"
-                 " [extinction FACTOR]\n";
+                 " [extinction FACTOR] [shade off] [clip off]\n";
     return EXIT_FAILURE;
   }
   const int estimator = vtkStochasticTetrahedraMapper::GetEstimatorFromName(argv[4]);
@@ -47,6 +52,7 @@ int TestStochasticMapperScene(int argc, char* argv[])
     return EXIT_FAILURE;
   }
   double extinction = 1.0;
+  bool shadeOff = false, clipOff = false;
   const char* baseline = nullptr;
   const char* writePath = nullptr;
   for (int i = 5; i + 1 < argc; ++i)
@@ -54,6 +60,15 @@ int TestStochasticMapperScene(int argc, char* argv[])
     if (std::string(argv[i]) == "extinction")
     {
       extinction = std::atof(argv[i + 1]);
+    }
+    else if (std::string(argv[i]) == "shade" || std::string(argv[i]) == "clip")
+    {
+      if (std::string(argv[i + 1]) != "off")
+      {
+        std::cerr << "ERROR: " << argv[i] << " takes 'off'\n";
+        return EXIT_FAILURE;
+      }
+      (std::string(argv[i]) == "shade" ? shadeOff : clipOff) = true;
     }
     else if (std::string(argv[i]) == "write")
     {
@@ -86,6 +101,15 @@ int TestStochasticMapperScene(int argc, char* argv[])
       property->SetScalarOpacityUnitDistance(
         c, property->GetScalarOpacityUnitDistance(c) / extinction);
     }
+    if (shadeOff)
+    {
+      if (!property->GetShade())
+      {
+        std::cerr << "ERROR: shade off: volume " << v << " of the scene is not shaded\n";
+        return EXIT_FAILURE;
+      }
+      property->ShadeOff();
+    }
   }
 
   vtkNew<vtkRenderer> renderer;
@@ -104,12 +128,22 @@ int TestStochasticMapperScene(int argc, char* argv[])
   mapper->SetSeed(1);
   mapper->SetEstimator(estimator);
   std::cout << "estimator: " << vtkStochasticTetrahedraMapper::GetEstimatorName(estimator)
-            << ", extinction x " << extinction << "\n";
+            << ", extinction x " << extinction << (shadeOff ? ", shade off" : "")
+            << (clipOff ? ", clip off" : "") << "\n";
   scene->AddTranslucentSurfaceActors(mapper);
   auto volume = vtkSmartPointer<vtkVolume>::Take(scene->GetNumberOfVolumes() > 1
       ? scene->NewMultiVolume(mapper)
       : scene->NewVolume(0, mapper));
   renderer->AddVolume(volume);
+  if (clipOff)
+  {
+    if (!mapper->GetClippingPlanes() || mapper->GetClippingPlanes()->GetNumberOfItems() == 0)
+    {
+      std::cerr << "ERROR: clip off: the scene has no clipping planes\n";
+      return EXIT_FAILURE;
+    }
+    mapper->RemoveAllClippingPlanes();
+  }
 
   vtkSmartPointer<vtkRenderWindow> window = spt::test::NewRenderWindow();
   if (!window)
@@ -129,11 +163,12 @@ int TestStochasticMapperScene(int argc, char* argv[])
   {
     return EXIT_FAILURE;
   }
-  if (extinction != 1.0)
+  if (extinction != 1.0 || shadeOff || clipOff)
   {
     if (strict.Passes())
     {
       std::cerr << "ERROR: negative control: the image with the extinction x " << extinction
+                << (shadeOff ? ", shade off" : "") << (clipOff ? ", clip off" : "")
                 << " passes the strict comparison with the baseline\n";
       return EXIT_FAILURE;
     }

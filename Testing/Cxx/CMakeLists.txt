@@ -343,6 +343,10 @@ foreach (case IN ITEMS
     "Stability-thin-thick-track-length|TestStochasticStability|thin-thick|estimator|track-length"
     "Stability-near-constant-track-length|TestStochasticStability|near-constant|estimator|track-length"
     "Stability-transfer-functions-track-length|TestStochasticStability|transfer-functions|estimator|track-length"
+    "Stability-shading|TestStochasticStability|shading"
+    "Stability-shading-track-length|TestStochasticStability|shading|estimator|track-length"
+    "Stability-clipping|TestStochasticStability|clipping"
+    "Stability-clipping-track-length|TestStochasticStability|clipping|estimator|track-length"
     "Extremes-geometry|TestStochasticExtremes|geometry"
     "Extremes-camera|TestStochasticExtremes|camera"
     "Extremes-scale|TestStochasticExtremes|scale")

@@ -4,7 +4,8 @@
  *        (TestStochasticStability): boxes cut into six tetrahedra with an
  *        analytic scalar, transfer functions given as node lists, and one
  *        call that renders a scene with the mapper (two seeds) and with the
- *        exact reference and says how far apart they are.
+ *        exact reference and says how far apart they are; the exact CPU
+ *        mapper's image of the same scene (ExactImage).
  */
 #ifndef sptStabilityScenes_h
 #define sptStabilityScenes_h
@@ -15,11 +16,13 @@
 #include "vtkAppendFilter.h"
 #include "vtkCamera.h"
 #include "vtkColorTransferFunction.h"
+#include "vtkExactTetrahedraMapper.h"
 #include "vtkDoubleArray.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkPiecewiseFunction.h"
+#include "vtkPlaneCollection.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkRenderer.h"
@@ -165,6 +168,10 @@ struct StabilityScene
   int Size = 48;
   /// The near and far planes; both 0: reset to the volumes' bounds.
   double ClippingRange[2] = { 0.0, 0.0 };
+  /// Clipping planes of every volume (vtkAbstractMapper's; none if null).
+  vtkSmartPointer<vtkPlaneCollection> ClippingPlanes;
+  /// Shaded volumes with point normals (the interpolated vertex gradients).
+  bool PointNormals = false;
 
   void Add(vtkUnstructuredGrid* grid, vtkVolumeProperty* property)
   {
@@ -204,8 +211,10 @@ inline std::vector<float> ReferenceImage(const StabilityScene& scene)
   vtkNew<vtkStochasticReferenceRenderer> reference;
   for (std::size_t v = 0; v < scene.Grids.size(); ++v)
   {
-    reference->AddVolume(scene.Grids[v], "s", vtkStochasticReferenceRenderer::PointData, 0,
-      scene.Properties[v], nullptr);
+    const int index = reference->AddVolume(scene.Grids[v], "s",
+      vtkStochasticReferenceRenderer::PointData, 0, scene.Properties[v], nullptr);
+    reference->SetVolumeClippingPlanes(index, scene.ClippingPlanes);
+    reference->SetVolumePointNormals(index, scene.PointNormals);
   }
   reference->SetCamera(scene.Camera);
   reference->SetSize(scene.Size, scene.Size);
@@ -218,6 +227,37 @@ inline std::vector<float> ReferenceImage(const StabilityScene& scene)
     return {};
   }
   return std::vector<float>(rgba->GetPointer(0), rgba->GetPointer(0) + rgba->GetNumberOfValues());
+}
+
+/// The scene's volumes through mapper (one port each; a multi-volume for
+/// several), with the scene's clipping planes and point-normal setting.
+inline vtkSmartPointer<vtkVolume> AddSceneVolumes(
+  const StabilityScene& scene, vtkTetrahedraVolumeMapper* mapper, vtkRenderer* renderer)
+{
+  vtkSmartPointer<vtkVolume> volume;
+  if (scene.Grids.size() == 1)
+  {
+    mapper->SetInputData(scene.Grids[0]);
+    volume = vtkSmartPointer<vtkVolume>::New();
+    volume->SetProperty(scene.Properties[0]);
+  }
+  else
+  {
+    auto multi = vtkSmartPointer<vtkStochasticMultiVolume>::New();
+    for (std::size_t v = 0; v < scene.Grids.size(); ++v)
+    {
+      mapper->SetInputDataObject(static_cast<int>(v), scene.Grids[v]);
+      vtkNew<vtkVolume> part;
+      part->SetProperty(scene.Properties[v]);
+      multi->SetVolume(part, static_cast<int>(v));
+    }
+    volume = multi;
+  }
+  mapper->SetClippingPlanes(scene.ClippingPlanes);
+  mapper->SetPointNormals(scene.PointNormals);
+  volume->SetMapper(mapper);
+  renderer->AddVolume(volume);
+  return volume;
 }
 
 /// The mapper's mean image (float RGBA over black) after LR repetitions;
@@ -251,27 +291,7 @@ inline std::vector<float> StochasticImage(const StabilityScene& scene, int repet
   // what the tests that name no estimator check.
   mapper->SetEstimator(EstimatorOverride() >= 0 ? EstimatorOverride()
                                                 : vtkStochasticTetrahedraMapper::StratifiedCoverage);
-  vtkSmartPointer<vtkVolume> volume;
-  if (scene.Grids.size() == 1)
-  {
-    mapper->SetInputData(scene.Grids[0]);
-    volume = vtkSmartPointer<vtkVolume>::New();
-    volume->SetProperty(scene.Properties[0]);
-  }
-  else
-  {
-    auto multi = vtkSmartPointer<vtkStochasticMultiVolume>::New();
-    for (std::size_t v = 0; v < scene.Grids.size(); ++v)
-    {
-      mapper->SetInputDataObject(static_cast<int>(v), scene.Grids[v]);
-      vtkNew<vtkVolume> part;
-      part->SetProperty(scene.Properties[v]);
-      multi->SetVolume(part, static_cast<int>(v));
-    }
-    volume = multi;
-  }
-  volume->SetMapper(mapper);
-  renderer->AddVolume(volume);
+  AddSceneVolumes(scene, mapper, renderer);
   if (configure)
   {
     configure(mapper);
@@ -287,6 +307,28 @@ inline std::vector<float> StochasticImage(const StabilityScene& scene, int repet
     return {};
   }
   auto* rgba = vtkFloatArray::SafeDownCast(mean->GetPointData()->GetScalars());
+  return std::vector<float>(rgba->GetPointer(0), rgba->GetPointer(0) + rgba->GetNumberOfValues());
+}
+
+/// The exact CPU mapper's image (float RGBA over black) of the scene.
+inline std::vector<float> ExactImage(const StabilityScene& scene)
+{
+  ApplyClippingRange(scene);
+  vtkSmartPointer<vtkRenderWindow> window = NewRenderWindow();
+  window->SetSize(scene.Size, scene.Size);
+  vtkNew<vtkRenderer> renderer;
+  renderer->SetBackground(0.0, 0.0, 0.0);
+  renderer->SetActiveCamera(scene.Camera);
+  window->AddRenderer(renderer);
+  vtkNew<vtkExactTetrahedraMapper> mapper;
+  AddSceneVolumes(scene, mapper, renderer);
+  window->Render();
+  vtkNew<vtkImageData> image;
+  if (!mapper->GetLastImage(image))
+  {
+    return {};
+  }
+  auto* rgba = vtkFloatArray::SafeDownCast(image->GetPointData()->GetScalars());
   return std::vector<float>(rgba->GetPointer(0), rgba->GetPointer(0) + rgba->GetNumberOfValues());
 }
 

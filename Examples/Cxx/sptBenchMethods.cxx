@@ -152,6 +152,13 @@ bool AddSceneVolumes(const BenchInput& input,
         scene->GetVolumeComponent(0));
       multi->SetVolume(shown, part);
     }
+    // What NewVolume gives an unsplit volume's mapper: the scene's planes
+    // (every part's) and its normals setting.
+    if (scene->GetClippingPlanes()->GetNumberOfItems() > 0)
+    {
+      mapper->SetClippingPlanes(scene->GetClippingPlanes());
+    }
+    mapper->SetPointNormals(scene->GetVolumePointNormals(0));
     multi->SetMapper(mapper);
     volume = multi;
   }

@@ -28,8 +28,9 @@ namespace spt
 {
 namespace
 {
-/// Volume v's property for the ray caster: the same colours, opacity and
-/// unit distance, and zero opacity from the sentinel up to just below lo.
+/// Volume v's property for the ray caster: the same colours, opacity, unit
+/// distance, shading and gradient opacity, and zero opacity from the
+/// sentinel up to just below lo.
 vtkSmartPointer<vtkVolumeProperty> SentinelProperty(
   vtkVolumeProperty* original, double sentinel, double lo)
 {
@@ -50,7 +51,21 @@ vtkSmartPointer<vtkVolumeProperty> SentinelProperty(
   property->SetScalarOpacity(opacity);
   property->SetScalarOpacityUnitDistance(original->GetScalarOpacityUnitDistance());
   property->SetInterpolationTypeToLinear();
-  property->ShadeOff();
+  // Shading and gradient opacity as the scene gives them, so that the row
+  // compares like with like: the ray caster takes its normals and gradient
+  // magnitudes from the resampled image (and scales each sample's alpha by
+  // the gradient opacity, where the model scales the extinction).
+  property->SetShade(original->GetShade());
+  property->SetAmbient(original->GetAmbient());
+  property->SetDiffuse(original->GetDiffuse());
+  property->SetSpecular(original->GetSpecular());
+  property->SetSpecularPower(original->GetSpecularPower());
+  if (original->HasGradientOpacity() && !original->GetDisableGradientOpacity())
+  {
+    vtkNew<vtkPiecewiseFunction> gradientOpacity;
+    gradientOpacity->DeepCopy(original->GetStoredGradientOpacity());
+    property->SetGradientOpacity(gradientOpacity);
+  }
   return property;
 }
 }
@@ -196,6 +211,19 @@ std::string DescribeResampling(const ResampledScene& resampled)
   std::snprintf(text, sizeof(text), "%dx%dx%d image%s, step %.4g, outside = sentinel",
     resampled.Dimensions[0], resampled.Dimensions[1], resampled.Dimensions[2],
     resampled.Images.size() > 1 ? "s, vtkMultiVolume" : "", resampled.SampleDistance);
-  return text;
+  // What the ray caster was given (its own properties, not the scene's).
+  std::string out = text;
+  const bool shaded = std::any_of(resampled.Properties.begin(), resampled.Properties.end(),
+    [](const vtkSmartPointer<vtkVolumeProperty>& p) { return p->GetShade() != 0; });
+  const bool gradientOpacity = std::any_of(resampled.Properties.begin(),
+    resampled.Properties.end(), [](const vtkSmartPointer<vtkVolumeProperty>& p) {
+      return p->HasGradientOpacity() && !p->GetDisableGradientOpacity();
+    });
+  if (shaded || gradientOpacity)
+  {
+    out += std::string(", ") + (shaded ? "shaded" : "") + (shaded && gradientOpacity ? ", " : "") +
+      (gradientOpacity ? "gradient opacity" : "");
+  }
+  return out;
 }
 }

@@ -21,6 +21,11 @@
  *   the values on that last half voxel are pulled toward lo).
  * - Sample distance: half the smallest voxel spacing, fixed
  *   (AutoAdjustSampleDistances off), no jittering.
+ * - Shading and gradient opacity: the scene's (the note column says
+ *   "shaded", "gradient opacity"); the ray caster takes its normals and
+ *   gradient magnitudes from the resampled image, and scales each sample's
+ *   alpha by the gradient opacity where the model scales the extinction.
+ * - Clipping planes: the scene's, given to the ray caster.
  */
 #ifndef sptBenchResample_h
 #define sptBenchResample_h

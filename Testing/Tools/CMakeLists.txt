@@ -251,6 +251,35 @@ spt_add_cli_test(BenchSubdivide
           --size 32x32 --methods spt,vtk-pt,vtk-resample --resample-dims 16 --repetitions 2
           --subdivide 0,1 --frames 1 --cache "${_work}/bench-cache"
   OUTPUT "\\| spt \\| Sampled \\| track-length \\| 2 \\| 1 \\| 103488 \\|.*fitted exponent.*\\| spt \\| Sampled \\| 2 \\| 12936 / 103488 \\| [0-9.]+ / [0-9.]+ \\| [0-9.-]+ \\|.*\\| vtk-resample \\| - \\| - \\| 12936 / 103488 \\|")
+# The scene's "shade" and "clip" through the tools, on the shaded and clipped
+# spx: spt-render's cpu-exact and spt images against its reference (measured
+# 8e-9 and 0.012; the same scene unclipped is 0.058 away, unshaded and
+# unclipped 0.11); spt-bench's --split parts get the scene's planes
+# (cpu-exact's RMSE 0 against the clipped reference, 0.067 without them),
+# and vtk-resample the scene's shading (its note says so).
+foreach (case IN ITEMS "cpu-exact|0.005" "spt|0.03|--repetitions|8|--estimator|stratified-coverage")
+  string(REPLACE "|" ";" parts "${case}")
+  list(GET parts 0 method)
+  list(GET parts 1 limit)
+  set(extra)
+  list(LENGTH parts count)
+  if (count GREATER 2)
+    list(SUBLIST parts 2 -1 extra)
+  endif ()
+  spt_add_cli_test("RenderShadedClipped.${method}"
+    COMMAND $<TARGET_FILE:spt-render> "${CMAKE_SOURCE_DIR}/Examples/Scenes/spx-shaded-clip.json"
+            --method ${method} --size 40x32 ${extra}
+            -o "${_work}/spx-shaded-clip-${method}.png" --raw "${_work}/spx-shaded-clip-${method}.vti"
+    OUTPUT "${method} 40x32 in"
+    FILES "${_work}/spx-shaded-clip-${method}.vti"
+    CLOSE_TO "${_work}/spx-shaded-clip-${method}.vti" "${_work}/spx-shaded-clip.vti" ${limit}
+    FIXTURES raw-spx-shaded-clip)
+endforeach ()
+spt_add_cli_test(BenchShadedClipped
+  COMMAND $<TARGET_FILE:spt-bench> "${CMAKE_SOURCE_DIR}/Examples/Scenes/spx-shaded-clip.json"
+          --size 32x32 --methods cpu-exact,vtk-resample --resample-dims 16 --split 1,2
+          --frames 1 --cache "${_work}/bench-cache"
+  OUTPUT "\\| vtk-resample \\|.*outside = sentinel, shaded \\|.*\\| cpu-exact \\| - \\| - \\| - \\| 2 \\| 12936 \\| [0-9.]+ \\| [0-9.]+ \\| [0-9.]+ \\| 0.0000. \\|")
 spt_add_cli_test(BenchBadResampleDimensions FAIL
   COMMAND $<TARGET_FILE:spt-bench> "${CMAKE_SOURCE_DIR}/Examples/Scenes/spx.json"
           --methods vtk-resample --resample-dims 1x2

@@ -138,7 +138,9 @@ foreach (case_and_message IN ITEMS
     "quadratic|unsupported cell type\\(s\\): vtkQuadraticTetra"
     "malformed|not valid JSON"
     "typo|volumes\\[0\\]\\.opacty: unknown key"
-    "surface-opacity|surfaces\\[0\\]\\.opacity: must lie in \\[0, 1\\]")
+    "surface-opacity|surfaces\\[0\\]\\.opacity: must lie in \\[0, 1\\]"
+    "shade-typo|volumes\\[0\\]\\.shade\\.ambiant: unknown key"
+    "clip-zero-normal|clip\\[0\\]\\.normal: must not be zero")
   string(REPLACE "|" ";" parts "${case_and_message}")
   list(GET parts 0 case)
   list(GET parts 1 message)
@@ -280,6 +282,10 @@ spt_add_cli_test(BenchShadedClipped
           --size 32x32 --methods cpu-exact,vtk-resample --resample-dims 16 --split 1,2
           --frames 1 --cache "${_work}/bench-cache"
   OUTPUT "\\| vtk-resample \\|.*outside = sentinel, shaded \\|.*\\| cpu-exact \\| - \\| - \\| - \\| 2 \\| 12936 \\| [0-9.]+ \\| [0-9.]+ \\| [0-9.]+ \\| 0.0000. \\|")
+# spt-bench reads scenes with the same loader: an unknown key inside "shade" is its error too.
+spt_add_cli_test(BenchBadInput.shade-typo FAIL
+  COMMAND $<TARGET_FILE:spt-bench> "${_bad}/shade-typo.json" --methods cpu-exact --size 16x16
+  OUTPUT "volumes\\[0\\]\\.shade\\.ambiant: unknown key" FIXTURES bad-inputs)
 spt_add_cli_test(BenchBadResampleDimensions FAIL
   COMMAND $<TARGET_FILE:spt-bench> "${CMAKE_SOURCE_DIR}/Examples/Scenes/spx.json"
           --methods vtk-resample --resample-dims 1x2

@@ -99,6 +99,12 @@ int main(int argc, char* argv[])
   std::ofstream(dir + "/malformed.json") << "{ \"size\": [16, 16], \"volumes\": [ { \"file\": ";
   std::ofstream(dir + "/typo.json")
     << "{ \"volumes\": [ { \"file\": \"good.vtu\", \"array\": \"s\", \"opacty\": [[0, 1]] } ] }";
+  std::ofstream(dir + "/shade-typo.json")
+    << "{ \"volumes\": [ { \"file\": \"good.vtu\", \"array\": \"s\", \"opacity\": [[0, 1]],"
+    << " \"shade\": { \"ambiant\": 0.2 } } ] }";
+  std::ofstream(dir + "/clip-zero-normal.json")
+    << "{ \"volumes\": [ { \"file\": \"good.vtu\", \"array\": \"s\", \"opacity\": [[0, 1]] } ],"
+    << " \"clip\": [ { \"origin\": [0, 0, 0], \"normal\": [0, 0, 0] } ] }";
   std::ofstream(dir + "/surface-opacity.json")
     << "{ \"volumes\": [ { \"file\": \"good.vtu\", \"array\": \"s\", \"opacity\": [[0, 1]] } ],"
     << " \"surfaces\": [ { \"file\": \"good.vtu\", \"opacity\": 1.5 } ] }";

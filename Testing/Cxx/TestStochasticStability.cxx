@@ -435,7 +435,8 @@ EmptyFrame RenderEmpty(const StabilityScene& scene, vtkTetrahedraVolumeMapper* m
 //      (a single point kept), two whose half-spaces do not meet, one beyond
 //      the mesh: the reference's image is empty, and each mapper (the
 //      stochastic one with every estimator) draws the background, its float
-//      image empty, with no error and no warning.
+//      image empty, with no error and no warning. The control: the same
+//      check on a plane that keeps everything must see the volume.
 void Clipping()
 {
   PrintHeader();
@@ -469,6 +470,23 @@ void Clipping()
       std::min(toHalf, 9.99));
     Expect(toHalf <= 1e-5, (name + ": the reference draws the half box").c_str());
     CheckExactMapper(name, scene, halfReference);
+  }
+  {
+    StabilityScene scene = Cube(property, 2);
+    scene.ClippingPlanes = Planes({ { { { 0, 0, -1 }, { 0, 0, 1 } } } });
+    vtkNew<vtkExactTetrahedraMapper> exact;
+    vtkNew<vtkStochasticTetrahedraMapper> stochastic;
+    stochastic->SetRepetitionCount(4);
+    for (vtkTetrahedraVolumeMapper* mapper : { static_cast<vtkTetrahedraVolumeMapper*>(exact),
+           static_cast<vtkTetrahedraVolumeMapper*>(stochastic) })
+    {
+      const EmptyFrame frame = RenderEmpty(scene, mapper);
+      std::printf("control, a plane that keeps everything (%s): largest float value %.2f, %d "
+                  "pixels off the background\n",
+        mapper->GetClassName(), std::min(frame.Largest, 9.99), frame.PixelsOff);
+      Expect(frame.Largest > 0.05 && frame.PixelsOff > 0,
+        "control: the empty-frame check sees a volume that is drawn");
+    }
   }
   const struct
   {

@@ -164,6 +164,22 @@ inline std::uint32_t surfaceStream(std::uint32_t triangle)
   return SurfaceStreamBit | triangle;
 }
 
+/**
+ * The first triangle number of rank `rank` of `ranks` under depth compositing
+ * (0 serially): the 31-bit triangle numbers split into one range per rank, so
+ * no two ranks' surfaces share random numbers (each rank numbers its own
+ * triangles from here, and holds fewer than 2^31 / ranks). The ranges start
+ * at multiples of (2^31 - 1) / ranks, numbers that differ from one another in
+ * many low bits: PCG's hash would leave triangles k of two ranks correlated
+ * if their numbers differed in a top bit only (see surfaceStream).
+ */
+inline std::uint32_t firstSurfaceTriangle(int rank, int ranks)
+{
+  return ranks > 1 && rank > 0 && rank < ranks
+    ? static_cast<std::uint32_t>(rank) * (0x7fffffffu / static_cast<std::uint32_t>(ranks))
+    : 0u;
+}
+
 /// The mapper's stratified random number for one fragment and repetition.
 inline float stratifiedUniform(std::uint32_t pixelX, std::uint32_t pixelY, std::uint32_t cell,
   std::uint32_t repetition, std::uint32_t seed)

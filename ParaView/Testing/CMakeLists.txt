@@ -201,6 +201,24 @@ foreach (_spt_np_cases IN ITEMS "2:96:slabs,two-volumes"
     FAIL_REGULAR_EXPRESSION "${_spt_fail_output}")
 endforeach ()
 
+# A translucent Contour taken by a Stochastic Volume on 2 ranks, cells and
+# surface pieces on both: depth compositing against the exact reference, a
+# control with rank 1's pieces dropped, ordered compositing measured, and
+# under ordered compositing of overlapping partitions the check failing and
+# the representation's warning (ParaView/docs/translucent-surfaces.md).
+add_test(NAME ParaView.TranslucentParallel
+  COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/expect-output.sh"
+    "the ranks' partitions overlap"
+    "TestStochasticTranslucentParallel: all checks passed"
+    --
+    "${MPIEXEC_EXECUTABLE}" ${MPIEXEC_NUMPROC_FLAG} 2 ${_spt_mpi_flags}
+      "${SPT_PVBATCH}" --mpi "${_spt_scripts}/TestStochasticTranslucentParallel.py"
+      --data-dir "${SPT_DATA_DIR}" --output-dir "${_spt_out}/translucent-parallel")
+set_tests_properties(ParaView.TranslucentParallel PROPERTIES
+  ENVIRONMENT "${_spt_env};PV_PLUGIN_PATH=${_spt_plugin_dir};${_spt_mpi_env}"
+  LABELS "paraview;gl;statistical" TIMEOUT 600
+  FAIL_REGULAR_EXPRESSION "FAIL: ;${_spt_fail_output}")
+
 # A rank that cannot render (no colour array): the error on every rank, no
 # volume, no hang (the timeout would catch one). The driver requires the
 # error in the output and the script's own checks.
@@ -243,7 +261,7 @@ endif ()
 # cores it runs alone, and the one-process tests (pvpython, pvbatch, the GUI)
 # share the cores two at a time.
 foreach (_spt_mpi_case IN ITEMS "ParaView.StochasticParallel|2" "ParaView.ExactParallel|2"
-    "ParaView.DepthCompositing.np2|2" "ParaView.DepthCompositing.np3|3"
+    "ParaView.DepthCompositing.np2|2" "ParaView.DepthCompositing.np3|3" "ParaView.TranslucentParallel|2"
     "ParaView.DepthCompositing.RankFails|2" "ParaView.DepthCompositing.ClientServer|3")
   string(REPLACE "|" ";" _spt_mpi_case "${_spt_mpi_case}")
   list(GET _spt_mpi_case 0 _spt_test)

@@ -6,8 +6,10 @@ vtk_module_add_module(SPT::RemotingStochasticViews
     vtkExactVolumeRepresentation
     vtkStochasticVolumeRepresentation
   SOURCES
+    sptRankBounds.cxx
     sptViewTranslucentSurfaces.cxx
   PRIVATE_HEADERS
+    sptRankBounds.h
     sptViewTranslucentSurfaces.h)
 
 paraview_add_server_manager_xmls(

@@ -70,8 +70,12 @@ public:
     this->Property->LightingOff(); // drawn unlit: say so, and no warning per surface
   }
 
-  /// Follows source (only what changed); false when it has no polygons to draw.
-  bool Sync(vtkActor* source)
+  /**
+   * Follows source (only what changed); false when it has no polygons to draw.
+   * pieces, when given, replaces the data of source's mapper (the rank's own
+   * pieces under depth compositing).
+   */
+  bool Sync(vtkActor* source, vtkDataObject* pieces = nullptr)
   {
     vtkMapper* mapper = source->GetMapper(); // the LOD mapper while ParaView uses it
     if (!mapper)
@@ -85,7 +89,7 @@ public:
       this->SourceMapper = mapper;
       this->MapperTime = mapper->GetMTime();
     }
-    this->SyncData(mapper);
+    this->SyncData(mapper, pieces);
     vtkProperty* property = source->GetProperty();
     if (property->GetMTime() != this->PropertyTime)
     {
@@ -106,10 +110,10 @@ public:
   vtkActor* GetActor() { return this->Actor; }
 
 private:
-  /// The mapper's input as one vtkPolyData (the visible blocks appended).
-  void SyncData(vtkMapper* mapper)
+  /// The mapper's input (or own) as one vtkPolyData (the visible blocks appended).
+  void SyncData(vtkMapper* mapper, vtkDataObject* own)
   {
-    vtkDataObject* input = mapper->GetInputDataObject(0, 0);
+    vtkDataObject* input = own ? own : mapper->GetInputDataObject(0, 0);
     auto* composite = vtkCompositeDataSet::SafeDownCast(input);
     vtkCompositeDataDisplayAttributes* attributes = nullptr;
     if (auto* blocks = vtkCompositePolyDataMapper2::SafeDownCast(mapper))
@@ -208,6 +212,7 @@ void ViewTranslucentSurfaces::Attach(vtkView* view)
 {
   this->Detach();
   this->View = vtkPVRenderView::SafeDownCast(view);
+  this->Warned = false;
   vtkRenderer* renderer = this->GetRenderer();
   if (!renderer)
   {
@@ -326,7 +331,13 @@ void ViewTranslucentSurfaces::Take()
       std::unique_ptr<SurfaceStandIn> standIn = found != this->StandIns.end()
         ? std::move(found->second)
         : std::unique_ptr<SurfaceStandIn>(new SurfaceStandIn);
-      if (!standIn->Sync(source))
+      // Depth compositing: this rank's pieces as the pipeline made them.
+      // ParaView's redistribution for its ordered compositing gives every
+      // rank the whole surface there (the ranks' cuts are one box), which
+      // would be drawn once per rank.
+      vtkDataObject* pieces =
+        this->OwnPieces && this->OwnPieces() ? geometry->GetRenderedDataObject(0) : nullptr;
+      if (!standIn->Sync(source, pieces))
       {
         continue; // lines or points, or nothing: ParaView draws it
       }
@@ -338,6 +349,15 @@ void ViewTranslucentSurfaces::Take()
   }
   this->StandIns.swap(kept);
   this->Taken = static_cast<int>(given.size());
+  if (this->Taken > 0 && this->Warning && !this->Warned)
+  {
+    const std::string warning = this->Warning();
+    if (!warning.empty())
+    {
+      vtkWarningWithObjectMacro(this->Owner, << warning);
+      this->Warned = true;
+    }
+  }
   this->Give(given);
 }
 

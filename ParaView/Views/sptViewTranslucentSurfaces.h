@@ -31,6 +31,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <string>
 #include <vector>
 
 class vtkActor;
@@ -94,6 +95,19 @@ public:
 
   /// A condition the owner adds (e.g. no depth compositing across ranks).
   void SetCondition(std::function<bool()> condition) { this->Condition = std::move(condition); }
+  /**
+   * Where this holds (depth compositing across ranks), a surface is drawn
+   * from the rank's own pieces (the geometry representation's rendered data
+   * object, full resolution), not from the data ParaView delivered to its
+   * actor for ordered compositing.
+   */
+  void SetOwnPieces(std::function<bool()> own) { this->OwnPieces = std::move(own); }
+  /**
+   * What is wrong with the surfaces taken, if anything (empty: nothing), as
+   * the owner knows it (ordered compositing of overlapping partitions):
+   * given as one warning per view, by the first render that takes a surface.
+   */
+  void SetWarning(std::function<std::string()> warning) { this->Warning = std::move(warning); }
   /// Enabled, and the owner's condition holds.
   bool Takes() const { return this->Enabled && (!this->Condition || this->Condition()); }
 
@@ -122,6 +136,9 @@ private:
   Receiver Give;
   bool Enabled = true;
   std::function<bool()> Condition;
+  std::function<bool()> OwnPieces;
+  std::function<std::string()> Warning;
+  bool Warned = false; // in this view
   int Taken = 0;
   vtkWeakPointer<vtkPVRenderView> View;
   vtkCallbackCommand* Observer = nullptr;

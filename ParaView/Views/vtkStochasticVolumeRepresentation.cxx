@@ -1,5 +1,6 @@
 #include "vtkStochasticVolumeRepresentation.h"
 
+#include "sptRankBounds.h"
 #include "sptViewTranslucentSurfaces.h"
 
 #include "vtkAutoInit.h"
@@ -31,14 +32,41 @@ vtkStochasticVolumeRepresentation::vtkStochasticVolumeRepresentation()
   this->Surfaces.reset(new spt::ViewTranslucentSurfaces(this,
     [this](const std::vector<vtkActor*>& actors)
     { spt::GiveTranslucentActors(this->StochasticMapper.GetPointer(), actors); }));
-  // Depth compositing across ranks draws the volume on one rank only: the
-  // other ranks' surface pieces would be lost, so ParaView keeps them.
+  // Under depth compositing every rank draws its own surface pieces into its
+  // particle buffer, composited by depth with the cells; a rank whose mapper
+  // is not called (no colour array: left out of the ranks that render) leaves
+  // its pieces to ParaView.
   this->Surfaces->SetCondition(
     [this]()
     {
       vtkMultiProcessController* global = vtkMultiProcessController::GetGlobalController();
-      return this->ParallelCompositing == Ordered || !global ||
-        global->GetNumberOfProcesses() < 2;
+      if (this->ParallelCompositing == Ordered || !global || global->GetNumberOfProcesses() < 2)
+      {
+        return true;
+      }
+      const int rank = global->GetLocalProcessId();
+      return rank < static_cast<int>(this->RenderingRanks.size()) && this->RenderingRanks[rank];
+    });
+  this->Surfaces->SetOwnPieces(
+    [this]()
+    {
+      vtkMultiProcessController* global = vtkMultiProcessController::GetGlobalController();
+      return this->ParallelCompositing != Ordered && global && global->GetNumberOfProcesses() > 1;
+    });
+  this->Surfaces->SetWarning(
+    [this]() -> std::string
+    {
+      vtkMultiProcessController* global = vtkMultiProcessController::GetGlobalController();
+      if (this->ParallelCompositing != Ordered || !this->PartitionsOverlap ||
+        global->GetLocalProcessId() != 0)
+      {
+        return {};
+      }
+      return "Translucent surfaces under ordered compositing with UseDataPartitions on: the "
+             "ranks' partitions overlap, so ParaView gives a surface inside the overlap to each "
+             "of them (it is drawn more than once) and no order of the ranks is a visibility "
+             "order; the image is wrong there. Set ParallelCompositing to Depth, or turn "
+             "UseDataPartitions off.";
     });
 }
 
@@ -146,6 +174,13 @@ int vtkStochasticVolumeRepresentation::ProcessViewRequest(
   }
   if (this->ParallelCompositing == Ordered)
   {
+    vtkMultiProcessController* global = vtkMultiProcessController::GetGlobalController();
+    if (request_type == vtkPVView::REQUEST_UPDATE())
+    {
+      // Collective (the same properties on every rank); for the warning above.
+      this->PartitionsOverlap = this->UseDataPartitions && global &&
+        global->GetNumberOfProcesses() > 1 && spt::RankBoundsOverlap(global, this->DataBounds);
+    }
     return 1;
   }
   if (request_type == vtkPVView::REQUEST_UPDATE())

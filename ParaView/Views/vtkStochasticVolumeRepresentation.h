@@ -148,6 +148,7 @@ protected:
 
   vtkSmartPointer<vtkMultiProcessController> RenderingController; // the ranks that render
   std::vector<int> RenderingRanks; // which ranks RenderingController holds (1: renders)
+  bool PartitionsOverlap = false;  // Ordered, UseDataPartitions: the ranks' bounds overlap
 
   /// The view's translucent surfaces, handed to the mapper per frame (last: goes first).
   std::unique_ptr<spt::ViewTranslucentSurfaces> Surfaces;

@@ -3,6 +3,7 @@
 #include "sptDistributedEnsemble.h"
 #include "sptEnsembleBuffers.h"
 #include "sptGPUVolume.h"
+#include "sptRandom.h"
 #include "sptTranslucentSurfaces.h"
 
 #include "vtkCamera.h"
@@ -448,8 +449,15 @@ void EnsemblePasses::DrawVolumes(
 bool EnsemblePasses::DrawSurfaces(const EnsembleFrame& frame, const ShaderVariant& of,
   int repetition, vtkTextureObject* const* particleDepths)
 {
-  return !frame.Surfaces ||
-    this->Surfaces.Draw(frame.Window, of, this->EyeToClip, frame.Camera->GetViewTransformMatrix(),
+  if (!frame.Surfaces)
+  {
+    return true;
+  }
+  this->Surfaces.SetFirstTriangle(frame.Controller
+      ? spt::firstSurfaceTriangle(
+          frame.Controller->GetLocalProcessId(), frame.Controller->GetNumberOfProcesses())
+      : 0u);
+  return this->Surfaces.Draw(frame.Window, of, this->EyeToClip, frame.Camera->GetViewTransformMatrix(),
       of.OpaqueDepth ? this->Ensemble.GetOpaqueDepth() : nullptr, repetition, frame.Seed,
       particleDepths);
 }

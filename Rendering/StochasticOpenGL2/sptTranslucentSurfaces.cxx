@@ -216,7 +216,8 @@ bool TranslucentSurfaces::Draw(vtkOpenGLRenderWindow* window, const ShaderVarian
     opaqueDepth->Activate();
     program->SetUniformi("opaqueDepth", opaqueDepth->GetTextureUnit());
   }
-  int triangleOffset = 0; // no two triangles share random numbers
+  // No two triangles share random numbers (nor two ranks' triangles).
+  int triangleOffset = static_cast<int>(this->FirstTriangle);
   for (vtkActor* actor : this->Drawn)
   {
     SurfaceBuffers& buffers = *this->Buffers.at(actor);

@@ -73,6 +73,9 @@ public:
     vtkMatrix4x4* worldToEye, vtkTextureObject* opaqueDepth, int repetition, unsigned int seed,
     vtkTextureObject* const* particleDepths = nullptr);
 
+  /// The number of the first triangle drawn (spt::firstSurfaceTriangle: a rank's own range).
+  void SetFirstTriangle(unsigned int first) { this->FirstTriangle = first; }
+
   /// The #define lines of the last surface program readied; empty if none was.
   const std::string& GetShaderDefines() const { return this->ShaderDefines; }
   /// Draw passes over the surfaces since construction (one per repetition and coverage pass).
@@ -88,6 +91,7 @@ private:
   std::set<vtkActor*> Warned;
   std::string ShaderDefines;
   long long Draws = 0;
+  unsigned int FirstTriangle = 0;
   long long RetiredUploads = 0; // of buffers whose actors are gone
 };
 }

@@ -69,3 +69,47 @@ TEST(SurfaceModel, SurfaceNumbersAreIndependentOfTheCellsAndStratified)
     }
   }
 }
+
+TEST(SurfaceModel, RanksNumberTheirTrianglesApart)
+{
+  EXPECT_EQ(spt::firstSurfaceTriangle(0, 1), 0u);
+  EXPECT_EQ(spt::firstSurfaceTriangle(0, 2), 0u);
+  EXPECT_EQ(spt::firstSurfaceTriangle(1, 2), 0x3fffffffu);
+  EXPECT_EQ(spt::firstSurfaceTriangle(3, 2), 0u); // not a rank of 2
+  // Disjoint ranges of at least 2^31 / ranks - 1 numbers, all below 2^31.
+  for (int ranks : { 2, 3, 7, 64, 1000 })
+  {
+    for (int rank = 0; rank < ranks; ++rank)
+    {
+      const std::uint64_t next =
+        rank + 1 < ranks ? spt::firstSurfaceTriangle(rank + 1, ranks) : 0x80000000ull;
+      EXPECT_GE(next - spt::firstSurfaceTriangle(rank, ranks), 0x80000000ull / ranks - 1)
+        << rank << " of " << ranks;
+    }
+  }
+  // Triangle k of rank 0 and of rank 1 (of 2, and of 3) at one pixel:
+  // uncorrelated (|correlation| < 5 / sqrt(n)), plain and stratified.
+  const int n = 128 * 128 * 4;
+  for (int ranks : { 2, 3 })
+  {
+    const std::uint32_t first = spt::firstSurfaceTriangle(1, ranks);
+    double sums[2] = { 0.0, 0.0 };
+    for (std::uint32_t k = 0; k < 4; ++k)
+    {
+      for (std::uint32_t y = 0; y < 128; ++y)
+      {
+        for (std::uint32_t x = 0; x < 128; ++x)
+        {
+          sums[0] += (spt::surfaceStratifiedUniform(x, y, k, 3, 1) - 0.5) *
+            (spt::surfaceStratifiedUniform(x, y, first + k, 3, 1) - 0.5);
+          sums[1] += (spt::surfaceFragmentUniform(x, y, k, 3, 1) - 0.5) *
+            (spt::surfaceFragmentUniform(x, y, first + k, 3, 1) - 0.5);
+        }
+      }
+    }
+    for (double sum : sums)
+    {
+      EXPECT_LT(std::abs(sum / n * 12.0), 5.0 / std::sqrt(double(n))) << ranks << " ranks";
+    }
+  }
+}

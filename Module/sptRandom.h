@@ -171,7 +171,8 @@ inline std::uint32_t surfaceStream(std::uint32_t triangle)
  * triangles from here, and holds fewer than 2^31 / ranks). The ranges start
  * at multiples of (2^31 - 1) / ranks, numbers that differ from one another in
  * many low bits: PCG's hash would leave triangles k of two ranks correlated
- * if their numbers differed in a top bit only (see surfaceStream).
+ * if their numbers differed in a top bit only (see surfaceStream; for 2^30,
+ * 0.06 plain, Testing/Unit/TestSurfaceModel).
  */
 inline std::uint32_t firstSurfaceTriangle(int rank, int ranks)
 {

@@ -216,7 +216,7 @@ add_test(NAME ParaView.TranslucentParallel
       --data-dir "${SPT_DATA_DIR}" --output-dir "${_spt_out}/translucent-parallel")
 set_tests_properties(ParaView.TranslucentParallel PROPERTIES
   ENVIRONMENT "${_spt_env};PV_PLUGIN_PATH=${_spt_plugin_dir};${_spt_mpi_env}"
-  LABELS "paraview;gl;statistical" TIMEOUT 600
+  LABELS "paraview;gl;slow;statistical" TIMEOUT 600
   FAIL_REGULAR_EXPRESSION "FAIL: ;${_spt_fail_output}")
 
 # A rank that cannot render (no colour array): the error on every rank, no

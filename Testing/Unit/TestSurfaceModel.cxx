@@ -88,8 +88,22 @@ TEST(SurfaceModel, RanksNumberTheirTrianglesApart)
     }
   }
   // Triangle k of rank 0 and of rank 1 (of 2, and of 3) at one pixel:
-  // uncorrelated (|correlation| < 5 / sqrt(n)), plain and stratified.
+  // uncorrelated (|correlation| < 5 / sqrt(n)), plain and stratified. (The
+  // control, rank 1 starting at 2^30, a top bit only: plain 0.06, fails.)
   const int n = 128 * 128 * 4;
+  double control = 0.0;
+  for (std::uint32_t k = 0; k < 4; ++k)
+  {
+    for (std::uint32_t y = 0; y < 128; ++y)
+    {
+      for (std::uint32_t x = 0; x < 128; ++x)
+      {
+        control += (spt::surfaceFragmentUniform(x, y, k, 3, 1) - 0.5) *
+          (spt::surfaceFragmentUniform(x, y, 0x40000000u + k, 3, 1) - 0.5);
+      }
+    }
+  }
+  EXPECT_GT(std::abs(control / n * 12.0), 5.0 / std::sqrt(double(n))) << "the check can fail";
   for (int ranks : { 2, 3 })
   {
     const std::uint32_t first = spt::firstSurfaceTriangle(1, ranks);

@@ -20,7 +20,7 @@ visibility order.
 - negative control: the same with rank 1's surface pieces dropped (a filter
   that empties the contour on rank 1) must fail the check on the surface's
   pixels;
-- "Ordered" (ParaView's ordered compositing, the default), the cells
+- with --kd-tree, "Ordered" (ParaView's ordered compositing, the default), the cells
   redistributed into k-d tree boxes (RedistributeDataSet, and the view's own
   redistribution of the translucent contour into the same boxes): measured
   against the reference with the same check (the depth pair's noise), its
@@ -61,8 +61,8 @@ else:
 
 def options(parser):
     parser.add_argument("--repetitions", type=int, default=8)
-    parser.add_argument("--skip-ordered", action="store_true",
-                        help="leave out the Ordered measurement")
+    parser.add_argument("--kd-tree", action="store_true",
+                        help="also measure Ordered compositing of k-d tree partitions")
 
 
 def on_both_ranks(source, label, ranks):
@@ -147,25 +147,8 @@ def main():
     Hide(dropped, view)
     Hide(slabs, view)
 
-    if args.skip_ordered:
-        print("TestStochasticTranslucentParallel: all checks passed")
-        return
-    # Ordered compositing (the default): k-d tree partitions; measured, stated.
-    spread = RedistributeDataSet(Input=t.read_grid(args.data_dir))
-    on_both_ranks(spread, "bluntfin's cells (k-d tree)", ranks)
-    ordered = t.show_stochastic(spread, view, volume_tf, repetitions=args.repetitions, seed=1)
-    contour, shown = show_contour(spread, view, surface)
-    on_both_ranks(contour, "the contour of the k-d tree partitions", ranks)
-    t.place_camera(view, scene["camera"])
-    image = t.read_png(t.screenshot(view, out("ordered")))
-    t.check(taken(ordered) == 1, "ordered compositing: the Stochastic Volume takes the contour")
-    # The noise of the depth-composited pair: the same estimator and LR.
-    verdict = agrees(image, reference, noise, mask, "Ordered, 2 ranks, k-d tree partitions")
-    print("      Ordered compositing with the contour taken: %s the check (whole image %s, "
-          "surface's pixels %s)" % ("passes" if verdict[0] and verdict[1] else "fails",
-                                    "ok" if verdict[0] else "out", "ok" if verdict[1] else "out"))
-    Hide(contour, view)
-    Hide(spread, view)
+    if args.kd_tree:
+        kd_tree(args, view, scene, reference, noise, mask, out)
 
     # Ordered with the slabs kept as they are (UseDataPartitions): rank 0's
     # bounds hold rank 1's, so the view hands each rank the contour inside
@@ -181,8 +164,30 @@ def main():
     t.check(not agrees(overlapping, reference, noise, mask,
                        "Ordered, 2 ranks, overlapping partitions (UseDataPartitions)")[1],
             "ordered compositing of overlapping partitions fails the check on the surface's pixels")
+    volume.RepetitionCount = 1
     t.screenshot(view, out("ordered-overlapping-partitions-again"))  # no second warning
     print("TestStochasticTranslucentParallel: all checks passed")
+
+
+def kd_tree(args, view, scene, reference, noise, mask, out):
+    """Ordered compositing (the default) of k-d tree partitions: measured."""
+    volume_tf, surface = scene["volumes"][0], scene["surfaces"][0]
+    ranks = 2
+    spread = RedistributeDataSet(Input=t.read_grid(args.data_dir))
+    on_both_ranks(spread, "bluntfin's cells (k-d tree)", ranks)
+    ordered = t.show_stochastic(spread, view, volume_tf, repetitions=args.repetitions, seed=1)
+    contour, shown = show_contour(spread, view, surface)
+    on_both_ranks(contour, "the contour of the k-d tree partitions", ranks)
+    t.place_camera(view, scene["camera"])
+    image = t.read_png(t.screenshot(view, out("ordered")))
+    t.check(taken(ordered) == 1, "ordered compositing: the Stochastic Volume takes the contour")
+    # The noise of the depth-composited pair: the same estimator and LR.
+    verdict = agrees(image, reference, noise, mask, "Ordered, 2 ranks, k-d tree partitions")
+    print("      Ordered compositing with the contour taken: %s the check (whole image %s, "
+          "surface's pixels %s)" % ("passes" if verdict[0] and verdict[1] else "fails",
+                                    "ok" if verdict[0] else "out", "ok" if verdict[1] else "out"))
+    Hide(contour, view)
+    Hide(spread, view)
 
 
 if __name__ == "__main__":

@@ -13,6 +13,7 @@ endif ()
 vtk_module_add_module(SPT::RenderingHeadless
   CLASSES
     vtkHeadlessEGLRenderWindow
+    vtkHeadlessRenderWindow
     vtkOSMesaRenderWindow
     vtkOffscreenRenderWindowFactory
   SOURCES         sptEGLLibrary.cxx sptOSMesaEntryPoints.cxx

@@ -34,13 +34,7 @@ int DeviceIndexFromEnvironment()
 }
 
 //------------------------------------------------------------------------------
-vtkHeadlessEGLRenderWindow::vtkHeadlessEGLRenderWindow()
-{
-  this->SetOwnContext(1);
-  this->ShowWindow = false;
-  this->UseOffScreenBuffers = true;
-  this->SetReadyForRendering(false);
-}
+vtkHeadlessEGLRenderWindow::vtkHeadlessEGLRenderWindow() = default;
 
 //------------------------------------------------------------------------------
 vtkHeadlessEGLRenderWindow::~vtkHeadlessEGLRenderWindow()
@@ -217,7 +211,7 @@ void vtkHeadlessEGLRenderWindow::Initialize()
   this->Size[0] = this->Size[0] > 0 ? this->Size[0] : 300;
   this->Size[1] = this->Size[1] > 0 ? this->Size[1] : 300;
   this->SetReadyForRendering(true);
-  if (!this->BindSurface())
+  if (!this->BindBuffer())
   {
     this->DestroyContext();
     return;
@@ -252,18 +246,6 @@ void vtkHeadlessEGLRenderWindow::Initialize()
 }
 
 //------------------------------------------------------------------------------
-void vtkHeadlessEGLRenderWindow::Finalize()
-{
-  if (!this->Context)
-  {
-    return;
-  }
-  this->MakeCurrent();
-  this->ReleaseGraphicsResources(this);
-  this->DestroyContext();
-}
-
-//------------------------------------------------------------------------------
 void vtkHeadlessEGLRenderWindow::DestroyContext()
 {
   const spt::EGLFunctions* egl = spt::LoadEGL(nullptr);
@@ -295,7 +277,7 @@ void vtkHeadlessEGLRenderWindow::DestroyContext()
 }
 
 //------------------------------------------------------------------------------
-bool vtkHeadlessEGLRenderWindow::BindSurface()
+bool vtkHeadlessEGLRenderWindow::BindBuffer()
 {
   if (!this->Context)
   {
@@ -342,12 +324,6 @@ bool vtkHeadlessEGLRenderWindow::BindSurface()
 }
 
 //------------------------------------------------------------------------------
-void vtkHeadlessEGLRenderWindow::MakeCurrent()
-{
-  this->BindSurface();
-}
-
-//------------------------------------------------------------------------------
 bool vtkHeadlessEGLRenderWindow::IsCurrent()
 {
   const spt::EGLFunctions* egl = this->Context ? spt::LoadEGL(nullptr) : nullptr;
@@ -365,50 +341,9 @@ void vtkHeadlessEGLRenderWindow::ReleaseCurrent()
 }
 
 //------------------------------------------------------------------------------
-void vtkHeadlessEGLRenderWindow::Render()
-{
-  if (!this->Context)
-  {
-    this->Initialize();
-    if (!this->Context)
-    {
-      return; // the error was reported by Initialize()
-    }
-  }
-  if (!this->BindSurface())
-  {
-    return; // a size the driver cannot allocate: reported, nothing drawn
-  }
-  this->Superclass::Render();
-}
-
-//------------------------------------------------------------------------------
-void vtkHeadlessEGLRenderWindow::Frame()
-{
-  // Resolve VTK's framebuffers into the default one (the pbuffer), and wait
-  // for the GPU as the OSMesa window does, so that frame times compare.
-  this->vtkOpenGLRenderWindow::Frame();
-  this->WaitForCompletion();
-}
-
-//------------------------------------------------------------------------------
 int vtkHeadlessEGLRenderWindow::SupportsOpenGL()
 {
   return this->Context != nullptr || spt::LoadEGL(nullptr) != nullptr ? 1 : 0;
-}
-
-//------------------------------------------------------------------------------
-void vtkHeadlessEGLRenderWindow::SetSize(int width, int height)
-{
-  if (this->Size[0] == width && this->Size[1] == height)
-  {
-    return;
-  }
-  this->Superclass::SetSize(width, height);
-  if (this->Context)
-  {
-    this->MakeCurrent(); // recreates the pbuffer at the new size
-  }
 }
 
 //------------------------------------------------------------------------------
@@ -417,7 +352,6 @@ void vtkHeadlessEGLRenderWindow::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "DeviceIndex: " << this->DeviceIndex << "\n";
   os << indent << "Device: " << this->DeviceDescription << "\n";
-  os << indent << "Context: " << this->Context << "\n";
   os << indent << "Surfaceless: " << (this->Surfaceless ? "yes" : "no") << "\n";
   os << indent << "SurfaceSize: " << this->SurfaceSize[0] << " x " << this->SurfaceSize[1]
      << "\n";

@@ -23,21 +23,21 @@
  * programs link first, reaches only Mesa's. Initialize() checks which and
  * reports the second case on a non-Mesa driver instead of drawing nothing.
  *
- * @sa vtkOffscreenRenderWindowFactory vtkOSMesaRenderWindow
+ * @sa vtkOffscreenRenderWindowFactory vtkOSMesaRenderWindow vtkHeadlessRenderWindow
  */
 #ifndef vtkHeadlessEGLRenderWindow_h
 #define vtkHeadlessEGLRenderWindow_h
 
 #include "sptRenderingHeadlessModule.h" // For export macro
-#include "vtkGenericOpenGLRenderWindow.h"
+#include "vtkHeadlessRenderWindow.h"
 
 #include <string> // For the renderer description
 
-class SPTRENDERINGHEADLESS_EXPORT vtkHeadlessEGLRenderWindow : public vtkGenericOpenGLRenderWindow
+class SPTRENDERINGHEADLESS_EXPORT vtkHeadlessEGLRenderWindow : public vtkHeadlessRenderWindow
 {
 public:
   static vtkHeadlessEGLRenderWindow* New();
-  vtkTypeMacro(vtkHeadlessEGLRenderWindow, vtkGenericOpenGLRenderWindow);
+  vtkTypeMacro(vtkHeadlessEGLRenderWindow, vtkHeadlessRenderWindow);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   /**
@@ -54,21 +54,9 @@ public:
    */
   void Initialize() override;
 
-  /// Release VTK's graphics resources, then the surface, context and display.
-  void Finalize() override;
-
-  void MakeCurrent() override;
   bool IsCurrent() override;
   void ReleaseCurrent() override;
-  void Frame() override;
-  void Render() override;
   int SupportsOpenGL() override;
-  vtkTypeBool IsDirect() override { return 1; }
-  void* GetGenericContext() override { return this->Context; }
-
-  /// Resizing recreates the pbuffer; the context is kept.
-  void SetSize(int width, int height) override;
-  void SetSize(int size[2]) override { this->SetSize(size[0], size[1]); }
 
   /// The device opened by the last Initialize() ("0: hardware /dev/dri/card0"), or "".
   const char* GetDeviceDescription() { return this->DeviceDescription.c_str(); }
@@ -77,22 +65,24 @@ protected:
   vtkHeadlessEGLRenderWindow();
   ~vtkHeadlessEGLRenderWindow() override;
 
+  /// (Re)creates the pbuffer at the current size and makes it current
+  /// (surfaceless: makes the context current).
+  bool BindBuffer() override;
+  /// Releases the surface and the context (the display stays initialized).
+  void DestroyContext() override;
+
 private:
   vtkHeadlessEGLRenderWindow(const vtkHeadlessEGLRenderWindow&) = delete;
   void operator=(const vtkHeadlessEGLRenderWindow&) = delete;
 
   bool OpenDisplay();
   bool CreateContext();
-  /// (Re)creates the pbuffer at the current size and makes it current.
-  bool BindSurface();
-  void DestroyContext();
   /// Whether VTK's direct gl* calls reach this context (see the class comment).
   bool DirectCallsReachContext();
 
   int DeviceIndex = -1;
-  void* Display = nullptr; // EGLDisplay, EGLContext, EGLSurface, EGLConfig:
-  void* Context = nullptr; // kept opaque so this header needs no EGL headers
-  void* Surface = nullptr;
+  void* Display = nullptr; // EGLDisplay, EGLSurface, EGLConfig (Context: an EGLContext)
+  void* Surface = nullptr; // kept opaque so this header needs no EGL headers
   void* Config = nullptr;
   bool Surfaceless = false;
   int SurfaceSize[2] = { 0, 0 };

@@ -20,13 +20,7 @@ OSMesaContext AsContext(void* context)
 }
 
 //------------------------------------------------------------------------------
-vtkOSMesaRenderWindow::vtkOSMesaRenderWindow()
-{
-  this->SetOwnContext(1);
-  this->ShowWindow = false;
-  this->UseOffScreenBuffers = true;
-  this->SetReadyForRendering(false);
-}
+vtkOSMesaRenderWindow::vtkOSMesaRenderWindow() = default;
 
 //------------------------------------------------------------------------------
 vtkOSMesaRenderWindow::~vtkOSMesaRenderWindow()
@@ -97,18 +91,6 @@ void vtkOSMesaRenderWindow::Initialize()
 }
 
 //------------------------------------------------------------------------------
-void vtkOSMesaRenderWindow::Finalize()
-{
-  if (!this->Context)
-  {
-    return;
-  }
-  this->MakeCurrent();
-  this->ReleaseGraphicsResources(this);
-  this->DestroyContext();
-}
-
-//------------------------------------------------------------------------------
 void vtkOSMesaRenderWindow::DestroyContext()
 {
   spt::UnregisterOSMesaContext(this->Context);
@@ -118,12 +100,6 @@ void vtkOSMesaRenderWindow::DestroyContext()
   this->BufferSize[0] = this->BufferSize[1] = 0;
   this->Mapped = 0;
   this->SetReadyForRendering(false);
-}
-
-//------------------------------------------------------------------------------
-void vtkOSMesaRenderWindow::MakeCurrent()
-{
-  this->BindBuffer();
 }
 
 //------------------------------------------------------------------------------
@@ -169,55 +145,14 @@ void vtkOSMesaRenderWindow::ReleaseCurrent()
 }
 
 //------------------------------------------------------------------------------
-void vtkOSMesaRenderWindow::Render()
-{
-  if (!this->Context)
-  {
-    this->Initialize();
-    if (!this->Context)
-    {
-      return; // the error was reported by Initialize()
-    }
-  }
-  if (!this->BindBuffer())
-  {
-    return; // a size OSMesa cannot allocate: reported, nothing drawn
-  }
-  this->Superclass::Render();
-}
-
-//------------------------------------------------------------------------------
-void vtkOSMesaRenderWindow::Frame()
-{
-  // Resolve VTK's framebuffers into the default one (the OSMesa buffer).
-  this->vtkOpenGLRenderWindow::Frame();
-  this->WaitForCompletion();
-}
-
-//------------------------------------------------------------------------------
 int vtkOSMesaRenderWindow::SupportsOpenGL()
 {
   return this->Context != nullptr || spt::CheckOSMesaEntryPoints()[0] == '\0' ? 1 : 0;
 }
 
 //------------------------------------------------------------------------------
-void vtkOSMesaRenderWindow::SetSize(int width, int height)
-{
-  if (this->Size[0] == width && this->Size[1] == height)
-  {
-    return;
-  }
-  this->Superclass::SetSize(width, height);
-  if (this->Context)
-  {
-    this->MakeCurrent(); // reallocates the buffer at the new size
-  }
-}
-
-//------------------------------------------------------------------------------
 void vtkOSMesaRenderWindow::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "Context: " << this->Context << "\n";
   os << indent << "BufferSize: " << this->BufferSize[0] << " x " << this->BufferSize[1] << "\n";
 }

@@ -18,21 +18,21 @@
  * with OSMesa or EGL, prefer VTK's window: vtkOffscreenRenderWindowFactory
  * makes that choice.
  *
- * @sa vtkOffscreenRenderWindowFactory vtkGenericOpenGLRenderWindow
+ * @sa vtkOffscreenRenderWindowFactory vtkHeadlessRenderWindow
  */
 #ifndef vtkOSMesaRenderWindow_h
 #define vtkOSMesaRenderWindow_h
 
 #include "sptRenderingHeadlessModule.h" // For export macro
-#include "vtkGenericOpenGLRenderWindow.h"
+#include "vtkHeadlessRenderWindow.h"
 
 #include <vector> // For the colour buffer
 
-class SPTRENDERINGHEADLESS_EXPORT vtkOSMesaRenderWindow : public vtkGenericOpenGLRenderWindow
+class SPTRENDERINGHEADLESS_EXPORT vtkOSMesaRenderWindow : public vtkHeadlessRenderWindow
 {
 public:
   static vtkOSMesaRenderWindow* New();
-  vtkTypeMacro(vtkOSMesaRenderWindow, vtkGenericOpenGLRenderWindow);
+  vtkTypeMacro(vtkOSMesaRenderWindow, vtkHeadlessRenderWindow);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   /**
@@ -42,37 +42,27 @@ public:
    */
   void Initialize() override;
 
-  /// Release VTK's graphics resources, then the context and its buffer.
-  void Finalize() override;
-
-  void MakeCurrent() override;
   bool IsCurrent() override;
   void ReleaseCurrent() override;
-  void Frame() override;
-  void Render() override;
   int SupportsOpenGL() override;
-  vtkTypeBool IsDirect() override { return 1; }
-  void* GetGenericContext() override { return this->Context; }
-
-  /// Resizing reallocates the colour buffer; the context is kept.
-  void SetSize(int width, int height) override;
-  void SetSize(int size[2]) override { this->SetSize(size[0], size[1]); }
 
 protected:
   vtkOSMesaRenderWindow();
   ~vtkOSMesaRenderWindow() override;
+
+  /// Binds the context to the colour buffer at the current size (reallocated
+  /// when the size changed); false, after an error, when OSMesa refuses (a
+  /// buffer larger than it allows).
+  bool BindBuffer() override;
+  void DestroyContext() override;
 
 private:
   vtkOSMesaRenderWindow(const vtkOSMesaRenderWindow&) = delete;
   void operator=(const vtkOSMesaRenderWindow&) = delete;
 
   bool CreateContext();
-  void DestroyContext();
-  /// Binds the context to the colour buffer at the current size; false,
-  /// after an error, when OSMesa refuses (a buffer larger than it allows).
-  bool BindBuffer();
 
-  void* Context = nullptr;             // OSMesaContext, kept opaque in the header
+  // The base's Context is an OSMesaContext.
   std::vector<unsigned char> ColorBuffer; // RGBA8, Size[0] x Size[1]
   int BufferSize[2] = { 0, 0 };
 };

@@ -208,12 +208,8 @@ void vtkHeadlessEGLRenderWindow::Initialize()
     this->DestroyContext();
     return;
   }
-  this->Size[0] = this->Size[0] > 0 ? this->Size[0] : 300;
-  this->Size[1] = this->Size[1] > 0 ? this->Size[1] : 300;
-  this->SetReadyForRendering(true);
-  if (!this->BindBuffer())
+  if (!this->BindFirstBuffer())
   {
-    this->DestroyContext();
     return;
   }
   if (!this->DirectCallsReachContext())
@@ -232,17 +228,7 @@ void vtkHeadlessEGLRenderWindow::Initialize()
     this->DestroyContext();
     return;
   }
-  this->OpenGLInit();
-  // As for OSMesa: VTK's OpenGLInit() only logs a failed glewInit and goes on.
-  if (!this->Initialized)
-  {
-    vtkErrorMacro("The EGL context was created, but VTK could not initialize OpenGL on it "
-                  "(GLEW failed, see the error above), so this window cannot render. "
-      << spt::CheckGlewInterposed());
-    this->DestroyContext();
-    return;
-  }
-  this->Mapped = 1;
+  this->InitializeOpenGL("EGL", std::string(". ") + spt::CheckGlewInterposed());
 }
 
 //------------------------------------------------------------------------------

@@ -13,6 +13,37 @@ vtkHeadlessRenderWindow::vtkHeadlessRenderWindow()
 vtkHeadlessRenderWindow::~vtkHeadlessRenderWindow() = default;
 
 //------------------------------------------------------------------------------
+bool vtkHeadlessRenderWindow::BindFirstBuffer()
+{
+  this->Size[0] = this->Size[0] > 0 ? this->Size[0] : 300;
+  this->Size[1] = this->Size[1] > 0 ? this->Size[1] : 300;
+  this->SetReadyForRendering(true);
+  if (!this->BindBuffer())
+  {
+    this->DestroyContext();
+    return false;
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkHeadlessRenderWindow::InitializeOpenGL(const char* context, const std::string& diagnosis)
+{
+  this->OpenGLInit();
+  if (!this->Initialized)
+  {
+    vtkErrorMacro("The " << context
+                         << " context was created, but VTK could not initialize OpenGL on it "
+                            "(GLEW failed, see the error above), so this window cannot render"
+                         << diagnosis);
+    this->DestroyContext();
+    return false;
+  }
+  this->Mapped = 1;
+  return true;
+}
+
+//------------------------------------------------------------------------------
 void vtkHeadlessRenderWindow::Finalize()
 {
   if (!this->Context)

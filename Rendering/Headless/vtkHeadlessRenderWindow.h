@@ -18,6 +18,8 @@
 #include "sptRenderingHeadlessModule.h" // For export macro
 #include "vtkGenericOpenGLRenderWindow.h"
 
+#include <string> // For InitializeOpenGL
+
 class SPTRENDERINGHEADLESS_EXPORT vtkHeadlessRenderWindow : public vtkGenericOpenGLRenderWindow
 {
 public:
@@ -53,6 +55,22 @@ protected:
 
   /// Destroys the context and its buffer; the window cannot render until Initialize().
   virtual void DestroyContext() = 0;
+
+  /**
+   * For Initialize(), once the context exists: the window's size (300 x 300
+   * when unset), ready for rendering, the context bound to its buffer; false
+   * (the context destroyed) when binding fails.
+   */
+  bool BindFirstBuffer();
+
+  /**
+   * For Initialize(), last: VTK's GL state on the bound context, and the
+   * window mapped. VTK's OpenGLInit() only logs a failed glewInit and goes
+   * on; rendering on would then call GL entry points GLEW never loaded (a
+   * segmentation fault): false then, after an error that names the context
+   * (e.g. "OSMesa") and ends with diagnosis, and the context destroyed.
+   */
+  bool InitializeOpenGL(const char* context, const std::string& diagnosis);
 
   void* Context = nullptr; // the subclass's context, kept opaque in the headers
 

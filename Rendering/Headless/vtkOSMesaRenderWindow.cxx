@@ -67,27 +67,12 @@ void vtkOSMesaRenderWindow::Initialize()
   {
     return;
   }
-  this->Size[0] = this->Size[0] > 0 ? this->Size[0] : 300;
-  this->Size[1] = this->Size[1] > 0 ? this->Size[1] : 300;
-  this->SetReadyForRendering(true);
-  if (!this->BindBuffer())
+  if (this->BindFirstBuffer())
   {
-    this->DestroyContext();
-    return;
+    this->InitializeOpenGL("OSMesa",
+      std::string(": VTK's GL calls do not reach OSMesa in this process. ") +
+        spt::CheckOSMesaEntryPoints());
   }
-  this->OpenGLInit();
-  // VTK's OpenGLInit() only logs a failed glewInit and goes on; rendering on
-  // would then call GL entry points GLEW never loaded (a segmentation fault).
-  if (!this->Initialized)
-  {
-    vtkErrorMacro("The OSMesa context was created, but VTK could not initialize OpenGL on it "
-                  "(GLEW failed, see the error above), so this window cannot render: VTK's "
-                  "GL calls do not reach OSMesa in this process. "
-      << spt::CheckOSMesaEntryPoints());
-    this->DestroyContext();
-    return;
-  }
-  this->Mapped = 1;
 }
 
 //------------------------------------------------------------------------------

@@ -5,6 +5,7 @@ vtk_module_add_module(SPT::RemotingStochasticViews
   CLASSES
     vtkExactVolumeRepresentation
     vtkStochasticVolumeRepresentation
+    vtkTetrahedraVolumeRepresentation
   SOURCES
     sptViewTranslucentSurfaces.cxx
   PRIVATE_HEADERS

@@ -14,33 +14,29 @@
  * (ParaView/docs/parallel-rendering.md).
  *
  * The mapper is registered under the name "Exact tetra (CPU)" and made the
- * active mapper. TranslucentSurfaces (on by default): the view's translucent
- * surface representations are integrated exactly with the volume, as for
- * vtkStochasticVolumeRepresentation (spt::ViewTranslucentSurfaces).
+ * active mapper. TranslucentSurfaces (on by default, vtkTetrahedraVolumeRepresentation):
+ * the view's translucent surface representations are integrated exactly with
+ * the volume, as for vtkStochasticVolumeRepresentation
+ * (spt::ViewTranslucentSurfaces).
  *
  * @sa vtkExactTetrahedraMapper vtkStochasticVolumeRepresentation
+ * vtkTetrahedraVolumeRepresentation
  */
 #ifndef vtkExactVolumeRepresentation_h
 #define vtkExactVolumeRepresentation_h
 
 #include "sptRemotingStochasticViewsModule.h" // For export macro
 #include "vtkSmartPointer.h"                  // For the mapper
-#include "vtkUnstructuredGridVolumeRepresentation.h"
-
-#include <memory> // For the translucent surfaces
+#include "vtkTetrahedraVolumeRepresentation.h"
 
 class vtkExactTetrahedraMapper;
-namespace spt
-{
-class ViewTranslucentSurfaces;
-}
 
 class SPTREMOTINGSTOCHASTICVIEWS_EXPORT vtkExactVolumeRepresentation
-  : public vtkUnstructuredGridVolumeRepresentation
+  : public vtkTetrahedraVolumeRepresentation
 {
 public:
   static vtkExactVolumeRepresentation* New();
-  vtkTypeMacro(vtkExactVolumeRepresentation, vtkUnstructuredGridVolumeRepresentation);
+  vtkTypeMacro(vtkExactVolumeRepresentation, vtkTetrahedraVolumeRepresentation);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   /// Name under which the exact mapper is registered with AddVolumeMapper.
@@ -54,43 +50,14 @@ public:
   void SetExactMapper(vtkExactTetrahedraMapper* mapper);
   vtkExactTetrahedraMapper* GetExactMapper();
 
-  ///@{
-  /// On (default): the view's translucent surfaces are integrated with this
-  /// volume (when it is the first visible volume of the view with this on).
-  void SetTranslucentSurfaces(int enabled);
-  int GetTranslucentSurfaces();
-  ///@}
-
-  /// Surface representations the last render integrated with this volume.
-  int GetNumberOfTranslucentSurfaces();
-
-  ///@{
-  /**
-   * vtkVolumeProperty's lighting, as ParaView's Volume representation of image
-   * data sets it: Shade (off by default) and the coefficients (component 0
-   * and every other), forwarded to the property the mapper reads. The
-   * mapper shades with the cell's scalar gradient under one headlight at the
-   * camera (docs/model.md, section 8).
-   */
-  void SetShade(bool shade);
-  void SetAmbient(double ambient);
-  void SetDiffuse(double diffuse);
-  void SetSpecular(double specular);
-  void SetSpecularPower(double power);
-  ///@}
-
 protected:
-  bool AddToView(vtkView* view) override;
-  bool RemoveFromView(vtkView* view) override;
-
   vtkExactVolumeRepresentation();
   ~vtkExactVolumeRepresentation() override;
 
-  void UpdateMapperParameters() override;
+  vtkTetrahedraVolumeMapper* GetTetrahedraMapper() override;
+  void GiveTranslucentActors(const std::vector<vtkActor*>& actors) override;
 
   vtkSmartPointer<vtkExactTetrahedraMapper> ExactMapper;
-  /// The view's translucent surfaces, handed to the mapper per frame (last: goes first).
-  std::unique_ptr<spt::ViewTranslucentSurfaces> Surfaces;
 
 private:
   vtkExactVolumeRepresentation(const vtkExactVolumeRepresentation&) = delete;

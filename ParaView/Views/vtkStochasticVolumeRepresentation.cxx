@@ -3,7 +3,6 @@
 #include "sptViewTranslucentSurfaces.h"
 
 #include "vtkAutoInit.h"
-#include "vtkColorTransferFunction.h"
 #include "vtkCommunicator.h"
 #include "vtkDataSet.h"
 #include "vtkInformation.h"
@@ -15,7 +14,6 @@
 #include "vtkPVRenderView.h"
 #include "vtkPVView.h"
 #include "vtkStochasticTetrahedraMapper.h"
-#include "vtkVolumeProperty.h"
 
 #include <algorithm>
 
@@ -28,9 +26,6 @@ vtkStandardNewMacro(vtkStochasticVolumeRepresentation);
 //------------------------------------------------------------------------------
 vtkStochasticVolumeRepresentation::vtkStochasticVolumeRepresentation()
 {
-  this->Surfaces.reset(new spt::ViewTranslucentSurfaces(this,
-    [this](const std::vector<vtkActor*>& actors)
-    { spt::GiveTranslucentActors(this->StochasticMapper.GetPointer(), actors); }));
   // Depth compositing across ranks draws the volume on one rank only: the
   // other ranks' surface pieces would be lost, so ParaView keeps them.
   this->Surfaces->SetCondition(
@@ -43,7 +38,10 @@ vtkStochasticVolumeRepresentation::vtkStochasticVolumeRepresentation()
 }
 
 //------------------------------------------------------------------------------
-vtkStochasticVolumeRepresentation::~vtkStochasticVolumeRepresentation() = default;
+vtkStochasticVolumeRepresentation::~vtkStochasticVolumeRepresentation()
+{
+  this->Surfaces.reset(); // hands the mapper no surface while this is still its owner
+}
 
 //------------------------------------------------------------------------------
 void vtkStochasticVolumeRepresentation::SetStochasticMapper(vtkStochasticTetrahedraMapper* mapper)
@@ -76,63 +74,26 @@ vtkStochasticTetrahedraMapper* vtkStochasticVolumeRepresentation::GetStochasticM
 }
 
 //------------------------------------------------------------------------------
-bool vtkStochasticVolumeRepresentation::AddToView(vtkView* view)
+vtkTetrahedraVolumeMapper* vtkStochasticVolumeRepresentation::GetTetrahedraMapper()
 {
-  if (!this->Superclass::AddToView(view))
-  {
-    return false;
-  }
-  this->Surfaces->Attach(view);
-  return true;
+  return this->GetStochasticMapper();
 }
 
 //------------------------------------------------------------------------------
-bool vtkStochasticVolumeRepresentation::RemoveFromView(vtkView* view)
+void vtkStochasticVolumeRepresentation::GiveTranslucentActors(
+  const std::vector<vtkActor*>& actors)
 {
-  this->Surfaces->Detach();
-  return this->Superclass::RemoveFromView(view);
-}
-
-//------------------------------------------------------------------------------
-void vtkStochasticVolumeRepresentation::SetTranslucentSurfaces(int enabled)
-{
-  if (this->Surfaces->GetEnabled() != (enabled != 0))
-  {
-    this->Surfaces->SetEnabled(enabled != 0);
-    this->Modified();
-  }
-}
-
-//------------------------------------------------------------------------------
-int vtkStochasticVolumeRepresentation::GetTranslucentSurfaces()
-{
-  return this->Surfaces->GetEnabled() ? 1 : 0;
-}
-
-//------------------------------------------------------------------------------
-int vtkStochasticVolumeRepresentation::GetNumberOfTranslucentSurfaces()
-{
-  return this->Surfaces->GetNumberOfTakenSurfaces();
+  spt::GiveTranslucentActors(this->StochasticMapper.GetPointer(), actors);
 }
 
 //------------------------------------------------------------------------------
 void vtkStochasticVolumeRepresentation::UpdateMapperParameters()
 {
-  this->GetStochasticMapper(); // a representation made without its proxy has one too
-  this->Superclass::UpdateMapperParameters();
+  this->Superclass::UpdateMapperParameters(); // makes the mapper if there is none
   if (this->StochasticMapper && this->ParallelCompositing == Ordered)
   {
     this->StochasticMapper->SetParallelCompositing(vtkStochasticTetrahedraMapper::NoCompositing);
     this->StochasticMapper->SetController(nullptr);
-  }
-  // A vector array shows the colour map's choice: its magnitude or one component.
-  vtkColorTransferFunction* colors =
-    this->Property ? this->Property->GetRGBTransferFunction(0) : nullptr;
-  if (this->StochasticMapper && colors)
-  {
-    this->StochasticMapper->SetArrayComponent(
-      colors->GetVectorMode() == vtkScalarsToColors::COMPONENT ? colors->GetVectorComponent()
-                                                               : -1);
   }
 }
 
@@ -252,46 +213,10 @@ void vtkStochasticVolumeRepresentation::PrepareDepthCompositing()
 }
 
 //------------------------------------------------------------------------------
-void vtkStochasticVolumeRepresentation::SetShade(bool shade)
-{
-  this->Property->SetShade(shade ? 1 : 0);
-}
-
-//------------------------------------------------------------------------------
-void vtkStochasticVolumeRepresentation::SetAmbient(double ambient)
-{
-  this->Property->SetAmbient(ambient);
-}
-
-//------------------------------------------------------------------------------
-void vtkStochasticVolumeRepresentation::SetDiffuse(double diffuse)
-{
-  this->Property->SetDiffuse(diffuse);
-}
-
-//------------------------------------------------------------------------------
-void vtkStochasticVolumeRepresentation::SetSpecular(double specular)
-{
-  this->Property->SetSpecular(specular);
-}
-
-//------------------------------------------------------------------------------
-void vtkStochasticVolumeRepresentation::SetSpecularPower(double power)
-{
-  this->Property->SetSpecularPower(power);
-}
-
-//------------------------------------------------------------------------------
 void vtkStochasticVolumeRepresentation::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "StochasticMapper: " << this->StochasticMapper.GetPointer() << "\n";
   static const char* const modes[] = { "Ordered", "DepthPerRepetition", "DepthAllAtOnce" };
   os << indent << "ParallelCompositing: " << modes[this->ParallelCompositing] << "\n";
-  os << indent << "TranslucentSurfaces: " << this->GetTranslucentSurfaces() << " ("
-     << this->GetNumberOfTranslucentSurfaces() << " in the last render)\n";
-  os << indent << "Shade: " << this->Property->GetShade() << " (Ambient "
-     << this->Property->GetAmbient() << ", Diffuse " << this->Property->GetDiffuse()
-     << ", Specular " << this->Property->GetSpecular() << ", SpecularPower "
-     << this->Property->GetSpecularPower() << ")\n";
 }

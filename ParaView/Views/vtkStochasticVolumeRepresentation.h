@@ -36,33 +36,30 @@
  * representations of opacity below 1 are drawn in this volume's stochastic
  * buffer, as particles in depth order with the medium, and not by ParaView's
  * translucent pass (the first visible volume of the view that has it on
- * takes them; spt::ViewTranslucentSurfaces, ParaView/docs/translucent-surfaces.md).
+ * takes them; vtkTetrahedraVolumeRepresentation, spt::ViewTranslucentSurfaces,
+ * ParaView/docs/translucent-surfaces.md).
  *
  * @sa vtkStochasticTetrahedraMapper vtkUnstructuredGridVolumeRepresentation
+ * vtkTetrahedraVolumeRepresentation
  */
 #ifndef vtkStochasticVolumeRepresentation_h
 #define vtkStochasticVolumeRepresentation_h
 
 #include "sptRemotingStochasticViewsModule.h" // For export macro
 #include "vtkSmartPointer.h"                  // For the mapper
-#include "vtkUnstructuredGridVolumeRepresentation.h"
+#include "vtkTetrahedraVolumeRepresentation.h"
 
-#include <memory> // For the translucent surfaces
 #include <vector> // For the ranks that render
 
 class vtkMultiProcessController;
 class vtkStochasticTetrahedraMapper;
-namespace spt
-{
-class ViewTranslucentSurfaces;
-}
 
 class SPTREMOTINGSTOCHASTICVIEWS_EXPORT vtkStochasticVolumeRepresentation
-  : public vtkUnstructuredGridVolumeRepresentation
+  : public vtkTetrahedraVolumeRepresentation
 {
 public:
   static vtkStochasticVolumeRepresentation* New();
-  vtkTypeMacro(vtkStochasticVolumeRepresentation, vtkUnstructuredGridVolumeRepresentation);
+  vtkTypeMacro(vtkStochasticVolumeRepresentation, vtkTetrahedraVolumeRepresentation);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   /// Name under which the stochastic mapper is registered with AddVolumeMapper.
@@ -92,34 +89,6 @@ public:
   vtkGetMacro(ParallelCompositing, int);
   ///@}
 
-  ///@{
-  /**
-   * On (1, the default): the view's translucent surface representations are
-   * drawn in this volume's buffer (when it is the first visible volume of
-   * the view with this on). Off: ParaView's translucent pass draws them.
-   */
-  void SetTranslucentSurfaces(int enabled);
-  int GetTranslucentSurfaces();
-  ///@}
-
-  /// Surface representations the last render drew in this volume's buffer.
-  int GetNumberOfTranslucentSurfaces();
-
-  ///@{
-  /**
-   * vtkVolumeProperty's lighting, as ParaView's Volume representation of image
-   * data sets it: Shade (off by default) and the coefficients (component 0
-   * and every other), forwarded to the property the mapper reads. The
-   * mapper shades with the cell's scalar gradient under one headlight at the
-   * camera (docs/model.md, section 8).
-   */
-  void SetShade(bool shade);
-  void SetAmbient(double ambient);
-  void SetDiffuse(double diffuse);
-  void SetSpecular(double specular);
-  void SetSpecularPower(double power);
-  ///@}
-
   /// Depth mode: keeps the data partitions as they are (no redistribution).
   int ProcessViewRequest(vtkInformationRequestKey* request_type, vtkInformation* inInfo,
     vtkInformation* outInfo) override;
@@ -128,12 +97,11 @@ protected:
   vtkStochasticVolumeRepresentation();
   ~vtkStochasticVolumeRepresentation() override;
 
-  /// The superclass's, and the view's translucent surfaces observed.
-  bool AddToView(vtkView* view) override;
-  bool RemoveFromView(vtkView* view) override;
-
-  /// The superclass's settings, then the array component from the colour map.
+  /// The superclass's settings; Ordered compositing clears the mapper's own.
   void UpdateMapperParameters() override;
+
+  vtkTetrahedraVolumeMapper* GetTetrahedraMapper() override;
+  void GiveTranslucentActors(const std::vector<vtkActor*>& actors) override;
 
   vtkSmartPointer<vtkStochasticTetrahedraMapper> StochasticMapper;
   int ParallelCompositing = Ordered;
@@ -148,9 +116,6 @@ protected:
 
   vtkSmartPointer<vtkMultiProcessController> RenderingController; // the ranks that render
   std::vector<int> RenderingRanks; // which ranks RenderingController holds (1: renders)
-
-  /// The view's translucent surfaces, handed to the mapper per frame (last: goes first).
-  std::unique_ptr<spt::ViewTranslucentSurfaces> Surfaces;
 
 private:
   vtkStochasticVolumeRepresentation(const vtkStochasticVolumeRepresentation&) = delete;

@@ -10,6 +10,7 @@ vtk_module_add_module(SPT::StochasticModel
     sptPiecewiseLinearSampling.cxx
     sptScreenBounds.cxx
     sptShading.cxx
+    sptSurfaceTriangles.cxx
     sptTetrahedralMesh.cxx
     sptTransferFunction.cxx
     sptTransferFunctionNodes.cxx
@@ -26,6 +27,7 @@ vtk_module_add_module(SPT::StochasticModel
     sptRandom.h
     sptScreenBounds.h
     sptShading.h
+    sptSurfaceTriangles.h
     sptTetrahedralMesh.h
     sptTransferFunction.h
     sptTransferFunctionNodes.h

@@ -1,27 +1,21 @@
 #include "sptExactSurfaces.h"
 
+#include "sptSurfaceTriangles.h"
+
 #include "vtkActor.h"
 #include "vtkActorCollection.h"
-#include "vtkCellArray.h"
-#include "vtkCellData.h"
 #include "vtkMapper.h"
 #include "vtkMatrix4x4.h"
-#include "vtkNew.h"
-#include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkProperty.h"
 #include "vtkScalarsToColors.h"
 #include "vtkSetGet.h"
-#include "vtkTriangleFilter.h"
-#include "vtkUnsignedCharArray.h"
 
 #include <algorithm>
 #include <cstdint>
 
 namespace
 {
-const char* const ColorsName = "sptExactSurfaceColors";
-
 /// The mapper's vtkPolyData (updated), or nullptr.
 vtkPolyData* SurfaceOf(vtkActor* actor)
 {
@@ -83,53 +77,13 @@ bool ExactSurfaces::Prepare(vtkActorCollection* actors, vtkObject* reporter)
   for (std::size_t index = 0; index < visible.size(); ++index)
   {
     vtkActor* actor = visible[index];
-    vtkPolyData* surface = SurfaceOf(actor);
-    vtkProperty* property = actor->GetProperty();
     // Colours as the actor's own mapper would give them (the stochastic
     // mapper's surfaces and the reference's AddSurface(vtkActor*) alike).
-    int cellFlag = 0;
-    vtkUnsignedCharArray* mapped =
-      actor->GetMapper()->MapScalars(surface, property->GetOpacity(), cellFlag);
-    vtkNew<vtkPolyData> coloured;
-    coloured->ShallowCopy(surface);
-    if (mapped)
-    {
-      vtkNew<vtkUnsignedCharArray> colors;
-      colors->DeepCopy(mapped);
-      colors->SetName(ColorsName);
-      (cellFlag == 1 ? static_cast<vtkDataSetAttributes*>(coloured->GetCellData())
-                     : coloured->GetPointData())
-        ->AddArray(colors);
-    }
-    vtkNew<vtkTriangleFilter> triangulate;
-    triangulate->SetInputData(coloured);
-    triangulate->PassVertsOff();
-    triangulate->PassLinesOff();
-    triangulate->Update();
-    vtkPolyData* mesh = triangulate->GetOutput();
-    auto* colors = vtkUnsignedCharArray::SafeDownCast(cellFlag == 1
-        ? mesh->GetCellData()->GetArray(ColorsName)
-        : mesh->GetPointData()->GetArray(ColorsName));
-    if (colors && colors->GetNumberOfComponents() != 4)
-    {
-      colors = nullptr;
-    }
-    double color[3];
-    property->GetColor(color);
-    const RGBA flat = { color[0], color[1], color[2], property->GetOpacity() };
+    const SurfaceTriangles triangles = SurfaceTriangles::ColouredAsActor(SurfaceOf(actor), actor);
+    vtkPolyData* mesh = triangles.GetMesh();
     vtkMatrix4x4* matrix = actor->GetMatrix();
-    vtkCellArray* polys = mesh->GetPolys();
-    vtkIdType cellId = mesh->GetNumberOfVerts() + mesh->GetNumberOfLines();
-    vtkIdType npts;
-    const vtkIdType* ids;
-    for (polys->InitTraversal(); polys->GetNextCell(npts, ids); ++cellId)
-    {
-      if (npts != 3)
-      {
-        continue;
-      }
+    triangles.ForEachTriangle([&](const vtkIdType ids[3], const std::array<RGBA, 3>& vertexColors) {
       TriangleVertices triangle;
-      std::array<RGBA, 3> vertexColors;
       bool opaque = true;
       for (int v = 0; v < 3; ++v)
       {
@@ -140,20 +94,7 @@ bool ExactSurfaces::Prepare(vtkActorCollection* actors, vtkObject* reporter)
         {
           triangle[v][i] = p[i] / p[3];
         }
-        RGBA& rgba = vertexColors[v];
-        if (colors)
-        {
-          const vtkIdType at = cellFlag == 1 ? cellId : ids[v];
-          for (int c = 0; c < 4; ++c)
-          {
-            rgba[c] = colors->GetTypedComponent(at, c) / 255.0;
-          }
-        }
-        else
-        {
-          rgba = flat;
-        }
-        opaque = opaque && rgba[3] >= 1.0;
+        opaque = opaque && vertexColors[v][3] >= 1.0;
       }
       BoundingVolumeHierarchy::Box box;
       for (int axis = 0; axis < 3; ++axis)
@@ -166,7 +107,7 @@ bool ExactSurfaces::Prepare(vtkActorCollection* actors, vtkObject* reporter)
       this->Surface.push_back(static_cast<int>(index));
       this->Opaque.push_back(opaque ? 1 : 0);
       boxes.push_back(box);
-    }
+    });
   }
   this->Hierarchy.Build(boxes);
   return true;

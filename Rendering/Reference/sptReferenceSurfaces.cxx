@@ -1,10 +1,6 @@
 #include "sptReferenceSurfaces.h"
 
-#include "vtkCellArray.h"
-#include "vtkCellData.h"
-#include "vtkNew.h"
-#include "vtkPointData.h"
-#include "vtkTriangleFilter.h"
+#include "sptSurfaceTriangles.h"
 
 #include <algorithm>
 
@@ -18,55 +14,15 @@ void PrepareSurfaces(
   for (std::size_t index = 0; index < inputs.size(); ++index)
   {
     const SurfaceInput& input = inputs[index];
-    vtkNew<vtkPolyData> coloured;
-    coloured->ShallowCopy(input.Surface);
-    if (input.Colors)
-    {
-      vtkNew<vtkUnsignedCharArray> colors;
-      colors->DeepCopy(input.Colors);
-      colors->SetName(SurfaceColorsName);
-      (input.CellColors ? static_cast<vtkDataSetAttributes*>(coloured->GetCellData())
-                        : coloured->GetPointData())
-        ->AddArray(colors);
-    }
-    vtkNew<vtkTriangleFilter> triangles;
-    triangles->SetInputData(coloured);
-    triangles->PassVertsOff();
-    triangles->PassLinesOff();
-    triangles->Update();
-    vtkPolyData* mesh = triangles->GetOutput();
-    vtkCellArray* polys = mesh->GetPolys();
-    auto* colors = vtkUnsignedCharArray::SafeDownCast(input.CellColors
-        ? mesh->GetCellData()->GetArray(SurfaceColorsName)
-        : mesh->GetPointData()->GetArray(SurfaceColorsName));
-    // Cell colours follow the output's cells: verts and lines come first.
-    vtkIdType cellId = mesh->GetNumberOfVerts() + mesh->GetNumberOfLines();
-    vtkIdType npts;
-    const vtkIdType* ids;
-    for (polys->InitTraversal(); polys->GetNextCell(npts, ids); ++cellId)
-    {
-      if (npts != 3)
-      {
-        continue;
-      }
-      std::array<PreparedSurfaces::RGBA, 3> vertexColors;
+    const SurfaceTriangles triangles(input.Surface, input.Colors, input.CellColors,
+      { input.Color[0], input.Color[1], input.Color[2], input.Opacity });
+    vtkPolyData* mesh = triangles.GetMesh();
+    triangles.ForEachTriangle([&](const vtkIdType ids[3],
+                                const std::array<PreparedSurfaces::RGBA, 3>& vertexColors) {
       bool opaque = true;
       for (int v = 0; v < 3; ++v)
       {
-        PreparedSurfaces::RGBA& rgba = vertexColors[v];
-        if (colors && colors->GetNumberOfComponents() == 4)
-        {
-          const vtkIdType at = input.CellColors ? cellId : ids[v];
-          for (int c = 0; c < 4; ++c)
-          {
-            rgba[c] = colors->GetTypedComponent(at, c) / 255.0;
-          }
-        }
-        else
-        {
-          rgba = { input.Color[0], input.Color[1], input.Color[2], input.Opacity };
-        }
-        opaque = opaque && rgba[3] >= 1.0;
+        opaque = opaque && vertexColors[v][3] >= 1.0;
       }
       std::array<Vec3, 3> triangle;
       BoundingVolumeHierarchy::Box box;
@@ -85,7 +41,7 @@ void PrepareSurfaces(
       prepared.Opaque.push_back(opaque);
       prepared.AnyTranslucent = prepared.AnyTranslucent || !opaque;
       boxes.push_back(box);
-    }
+    });
   }
   prepared.Hierarchy.Build(boxes);
 }

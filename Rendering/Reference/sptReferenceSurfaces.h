@@ -49,9 +49,6 @@ struct SurfaceInput
   bool CellColors = false;
 };
 
-/// The name the mapped colours travel under through the triangle filter.
-constexpr const char* SurfaceColorsName = "sptSurfaceColors";
-
 struct PreparedSurfaces
 {
   using RGBA = std::array<double, 4>;

@@ -1,20 +1,18 @@
 #include "sptSurfaceBuffers.h"
 
+#include "sptSurfaceTriangles.h"
+
 #include "vtkActor.h"
-#include "vtkCellArray.h"
-#include "vtkCellData.h"
 #include "vtkMapper.h"
 #include "vtkMatrix4x4.h"
+#include "vtkNew.h"
 #include "vtkOpenGLBufferObject.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLVertexArrayObject.h"
-#include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkProperty.h"
 #include "vtkScalarsToColors.h"
 #include "vtkShaderProgram.h"
-#include "vtkTriangleFilter.h"
-#include "vtkUnsignedCharArray.h"
 #include "vtk_glew.h"
 
 #include <algorithm>
@@ -22,8 +20,6 @@
 
 namespace
 {
-/// The name the mapped colours travel under through the triangle filter.
-const char* const ColorsName = "sptSurfaceColors";
 constexpr int FloatsPerVertex = 7;
 }
 
@@ -61,36 +57,8 @@ bool SurfaceBuffers::Update(vtkOpenGLRenderWindow*, vtkActor* actor, std::string
   }
 
   // Colours as the actor's own mapper would give them.
-  int cellFlag = 0;
-  vtkUnsignedCharArray* mapped = mapper->MapScalars(surface, property->GetOpacity(), cellFlag);
-  vtkNew<vtkPolyData> coloured;
-  coloured->ShallowCopy(surface);
-  if (mapped)
-  {
-    vtkNew<vtkUnsignedCharArray> colors;
-    colors->DeepCopy(mapped);
-    colors->SetName(ColorsName);
-    (cellFlag == 1 ? static_cast<vtkDataSetAttributes*>(coloured->GetCellData())
-                   : coloured->GetPointData())
-      ->AddArray(colors);
-  }
-  vtkNew<vtkTriangleFilter> triangulate;
-  triangulate->SetInputData(coloured);
-  triangulate->PassVertsOff();
-  triangulate->PassLinesOff();
-  triangulate->Update();
-  vtkPolyData* triangles = triangulate->GetOutput();
-  auto* colors = vtkUnsignedCharArray::SafeDownCast(cellFlag == 1
-      ? triangles->GetCellData()->GetArray(ColorsName)
-      : triangles->GetPointData()->GetArray(ColorsName));
-  if (colors && colors->GetNumberOfComponents() != 4)
-  {
-    colors = nullptr;
-  }
-  double color[3];
-  property->GetColor(color);
-  const float flat[4] = { float(color[0]), float(color[1]), float(color[2]),
-    float(property->GetOpacity()) };
+  const SurfaceTriangles coloured = SurfaceTriangles::ColouredAsActor(surface, actor);
+  vtkPolyData* triangles = coloured.GetMesh();
 
   triangles->GetBounds(this->Bounds);
   for (int i = 0; i < 3; ++i)
@@ -102,16 +70,7 @@ bool SurfaceBuffers::Update(vtkOpenGLRenderWindow*, vtkActor* actor, std::string
   }
   std::vector<float> vertices;
   vertices.reserve(3 * FloatsPerVertex * triangles->GetNumberOfPolys());
-  vtkCellArray* polys = triangles->GetPolys();
-  vtkIdType cellId = triangles->GetNumberOfVerts() + triangles->GetNumberOfLines();
-  vtkIdType npts;
-  const vtkIdType* ids;
-  for (polys->InitTraversal(); polys->GetNextCell(npts, ids); ++cellId)
-  {
-    if (npts != 3)
-    {
-      continue;
-    }
+  coloured.ForEachTriangle([&](const vtkIdType ids[3], const std::array<SurfaceRGBA, 3>& colors) {
     for (int v = 0; v < 3; ++v)
     {
       const double* p = triangles->GetPoint(ids[v]);
@@ -119,13 +78,12 @@ bool SurfaceBuffers::Update(vtkOpenGLRenderWindow*, vtkActor* actor, std::string
       {
         vertices.push_back(static_cast<float>(p[i] - this->Shift[i]));
       }
-      const vtkIdType at = cellFlag == 1 ? cellId : ids[v];
       for (int c = 0; c < 4; ++c)
       {
-        vertices.push_back(colors ? colors->GetTypedComponent(at, c) / 255.0f : flat[c]);
+        vertices.push_back(static_cast<float>(colors[v][c]));
       }
     }
-  }
+  });
   this->NumberOfTriangles = static_cast<vtkIdType>(vertices.size() / (3 * FloatsPerVertex));
   this->Bytes = sizeof(float) * vertices.size();
   if (this->NumberOfTriangles > 0 &&

@@ -21,6 +21,7 @@ add_executable(sptUnitTests
   TestScreenBounds.cxx
   TestShading.cxx
   TestSurfaceModel.cxx
+  TestSurfaceTriangles.cxx
   TestTetrahedralMesh.cxx
   TestTetrahedralWalk.cxx
   TestTetrahedronCells.cxx

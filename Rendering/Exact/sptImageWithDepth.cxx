@@ -1,5 +1,7 @@
 #include "sptImageWithDepth.h"
 
+#include "sptScopedPassState.h"
+
 #include "vtkOpenGLQuadHelper.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLShaderCache.h"
@@ -65,12 +67,7 @@ bool ImageWithDepth::Draw(vtkOpenGLRenderWindow* window, int x, int y, int width
     return false;
   }
   vtkOpenGLState* state = window->GetState();
-  vtkOpenGLState::ScopedglViewport savedViewport(state);
-  vtkOpenGLState::ScopedglBlendFuncSeparate savedBlend(state);
-  vtkOpenGLState::ScopedglDepthMask savedDepthMask(state);
-  vtkOpenGLState::ScopedglDepthFunc savedDepthFunc(state);
-  vtkOpenGLState::ScopedglEnableDisable savedDepthTest(state, GL_DEPTH_TEST);
-  vtkOpenGLState::ScopedglEnableDisable savedBlending(state, GL_BLEND);
+  const ScopedPassState saved(state);
   state->vtkglViewport(x, y, width, height);
   state->vtkglEnable(GL_DEPTH_TEST);
   state->vtkglDepthFunc(GL_LEQUAL);

@@ -60,6 +60,7 @@ vtk_module_add_module(SPT::RenderingStochasticOpenGL2
     sptTranslucentSurfaces.cxx
   HEADERS
     sptDepthPeelingCall.h
+    sptScopedPassState.h
   PRIVATE_HEADERS
     ${factory_header}
     ${shader_headers}

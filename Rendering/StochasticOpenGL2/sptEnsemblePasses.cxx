@@ -3,6 +3,7 @@
 #include "sptDistributedEnsemble.h"
 #include "sptEnsembleBuffers.h"
 #include "sptGPUVolume.h"
+#include "sptScopedPassState.h"
 #include "sptTranslucentSurfaces.h"
 
 #include "vtkCamera.h"
@@ -142,15 +143,7 @@ bool EnsemblePasses::Run(
   secondsPerRepetition = 0.0;
   // The passes set these; VTK's state comes back afterwards.
   vtkOpenGLState* state = frame.Window->GetState();
-  vtkOpenGLState::ScopedglViewport savedViewport(state);
-  vtkOpenGLState::ScopedglScissor savedScissor(state);
-  vtkOpenGLState::ScopedglBlendFuncSeparate savedBlend(state);
-  vtkOpenGLState::ScopedglDepthMask savedDepthMask(state);
-  vtkOpenGLState::ScopedglDepthFunc savedDepthFunc(state);
-  vtkOpenGLState::ScopedglEnableDisable savedDepthTest(state, GL_DEPTH_TEST);
-  vtkOpenGLState::ScopedglEnableDisable savedBlending(state, GL_BLEND);
-  vtkOpenGLState::ScopedglEnableDisable savedCulling(state, GL_CULL_FACE);
-  vtkOpenGLState::ScopedglEnableDisable savedScissorTest(state, GL_SCISSOR_TEST);
+  const ScopedPassState saved(state);
   if (frame.Plan.ClearSum())
   {
     this->Ensemble.ClearSum();

@@ -146,6 +146,46 @@ float tableInverseCumulative(float target, bool increasing)
   float entryScalar = float(first) + clamp(f, 0.0, 1.0);
   return tableMin + tableSpan * entryScalar / float(last);
 }
+
+// A segment's optical depth tau as TableSegmentOpticalDepth forms it
+// (segmentOpticalDepth's value), with the table reads it took: one pair for
+// either branch, the ends (a, b = sFront, sBack) or one switch width around
+// the middle when |ds| is within it (limit); a SIMD lane pays for both
+// branches of a select. The track pass reads its colour at the same entries,
+// and the particle pass inverts from the front's entry.
+struct SegmentDepth
+{
+  float tau;
+  float ds;
+  bool limit;
+  float sMiddle;
+  float a;
+  float b;
+  int i;
+  int j;
+  float fa;
+  float fb;
+  vec4 ea;
+};
+
+SegmentDepth tableSegmentDepth(float len, float sFront, float sBack)
+{
+  SegmentDepth d;
+  d.ds = sBack - sFront;
+  d.limit = abs(d.ds) <= switchWidth;
+  d.sMiddle = 0.5 * (sFront + sBack);
+  d.a = d.limit ? max(d.sMiddle - 0.5 * switchWidth, tableMin) : sFront;
+  d.b = d.limit ? min(d.sMiddle + 0.5 * switchWidth, tableMin + tableSpan) : sBack;
+  locate(d.a, d.i, d.fa);
+  locate(d.b, d.j, d.fb);
+  d.ea = texelFetch(extinctionTable, d.i, 0);
+  vec4 eb = texelFetch(extinctionTable, d.j, 0);
+  float difference = ((eb.r - d.ea.r) + (eb.b - d.ea.b)) + (d.fb * eb.a - d.fa * d.ea.a);
+  d.tau = !d.limit ? len * max(difference / d.ds, 0.0)
+    : d.b > d.a    ? len * (difference / (d.b - d.a))
+                   : len * (d.sMiddle < tableMin ? extinctionEnds.x : extinctionEnds.y);
+  return d;
+}
 #endif
 
 vec3 tableColor(float s)
@@ -170,34 +210,18 @@ vec4 tableSegmentTrack(float len, float sCell, float sUnused)
 // (or limit) of G_c (TableColorCumulativeDifference), from one pair of scalars.
 vec4 tableSegmentTrack(float len, float sFront, float sBack)
 {
-  float ds = sBack - sFront;
-  bool limit = abs(ds) <= switchWidth;
-  float sMiddle = 0.5 * (sFront + sBack);
-  float a = limit ? max(sMiddle - 0.5 * switchWidth, tableMin) : sFront;
-  float b = limit ? min(sMiddle + 0.5 * switchWidth, tableMin + tableSpan) : sBack;
-  int i;
-  int j;
-  float fa;
-  float fb;
-  locate(a, i, fa);
-  locate(b, j, fb);
-  vec4 ea = texelFetch(extinctionTable, i, 0);
-  vec4 eb = texelFetch(extinctionTable, j, 0);
-  float difference = ((eb.r - ea.r) + (eb.b - ea.b)) + (fb * eb.a - fa * ea.a);
-  float tau = !limit ? len * max(difference / ds, 0.0)
-    : b > a          ? len * (difference / (b - a))
-                     : len * (sMiddle < tableMin ? extinctionEnds.x : extinctionEnds.y);
+  SegmentDepth d = tableSegmentDepth(len, sFront, sBack);
   vec3 colorDifference =
-    ((texelFetch(colorCumulativeTable, ivec2(j, 0), 0).rgb -
-       texelFetch(colorCumulativeTable, ivec2(i, 0), 0).rgb) +
-      (texelFetch(colorCumulativeTable, ivec2(j, 1), 0).rgb -
-        texelFetch(colorCumulativeTable, ivec2(i, 1), 0).rgb)) +
-    (fb * texelFetch(colorCumulativeTable, ivec2(j, 2), 0).rgb -
-      fa * texelFetch(colorCumulativeTable, ivec2(i, 2), 0).rgb);
-  vec3 track = !limit ? len * max(colorDifference / ds, vec3(0.0))
-    : b > a           ? len * (colorDifference / (b - a))
-                      : tau * tableColor(sMiddle < tableMin ? tableMin : tableMin + tableSpan);
-  return vec4(track, tau);
+    ((texelFetch(colorCumulativeTable, ivec2(d.j, 0), 0).rgb -
+       texelFetch(colorCumulativeTable, ivec2(d.i, 0), 0).rgb) +
+      (texelFetch(colorCumulativeTable, ivec2(d.j, 1), 0).rgb -
+        texelFetch(colorCumulativeTable, ivec2(d.i, 1), 0).rgb)) +
+    (d.fb * texelFetch(colorCumulativeTable, ivec2(d.j, 2), 0).rgb -
+      d.fa * texelFetch(colorCumulativeTable, ivec2(d.i, 2), 0).rgb);
+  vec3 track = !d.limit ? len * max(colorDifference / d.ds, vec3(0.0))
+    : d.b > d.a         ? len * (colorDifference / (d.b - d.a))
+                        : d.tau * tableColor(d.sMiddle < tableMin ? tableMin : tableMin + tableSpan);
+  return vec4(track, d.tau);
 }
 #endif
 
@@ -519,27 +543,15 @@ void main()
   float sFront = dot(weightIn, vec4(s[0], s[1], s[2], s[3]));
   float sBack = dot(weightOut, vec4(s[0], s[1], s[2], s[3]));
 
-  // tau_seg as TableSegmentOpticalDepth forms it (segmentOpticalDepth's
-  // value): one pair of table reads for either branch, the ends or one
-  // switch width around the middle (a SIMD lane pays for both branches of
-  // a select), and the front's entry gives S(sFront) for the inversion.
-  float ds = sBack - sFront;
-  bool limit = abs(ds) <= switchWidth;
-  float sMiddle = 0.5 * (sFront + sBack);
-  float a = limit ? max(sMiddle - 0.5 * switchWidth, tableMin) : sFront;
-  float b = limit ? min(sMiddle + 0.5 * switchWidth, tableMin + tableSpan) : sBack;
-  int i;
-  int j;
-  float fa;
-  float fb;
-  locate(a, i, fa);
-  locate(b, j, fb);
-  vec4 ea = texelFetch(extinctionTable, i, 0);
-  vec4 eb = texelFetch(extinctionTable, j, 0);
-  float difference = ((eb.r - ea.r) + (eb.b - ea.b)) + (fb * eb.a - fa * ea.a);
-  float tauSegment = !limit ? len * max(difference / ds, 0.0)
-    : b > a                 ? len * (difference / (b - a))
-                            : len * (sMiddle < tableMin ? extinctionEnds.x : extinctionEnds.y);
+  // tau_seg as TableSegmentOpticalDepth forms it; the front's entry gives
+  // S(sFront) for the inversion.
+  SegmentDepth segment = tableSegmentDepth(len, sFront, sBack);
+  float ds = segment.ds;
+  bool limit = segment.limit;
+  float sMiddle = segment.sMiddle;
+  float fa = segment.fa;
+  vec4 ea = segment.ea;
+  float tauSegment = segment.tau;
 #ifdef SPT_COVERAGE_PASS
 #ifdef SPT_CELL_GRADIENT
   gl_FragData[0] = shadedCoverage(tauSegment, tableColor(sMiddle));

@@ -5,9 +5,12 @@ vtk_module_add_module(SPT::RemotingStochasticViews
   CLASSES
     vtkExactVolumeRepresentation
     vtkStochasticVolumeRepresentation
+    vtkTetrahedraVolumeRepresentation
   SOURCES
+    sptRankBounds.cxx
     sptViewTranslucentSurfaces.cxx
   PRIVATE_HEADERS
+    sptRankBounds.h
     sptViewTranslucentSurfaces.h)
 
 paraview_add_server_manager_xmls(

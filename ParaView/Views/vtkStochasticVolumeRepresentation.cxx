@@ -1,9 +1,9 @@
 #include "vtkStochasticVolumeRepresentation.h"
 
+#include "sptRankBounds.h"
 #include "sptViewTranslucentSurfaces.h"
 
 #include "vtkAutoInit.h"
-#include "vtkColorTransferFunction.h"
 #include "vtkCommunicator.h"
 #include "vtkDataSet.h"
 #include "vtkInformation.h"
@@ -15,7 +15,6 @@
 #include "vtkPVRenderView.h"
 #include "vtkPVView.h"
 #include "vtkStochasticTetrahedraMapper.h"
-#include "vtkVolumeProperty.h"
 
 #include <algorithm>
 
@@ -28,22 +27,49 @@ vtkStandardNewMacro(vtkStochasticVolumeRepresentation);
 //------------------------------------------------------------------------------
 vtkStochasticVolumeRepresentation::vtkStochasticVolumeRepresentation()
 {
-  this->Surfaces.reset(new spt::ViewTranslucentSurfaces(this,
-    [this](const std::vector<vtkActor*>& actors)
-    { spt::GiveTranslucentActors(this->StochasticMapper.GetPointer(), actors); }));
-  // Depth compositing across ranks draws the volume on one rank only: the
-  // other ranks' surface pieces would be lost, so ParaView keeps them.
+  // Under depth compositing every rank draws its own surface pieces into its
+  // particle buffer, composited by depth with the cells; a rank whose mapper
+  // is not called (no colour array: left out of the ranks that render) leaves
+  // its pieces to ParaView.
   this->Surfaces->SetCondition(
     [this]()
     {
       vtkMultiProcessController* global = vtkMultiProcessController::GetGlobalController();
-      return this->ParallelCompositing == Ordered || !global ||
-        global->GetNumberOfProcesses() < 2;
+      if (this->ParallelCompositing == Ordered || !global || global->GetNumberOfProcesses() < 2)
+      {
+        return true;
+      }
+      const int rank = global->GetLocalProcessId();
+      return rank < static_cast<int>(this->RenderingRanks.size()) && this->RenderingRanks[rank];
+    });
+  this->Surfaces->SetOwnPieces(
+    [this]()
+    {
+      vtkMultiProcessController* global = vtkMultiProcessController::GetGlobalController();
+      return this->ParallelCompositing != Ordered && global && global->GetNumberOfProcesses() > 1;
+    });
+  this->Surfaces->SetWarning(
+    [this]() -> std::string
+    {
+      vtkMultiProcessController* global = vtkMultiProcessController::GetGlobalController();
+      if (this->ParallelCompositing != Ordered || !this->PartitionsOverlap ||
+        global->GetLocalProcessId() != 0)
+      {
+        return {};
+      }
+      return "Translucent surfaces under ordered compositing with UseDataPartitions on: the "
+             "ranks' partitions overlap, so ParaView gives a surface inside the overlap to each "
+             "of them (it is drawn more than once) and no order of the ranks is a visibility "
+             "order; the image is wrong there. Set ParallelCompositing to Depth, or turn "
+             "UseDataPartitions off.";
     });
 }
 
 //------------------------------------------------------------------------------
-vtkStochasticVolumeRepresentation::~vtkStochasticVolumeRepresentation() = default;
+vtkStochasticVolumeRepresentation::~vtkStochasticVolumeRepresentation()
+{
+  this->Surfaces.reset(); // hands the mapper no surface while this is still its owner
+}
 
 //------------------------------------------------------------------------------
 void vtkStochasticVolumeRepresentation::SetStochasticMapper(vtkStochasticTetrahedraMapper* mapper)
@@ -76,63 +102,26 @@ vtkStochasticTetrahedraMapper* vtkStochasticVolumeRepresentation::GetStochasticM
 }
 
 //------------------------------------------------------------------------------
-bool vtkStochasticVolumeRepresentation::AddToView(vtkView* view)
+vtkTetrahedraVolumeMapper* vtkStochasticVolumeRepresentation::GetTetrahedraMapper()
 {
-  if (!this->Superclass::AddToView(view))
-  {
-    return false;
-  }
-  this->Surfaces->Attach(view);
-  return true;
+  return this->GetStochasticMapper();
 }
 
 //------------------------------------------------------------------------------
-bool vtkStochasticVolumeRepresentation::RemoveFromView(vtkView* view)
+void vtkStochasticVolumeRepresentation::GiveTranslucentActors(
+  const std::vector<vtkActor*>& actors)
 {
-  this->Surfaces->Detach();
-  return this->Superclass::RemoveFromView(view);
-}
-
-//------------------------------------------------------------------------------
-void vtkStochasticVolumeRepresentation::SetTranslucentSurfaces(int enabled)
-{
-  if (this->Surfaces->GetEnabled() != (enabled != 0))
-  {
-    this->Surfaces->SetEnabled(enabled != 0);
-    this->Modified();
-  }
-}
-
-//------------------------------------------------------------------------------
-int vtkStochasticVolumeRepresentation::GetTranslucentSurfaces()
-{
-  return this->Surfaces->GetEnabled() ? 1 : 0;
-}
-
-//------------------------------------------------------------------------------
-int vtkStochasticVolumeRepresentation::GetNumberOfTranslucentSurfaces()
-{
-  return this->Surfaces->GetNumberOfTakenSurfaces();
+  spt::GiveTranslucentActors(this->StochasticMapper.GetPointer(), actors);
 }
 
 //------------------------------------------------------------------------------
 void vtkStochasticVolumeRepresentation::UpdateMapperParameters()
 {
-  this->GetStochasticMapper(); // a representation made without its proxy has one too
-  this->Superclass::UpdateMapperParameters();
+  this->Superclass::UpdateMapperParameters(); // makes the mapper if there is none
   if (this->StochasticMapper && this->ParallelCompositing == Ordered)
   {
     this->StochasticMapper->SetParallelCompositing(vtkStochasticTetrahedraMapper::NoCompositing);
     this->StochasticMapper->SetController(nullptr);
-  }
-  // A vector array shows the colour map's choice: its magnitude or one component.
-  vtkColorTransferFunction* colors =
-    this->Property ? this->Property->GetRGBTransferFunction(0) : nullptr;
-  if (this->StochasticMapper && colors)
-  {
-    this->StochasticMapper->SetArrayComponent(
-      colors->GetVectorMode() == vtkScalarsToColors::COMPONENT ? colors->GetVectorComponent()
-                                                               : -1);
   }
 }
 
@@ -146,6 +135,13 @@ int vtkStochasticVolumeRepresentation::ProcessViewRequest(
   }
   if (this->ParallelCompositing == Ordered)
   {
+    vtkMultiProcessController* global = vtkMultiProcessController::GetGlobalController();
+    if (request_type == vtkPVView::REQUEST_UPDATE())
+    {
+      // Collective (the same properties on every rank); for the warning above.
+      this->PartitionsOverlap = this->UseDataPartitions && global &&
+        global->GetNumberOfProcesses() > 1 && spt::RankBoundsOverlap(global, this->DataBounds);
+    }
     return 1;
   }
   if (request_type == vtkPVView::REQUEST_UPDATE())
@@ -252,46 +248,10 @@ void vtkStochasticVolumeRepresentation::PrepareDepthCompositing()
 }
 
 //------------------------------------------------------------------------------
-void vtkStochasticVolumeRepresentation::SetShade(bool shade)
-{
-  this->Property->SetShade(shade ? 1 : 0);
-}
-
-//------------------------------------------------------------------------------
-void vtkStochasticVolumeRepresentation::SetAmbient(double ambient)
-{
-  this->Property->SetAmbient(ambient);
-}
-
-//------------------------------------------------------------------------------
-void vtkStochasticVolumeRepresentation::SetDiffuse(double diffuse)
-{
-  this->Property->SetDiffuse(diffuse);
-}
-
-//------------------------------------------------------------------------------
-void vtkStochasticVolumeRepresentation::SetSpecular(double specular)
-{
-  this->Property->SetSpecular(specular);
-}
-
-//------------------------------------------------------------------------------
-void vtkStochasticVolumeRepresentation::SetSpecularPower(double power)
-{
-  this->Property->SetSpecularPower(power);
-}
-
-//------------------------------------------------------------------------------
 void vtkStochasticVolumeRepresentation::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "StochasticMapper: " << this->StochasticMapper.GetPointer() << "\n";
   static const char* const modes[] = { "Ordered", "DepthPerRepetition", "DepthAllAtOnce" };
   os << indent << "ParallelCompositing: " << modes[this->ParallelCompositing] << "\n";
-  os << indent << "TranslucentSurfaces: " << this->GetTranslucentSurfaces() << " ("
-     << this->GetNumberOfTranslucentSurfaces() << " in the last render)\n";
-  os << indent << "Shade: " << this->Property->GetShade() << " (Ambient "
-     << this->Property->GetAmbient() << ", Diffuse " << this->Property->GetDiffuse()
-     << ", Specular " << this->Property->GetSpecular() << ", SpecularPower "
-     << this->Property->GetSpecularPower() << ")\n";
 }

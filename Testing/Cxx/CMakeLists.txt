@@ -309,7 +309,7 @@ spt_add_driver_test("Convergence-bluntfin-post-plane-track-length" TestStochasti
 # that case checks Front and Back. Scene, image size, LR,
 # depth modes, extra arguments.
 # LR 256 where it resolves what is asserted with room (measured at 256,
-# docs/testing-tiers.md): -coincident, Exact's floor 0.00112 (limit 1/255),
+# docs/suite-time.md): -coincident, Exact's floor 0.00112 (limit 1/255),
 # the fixed modes' 0.0476, over 2/255 by 6.1 and over 3x Exact's upper bound
 # (0.00308) by 5.2; -track-length, Front's 0.0128 over 2/255 by 1.6 (a bias,
 # the same at any LR) and over 3x Exact's upper bound (0.00111) by 3.8. The

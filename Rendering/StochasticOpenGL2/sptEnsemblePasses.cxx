@@ -3,6 +3,8 @@
 #include "sptDistributedEnsemble.h"
 #include "sptEnsembleBuffers.h"
 #include "sptGPUVolume.h"
+#include "sptRandom.h"
+#include "sptScopedPassState.h"
 #include "sptTranslucentSurfaces.h"
 
 #include "vtkCamera.h"
@@ -142,15 +144,7 @@ bool EnsemblePasses::Run(
   secondsPerRepetition = 0.0;
   // The passes set these; VTK's state comes back afterwards.
   vtkOpenGLState* state = frame.Window->GetState();
-  vtkOpenGLState::ScopedglViewport savedViewport(state);
-  vtkOpenGLState::ScopedglScissor savedScissor(state);
-  vtkOpenGLState::ScopedglBlendFuncSeparate savedBlend(state);
-  vtkOpenGLState::ScopedglDepthMask savedDepthMask(state);
-  vtkOpenGLState::ScopedglDepthFunc savedDepthFunc(state);
-  vtkOpenGLState::ScopedglEnableDisable savedDepthTest(state, GL_DEPTH_TEST);
-  vtkOpenGLState::ScopedglEnableDisable savedBlending(state, GL_BLEND);
-  vtkOpenGLState::ScopedglEnableDisable savedCulling(state, GL_CULL_FACE);
-  vtkOpenGLState::ScopedglEnableDisable savedScissorTest(state, GL_SCISSOR_TEST);
+  const ScopedPassState saved(state);
   if (frame.Plan.ClearSum())
   {
     this->Ensemble.ClearSum();
@@ -448,8 +442,15 @@ void EnsemblePasses::DrawVolumes(
 bool EnsemblePasses::DrawSurfaces(const EnsembleFrame& frame, const ShaderVariant& of,
   int repetition, vtkTextureObject* const* particleDepths)
 {
-  return !frame.Surfaces ||
-    this->Surfaces.Draw(frame.Window, of, this->EyeToClip, frame.Camera->GetViewTransformMatrix(),
+  if (!frame.Surfaces)
+  {
+    return true;
+  }
+  this->Surfaces.SetFirstTriangle(frame.Controller
+      ? spt::firstSurfaceTriangle(
+          frame.Controller->GetLocalProcessId(), frame.Controller->GetNumberOfProcesses())
+      : 0u);
+  return this->Surfaces.Draw(frame.Window, of, this->EyeToClip, frame.Camera->GetViewTransformMatrix(),
       of.OpaqueDepth ? this->Ensemble.GetOpaqueDepth() : nullptr, repetition, frame.Seed,
       particleDepths);
 }

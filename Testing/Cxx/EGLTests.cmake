@@ -58,10 +58,12 @@ endforeach ()
 # 128): the same numbers to the digit (spx at LR 128: slope -0.623, floor
 # 2-sigma upper bounds 0.00040 / 0.00037 / 0.00042, covered-pixel ratios
 # 0.135 and 0.454 in both; 11.6 s CPU, half of LR 256's), so the EGL window
-# is checked on what the OSMesa test resolves.
+# is checked on what the OSMesa test resolves. bluntfin-surface follows its
+# twin to 96 x 96 at LR 32 (docs/testing-image-size.md: 17.8 s CPU, floor
+# upper bounds 0.00105 / 0.00057 / 0.00105).
 foreach (case IN ITEMS
     "spx|spx.json|96|128|depth-modes"
-    "bluntfin-surface|bluntfin-surface.json|64|64|"
+    "bluntfin-surface|bluntfin-surface.json|96|32|"
     "bluntfin-post-plane|bluntfin-post-plane.json|64|64|")
   string(REPLACE "|" ";" parts "${case}")
   list(GET parts 0 name)

@@ -244,23 +244,6 @@ void vtkTetrahedraVolumeMapper::ReportInput(
 }
 
 //------------------------------------------------------------------------------
-void vtkTetrahedraVolumeMapper::WarnCellNormalsOnly(const std::vector<DrawnInput>& inputs)
-{
-  if (this->WarnedPointNormals || !this->PointNormals)
-  {
-    return;
-  }
-  if (std::any_of(inputs.begin(), inputs.end(), [](const DrawnInput& input) {
-        return input.Volume && input.Volume->GetProperty()->GetShade(0);
-      }))
-  {
-    vtkWarningMacro("PointNormals is not implemented by this mapper: the volume is shaded "
-                    "with cell normals (each cell's own gradient).");
-    this->WarnedPointNormals = true;
-  }
-}
-
-//------------------------------------------------------------------------------
 void vtkTetrahedraVolumeMapper::WarnUnmodelledLighting(
   vtkRenderer* renderer, const std::vector<DrawnInput>& inputs)
 {

@@ -65,8 +65,9 @@ public:
    * volume-weighted mean of its cells' gradients. Off (the default): the
    * cell's own gradient, constant in a linear tetrahedron. Only a property
    * with Shade on uses it; the gradient opacity keeps the cell's gradient.
-   * The exact mapper integrates it exactly; the stochastic mapper does not
-   * implement it yet and shades with cell normals, with a warning.
+   * The exact mapper integrates it exactly; the stochastic mapper shades
+   * each particle with the normal at its point, and takes the colour of the
+   * analytic passes at one node per segment or piece (docs/model.md section 8).
    */
   vtkSetMacro(PointNormals, vtkTypeBool);
   vtkGetMacro(PointNormals, vtkTypeBool);
@@ -155,12 +156,6 @@ protected:
   void WarnUnmodelledLighting(vtkRenderer* renderer, const std::vector<DrawnInput>& inputs);
 
   /**
-   * One warning (per mapper) when PointNormals is on and a drawn input is
-   * shaded, for a subclass that shades with cell normals only.
-   */
-  void WarnCellNormalsOnly(const std::vector<DrawnInput>& inputs);
-
-  /**
    * The half-spaces the mapper's clipping planes keep
    * (vtkAbstractMapper::SetClippingPlanes, world coordinates; (x - origin) .
    * normal >= 0 is kept, as VTK's volume mappers keep it). They clip the
@@ -180,7 +175,6 @@ private:
 
   bool WarnedPlainVolume = false;
   bool WarnedLighting = false;
-  bool WarnedPointNormals = false;
 };
 
 #endif

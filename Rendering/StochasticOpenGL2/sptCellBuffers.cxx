@@ -21,7 +21,8 @@ CellBuffers::~CellBuffers() = default;
 
 //------------------------------------------------------------------------------
 bool CellBuffers::Upload(vtkOpenGLRenderWindow* window, const TetrahedralMesh& mesh,
-  const double shift[3], const std::vector<unsigned char>& keep, vtkIdType cellsPerBatch)
+  const double shift[3], const std::vector<unsigned char>& keep, vtkIdType cellsPerBatch,
+  const std::vector<double>* vertexGradients)
 {
   const vtkIdType points = static_cast<vtkIdType>(mesh.Points.size() / 3);
   std::vector<vtkIdType> kept;
@@ -72,6 +73,9 @@ bool CellBuffers::Upload(vtkOpenGLRenderWindow* window, const TetrahedralMesh& m
   // pixel: on its exit face.
   std::vector<unsigned int> indices(12 * cells);
   std::vector<float> cellData(CellBuffers::FloatsPerCell * cells);
+  // Point normals: each cell's four vertex gradients, in its own texels (the
+  // shader has the cell, not its vertex ids).
+  std::vector<float> gradientData(vertexGradients ? 4 * VertexGradientTexelsPerCell * cells : 0);
   static const int faces[4][3] = { { 1, 2, 3 }, { 0, 3, 2 }, { 0, 1, 3 }, { 0, 2, 1 } };
   for (vtkIdType c = 0; c < cells; ++c)
   {
@@ -141,15 +145,19 @@ bool CellBuffers::Upload(vtkOpenGLRenderWindow* window, const TetrahedralMesh& m
       texels[4 * (k + 1) + 3] = static_cast<float>(
         (mesh.CellScalars ? mesh.Scalars[cell] : mesh.Scalars[ids[k]]) - mesh.ScalarRange[0]);
     }
+    if (vertexGradients)
+    {
+      float* gradients = &gradientData[4 * VertexGradientTexelsPerCell * c];
+      for (int k = 0; k < 4; ++k)
+      {
+        for (int i = 0; i < 3; ++i)
+        {
+          gradients[4 * k + i] = static_cast<float>((*vertexGradients)[3 * ids[k] + i]);
+        }
+      }
+    }
   }
-  for (const auto& batch : this->Batches)
-  {
-    batch->Data->ReleaseGraphicsResources();
-    batch->Texture->ReleaseGraphicsResources(window);
-  }
-  this->Batches.clear();
-  this->NumberOfCells = 0;
-  this->Bytes = 0;
+  this->ReleaseBatches(window);
   if (cells == 0)
   {
     this->Vertices->ReleaseGraphicsResources();
@@ -187,13 +195,43 @@ bool CellBuffers::Upload(vtkOpenGLRenderWindow* window, const TetrahedralMesh& m
     {
       return false;
     }
+    if (vertexGradients)
+    {
+      const std::size_t floats = 4 * VertexGradientTexelsPerCell;
+      batch->GradientTexture->SetContext(window);
+      if (!batch->GradientData->Upload(&gradientData[floats * first],
+            static_cast<std::size_t>(floats * batch->Count), vtkOpenGLBufferObject::TextureBuffer) ||
+        !batch->GradientTexture->CreateTextureBuffer(
+          static_cast<unsigned int>(VertexGradientTexelsPerCell * batch->Count), 4, VTK_FLOAT,
+          batch->GradientData))
+      {
+        return false;
+      }
+    }
     this->Batches.push_back(std::move(batch));
   }
   this->BoundProgram = nullptr;
   this->NumberOfCells = cells;
-  this->Bytes = sizeof(float) * (vertices.size() + cellData.size()) +
+  this->VertexGradients = vertexGradients != nullptr;
+  this->Bytes = sizeof(float) * (vertices.size() + cellData.size() + gradientData.size()) +
     sizeof(unsigned int) * indices.size();
   return true;
+}
+
+//------------------------------------------------------------------------------
+void CellBuffers::ReleaseBatches(vtkWindow* window)
+{
+  for (const auto& batch : this->Batches)
+  {
+    batch->Data->ReleaseGraphicsResources();
+    batch->Texture->ReleaseGraphicsResources(window);
+    batch->GradientData->ReleaseGraphicsResources();
+    batch->GradientTexture->ReleaseGraphicsResources(window);
+  }
+  this->Batches.clear();
+  this->NumberOfCells = 0;
+  this->Bytes = 0;
+  this->VertexGradients = false;
 }
 
 //------------------------------------------------------------------------------
@@ -215,10 +253,16 @@ void CellBuffers::Bind(vtkShaderProgram* program)
 void CellBuffers::Draw(vtkShaderProgram* program, int firstCell)
 {
   const bool numbered = program->IsUniformUsed("cellOffset");
+  const bool gradients = this->VertexGradients && program->IsUniformUsed("vertexGradients");
   for (const auto& batch : this->Batches)
   {
     batch->Texture->Activate();
     program->SetUniformi("cells", batch->Texture->GetTextureUnit());
+    if (gradients)
+    {
+      batch->GradientTexture->Activate();
+      program->SetUniformi("vertexGradients", batch->GradientTexture->GetTextureUnit());
+    }
     if (numbered)
     {
       program->SetUniformi("cellOffset", firstCell + static_cast<int>(batch->First));
@@ -228,6 +272,10 @@ void CellBuffers::Draw(vtkShaderProgram* program, int firstCell)
     const std::size_t offset = sizeof(unsigned int) * 12 * static_cast<std::size_t>(batch->First);
     glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(12 * batch->Count), GL_UNSIGNED_INT,
       reinterpret_cast<const void*>(offset));
+    if (gradients)
+    {
+      batch->GradientTexture->Deactivate();
+    }
     batch->Texture->Deactivate();
   }
 }
@@ -244,15 +292,8 @@ void CellBuffers::ReleaseGraphicsResources(vtkWindow* window)
 {
   this->Vertices->ReleaseGraphicsResources();
   this->Indices->ReleaseGraphicsResources();
-  for (const auto& batch : this->Batches)
-  {
-    batch->Data->ReleaseGraphicsResources();
-    batch->Texture->ReleaseGraphicsResources(window);
-  }
-  this->Batches.clear();
+  this->ReleaseBatches(window);
   this->VertexArray->ReleaseGraphicsResources();
   this->BoundProgram = nullptr;
-  this->NumberOfCells = 0;
-  this->Bytes = 0;
 }
 }

@@ -36,6 +36,8 @@ public:
   /// RGBA32F texels per cell in the texture buffer (80 bytes).
   static constexpr int TexelsPerCell = 5;
   static constexpr int FloatsPerCell = 4 * TexelsPerCell;
+  /// RGBA32F texels per cell of the vertex-gradient buffer (point normals only, 64 bytes).
+  static constexpr int VertexGradientTexelsPerCell = 4;
 
   CellBuffers();
   ~CellBuffers();
@@ -52,9 +54,15 @@ public:
    * texture buffer holds, GL_MAX_TEXTURE_BUFFER_SIZE / TexelsPerCell), one texture
    * buffer and one draw call each: a mesh larger than the context's texture
    * buffer limit still renders.
+   *
+   * With vertexGradients (3 per mesh point, model axes: point normals), each
+   * batch also gets a second texture buffer, "vertexGradients", of four
+   * texels per cell: vertex k's gradient (xyz), in the order of the cell's
+   * barycentric coordinates. Without it (null) there is no such buffer.
    */
   bool Upload(vtkOpenGLRenderWindow* window, const TetrahedralMesh& mesh, const double shift[3],
-    const std::vector<unsigned char>& keep, vtkIdType cellsPerBatch = 0);
+    const std::vector<unsigned char>& keep, vtkIdType cellsPerBatch = 0,
+    const std::vector<double>* vertexGradients = nullptr);
 
   /// Binds the vertex array (for program) and the index buffer.
   void Bind(vtkShaderProgram* program);
@@ -62,7 +70,8 @@ public:
 
   /**
    * Draws every cell's four faces, batch by batch: each batch's texture
-   * buffer is bound to the sampler "cells", and, when program uses it, the
+   * buffer is bound to the sampler "cells" (and its vertex gradients, if
+   * uploaded, to "vertexGradients"), and, when program uses it, the
    * uniform "cellOffset" is firstCell plus the batch's first cell, so cells
    * keep one numbering (the random numbers) however they are batched.
    */
@@ -71,6 +80,8 @@ public:
   vtkIdType GetNumberOfCells() const { return this->NumberOfCells; }
   int GetNumberOfBatches() const { return static_cast<int>(this->Batches.size()); }
   std::size_t GetGPUBytes() const { return this->Bytes; }
+  /// Whether the last upload included the vertex gradients (point normals).
+  bool HasVertexGradients() const { return this->VertexGradients; }
   void ReleaseGraphicsResources(vtkWindow* window);
 
 private:
@@ -81,6 +92,8 @@ private:
   {
     vtkNew<vtkOpenGLBufferObject> Data;
     vtkNew<vtkTextureObject> Texture;
+    vtkNew<vtkOpenGLBufferObject> GradientData; // point normals only
+    vtkNew<vtkTextureObject> GradientTexture;
     vtkIdType First = 0;
     vtkIdType Count = 0;
   };
@@ -89,6 +102,9 @@ private:
   vtkShaderProgram* BoundProgram = nullptr;
   vtkIdType NumberOfCells = 0;
   std::size_t Bytes = 0;
+  bool VertexGradients = false;
+
+  void ReleaseBatches(vtkWindow* window);
 };
 }
 

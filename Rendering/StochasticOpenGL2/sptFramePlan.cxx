@@ -31,6 +31,9 @@ ShaderVariant PlanVariant(const FrameSettings& settings, const FrameScene& scene
     [](const PlannedInput& input) { return input.Shade; });
   variant.GradientOpacity = std::any_of(scene.Inputs.begin(), scene.Inputs.end(),
     [](const PlannedInput& input) { return input.GradientOpacity; });
+  // Point normals only for a shaded input with vertex gradients (point scalars).
+  variant.PointNormals = std::any_of(scene.Inputs.begin(), scene.Inputs.end(),
+    [](const PlannedInput& input) { return input.Shade && input.PointNormals; });
   variant.Stratified = vtkStochasticTetrahedraMapper::IsStratified(settings.Estimator);
   // Clipping code only for clipping planes (the raster limit has none).
   variant.ClipPlanes = settings.RasterLimit ? 0 : static_cast<int>(scene.Clip.size());

@@ -52,6 +52,7 @@ struct PlannedInput
   bool CellScalars = false;
   bool Shade = false;           ///< its property has Shade on
   bool GradientOpacity = false; ///< its property has a gradient opacity in use
+  bool PointNormals = false;    ///< shaded with point normals: its vertex gradients are uploaded
 };
 
 /// What the scene of this frame holds.

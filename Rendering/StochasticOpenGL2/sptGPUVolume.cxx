@@ -81,6 +81,9 @@ bool GPUVolume::PrepareMesh(vtkDataObject* input, const ScalarSelection& selecti
   this->MeshTime = time;
   this->SelectionKey = key;
   this->CellsUploaded = false;
+  this->VertexGradients.clear(); // of the old mesh
+  this->VertexGradients.shrink_to_fit();
+  this->VertexGradientsValid = false;
   this->TablesValid = false; // the tables span the scalar range
   this->Changed = true;
   const std::vector<vtkDataSet*> datasets = DatasetLeaves(input);
@@ -239,15 +242,25 @@ void GPUVolume::Invalidate()
 }
 
 //------------------------------------------------------------------------------
-bool GPUVolume::UploadCells(
-  vtkOpenGLRenderWindow* window, vtkIdType cellsPerBatch, std::string& error)
+bool GPUVolume::UploadCells(vtkOpenGLRenderWindow* window, vtkIdType cellsPerBatch,
+  std::string& error, bool pointNormals)
 {
-  if (this->CellsUploaded && this->CellsPerBatch == cellsPerBatch)
+  // Vertex gradients only where they change the image: a shaded volume with
+  // a gradient (cell scalars have none: they shade alike with either normals).
+  const bool vertexGradients = pointNormals && this->Shading.Shade && !this->Mesh.CellScalars;
+  if (this->CellsUploaded && this->CellsPerBatch == cellsPerBatch &&
+    this->Cells.HasVertexGradients() == vertexGradients)
   {
     return true;
   }
   this->CellsPerBatch = cellsPerBatch;
-  if (!this->Cells.Upload(window, this->Mesh, this->Shift, this->Visible, cellsPerBatch))
+  if (vertexGradients && !this->VertexGradientsValid)
+  {
+    ComputeVertexGradients(this->Mesh, this->VertexGradients); // once per mesh
+    this->VertexGradientsValid = true;
+  }
+  if (!this->Cells.Upload(window, this->Mesh, this->Shift, this->Visible, cellsPerBatch,
+        vertexGradients ? &this->VertexGradients : nullptr))
   {
     error = "could not upload " + std::to_string(this->Mesh.GetNumberOfTetrahedra()) +
       " cells to the GPU";
@@ -387,6 +400,11 @@ void GPUVolume::SetShadingUniforms(vtkShaderProgram* program, const ShaderVarian
       static_cast<float>(this->Shading.Shade ? k.SpecularPower : 0.0) };
     program->SetUniform4f("shading", shading);
   }
+  if (variant.PointNormals)
+  {
+    // Else (unshaded, or cell scalars in a scene with point normals) the cell's gradient.
+    program->SetUniformi("hasVertexGradients", this->Cells.HasVertexGradients() ? 1 : 0);
+  }
   if (variant.GradientOpacity)
   {
     float nodes[ShaderVariant::MaximumGradientOpacityNodes][2] = {};
@@ -422,6 +440,7 @@ std::size_t GPUVolume::GetHostBytes() const
   const TetrahedralMesh& mesh = this->Mesh;
   return sizeof(double) * (mesh.Points.capacity() + mesh.Scalars.capacity()) +
     sizeof(vtkIdType) * mesh.Tetrahedra.capacity() +
+    sizeof(double) * this->VertexGradients.capacity() +
     sizeof(float) *
       (this->Table.Extinction.capacity() + this->Table.Color.capacity() +
         this->Table.ColorCumulative.capacity() +

@@ -78,8 +78,15 @@ public:
   /**
    * Uploads the cells that can hold a particle, if not done since the last
    * change, in batches of at most cellsPerBatch (0: the context's limit).
+   * With pointNormals, a shaded volume with point scalars also uploads its
+   * cells' vertex gradients (computed once per mesh, spt::ComputeVertexGradients);
+   * otherwise none exist.
    */
-  bool UploadCells(vtkOpenGLRenderWindow* window, vtkIdType cellsPerBatch, std::string& error);
+  bool UploadCells(vtkOpenGLRenderWindow* window, vtkIdType cellsPerBatch, std::string& error,
+    bool pointNormals = false);
+
+  /// Whether its cells' vertex gradients are on the GPU (point normals).
+  bool HasVertexGradients() const { return this->Cells.HasVertexGradients(); }
 
   /// True when the last Prepare/Upload call rebuilt something (the image must restart).
   bool TakeChanged();
@@ -144,6 +151,8 @@ private:
   bool ColorCumulativeUploaded = false;
 
   CellBuffers Cells;
+  std::vector<double> VertexGradients; // per point, model axes (point normals only)
+  bool VertexGradientsValid = false;   // computed for the current mesh
   vtkIdType CellsPerBatch = 0;
   bool CullTransparent = true;
   bool Reuploading = false; // Invalidate()d: the next uploads repeat what is there

@@ -22,7 +22,7 @@ GPUVolume& GPUVolumes::operator[](int port)
 //------------------------------------------------------------------------------
 bool GPUVolumes::Upload(const DrawnInput& input, vtkOpenGLRenderWindow* window, bool cache,
   bool cull, vtkIdType maximumCellsPerBatch, std::string& error, std::string& warning,
-  bool trackLength)
+  bool trackLength, bool pointNormals)
 {
   GPUVolume& gpu = (*this)[input.Port];
   if (!cache)
@@ -30,7 +30,7 @@ bool GPUVolumes::Upload(const DrawnInput& input, vtkOpenGLRenderWindow* window, 
     gpu.Invalidate();
   }
   return gpu.PrepareTables(input.Volume->GetProperty(), window, cull, error, warning, trackLength) &&
-    gpu.UploadCells(window, maximumCellsPerBatch, error);
+    gpu.UploadCells(window, maximumCellsPerBatch, error, pointNormals);
 }
 
 //------------------------------------------------------------------------------
@@ -87,6 +87,7 @@ void GPUVolumes::Describe(const std::vector<DrawnInput>& drawn, FrameScene& scen
     planned.CellScalars = gpu.HasCellScalars();
     planned.Shade = gpu.GetShading().Shade;
     planned.GradientOpacity = gpu.GetShading().GradientOpacity;
+    planned.PointNormals = gpu.HasVertexGradients();
     scene.Inputs.push_back(planned);
     volumes.push_back({ &gpu, input.Volume->GetMatrix() });
   }

@@ -39,12 +39,13 @@ public:
    * The tables and cells of input on the GPU (cached unless cache is off;
    * cull: leave out the cells that cannot hold a particle), at most
    * maximumCellsPerBatch cells a batch (0: as many as fit); trackLength: also
-   * the track-length estimator's cumulative colour table. False, with the
-   * error, when it cannot be drawn.
+   * the track-length estimator's cumulative colour table; pointNormals: the
+   * vertex gradients of a shaded volume (GPUVolume::UploadCells). False, with
+   * the error, when it cannot be drawn.
    */
   bool Upload(const DrawnInput& input, vtkOpenGLRenderWindow* window, bool cache, bool cull,
     vtkIdType maximumCellsPerBatch, std::string& error, std::string& warning,
-    bool trackLength = false);
+    bool trackLength = false, bool pointNormals = false);
 
   ///@{
   /// Over every port's volume: uploads since construction, and the bytes held.

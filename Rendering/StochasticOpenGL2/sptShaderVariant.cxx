@@ -45,6 +45,10 @@ std::string ShaderVariant::Defines() const
   if (this->Shade && !this->RasterLimit)
   {
     defines += "#define SPT_SHADE\n";
+    if (this->PointNormals && !this->CellScalars)
+    {
+      defines += "#define SPT_POINT_NORMALS\n";
+    }
   }
   if (this->GradientOpacity && !this->RasterLimit)
   {

@@ -35,6 +35,7 @@ struct ShaderVariant
   bool RandomNumbers = false;      ///< tests: the particle pass writes its random numbers
   bool Shade = false;              ///< some volume is shaded (sptShadingFS.glsl)
   bool GradientOpacity = false;    ///< some volume scales its extinction by the gradient
+  bool PointNormals = false;       ///< some shaded volume has point normals (vertex gradients)
 
   /// Gradient-opacity nodes a volume may have (the shader's uniform array).
   static constexpr int MaximumGradientOpacityNodes = 32;

@@ -56,7 +56,7 @@ bool vtkOpenGLStochasticTetrahedraMapper::UploadVolumes(vtkOpenGLRenderWindow* w
     const bool ready = internal.Volumes.Upload(input, window,
       (this->Specializations & UploadCache) != 0,
       (this->Specializations & CullTransparentCells) != 0, this->MaximumCellsPerBatch, error,
-      warning, UsesTrackLength(this->Estimator));
+      warning, UsesTrackLength(this->Estimator), this->PointNormals != 0);
     this->ReportInput(input, ready, error, warning);
     if (ready)
     {

@@ -42,7 +42,6 @@ bool vtkOpenGLStochasticTetrahedraMapper::PrepareFrame(
     return false;
   }
   this->WarnUnmodelledLighting(renderer, internal.Inputs);
-  this->WarnCellNormalsOnly(internal.Inputs);
   auto* window = vtkOpenGLRenderWindow::SafeDownCast(renderer->GetRenderWindow());
   if (!window)
   {

@@ -209,6 +209,15 @@ foreach (case IN ITEMS "bluntfin-shaded|" "bluntfin-shaded|-track-length"
     "${_scenes}/${name}.json" 64 64 estimator ${estimator})
 endforeach ()
 
+# Point normals on the shaded bluntfin (docs/model.md section 8) against the
+# reference, which integrates them exactly: the particle estimators' colour
+# is the one at the particle (unbiased); track length shades each piece at
+# its middle, whose bias the floor bounds. 96 x 96 at LR 32 resolves the floor.
+foreach (estimator IN ITEMS stratified-coverage track-length)
+  spt_add_driver_test("Convergence-bluntfin-shaded-point-${estimator}" TestStochasticConvergence
+    "${_scenes}/bluntfin-shaded-point.json" 96 32 estimator ${estimator})
+endforeach ()
+
 # Stratified numbers must lower the noise at the same LR, one scene per
 # family (tetrahedra of three meshes, hexahedra and wedges, hexahedra, the
 # coarse blobs): each estimator with stratified numbers against the same one

@@ -14,6 +14,9 @@
 //   depth is copied right for a viewport away from the window's origin.
 // - Clipping planes: the clipping variant only with planes, the same image
 //   for a plane that keeps everything.
+// - Point normals: SPT_POINT_NORMALS and the vertex-gradient buffer (64
+//   bytes a drawn cell) only for a shaded volume with PointNormals on;
+//   unshaded, or shaded with cell normals, neither, and the same image.
 // - (What it uploads and the memory it holds: TestStochasticMapperResources.)
 // - The raster-limit mode (the same geometry with a trivial fragment shader:
 //   constant colour wherever a cell covers the pixel).
@@ -148,6 +151,47 @@ void TestClipPlaneVariant(vtkUnstructuredGrid* grid)
   view.Mapper->RemoveAllClippingPlanes();
   view.Window->Render();
   Expect(!Has(view.Mapper, "SPT_CLIP"), "no clipping variant once the planes are removed");
+}
+
+// Vertex gradients (SPT_POINT_NORMALS, sptCellBuffers' second buffer) only
+// for a shaded volume with point normals.
+void TestPointNormalsVariant(vtkUnstructuredGrid* grid)
+{
+  spt::test::MapperView view(grid, 4, 3);
+  view.Mapper->ProgressiveRefinementOff(); // every render the same 4 repetitions
+  vtkOpenGLStochasticTetrahedraMapper* gl = OpenGL(view.Mapper);
+  view.Window->Render();
+  const std::vector<float> unshaded = spt::test::EnsembleOf(view.Mapper);
+  const vtkIdType bytes = gl->GetGPUMemoryInBytes();
+  const vtkIdType uploads = gl->GetNumberOfCellUploads();
+  view.Mapper->PointNormalsOn(); // changes nothing while the volume is unshaded
+  view.Window->Render();
+  Expect(!Has(view.Mapper, "SPT_SHADE") && !Has(view.Mapper, "SPT_POINT_NORMALS") &&
+      gl->GetGPUMemoryInBytes() == bytes && gl->GetNumberOfCellUploads() == uploads &&
+      ColorRMSE(spt::test::EnsembleOf(view.Mapper), unshaded) == 0.0,
+    "unshaded with PointNormals on: no point-normal variant, no vertex gradients, the same image");
+  view.Mapper->PointNormalsOff();
+  view.Property()->ShadeOn();
+  view.Window->Render();
+  const std::vector<float> cellNormals = spt::test::EnsembleOf(view.Mapper);
+  Expect(Has(view.Mapper, "SPT_SHADE") && !Has(view.Mapper, "SPT_POINT_NORMALS") &&
+      gl->GetGPUMemoryInBytes() == bytes && gl->GetNumberOfCellUploads() == uploads,
+    "cell normals: the shaded variant without point normals, no vertex gradients");
+  view.Mapper->PointNormalsOn();
+  view.Window->Render();
+  const vtkIdType gradientBytes = gl->GetGPUMemoryInBytes() - bytes;
+  std::cout << "point normals: " << gradientBytes << " more GPU bytes for "
+            << view.Mapper->GetNumberOfDrawnCells() << " drawn cells\n";
+  Expect(Has(view.Mapper, "#define SPT_POINT_NORMALS\n") &&
+      gradientBytes == 64 * view.Mapper->GetNumberOfDrawnCells() &&
+      gl->GetNumberOfCellUploads() == uploads + 1 &&
+      ColorRMSE(spt::test::EnsembleOf(view.Mapper), cellNormals) > 1e-4,
+    "point normals: their variant, 64 bytes of vertex gradients a cell, another image");
+  view.Mapper->PointNormalsOff();
+  view.Window->Render();
+  Expect(!Has(view.Mapper, "SPT_POINT_NORMALS") && gl->GetGPUMemoryInBytes() == bytes &&
+      ColorRMSE(spt::test::EnsembleOf(view.Mapper), cellNormals) == 0.0,
+    "point normals off again: their buffer gone, the cell-normal image");
 }
 
 void TestCellScalarVariant(vtkUnstructuredGrid* grid)
@@ -535,6 +579,7 @@ int TestStochasticMapperSpecialization(int argc, char* argv[])
   TestOpaqueDepthVariant(grid);
   TestCellScalarVariant(grid);
   TestClipPlaneVariant(grid);
+  TestPointNormalsVariant(grid);
   TestMultiVolumeVariant(grid);
   TestSingleRepetition(grid);
   TestScreenRegion(grid, vtkStochasticTetrahedraMapper::StratifiedCoverage);

@@ -16,7 +16,9 @@
 //   draws the unshaded image (to float rounding);
 // - stability: zero gradients (no normal: c (ambient + diffuse)) and huge
 //   ones (1e30 per unit length: the normal is still found);
-// - a renderer with a second light: one warning; PointNormals on: one warning.
+// - a renderer with a second light: one warning;
+// - PointNormals on the linear slab: the same colour with every estimator
+//   (every vertex gradient is the cells'), no warning.
 #include "sptMapperView.h"
 
 #include "vtkCallbackCommand.h"
@@ -232,19 +234,20 @@ int TestStochasticShading(int, char*[])
     std::cout << "warnings with a second light: " << warnings << "\n";
     Expect(warnings == 1, "one warning for a second light");
     view.Renderer->RemoveLight(second);
-    // Point normals are not implemented here: one warning, and the image
-    // shaded with cell normals (the same on this slab), not a black one.
+    // Point normals on a linear field: every vertex gradient is the cells'
+    // one, so every estimator draws the same facing colour, without a warning.
     view.Stochastic->PointNormalsOn();
     double facing[3];
     for (int c = 0; c < 3; ++c)
     {
       facing[c] = std::min(1.0, rgb[c] * 0.7 + 0.3);
     }
-    Check(view.Render(Mapper::StratifiedCoverage, repetitions), facing, alpha,
-      Mapper::StratifiedCoverage, repetitions, "point normals (cell normals drawn)");
-    view.Render(Mapper::StratifiedCoverage, 1);
+    for (int e = 0; e < Mapper::NumberOfEstimators; ++e)
+    {
+      Check(view.Render(e, repetitions), facing, alpha, e, repetitions, "point normals");
+    }
     std::cout << "warnings with point normals: " << warnings << "\n";
-    Expect(warnings == 2, "one warning for point normals");
+    Expect(warnings == 1 && view.Has("SPT_POINT_NORMALS"), "point normals: drawn, no warning");
     view.Stochastic->PointNormalsOff();
 
     // The clamp: coefficients over 1, the blue channel saturates.

@@ -89,6 +89,31 @@ TEST(FramePlan, VariantHoldsOnlyWhatTheSceneUses)
   EXPECT_TRUE(spt::PlanFrame(Settings(), scene, spt::EnsembleKey()).Variant.MultiVolume);
 }
 
+TEST(FramePlan, PointNormalsOnlyForAShadedInputWithVertexGradients)
+{
+  spt::FrameScene scene = Scene(2);
+  scene.Inputs[0].CellScalars = false;
+  scene.Inputs[0].PointNormals = true; // vertex gradients uploaded, but not shaded
+  spt::FramePlan plan = spt::PlanFrame(Settings(), scene, spt::EnsembleKey());
+  EXPECT_FALSE(plan.Variant.PointNormals);
+  EXPECT_EQ(plan.Variant.Defines().find("SPT_POINT_NORMALS"), std::string::npos);
+
+  scene.Inputs[1].Shade = true; // another input shaded (cell scalars: no vertex gradients)
+  plan = spt::PlanFrame(Settings(), scene, spt::EnsembleKey());
+  EXPECT_TRUE(plan.Variant.Shade);
+  EXPECT_FALSE(plan.Variant.PointNormals);
+
+  scene.Inputs[0].Shade = true;
+  plan = spt::PlanFrame(Settings(), scene, spt::EnsembleKey());
+  EXPECT_TRUE(plan.Variant.PointNormals);
+  EXPECT_NE(plan.Variant.Defines().find("#define SPT_POINT_NORMALS\n"), std::string::npos);
+  // The benchmark's raster limit shades nothing.
+  spt::FrameSettings raster = Settings();
+  raster.RasterLimit = true;
+  plan = spt::PlanFrame(raster, scene, spt::EnsembleKey());
+  EXPECT_EQ(plan.Variant.Defines().find("SPT_POINT_NORMALS"), std::string::npos);
+}
+
 TEST(FramePlan, GeneralVariantWithoutSpecialization)
 {
   spt::FrameSettings settings = Settings();

@@ -4,6 +4,10 @@
 // constant, so the shaded colour is the affine map sptShade.x c + sptShade.y
 // (clamped at 1) of the table's colour and the gradient-opacity multiplier
 // scales the cell's extinction: every pass stays exact from the tables.
+// SPT_POINT_NORMALS (within SPT_SHADE, point scalars only): the normal is the
+// cell's vertex gradients interpolated at a point, so the factors are set per
+// point where a colour is taken (setPointShading): the particle's point, the
+// coverage segment's middle, the middle of each track-length piece.
 #define SPT_CELL_GRADIENT
 #ifdef SPT_SHADE
 uniform vec4 shading; // this volume's ambient, diffuse, specular, specular power; (1, 0, 0, 0): unshaded
@@ -46,6 +50,48 @@ vec2 shadingFactors(float d)
 vec3 shadeColor(vec3 c)
 {
   return min(vec3(1.0), sptShade.x * c + sptShade.y);
+}
+#endif
+
+#ifdef SPT_POINT_NORMALS
+uniform samplerBuffer vertexGradients; // 4 texels per cell: vertex k's gradient (model axes)
+uniform int hasVertexGradients;        // 0: this volume shades with its cells' own gradients
+
+// The cell's four vertex gradients in eye axes (columns, in the order of its
+// barycentric coordinates) and the segment's ends' barycentric coordinates,
+// set once by main.
+mat4x3 sptVertexGradientsEye = mat4x3(0.0);
+vec4 sptWeightIn = vec4(0.0);
+vec4 sptWeightOut = vec4(0.0);
+bool sptPointNormals = false;
+
+// Reads this cell's vertex gradients, taken to eye axes as setCellShading
+// takes the cell's (a covector: through toModel's transpose).
+void setVertexGradients(int cell, mat3 toModel, vec4 weightIn, vec4 weightOut)
+{
+  sptPointNormals = hasVertexGradients != 0;
+  sptWeightIn = weightIn;
+  sptWeightOut = weightOut;
+  if (sptPointNormals)
+  {
+    int texel = 4 * cell; // CellBuffers::VertexGradientTexelsPerCell
+    for (int k = 0; k < 4; ++k)
+    {
+      sptVertexGradientsEye[k] = texelFetch(vertexGradients, texel + k).xyz * toModel;
+    }
+  }
+}
+
+// sptShade with the normal at fraction w of the segment (the vertex
+// gradients interpolated linearly there); the cell's own without vertex
+// gradients.
+void setPointShading(float w)
+{
+  if (sptPointNormals)
+  {
+    vec3 g = sptVertexGradientsEye * mix(sptWeightIn, sptWeightOut, w);
+    sptShade = shadingFactors(gradientLengthAndFacing(g).y);
+  }
 }
 #endif
 
@@ -98,6 +144,9 @@ void setCellShading(vec3 gradientModel, mat3 toModel)
 vec4 shadedCoverage(float tau, vec3 color)
 {
   float scaled = tau * sptExtinctionScale;
+#ifdef SPT_POINT_NORMALS
+  setPointShading(0.5); // where the colour is taken: the segment's middle
+#endif
 #ifdef SPT_SHADE
   return vec4(scaled * shadeColor(color), scaled);
 #else
@@ -115,4 +164,28 @@ vec4 shadedTrack(vec4 track)
   track.rgb = min(sptShade.x * track.rgb + sptShade.y * track.a, vec3(track.a));
 #endif
   return track;
+}
+
+// The track-length texel of the piece of the segment from its entry to
+// fraction w of it. With point normals it is shaded here, with the normal at
+// the piece's middle (one node: the shading factors' variation along the
+// piece is what it leaves out); with cell normals the sum is shaded once
+// (shadedTrackSum), as the clamp at 1 acts on the sum.
+vec4 trackPiece(vec4 track, float w)
+{
+#ifdef SPT_POINT_NORMALS
+  setPointShading(0.5 * w);
+  return shadedTrack(track);
+#else
+  return track;
+#endif
+}
+
+vec4 shadedTrackSum(vec4 track)
+{
+#ifdef SPT_POINT_NORMALS
+  return track; // its pieces are shaded
+#else
+  return shadedTrack(track);
+#endif
 }

@@ -29,7 +29,8 @@
 // extinction by the cell's gradient (docs/model.md section 8).
 // SPT_CLIP_PLANES (their number) when the mapper has clipping planes: each
 // segment is clipped to what they keep before anything is computed on it
-// (sptClipPlanes.glsl, spliced at SPT::Clip).
+// (sptClipPlanes.glsl, spliced at SPT::Clip). SPT_POINT_NORMALS: the normal at each
+// point where a colour is taken, from the cell's vertex gradients.
 //SPT::Defines
 
 uniform samplerBuffer cells;        // 5 texels per cell: vertex 0 xyz (model, shifted) and the
@@ -80,6 +81,9 @@ in vec3 eyePosition;
 //SPT::Clip
 
 //SPT::Shading
+#if defined(SPT_TRACK_PASS) && !defined(SPT_CELL_GRADIENT)
+vec4 trackPiece(vec4 track, float w) { return track; } // unshaded: as it is
+#endif
 
 // ---- sptOpticalModel.h --------------------------------------------------
 float exponentialSample(float u)
@@ -372,6 +376,10 @@ void main()
     discard; // no medium here: no particle, no optical depth
   }
 #endif
+#ifdef SPT_POINT_NORMALS
+  setVertexGradients(
+    cell, eyeToModel, weightAtOrigin + tIn * weightRate, weightAtOrigin + tOut * weightRate);
+#endif
 #ifdef SPT_MULTI_VOLUME
   uint randomCell = uint(cell + cellOffset);
 #else
@@ -451,7 +459,7 @@ void main()
     }
     if (w >= 0.0)
     {
-      partial += tableSegmentTrack(w * len, sIn, mix(sIn, sOut, w));
+      partial += trackPiece(tableSegmentTrack(w * len, sIn, mix(sIn, sOut, w)), w);
     }
     else if (tStar >= tOut)
     {
@@ -460,12 +468,13 @@ void main()
     else if (tStar > tIn)
     {
       float clipped = tStar - tIn;
-      partial += tableSegmentTrack(clipped, sIn, sIn + (clipped / len) * (sOut - sIn));
+      partial += trackPiece(
+        tableSegmentTrack(clipped, sIn, sIn + (clipped / len) * (sOut - sIn)), clipped / len);
     }
   }
-  vec4 track = partial + behind * whole;
+  vec4 track = partial + behind * trackPiece(whole, 1.0);
 #ifdef SPT_CELL_GRADIENT
-  track = shadedTrack(track);
+  track = shadedTrackSum(track);
 #endif
   if (!(track.a > 0.0) && !(dot(track.rgb, vec3(1.0)) > 0.0))
   {
@@ -567,6 +576,9 @@ void main()
   }
   w = clamp(w, 0.0, 1.0);
   float sParticle = mix(sFront, sBack, w);
+#ifdef SPT_POINT_NORMALS
+  setPointShading(w); // the normal at the particle
+#endif
 #endif
 #endif
 

@@ -62,6 +62,21 @@ ShadingFactors ComputeShadingFactors(
 }
 
 //------------------------------------------------------------------------------
+ShadingFactors ComputePointShadingFactors(const ShadingCoefficients& coefficients,
+  const double vertexGradients[4][3], const double weights[4], const double light[3])
+{
+  double gradient[3] = { 0.0, 0.0, 0.0 };
+  for (int k = 0; k < 4; ++k)
+  {
+    for (int i = 0; i < 3; ++i)
+    {
+      gradient[i] += weights[k] * vertexGradients[k][i];
+    }
+  }
+  return ComputeShadingFactors(coefficients, gradient, light);
+}
+
+//------------------------------------------------------------------------------
 double TetrahedronVolume(const double p[4][3])
 {
   double e[3][3], c[3];

@@ -63,6 +63,16 @@ struct ShadingFactors
 SPTSTOCHASTICMODEL_EXPORT ShadingFactors ComputeShadingFactors(
   const ShadingCoefficients& coefficients, const double gradient[3], const double light[3]);
 
+/**
+ * Point normals: the factors at the point of a cell with barycentric
+ * coordinates weights, where the gradient is the linear interpolation of the
+ * cell's vertex gradients (vertexGradients[k] at vertex k). The stochastic
+ * mapper's setPointShading (glsl/sptShadingFS.glsl) computes the same.
+ */
+SPTSTOCHASTICMODEL_EXPORT ShadingFactors ComputePointShadingFactors(
+  const ShadingCoefficients& coefficients, const double vertexGradients[4][3],
+  const double weights[4], const double light[3]);
+
 /// One channel shaded: min(1, Scale c + Offset).
 inline double ShadeChannel(double color, const ShadingFactors& factors)
 {

@@ -210,12 +210,16 @@ foreach (case IN ITEMS "bluntfin-shaded|" "bluntfin-shaded|-track-length"
 endforeach ()
 
 # Point normals on the shaded bluntfin (docs/model.md section 8) against the
-# reference, which integrates them exactly: the particle estimators' colour
-# is the one at the particle (unbiased); track length shades each piece at
-# its middle, whose bias the floor bounds. 96 x 96 at LR 32 resolves the floor.
-foreach (estimator IN ITEMS stratified-coverage track-length)
+# reference, which integrates them exactly: the particles' colour is the one
+# at the particle (no bias of its own); track length shades each piece with
+# the normal at its middle (measured floor about 0.0014, 2-sigma upper 0.0016
+# of the limit 1/255). Sizes and LR resolve the floor at about 15 s of CPU each.
+foreach (case IN ITEMS "stratified-coverage|80" "track-length|64")
+  string(REPLACE "|" ";" parts "${case}")
+  list(GET parts 0 estimator)
+  list(GET parts 1 size)
   spt_add_driver_test("Convergence-bluntfin-shaded-point-${estimator}" TestStochasticConvergence
-    "${_scenes}/bluntfin-shaded-point.json" 96 32 estimator ${estimator})
+    "${_scenes}/bluntfin-shaded-point.json" ${size} 32 estimator ${estimator})
 endforeach ()
 
 # Stratified numbers must lower the noise at the same LR, one scene per

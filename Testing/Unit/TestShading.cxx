@@ -133,6 +133,36 @@ TEST(Shading, VertexGradientsAreVolumeWeightedMeans)
   }
 }
 
+TEST(Shading, PointFactorsInterpolateTheVertexGradients)
+{
+  const spt::ShadingCoefficients k{ 0.1, 0.6, 0.3, 5.0 };
+  const double light[3] = { 0.0, 0.0, 1.0 };
+  // Facing the light, across it, tilted, and none: each vertex's own factors there.
+  const double vertex[4][3] = { { 0, 0, 2 }, { 3, 0, 0 }, { 0, 1, 1 }, { 0, 0, 0 } };
+  for (int v = 0; v < 4; ++v)
+  {
+    double at[4] = { 0, 0, 0, 0 };
+    at[v] = 1.0;
+    const spt::ShadingFactors point = spt::ComputePointShadingFactors(k, vertex, at, light);
+    const spt::ShadingFactors own = spt::ComputeShadingFactors(k, vertex[v], light);
+    EXPECT_NEAR(point.Scale, own.Scale, 1e-15) << v;
+    EXPECT_NEAR(point.Offset, own.Offset, 1e-15) << v;
+  }
+  // Halfway between (0, 0, 2) and (3, 0, 0): g = (1.5, 0, 1), d = 1 / sqrt(3.25),
+  // not the mean of the two ends' factors.
+  const double half[4] = { 0.5, 0.5, 0.0, 0.0 };
+  const spt::ShadingFactors middle = spt::ComputePointShadingFactors(k, vertex, half, light);
+  const double d = 1.0 / std::sqrt(3.25);
+  EXPECT_NEAR(middle.Scale, 0.1 + 0.6 * d, 1e-15);
+  EXPECT_NEAR(middle.Offset, 0.3 * std::pow(d, 5.0), 1e-15);
+  // A linear field: every vertex gradient is the cell's, and so is every point's.
+  const double same[4][3] = { { 1, 2, 2 }, { 1, 2, 2 }, { 1, 2, 2 }, { 1, 2, 2 } };
+  const double inside[4] = { 0.1, 0.2, 0.3, 0.4 };
+  const spt::ShadingFactors linear = spt::ComputePointShadingFactors(k, same, inside, light);
+  EXPECT_NEAR(linear.Scale, 0.1 + 0.6 * 2.0 / 3.0, 1e-15);
+  EXPECT_NEAR(linear.Offset, 0.3 * std::pow(2.0 / 3.0, 5.0), 1e-15);
+}
+
 TEST(Shading, GradientOpacityIsPiecewiseLinearAndClamped)
 {
   spt::GradientOpacityFunction m;

@@ -82,9 +82,9 @@ void setVertexGradients(int cell, mat3 toModel, vec4 weightIn, vec4 weightOut)
   }
 }
 
-// sptShade with the normal at fraction w of the segment (the vertex
-// gradients interpolated linearly there); the cell's own without vertex
-// gradients.
+// ComputePointShadingFactors: sptShade with the normal at fraction w of the
+// segment (the vertex gradients interpolated linearly there); the cell's own
+// without vertex gradients.
 void setPointShading(float w)
 {
   if (sptPointNormals)

@@ -15,7 +15,8 @@
 //   a shaded scene with the identity coefficients (ambient 1, the rest 0)
 //   draws the unshaded image (to float rounding);
 // - stability: zero gradients (no normal: c (ambient + diffuse)) and huge
-//   ones (1e30 per unit length: the normal is still found);
+//   ones (1e30 per unit length: the normal is still found), with cell and
+//   with point normals;
 // - a renderer with a second light: one warning;
 // - PointNormals on the linear slab: the same colour with every estimator
 //   (every vertex gradient is the cells'), no warning.
@@ -40,6 +41,7 @@
 #include <cmath>
 #include <functional>
 #include <iostream>
+#include <string>
 
 namespace
 {
@@ -329,9 +331,15 @@ int TestStochasticShading(int, char*[])
         shaded[k] = rgb[k] * c.Factor + c.Offset;
       }
       const double alpha = 1.0 - std::pow(1.0 - a, 1.0 / u);
-      for (int e : { int(Mapper::Plain), int(Mapper::TrackLength) })
+      for (int normals = 0; normals < 2; ++normals) // cell, then point normals
       {
-        Check(view.Render(e, repetitions), shaded, alpha, e, repetitions, c.What, c.Tolerance);
+        view.Stochastic->SetPointNormals(normals);
+        const std::string what = std::string(c.What) + (normals ? ", point normals" : "");
+        for (int e : { int(Mapper::Plain), int(Mapper::TrackLength) })
+        {
+          Check(view.Render(e, repetitions), shaded, alpha, e, repetitions, what,
+            c.Tolerance);
+        }
       }
     }
   }

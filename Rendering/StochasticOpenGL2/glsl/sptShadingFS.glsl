@@ -57,40 +57,37 @@ vec3 shadeColor(vec3 c)
 uniform samplerBuffer vertexGradients; // 4 texels per cell: vertex k's gradient (model axes)
 uniform int hasVertexGradients;        // 0: this volume shades with its cells' own gradients
 
-// The cell's four vertex gradients in eye axes (columns, in the order of its
-// barycentric coordinates) and the segment's ends' barycentric coordinates,
-// set once by main.
-mat4x3 sptVertexGradientsEye = mat4x3(0.0);
+// The cell, its frame and the segment's ends' barycentric coordinates, set
+// once by main; the vertex gradients are read only where a colour is shaded
+// (not for the fragments that turn out to have no particle).
+int sptCell = 0;
+mat3 sptToModel = mat3(1.0);
 vec4 sptWeightIn = vec4(0.0);
 vec4 sptWeightOut = vec4(0.0);
-bool sptPointNormals = false;
 
-// Reads this cell's vertex gradients, taken to eye axes as setCellShading
-// takes the cell's (a covector: through toModel's transpose).
 void setVertexGradients(int cell, mat3 toModel, vec4 weightIn, vec4 weightOut)
 {
-  sptPointNormals = hasVertexGradients != 0;
+  sptCell = cell;
+  sptToModel = toModel;
   sptWeightIn = weightIn;
   sptWeightOut = weightOut;
-  if (sptPointNormals)
-  {
-    int texel = 4 * cell; // CellBuffers::VertexGradientTexelsPerCell
-    for (int k = 0; k < 4; ++k)
-    {
-      sptVertexGradientsEye[k] = texelFetch(vertexGradients, texel + k).xyz * toModel;
-    }
-  }
 }
 
 // ComputePointShadingFactors: sptShade with the normal at fraction w of the
-// segment (the vertex gradients interpolated linearly there); the cell's own
-// without vertex gradients.
+// segment (the vertex gradients interpolated linearly there, then taken to eye
+// axes as setCellShading takes the cell's); the cell's own without vertex
+// gradients.
 void setPointShading(float w)
 {
-  if (sptPointNormals)
+  if (hasVertexGradients != 0)
   {
-    vec3 g = sptVertexGradientsEye * mix(sptWeightIn, sptWeightOut, w);
-    sptShade = shadingFactors(gradientLengthAndFacing(g).y);
+    vec4 weights = mix(sptWeightIn, sptWeightOut, w);
+    int texel = 4 * sptCell; // CellBuffers::VertexGradientTexelsPerCell
+    vec3 g = weights.x * texelFetch(vertexGradients, texel).xyz +
+      weights.y * texelFetch(vertexGradients, texel + 1).xyz +
+      weights.z * texelFetch(vertexGradients, texel + 2).xyz +
+      weights.w * texelFetch(vertexGradients, texel + 3).xyz;
+    sptShade = shadingFactors(gradientLengthAndFacing(g * sptToModel).y);
   }
 }
 #endif
@@ -132,7 +129,12 @@ float gradientOpacityMultiplier(float magnitude)
 void setCellShading(vec3 gradientModel, mat3 toModel)
 {
   vec2 lf = gradientLengthAndFacing(gradientModel * toModel);
-#ifdef SPT_SHADE
+#if defined(SPT_POINT_NORMALS)
+  if (hasVertexGradients == 0) // else set per point (setPointShading)
+  {
+    sptShade = shadingFactors(lf.y);
+  }
+#elif defined(SPT_SHADE)
   sptShade = shadingFactors(lf.y);
 #endif
 #ifdef SPT_GRADIENT_OPACITY

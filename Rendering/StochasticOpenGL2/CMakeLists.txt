@@ -20,7 +20,8 @@ set(shader_files
   glsl/sptStochasticTetrahedraVS.glsl
   glsl/sptTranslucentSurfaceFS.glsl
   glsl/sptTranslucentSurfaceVS.glsl
-  glsl/sptTrackDepthFS.glsl)
+  glsl/sptTrackDepthFS.glsl
+  glsl/sptTransferFunctionTableFS.glsl)
 set(shader_sources)
 set(shader_headers)
 foreach (shader_file IN LISTS shader_files)

@@ -24,6 +24,7 @@
 #include "sptShadingFS.h"
 #include "sptRasterLimitFS.h"
 #include "sptStochasticTetrahedraFS.h"
+#include "sptTransferFunctionTableFS.h"
 #include "sptStochasticTetrahedraVS.h"
 
 #include <algorithm>
@@ -123,6 +124,7 @@ vtkShaderProgram* EnsemblePasses::ReadyProgram(
   const std::string clip = variant.ClipPlanes > 0 ? std::string(sptClipPlanes) : std::string();
   for (const auto& splice : { std::make_pair(std::string("//SPT::Defines"), defines),
          std::make_pair(std::string("//SPT::Random"), std::string(sptRandomNumbers)),
+         std::make_pair(std::string("//SPT::Tables"), std::string(sptTransferFunctionTableFS)),
          std::make_pair(std::string("//SPT::Shading"), std::string(shading ? sptShadingFS : "")),
          std::make_pair(std::string("//SPT::Clip"), clip) })
   {

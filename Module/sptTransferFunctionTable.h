@@ -54,7 +54,7 @@ struct TransferFunctionTable
 
 ///@{
 /**
- * The table as the shader reads it (sptStochasticTetrahedraFS.glsl mirrors
+ * The table as the shader reads it (sptTransferFunctionTableFS.glsl mirrors
  * these line for line): S and sigma interpolated linearly between entries,
  * scalars clamped to the table's range.
  */

@@ -11,31 +11,16 @@ the median frame time and the median and spread of the paired ratios.
     PYTHONPATH=build/lib/python3/dist-packages scripts/bench-clipping.py \\
         Examples/Scenes/bluntfin-clip.json [--size 256] [--repetitions 4] [--rounds 9]
 """
-import argparse
-import statistics
 import sys
-import time
 
-import vtkspt  # first: it prepares the offscreen window
+from spt_interleaved import make_view as make_window, read_scene, summary, time_interleaved
+
 
 from vtkmodules.vtkCommonDataModel import vtkPlane, vtkPlaneCollection
-from vtkmodules.vtkRenderingCore import vtkCamera, vtkRenderer
 
 
 def make_view(scene, size, repetitions, planes):
-    window = vtkspt.vtkOffscreenRenderWindowFactory.NewRenderWindow()
-    window.SetSize(size, size)
-    renderer = vtkRenderer()
-    background = [0.0, 0.0, 0.0]
-    scene.GetBackground(background)
-    renderer.SetBackground(background)
-    camera = vtkCamera()
-    scene.ConfigureCamera(camera)
-    renderer.SetActiveCamera(camera)
-    mapper = vtkspt.vtkStochasticTetrahedraMapper()
-    mapper.SetRepetitionCount(repetitions)
-    mapper.SetSeed(1)
-    mapper.ProgressiveRefinementOff()
+    window, renderer, mapper = make_window(scene, size, repetitions)
     if scene.GetNumberOfVolumes() > 1:
         volume = scene.NewMultiVolume(mapper)
     else:
@@ -44,23 +29,11 @@ def make_view(scene, size, repetitions, planes):
     if planes is not None:
         mapper.SetClippingPlanes(planes)
     renderer.AddVolume(volume)
-    window.AddRenderer(renderer)
     return window, mapper
 
 
 def main():
-    parser = argparse.ArgumentParser()
-    parser.add_argument("scene")
-    parser.add_argument("--size", type=int, default=256)
-    parser.add_argument("--repetitions", type=int, default=4)
-    parser.add_argument("--rounds", type=int, default=9)
-    args = parser.parse_args()
-
-    scene = vtkspt.vtkStochasticScene()
-    if not scene.ReadFile(args.scene):
-        print("bench-clipping: " + scene.GetErrorMessage())
-        return 1
-    scene.SetSize(args.size, args.size)
+    args, scene = read_scene("bench-clipping", rounds=9)
     own = scene.GetClippingPlanes()
     if own.GetNumberOfItems() == 0:
         print("bench-clipping: the scene has no clip planes")
@@ -76,27 +49,18 @@ def main():
     configs = [("no plane", None), ("1 plane keeping everything", keep_all),
                ("the scene's %d plane(s)" % own.GetNumberOfItems(), own)]
     views = [make_view(scene, args.size, args.repetitions, planes) for _, planes in configs]
-    for window, _ in views:
-        window.Render()  # warm-up: uploads, shader compilation
-    times = [[] for _ in configs]
-    for _ in range(args.rounds):
-        for index, (window, _) in enumerate(views):
-            start = time.perf_counter()
-            window.Render()
-            times[index].append(1000.0 * (time.perf_counter() - start))
+    times = time_interleaved([window for window, _ in views], args.rounds)
     print("scene %s, %dx%d, LR %d, %d rounds, frames interleaved" % (
         args.scene, args.size, args.size, args.repetitions, args.rounds))
     print("| configuration | defines | median ms | min ms | paired ratio (median) | ratio min .. max |")
     print("|---|---|---|---|---|---|")
     for index, (name, _) in enumerate(configs):
-        ratios = [t / u for t, u in zip(times[index], times[0])]
         mapper = views[index][1]
         defines = mapper.GetShaderDefines() if hasattr(mapper, "GetShaderDefines") else "?"
         defines = "clip: " + ("SPT_CLIP_PLANES " + defines.split("SPT_CLIP_PLANES ")[1].split()[0]
                               if "SPT_CLIP_PLANES" in defines else "none")
         print("| %s | %s | %.1f | %.1f | %.3f | %.3f .. %.3f |" % (
-            name, defines, statistics.median(times[index]), min(times[index]),
-            statistics.median(ratios), min(ratios), max(ratios)))
+            (name, defines) + summary(times, index)))
     return 0
 
 

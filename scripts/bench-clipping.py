@@ -13,8 +13,7 @@ the median frame time and the median and spread of the paired ratios.
 """
 import sys
 
-from spt_interleaved import make_view as make_window, read_scene, summary, time_interleaved
-
+from spt_interleaved import make_view as make_window, read_scene, summary, time_interleaved  # first: vtkspt
 
 from vtkmodules.vtkCommonDataModel import vtkPlane, vtkPlaneCollection
 

@@ -13,8 +13,7 @@ ratios, per estimator.
 """
 import sys
 
-from spt_interleaved import make_view as make_window, read_scene, summary, time_interleaved
-
+from spt_interleaved import make_view as make_window, read_scene, summary, time_interleaved  # first: vtkspt
 
 from vtkmodules.vtkRenderingCore import vtkVolumeProperty
 

@@ -13,7 +13,8 @@ the median frame time and the median and spread of the paired ratios.
 """
 import sys
 
-from spt_interleaved import make_view as make_window, read_scene, summary, time_interleaved  # first: vtkspt
+# First: spt_interleaved imports vtkspt, which prepares the offscreen window.
+from spt_interleaved import make_view as make_window, read_scene, summary, time_interleaved
 
 from vtkmodules.vtkCommonDataModel import vtkPlane, vtkPlaneCollection
 

@@ -2,6 +2,7 @@
 // two planes cutting a homogeneous slab give alpha = 1 - (1 - a)^(L / u) with
 // L the kept length, in closed form; a ray through the exact scene gives the
 // same; a bad plane is an error (the render fails), not a crash.
+#include "sptReferenceTestGrids.h"
 #include "sptExactScene.h"
 #include "vtkStochasticReferenceRenderer.h"
 
@@ -31,31 +32,8 @@
 
 namespace
 {
+using spt::test::UnitBox;
 const double A = 0.35, U = 0.4; // opacity per unit distance U
-
-/// The slab [0, 1]^2 x [0, depth], one hexahedron, constant scalar 0.5.
-vtkSmartPointer<vtkUnstructuredGrid> Slab(double depth)
-{
-  vtkNew<vtkPoints> points;
-  const double corners[8][3] = { { 0, 0, 0 }, { 1, 0, 0 }, { 1, 1, 0 }, { 0, 1, 0 },
-    { 0, 0, depth }, { 1, 0, depth }, { 1, 1, depth }, { 0, 1, depth } };
-  for (const auto& corner : corners)
-  {
-    points->InsertNextPoint(corner);
-  }
-  auto grid = vtkSmartPointer<vtkUnstructuredGrid>::New();
-  grid->SetPoints(points);
-  const vtkIdType hexahedron[8] = { 0, 1, 2, 3, 4, 5, 6, 7 };
-  grid->InsertNextCell(VTK_HEXAHEDRON, 8, hexahedron);
-  vtkNew<vtkDoubleArray> s;
-  s->SetName("s");
-  for (int i = 0; i < 8; ++i)
-  {
-    s->InsertNextValue(0.5);
-  }
-  grid->GetPointData()->AddArray(s);
-  return grid;
-}
 
 vtkSmartPointer<vtkVolumeProperty> Property()
 {
@@ -97,7 +75,7 @@ void CheckReference(vtkPlaneCollection* planes, double depth, Expected expected)
 {
   vtkNew<vtkStochasticReferenceRenderer> renderer;
   const int index = renderer->AddVolume(
-    Slab(depth), "s", vtkStochasticReferenceRenderer::PointData, -1, Property(), nullptr);
+    UnitBox(depth, 0.5), "s", vtkStochasticReferenceRenderer::PointData, -1, Property(), nullptr);
   renderer->SetVolumeClippingPlanes(index, planes);
   vtkNew<vtkCamera> camera;
   camera->SetPosition(0.5, 0.5, 10.0);
@@ -149,7 +127,7 @@ TEST(ReferenceClipping, ExactSceneRays)
 {
   spt::ExactScene scene;
   spt::ExactVolumeSource source;
-  vtkSmartPointer<vtkUnstructuredGrid> slab = Slab(0.75);
+  vtkSmartPointer<vtkUnstructuredGrid> slab = UnitBox(0.75, 0.5);
   vtkSmartPointer<vtkVolumeProperty> property = Property();
   source.Data = slab;
   source.Selection.ArrayName = "s";
@@ -189,7 +167,7 @@ TEST(ReferenceClipping, BadPlaneIsAnError)
 {
   vtkNew<vtkStochasticReferenceRenderer> renderer;
   const int index = renderer->AddVolume(
-    Slab(0.75), "s", vtkStochasticReferenceRenderer::PointData, -1, Property(), nullptr);
+    UnitBox(0.75, 0.5), "s", vtkStochasticReferenceRenderer::PointData, -1, Property(), nullptr);
   renderer->SetVolumeClippingPlanes(index, Planes({ { 0, 0, 0, 0, 0, 0 } }));
   vtkNew<vtkCamera> camera;
   renderer->SetCamera(camera);

@@ -1,6 +1,7 @@
 // vtkStochasticReferenceRenderer against closed forms (slab, camera inside,
 // opaque surface) and exact equivalences (transform, split mesh, coincident
 // volumes, tolerance). Tolerances are stated per test.
+#include "sptReferenceTestGrids.h"
 #include "vtkStochasticReferenceRenderer.h"
 
 #include "vtkCallbackCommand.h"
@@ -34,29 +35,7 @@
 
 namespace
 {
-/// A box [0,1] x [0,1] x [0,depth] as one hexahedron, with a constant point scalar.
-vtkSmartPointer<vtkUnstructuredGrid> Box(double depth, double scalar)
-{
-  vtkNew<vtkPoints> points;
-  const double corners[8][3] = { { 0, 0, 0 }, { 1, 0, 0 }, { 1, 1, 0 }, { 0, 1, 0 },
-    { 0, 0, depth }, { 1, 0, depth }, { 1, 1, depth }, { 0, 1, depth } };
-  for (const auto& corner : corners)
-  {
-    points->InsertNextPoint(corner);
-  }
-  auto grid = vtkSmartPointer<vtkUnstructuredGrid>::New();
-  grid->SetPoints(points);
-  const vtkIdType hexahedron[8] = { 0, 1, 2, 3, 4, 5, 6, 7 };
-  grid->InsertNextCell(VTK_HEXAHEDRON, 8, hexahedron);
-  vtkNew<vtkDoubleArray> s;
-  s->SetName("s");
-  for (int i = 0; i < 8; ++i)
-  {
-    s->InsertNextValue(scalar);
-  }
-  grid->GetPointData()->AddArray(s);
-  return grid;
-}
+using spt::test::UnitBox;
 
 vtkSmartPointer<vtkVolumeProperty> Property(
   double opacity, double unit, double r, double g, double b, double s0 = 0.0, double s1 = 1.0)
@@ -163,7 +142,7 @@ TEST(ReferenceRenderer, HomogeneousSlabThroughTetrahedralizedHexahedron)
   // RGB = c alpha (black background). Rays near the box's edges are skipped.
   const double a = 0.35, u = 0.4, depth = 0.75;
   vtkNew<vtkStochasticReferenceRenderer> renderer;
-  renderer->AddVolume(Box(depth, 0.5), "s", vtkStochasticReferenceRenderer::PointData, -1,
+  renderer->AddVolume(UnitBox(depth, 0.5), "s", vtkStochasticReferenceRenderer::PointData, -1,
     Property(a, u, 0.2, 0.6, 1.0), nullptr);
   renderer->SetCamera(TopCamera());
   renderer->SetSize(40, 40);
@@ -199,7 +178,7 @@ TEST(ReferenceRenderer, CameraInsideStartsAtTheNearPlane)
   // from the near plane (4.9 above the bottom) to the bottom.
   const double a = 0.2, u = 1.0;
   vtkNew<vtkStochasticReferenceRenderer> renderer;
-  renderer->AddVolume(Box(10.0, 0.5), "s", vtkStochasticReferenceRenderer::PointData, -1,
+  renderer->AddVolume(UnitBox(10.0, 0.5), "s", vtkStochasticReferenceRenderer::PointData, -1,
     Property(a, u, 1.0, 1.0, 1.0), nullptr);
   vtkNew<vtkCamera> camera;
   camera->SetPosition(0.5, 0.5, 5.0);
@@ -220,7 +199,7 @@ TEST(ReferenceRenderer, OpaqueSurfaceEndsTheRayAndShowsThroughTheMedium)
   // A plane at z = depth/2 facing the camera: half the slab lies in front.
   const double a = 0.5, u = 0.5, depth = 1.0;
   vtkNew<vtkStochasticReferenceRenderer> renderer;
-  renderer->AddVolume(Box(depth, 0.5), "s", vtkStochasticReferenceRenderer::PointData, -1,
+  renderer->AddVolume(UnitBox(depth, 0.5), "s", vtkStochasticReferenceRenderer::PointData, -1,
     Property(a, u, 1.0, 0.0, 0.0), nullptr);
   vtkNew<vtkPlaneSource> plane;
   plane->SetOrigin(-1.0, -1.0, 0.5 * depth);

@@ -3,6 +3,7 @@
 // closed surface around a volume (two crossings per ray), colours through an
 // actor's lookup table, and the merging of one surface's crossings.
 // Tolerance 1e-6 per channel: the renderer's own (its default Tolerance).
+#include "sptReferenceTestGrids.h"
 #include "sptSurfaceCrossings.h"
 #include "vtkStochasticReferenceRenderer.h"
 
@@ -32,33 +33,9 @@
 
 namespace
 {
+using spt::test::UnitBox;
 const double Tolerance = 1e-6;
 const int Size = 40; // pixel centres at -0.475 + 0.05 i over [-0.5, 1.5]
-
-/// The unit square [0,1]^2 times [0, depth] as one hexahedron of constant scalar.
-vtkSmartPointer<vtkUnstructuredGrid> Slab(double depth)
-{
-  vtkNew<vtkPoints> points;
-  for (int k = 0; k < 2; ++k)
-  {
-    points->InsertNextPoint(0, 0, k * depth);
-    points->InsertNextPoint(1, 0, k * depth);
-    points->InsertNextPoint(1, 1, k * depth);
-    points->InsertNextPoint(0, 1, k * depth);
-  }
-  auto grid = vtkSmartPointer<vtkUnstructuredGrid>::New();
-  grid->SetPoints(points);
-  const vtkIdType hexahedron[8] = { 0, 1, 2, 3, 4, 5, 6, 7 };
-  grid->InsertNextCell(VTK_HEXAHEDRON, 8, hexahedron);
-  vtkNew<vtkDoubleArray> s;
-  s->SetName("s");
-  for (int i = 0; i < 8; ++i)
-  {
-    s->InsertNextValue(0.5);
-  }
-  grid->GetPointData()->AddArray(s);
-  return grid;
-}
 
 /// Opacity a per unit distance u, constant colour.
 vtkSmartPointer<vtkVolumeProperty> Medium(double a, double u, const std::array<double, 3>& c)
@@ -186,7 +163,7 @@ TEST(ReferenceSurfaces, TranslucentPlaneInTheMiddleOfAHomogeneousSlab)
   for (double b : { 0.0, 0.4, 1.0 })
   {
     vtkNew<vtkStochasticReferenceRenderer> renderer;
-    renderer->AddVolume(Slab(depth), "s", vtkStochasticReferenceRenderer::PointData, -1,
+    renderer->AddVolume(UnitBox(depth, 0.5), "s", vtkStochasticReferenceRenderer::PointData, -1,
       Medium(a, u, Red), nullptr);
     renderer->AddSurface(Plane(0.5 * depth), Blue[0], Blue[1], Blue[2], b, nullptr);
     const float* pixels = Render(renderer);
@@ -214,7 +191,7 @@ TEST(ReferenceSurfaces, TwoCrossedTranslucentPlanes)
   const double a = 0.3, u = 0.6, slope = 0.3;
   const double b1 = 0.35, b2 = 0.6;
   vtkNew<vtkStochasticReferenceRenderer> renderer;
-  renderer->AddVolume(Slab(1.0), "s", vtkStochasticReferenceRenderer::PointData, -1,
+  renderer->AddVolume(UnitBox(1.0, 0.5), "s", vtkStochasticReferenceRenderer::PointData, -1,
     Medium(a, u, Red), nullptr);
   renderer->AddSurface(Plane(0.5, slope), Blue[0], Blue[1], Blue[2], b1, nullptr);
   renderer->AddSurface(Plane(0.5, -slope), Green[0], Green[1], Green[2], b2, nullptr);
@@ -248,7 +225,7 @@ TEST(ReferenceSurfaces, ClosedTranslucentSurfaceAroundAVolume)
   cube->SetZLength(1.5);
   cube->Update();
   vtkNew<vtkStochasticReferenceRenderer> renderer;
-  renderer->AddVolume(Slab(1.0), "s", vtkStochasticReferenceRenderer::PointData, -1,
+  renderer->AddVolume(UnitBox(1.0, 0.5), "s", vtkStochasticReferenceRenderer::PointData, -1,
     Medium(a, u, Red), nullptr);
   renderer->AddSurface(cube->GetOutput(), Green[0], Green[1], Green[2], b, nullptr);
   const float* pixels = Render(renderer);
